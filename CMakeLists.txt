@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.18)
+project(libtorsion VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solvers are the product, and a Debug build is ~20x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TORSION_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TORSION_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TORSION_NATIVE "Tune for this machine (-march=native); not portable" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# -fno-math-errno lets GCC vectorize loops that call std::sqrt; it changes no result
+# (unlike -ffast-math). See DESIGN.md, performance notes.
+add_compile_options(-fno-math-errno)
+if(TORSION_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Boost 1.70 REQUIRED)            # header-only: Boost.Odeint
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_subdirectory(libtorsion)
+add_subdirectory(apps)
+
+if(TORSION_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(TORSION_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+# Shared by the command-line programs: argument helpers, atomic result files, gnuplot.
+add_library(torsion_app STATIC common/app_support.cpp)
+target_include_directories(torsion_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(torsion_app PUBLIC torsion::torsion CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(torsion-sim torsion_sim.cpp)
+target_link_libraries(torsion-sim PRIVATE torsion_app)

@@ -1,0 +1,162 @@
+#include "app_support.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "torsion/error.hpp"
+
+namespace torsion::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+double ParseDouble(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    throw ModelError(SourceMark{}, what, "expected a finite number, found '" + text + "'");
+  return value;
+}
+
+}  // namespace
+
+void ModelOptions::AddTo(CLI::App& app) {
+  app.add_option("MODEL", model_path, "Model file (YAML)")->required();
+  app.add_option("--scenario", scenario, "Scenario of the model (default: its first)");
+  app.add_option("--set", sets, "Override a parameter: NAME=VALUE (repeatable)");
+  app.add_option("--protocol", protocol, "transient | steady (default: the model's)")
+      ->check(CLI::IsMember({"transient", "steady"}));
+  app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)")
+      ->check(CLI::Range(1e-6, 1e5));
+  app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
+  app.add_option("--method", method, "Transient solver: exact | vanloan | integrator")
+      ->check(CLI::IsMember({"exact", "vanloan", "integrator"}));
+  app.add_option("--tolerance", tolerance, "Integrator relative tolerance")
+      ->check(CLI::Range(1e-14, 1e-2));
+}
+
+Evaluator Setup::MakeEvaluator() const {
+  return Evaluator(model, parameters, protocol, speeds, solver);
+}
+
+std::vector<double> Setup::Design() const {
+  return std::vector<double>(parameters.begin(), parameters.begin() + model->design_space().size());
+}
+
+Setup Resolve(const ModelOptions& options) {
+  Setup setup;
+  setup.model = Model::Load(options.model_path);
+  const auto names = setup.model->ScenarioNames();
+  setup.scenario = options.scenario.empty() ? (names.empty() ? "" : names.front()) : options.scenario;
+  setup.parameters = setup.model->ScenarioParameters(setup.scenario);
+  for (const auto& set : options.sets) {
+    const auto eq = set.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ModelError(SourceMark{}, "--set", "expected NAME=VALUE, found '" + set + "'");
+    const std::string name = set.substr(0, eq);
+    setup.model->Override(setup.parameters, name, ParseDouble(set.substr(eq + 1), "--set " + name));
+  }
+  setup.protocol = setup.model->protocol();
+  if (options.protocol == "steady") setup.protocol.kind = ProtocolSpec::Kind::kSteady;
+  if (options.protocol == "transient") {
+    if (setup.protocol.kind == ProtocolSpec::Kind::kSteady) setup.protocol.start_s = 0;
+    setup.protocol.kind = ProtocolSpec::Kind::kTransient;
+  }
+  if (options.duration_s > 0) setup.protocol.duration_s = options.duration_s;
+  setup.speeds = setup.model->speeds();
+  if (!options.speeds.empty()) {
+    const auto a = options.speeds.find(':'), b = options.speeds.rfind(':');
+    if (a == std::string::npos || a == b)
+      throw ModelError(SourceMark{}, "--speeds", "expected FROM:TO:POINTS, found '" + options.speeds + "'");
+    setup.speeds.from_rpm = ParseDouble(options.speeds.substr(0, a), "--speeds");
+    setup.speeds.to_rpm = ParseDouble(options.speeds.substr(a + 1, b - a - 1), "--speeds");
+    const double points = ParseDouble(options.speeds.substr(b + 1), "--speeds");
+    if (!(setup.speeds.from_rpm > 0) || setup.speeds.to_rpm < setup.speeds.from_rpm ||
+        points < 1 || points > 100000 || points != std::floor(points))
+      throw ModelError(SourceMark{}, "--speeds",
+                       "need 0 < FROM <= TO and a whole number of POINTS in [1, 100000]");
+    setup.speeds.points = static_cast<int>(points);
+  }
+  if (options.method == "vanloan") setup.solver.method = TransientMethod::kVanLoan;
+  if (options.method == "integrator") setup.solver.method = TransientMethod::kIntegrator;
+  setup.solver.integrator_tolerance = options.tolerance;
+  return setup;
+}
+
+int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    return body();
+  } catch (const ModelError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + temp);
+  }
+  fs::rename(temp, target);
+}
+
+bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body) {
+  const std::string script =
+      "# Rendered by libtorsion; edit and run `gnuplot " + name + ".gp` to restyle.\n"
+      "set terminal svg size 960,600 dynamic enhanced font 'Sans,13' background rgb 'white'\n"
+      "if (!exists('outfile')) outfile = '" + name + ".svg'\n"
+      "set output outfile\n"
+      "set datafile separator ','\n"
+      "set grid\n"
+      "set key outside right top\n" +
+      body;
+  WriteFileAtomic((fs::path(dir) / (name + ".gp")).string(), script);
+  const std::string part = name + ".svg.part";
+  const std::string command = "cd '" + dir + "' && gnuplot -e \"outfile='" + part + "'\" '" +
+                              name + ".gp' > /dev/null 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    std::cerr << "warning: could not render " << name << ".svg in " << dir
+              << " (is gnuplot installed?); the data files are written\n";
+    std::error_code ignored;
+    fs::remove(fs::path(dir) / part, ignored);
+    return false;
+  }
+  fs::rename(fs::path(dir) / part, fs::path(dir) / (name + ".svg"));
+  return true;
+}
+
+std::string FormatNumber(double value) {
+  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace torsion::app

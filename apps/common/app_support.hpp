@@ -1,0 +1,61 @@
+// What the command-line programs share: the common model options (--scenario, --set, --protocol,
+// --duration, --speeds), atomic result files and gnuplot plots.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "torsion/evaluator.hpp"
+#include "torsion/model.hpp"
+
+namespace torsion::app {
+
+// Options every program takes after MODEL.
+struct ModelOptions {
+  std::string model_path;
+  std::string scenario;                // "" = the model's first scenario (or none)
+  std::vector<std::string> sets;       // NAME=VALUE
+  std::string protocol;                // "" = the model's protocol
+  double duration_s = 0;               // 0 = the model's duration
+  std::string speeds;                  // FROM:TO:POINTS, "" = the model's grid
+  std::string method = "exact";        // exact | vanloan | integrator
+  double tolerance = 1e-8;             // integrator relative tolerance
+
+  void AddTo(CLI::App& app);
+};
+
+// A loaded model with everything the options say applied.
+struct Setup {
+  std::shared_ptr<const Model> model;
+  std::string scenario;                // resolved name ("" if the model has none)
+  std::vector<double> parameters;      // full parameter vector
+  Protocol protocol;
+  SpeedGrid speeds;
+  SolverOptions solver;
+
+  Evaluator MakeEvaluator() const;
+  std::vector<double> Design() const;  // the design part of `parameters`
+};
+
+// Loads and applies the options. Throws ModelError on bad input (exit status 2).
+Setup Resolve(const ModelOptions& options);
+
+// Runs `body` and maps errors to exit statuses: ModelError and bad options → 2 (message on
+// stderr), anything else → 1. Prints model warnings to stderr once.
+int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+// Writes `content` to `path` through a temporary file and a rename, so that a reader (or a
+// crash) never sees a half-written file. Creates parent folders.
+void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// Writes DIR/NAME.gp (an SVG terminal, the output NAME.svg, then `body`) and renders it with
+// gnuplot in DIR, atomically. The script stays so users can restyle and re-run it. Returns
+// false (with a warning) if gnuplot is missing or fails; the data files are written anyway.
+bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body);
+
+// A number for CSV/JSON/plots: shortest text that reads back to the same double.
+std::string FormatNumber(double value);
+
+}  // namespace torsion::app

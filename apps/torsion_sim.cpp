@@ -1,0 +1,225 @@
+// torsion-sim: evaluate one design of a model — objectives, modes, speed sweeps, time histories.
+// Command-line contract: ../shared/DESIGN.md and README.md ("torsion-sim").
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "app_support.hpp"
+#include "torsion/integrator.hpp"
+#include "torsion/modes.hpp"
+
+namespace {
+
+using namespace torsion;
+using app::FormatNumber;
+
+const char* ProtocolName(const Protocol& p) {
+  return p.kind == ProtocolSpec::Kind::kSteady ? "steady" : "transient";
+}
+
+nlohmann::ordered_json DesignJson(const app::Setup& setup) {
+  nlohmann::ordered_json design;
+  const auto& space = setup.model->design_space();
+  for (int i = 0; i < space.size(); ++i) design[space.names[i]] = setup.parameters[i];
+  return design;
+}
+
+int Evaluate(const app::Setup& setup, bool json) {
+  const Evaluator evaluator = setup.MakeEvaluator();
+  const std::vector<double> design = setup.Design();
+  std::vector<double> values(evaluator.objective_count());
+  const EvalStatus status = evaluator.Evaluate(design.data(), values.data());
+  const auto names = evaluator.objective_names();
+  if (json) {
+    nlohmann::ordered_json out;
+    out["model"] = setup.model->name();
+    out["scenario"] = setup.scenario;
+    out["protocol"] = ProtocolName(setup.protocol);
+    if (setup.protocol.kind == ProtocolSpec::Kind::kTransient) {
+      out["window_s"] = {setup.protocol.start_s, setup.protocol.start_s + setup.protocol.duration_s};
+    }
+    out["speeds"] = {setup.speeds.from_rpm, setup.speeds.to_rpm, setup.speeds.points};
+    out["design"] = DesignJson(setup);
+    nlohmann::ordered_json objectives;
+    for (std::size_t i = 0; i < names.size(); ++i) objectives[names[i]] = values[i];
+    out["objectives"] = objectives;
+    out["status"] = ToString(status);
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << setup.model->name() << ", scenario " << (setup.scenario.empty() ? "-" : setup.scenario)
+              << ", protocol " << ProtocolName(setup.protocol);
+    if (setup.protocol.kind == ProtocolSpec::Kind::kTransient)
+      std::cout << " [" << setup.protocol.start_s << ", "
+                << setup.protocol.start_s + setup.protocol.duration_s << "] s";
+    std::cout << ", " << setup.speeds.points << " speeds " << setup.speeds.from_rpm << "–"
+              << setup.speeds.to_rpm << " rpm\n";
+    const auto& space = setup.model->design_space();
+    for (int i = 0; i < space.size(); ++i)
+      std::cout << "  " << std::setw(6) << std::left << space.names[i] << " = "
+                << setup.parameters[i] << "\n";
+    for (std::size_t i = 0; i < names.size(); ++i)
+      std::cout << "  " << std::setw(6) << std::left << names[i] << " = " << std::setprecision(8)
+                << values[i] << "\n";
+    if (status != EvalStatus::kOk) std::cout << "  status: " << ToString(status) << "\n";
+  }
+  return status == EvalStatus::kOk ? 0 : 1;
+}
+
+int Modes(const app::Setup& setup, bool json) {
+  const LinearNetwork net = setup.model->Assemble(setup.parameters.data(), {});
+  const auto modes = ComputeModes(net);
+  const auto& dofs = setup.model->dof_names();
+  if (json) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const auto& m : modes) {
+      nlohmann::ordered_json mode;
+      mode["frequency_hz"] = m.frequency_hz;
+      mode["damped_frequency_hz"] = m.damped_frequency_hz;
+      mode["damping_ratio"] = m.damping_ratio;
+      mode["overdamped"] = m.overdamped;
+      nlohmann::ordered_json shape;
+      for (std::size_t i = 0; i < dofs.size(); ++i) shape[dofs[i]] = m.shape(i);
+      mode["shape"] = shape;
+      list.push_back(mode);
+    }
+    std::cout << nlohmann::ordered_json{{"model", setup.model->name()}, {"modes", list}}.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "mode  f_n [Hz]   f_d [Hz]   zeta     shape (" ;
+  for (const auto& d : dofs) std::cout << d << " ";
+  std::cout << ")\n";
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const auto& m = modes[k];
+    std::cout << std::setw(4) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
+              << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " "
+              << std::setw(8) << std::setprecision(4) << m.damping_ratio << "  ";
+    for (std::size_t i = 0; i < dofs.size(); ++i) std::cout << std::setw(8) << m.shape(i) << " ";
+    if (m.overdamped) std::cout << " (overdamped)";
+    std::cout << "\n";
+  }
+  // Engine-order crossings: where order·speed meets a natural frequency.
+  for (const auto& h : net.harmonics)
+    for (const auto& m : modes)
+      std::cout << "order " << h.order << " meets mode at " << std::setprecision(0)
+                << m.frequency_hz * 60.0 / h.order << " rpm\n";
+  return 0;
+}
+
+std::string OutDir(const std::string& out, const app::Setup& setup) {
+  return out.empty() ? "results/" + setup.model->name() : out;
+}
+
+std::vector<int> CouplingSignals(const Model& model) {
+  std::vector<int> signals;
+  for (const auto& c : model.spec().couplings) signals.push_back(model.FindSignal(c.name + ".torque"));
+  return signals;
+}
+
+int Sweep(const app::Setup& setup, const std::string& out) {
+  const Evaluator evaluator = setup.MakeEvaluator();
+  const std::vector<double> design = setup.Design();
+  std::vector<int> signals;
+  for (int i = 0; i < static_cast<int>(setup.model->signal_names().size()); ++i) signals.push_back(i);
+  const auto stats = evaluator.Sweep(design.data(), signals);
+  const auto& names = setup.model->signal_names();
+  std::ostringstream csv;
+  csv << "speed_rpm";
+  for (int s : signals) csv << "," << names[s] << "_std," << names[s] << "_mean";
+  csv << "\n";
+  for (std::size_t i = 0; i < evaluator.speeds().size(); ++i) {
+    csv << FormatNumber(evaluator.speeds()[i]);
+    for (std::size_t s = 0; s < signals.size(); ++s)
+      csv << "," << FormatNumber(stats[s][i].std) << "," << FormatNumber(stats[s][i].mean);
+    csv << "\n";
+  }
+  const std::string dir = OutDir(out, setup);
+  const std::string base = "sweep_" + (setup.scenario.empty() ? std::string("nominal") : setup.scenario);
+  app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+  // Like the paper's Figures 4–5: std of each coupling torque against engine speed.
+  std::ostringstream plot;
+  plot << "set title '" << setup.model->name() << ": std of coupling torques (" << ProtocolName(setup.protocol)
+       << ", scenario " << setup.scenario << ")' noenhanced\n"
+       << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset logscale y\n"
+       << "plot ";
+  bool first = true;
+  for (int s : CouplingSignals(*setup.model)) {
+    const int column = 2 + 2 * s;
+    plot << (first ? "" : ", ") << "'" << base << ".csv' using 1:" << column
+         << " skip 1 with lines lw 2 title '" << names[s] << "' noenhanced";
+    first = false;
+  }
+  plot << "\n";
+  app::RenderPlot(dir, base, plot.str());
+  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".svg\n";
+  return 0;
+}
+
+int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const std::string& out) {
+  const std::vector<int> signals = CouplingSignals(*setup.model);
+  const LinearNetwork net = setup.model->Assemble(setup.parameters.data(), signals);
+  const TimeHistory history = SimulateTimeHistory(net, rpm, end_s, step_s, 1e-9);
+  std::ostringstream csv;
+  csv << "time_s";
+  for (const auto& o : net.outputs) csv << "," << o.name;
+  csv << "\n";
+  for (std::size_t i = 0; i < history.time_s.size(); ++i) {
+    csv << FormatNumber(history.time_s[i]);
+    for (const auto& o : history.outputs) csv << "," << FormatNumber(o[i]);
+    csv << "\n";
+  }
+  const std::string dir = OutDir(out, setup);
+  std::ostringstream base_name;
+  base_name << "time_" << rpm << "rpm_" << (setup.scenario.empty() ? std::string("nominal") : setup.scenario);
+  const std::string base = base_name.str();
+  app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+  // Like the paper's Figure 6: the coupling torques against time from zero relative state.
+  std::ostringstream plot;
+  plot << "set title '" << setup.model->name() << ": torques at " << rpm << " rpm (scenario "
+       << setup.scenario << ")' noenhanced\n"
+       << "set xlabel 'time [s]'\nset ylabel 'torque [N·m]'\nplot ";
+  for (std::size_t o = 0; o < net.outputs.size(); ++o)
+    plot << (o ? ", " : "") << "'" << base << ".csv' using 1:" << o + 2
+         << " skip 1 with lines lw 1.5 title '" << net.outputs[o].name << "' noenhanced";
+  plot << "\n";
+  app::RenderPlot(dir, base, plot.str());
+  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".svg\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"torsion-sim: evaluate one design of a torsional network model"};
+  app::ModelOptions options;
+  options.AddTo(cli);
+  bool json = false, modes = false, sweep = false;
+  double time_rpm = 0, time_end = 0, time_step = 1e-3;
+  std::string out;
+  cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
+  auto* modes_flag = cli.add_flag("--modes", modes, "Natural frequencies, damping ratios, mode shapes");
+  auto* sweep_flag = cli.add_flag("--sweep", sweep, "std of every signal per speed (CSV + plot)");
+  auto* time_option = cli.add_option("--time", time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
+                          ->check(CLI::Range(1e-3, 1e5));
+  cli.add_option("--end", time_end, "With --time: end time [s] (default: the protocol's window end)")
+      ->check(CLI::Range(1e-6, 1e4));
+  cli.add_option("--step", time_step, "With --time: sampling step [s]")->check(CLI::Range(1e-7, 10.0));
+  cli.add_option("--out", out, "Results folder (default: results/<model>)");
+  modes_flag->excludes(sweep_flag)->excludes(time_option);
+  sweep_flag->excludes(time_option);
+  return app::Main(cli, argc, argv, [&]() {
+    const app::Setup setup = app::Resolve(options);
+    for (const auto& w : setup.model->warnings()) std::cerr << "warning: " << w << "\n";
+    if (modes) return Modes(setup, json);
+    if (sweep) return Sweep(setup, out);
+    if (time_rpm > 0) {
+      const double end = time_end > 0 ? time_end : setup.protocol.start_s + setup.protocol.duration_s;
+      if (end / time_step > 2e7)
+        throw ModelError(SourceMark{}, "--step", "more than 2e7 samples: raise --step or lower --end");
+      return Time(setup, time_rpm, end, time_step, out);
+    }
+    return Evaluate(setup, json);
+  });
+}

@@ -1,0 +1,20 @@
+add_library(torsion
+  src/error.cpp
+  src/model_io.cpp
+  src/model.cpp
+  src/linear_network.cpp
+  src/modes.cpp
+  src/steady_state.cpp
+  src/transient.cpp
+  src/van_loan.cpp
+  src/response_solver.cpp
+  src/integrator.cpp
+  src/evaluator.cpp
+)
+add_library(torsion::torsion ALIAS torsion)
+target_include_directories(torsion PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(torsion PUBLIC cxx_std_17)
+target_link_libraries(torsion
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE yaml-cpp Boost::headers)

@@ -1,0 +1,70 @@
+// Evaluator: design vector(s) → objective vector(s) for one model, scenario and protocol.
+// This is the problem interface every plugin (sensitivity, Pareto search, refinement) sees.
+// Thread-safe: the model is shared read-only, each thread has its own Workspace; a batch is
+// split over threads by index, and each design is computed by the same code whatever the
+// thread count, so results are bit-identical for any number of threads.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "torsion/model.hpp"
+#include "torsion/response_solver.hpp"
+
+namespace torsion {
+
+enum class EvalStatus {
+  kOk,
+  kSolverFailed,  // the design could not be decomposed or solved
+  kNonFinite,     // some objective is not a finite number
+};
+const char* ToString(EvalStatus status);
+
+class Evaluator {
+ public:
+  // `parameters` is a full parameter vector of the model (nominal + scenario + --set);
+  // evaluating a design replaces its first design_space().size() entries.
+  Evaluator(std::shared_ptr<const Model> model, std::vector<double> parameters,
+            Protocol protocol, SpeedGrid speeds, SolverOptions options = {});
+
+  const Model& model() const { return *model_; }
+  const DesignSpace& design_space() const { return model_->design_space(); }
+  int dimension() const { return design_space().size(); }
+  int objective_count() const { return static_cast<int>(model_->objectives().size()); }
+  std::vector<std::string> objective_names() const;
+  const std::vector<double>& parameters() const { return parameters_; }
+  const std::vector<double>& speeds() const { return speeds_; }
+  const Protocol& protocol() const { return protocol_; }
+
+  // The full parameter vector of a design.
+  std::vector<double> ParametersOf(const double* design) const;
+
+  class Workspace;
+  std::unique_ptr<Workspace> MakeWorkspace() const;
+
+  // objectives[m] for m in objective order.
+  EvalStatus Evaluate(const double* design, double* objectives, Workspace& workspace) const;
+  EvalStatus Evaluate(const double* design, double* objectives) const;
+
+  // Row-major designs (count × dimension) → objectives (count × objective_count).
+  std::vector<EvalStatus> EvaluateBatch(const std::vector<double>& designs,
+                                        std::vector<double>& objectives, int threads) const;
+
+  // Mean and std of the given signals (model signal indices) at every speed:
+  // result[signal][speed].
+  std::vector<std::vector<SignalStats>> Sweep(const double* design,
+                                              const std::vector<int>& signals) const;
+
+ private:
+  std::shared_ptr<const Model> model_;
+  std::vector<double> parameters_;
+  Protocol protocol_;
+  std::vector<double> speeds_;
+  std::vector<double> trapezoid_weights_;  // ∫ f dn ≈ Σ w_i f(n_i)
+  SolverOptions options_;
+  std::vector<int> signals_;               // distinct signals the objectives need
+  std::vector<int> objective_output_;      // objective → output index (-1: sum objective)
+};
+
+}  // namespace torsion

@@ -1,0 +1,39 @@
+// Time stepping with an adaptive Dormand–Prince 5(4) integrator (Boost.Odeint) with error
+// control. Used for time histories, as the independent check of the exact solver on linear
+// networks, and later for networks with nonlinear elements. The window statistics are
+// integrated as extra states (∫z, ∫z²), so the error control covers them too.
+#pragma once
+
+#include <vector>
+
+#include "torsion/response_solver.hpp"
+
+namespace torsion {
+
+class IntegratorSolver final : public ResponseSolver {
+ public:
+  IntegratorSolver(double start_s, double duration_s, double tolerance)
+      : t0_(start_s), duration_(duration_s), tolerance_(tolerance) {}
+  bool Prepare(const LinearNetwork& net) override;
+  void Compute(double speed_rpm, SignalStats* stats) override;
+  long steps() const { return steps_; }  // accepted steps of the last Compute()
+
+ private:
+  double t0_, duration_, tolerance_;
+  const LinearNetwork* net_ = nullptr;
+  Eigen::MatrixXd a_;
+  Eigen::MatrixXd rows_;
+  Eigen::VectorXd static_output_;
+  long steps_ = 0;
+};
+
+struct TimeHistory {
+  std::vector<double> time_s;
+  std::vector<std::vector<double>> outputs;  // outputs[o][i] at time_s[i]
+};
+
+// Outputs sampled every `step_s` over [0, end_s], from zero relative state.
+TimeHistory SimulateTimeHistory(const LinearNetwork& net, double speed_rpm, double end_s,
+                                double step_s, double tolerance = 1e-9);
+
+}  // namespace torsion

@@ -1,0 +1,52 @@
+// LinearNetwork: one design of a model, assembled into matrices. Coordinates are the angles of
+// the inertia nodes relative to a frame turning at the engine's mean speed ω (shaft nodes are
+// ground there):  M θ̈ + C θ̇ + K θ = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6).
+#pragma once
+
+#include <Eigen/Dense>
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace torsion {
+
+struct LinearNetwork {
+  struct Harmonic {
+    double order = 0.0;       // multiple of the engine's mean speed
+    Eigen::VectorXcd torque;  // complex amplitude per inertia node [N·m]
+  };
+  // An output signal y = angle·θ + speed·θ̇ (a coupling torque, an angle, a speed).
+  struct Output {
+    std::string name;
+    Eigen::RowVectorXd angle;
+    Eigen::RowVectorXd speed;
+  };
+
+  Eigen::MatrixXd M, C, K;     // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
+  Eigen::VectorXd mean_torque;  // n [N·m]
+  std::vector<Harmonic> harmonics;
+  std::vector<Output> outputs;
+
+  int dofs() const { return static_cast<int>(M.rows()); }
+  int states() const { return 2 * dofs(); }
+
+  // First-order form ẋ = A x + B u with x = [θ; θ̇].
+  Eigen::MatrixXd StateMatrix() const;
+  // B·torque = [0; M⁻¹ torque].
+  Eigen::VectorXcd StateInput(const Eigen::VectorXcd& torque) const;
+  // Output row over x = [θ; θ̇].
+  Eigen::RowVectorXd OutputRow(int output) const;
+  // Static response to the mean torque: θ_s = K⁻¹ f_mean.
+  Eigen::VectorXd StaticAngles() const;
+};
+
+// Mean and standard deviation of one signal over a window (or over a period in steady state).
+struct SignalStats {
+  double mean = 0.0;
+  double std = 0.0;
+};
+
+// ω [rad/s] of an engine speed n [rpm].
+inline double AngularSpeed(double speed_rpm) { return speed_rpm * (2.0 * 3.14159265358979323846 / 60.0); }
+
+}  // namespace torsion

@@ -1,0 +1,130 @@
+// Model: a ModelSpec compiled and checked — names resolved to indices, topology verified
+// (every inertia grounded through couplings), physical constraints recorded per parameter.
+// Immutable and shared by threads; Assemble() turns a parameter vector into a LinearNetwork.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "torsion/linear_network.hpp"
+#include "torsion/model_spec.hpp"
+
+namespace torsion {
+
+// The design parameters optimizers and sensitivity methods may vary, in file order.
+struct DesignSpace {
+  std::vector<std::string> names;
+  std::vector<double> lower, upper, nominal;
+  int size() const { return static_cast<int>(names.size()); }
+  int Find(const std::string& name) const;  // -1 if absent
+};
+
+struct SpeedGrid {
+  double from_rpm = 600.0;
+  double to_rpm = 2000.0;
+  int points = 141;
+  std::vector<double> Speeds() const;  // evenly spaced, both ends included
+};
+
+using Protocol = ProtocolSpec;
+
+// A number or a parameter index, resolved at compile time.
+struct ValueRef {
+  int parameter = -1;  // -1: constant
+  double constant = 0.0;
+  double Get(const double* params) const { return parameter < 0 ? constant : params[parameter]; }
+};
+
+class Model {
+ public:
+  struct Objective {
+    std::string name;
+    ObjectiveSpec::Kind kind;
+    int signal = -1;               // kStdIntegral: index into signal_names()
+    std::vector<int> sum_params;   // kSum
+    ValueRef divide_by;
+  };
+
+  // Throws ModelError naming the file, line, column and key of the first problem found.
+  static std::shared_ptr<const Model> Compile(ModelSpec spec);
+  static std::shared_ptr<const Model> Load(const std::string& path);
+
+  const ModelSpec& spec() const { return spec_; }
+  const std::string& name() const { return spec_.name; }
+  const DesignSpace& design_space() const { return design_; }
+  SpeedGrid speeds() const;
+  const Protocol& protocol() const { return spec_.protocol; }
+  // Non-fatal remarks found while compiling (a nominal outside its bounds, ...).
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // Parameters: design parameters first (same order as design_space()), then fixed ones.
+  int parameter_count() const { return static_cast<int>(parameter_names_.size()); }
+  const std::vector<std::string>& parameter_names() const { return parameter_names_; }
+  int FindParameter(const std::string& name) const;  // -1 if absent
+  std::vector<double> NominalParameters() const;
+  std::vector<std::string> ScenarioNames() const;
+  // Nominal values with the scenario's overrides; "" means none. Throws for an unknown name.
+  std::vector<double> ScenarioParameters(const std::string& scenario) const;
+  // A --set NAME=VALUE; throws ModelError (unknown name, physically impossible value).
+  void Override(std::vector<double>& params, const std::string& name, double value) const;
+  // Throws ModelError if some element gets an impossible value (non-positive inertia, ...).
+  void CheckPhysical(const std::vector<double>& params) const;
+
+  // Signals: "<coupling>.torque" for every coupling, "<node>.angle|speed" for every inertia.
+  const std::vector<std::string>& signal_names() const { return signal_names_; }
+  int FindSignal(const std::string& name) const;  // -1 if absent
+  const std::vector<Objective>& objectives() const { return objectives_; }
+  int FindObjective(const std::string& name) const;  // -1 if absent
+  // Names of the inertia nodes, in degree-of-freedom order.
+  const std::vector<std::string>& dof_names() const { return dof_names_; }
+
+  // The linear network of one parameter vector, with the given signals as outputs.
+  LinearNetwork Assemble(const double* params, const std::vector<int>& signals) const;
+
+ private:
+  // What a parameter may be, from where it is used ("inertia of node 'p'" must be > 0).
+  struct Constraint {
+    bool positive = false;
+    bool non_negative = false;
+    std::string used_as;
+  };
+  struct Coupling {
+    int from = -1, to = -1;  // dof indices; -1: ground (a shaft)
+    ValueRef stiffness, damping;
+  };
+  struct Harmonic {
+    int dof;
+    double order;
+    ValueRef amplitude, phase;
+  };
+  struct Signal {
+    enum class Kind { kCouplingTorque, kAngle, kSpeed } kind;
+    int index;
+  };
+
+  Model() = default;
+  ValueRef Resolve(const ValueSpec& value, bool positive, bool non_negative,
+                   const std::string& used_as);
+  void CheckValue(int parameter, double value, const SourceMark& mark,
+                  const std::string& key_path) const;
+  void CheckGrounded() const;
+
+  ModelSpec spec_;
+  DesignSpace design_;
+  std::vector<std::string> parameter_names_;
+  std::vector<SourceMark> parameter_marks_;
+  std::vector<double> nominal_;
+  std::vector<Constraint> constraints_;
+  std::vector<std::string> dof_names_;
+  std::vector<ValueRef> inertia_;
+  std::vector<Coupling> couplings_;
+  std::vector<std::pair<int, ValueRef>> mean_torques_;
+  std::vector<Harmonic> harmonics_;
+  std::vector<std::string> signal_names_;
+  std::vector<Signal> signals_;
+  std::vector<Objective> objectives_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace torsion

@@ -1,0 +1,21 @@
+// Reading model files. Strict: an unknown or misspelled key, a missing key, a wrong type or a
+// duplicate name is a ModelError "file:line:col: key.path: what is wrong"; nothing gets a
+// silent default except the optional keys documented in README.md ("Model files").
+#pragma once
+
+#include <string>
+
+#include "torsion/model_spec.hpp"
+
+namespace torsion {
+
+// Reads and parses `path`. Throws ModelError (unreadable, empty, invalid YAML, schema).
+ModelSpec LoadModelSpec(const std::string& path);
+
+// Parses YAML text; `file_name` is used in messages only.
+ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name);
+
+// Largest model file we read; anything bigger is refused before parsing.
+inline constexpr std::size_t kMaxModelFileBytes = 1 << 20;
+
+}  // namespace torsion

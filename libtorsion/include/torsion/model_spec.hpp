@@ -1,0 +1,155 @@
+// ModelSpec: a model file as plain data, with the source mark of every entry so that later
+// stages (compilation, --set, assembly) can still point at the line a problem comes from.
+// Built by LoadModelSpec (model_io.hpp) or directly in code (tests, optimizers).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "torsion/error.hpp"
+
+namespace torsion {
+
+// A number, or the name of a parameter whose value is used (e.g. `stiffness: k_ps`).
+struct ValueSpec {
+  double number = 0.0;
+  std::string parameter;  // empty: the value is `number`
+  SourceMark mark;
+  std::string key_path;   // e.g. "couplings.ps.stiffness"
+
+  static ValueSpec Number(double value) { return ValueSpec{value, "", {}, ""}; }
+  static ValueSpec Parameter(std::string name) { return ValueSpec{0.0, std::move(name), {}, ""}; }
+};
+
+// A named fixed value (scenario quantities such as T_m, a_e).
+struct ParameterSpec {
+  std::string name;
+  double value = 0.0;
+  SourceMark mark;
+};
+
+// A parameter that optimizers and sensitivity methods may vary.
+struct DesignParameterSpec {
+  std::string name;
+  double nominal = 0.0;
+  double lower = 0.0;
+  double upper = 0.0;
+  SourceMark mark;
+};
+
+// An inertia (free degree of freedom) or a shaft (prescribed motion at the engine's mean
+// speed: ground in the rotating frame).
+struct NodeSpec {
+  std::string name;
+  bool is_shaft = false;
+  ValueSpec inertia;  // kg·m², inertia nodes only
+  SourceMark mark;
+};
+
+// Linear spring–damper between two nodes: torque from `from` to `to`,
+// T = k·(θ_from − θ_to) + c·(θ̇_from − θ̇_to) [N·m] (paper eq. 2 and 6).
+struct CouplingSpec {
+  std::string name;
+  std::string from, to;
+  SourceMark from_mark, to_mark;
+  ValueSpec stiffness;  // N·m/rad
+  ValueSpec damping;    // N·m·s/rad
+  SourceMark mark;
+};
+
+// amplitude·sin(order·ω·t + phase), ω the engine's mean speed [rad/s] (paper eq. 5).
+struct HarmonicSpec {
+  double order = 0.0;
+  ValueSpec amplitude;  // N·m
+  ValueSpec phase;      // rad
+  SourceMark mark;
+};
+
+struct TorqueSpec {
+  std::string name;
+  std::string node;
+  SourceMark node_mark;
+  ValueSpec mean;  // N·m
+  std::vector<HarmonicSpec> harmonics;
+  SourceMark mark;
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::vector<ParameterSpec> values;  // overrides of parameters
+  SourceMark mark;
+};
+
+struct SpeedGridSpec {
+  double from_rpm = 600.0;
+  double to_rpm = 2000.0;
+  int points = 141;
+  SourceMark mark;
+};
+
+// How the std of a signal at one speed is defined.
+struct ProtocolSpec {
+  enum class Kind { kTransient, kSteady };
+  Kind kind = Kind::kTransient;
+  // Transient: start from zero relative state, statistics over [start, start + duration] s.
+  double start_s = 0.0;
+  double duration_s = 9.3;
+  SourceMark mark;
+};
+
+struct ObjectiveSpec {
+  enum class Kind { kStdIntegral, kSum };
+  std::string name;
+  Kind kind = Kind::kStdIntegral;
+  std::string signal;                // kStdIntegral: "<coupling>.torque", "<node>.angle|speed"
+  SourceMark signal_mark;
+  std::vector<std::string> sum_of;   // kSum: parameter names
+  std::vector<SourceMark> sum_marks;
+  ValueSpec divide_by = ValueSpec::Number(1.0);
+  SourceMark mark;
+};
+
+// Defaults of the analyses (later issues read them; parsed strictly now).
+struct StudySpec {
+  struct Sensitivity {
+    std::string method = "mdrm";
+    std::string distribution = "normal";  // normal (nominal, cov) | uniform (bounds)
+    double cov = 0.1;
+    int points = 5;
+    int samples = 4096;
+  } sensitivity;
+  struct Pareto {
+    std::string method = "nsga2";
+    std::vector<std::string> objectives = {"F1", "F2"};
+    int population = 100;
+    int generations = 100;
+    double pareto_fraction = 1.0;
+    int elite_count = 4;
+    std::uint64_t seed = 1;
+  } pareto;
+  struct Refine {
+    std::string method = "ceres";
+    bool enabled = true;
+  } refine;
+  SourceMark mark;
+};
+
+struct ModelSpec {
+  std::string file;  // where it was read from ("" if built in code)
+  int format = 1;
+  std::string name;
+  std::string description;
+  std::vector<ParameterSpec> parameters;
+  std::vector<NodeSpec> nodes;
+  std::vector<CouplingSpec> couplings;
+  std::vector<TorqueSpec> torques;
+  std::vector<DesignParameterSpec> design;
+  std::vector<ScenarioSpec> scenarios;
+  SpeedGridSpec speeds;
+  ProtocolSpec protocol;
+  std::vector<ObjectiveSpec> objectives;
+  StudySpec study;
+};
+
+}  // namespace torsion

@@ -1,0 +1,23 @@
+// Natural modes of a linear network: undamped frequencies and shapes from the generalized
+// eigenproblem K φ = ω² M φ, and for each the damped frequency and damping ratio of the
+// state-space eigenvalue λ = −ζω_n ± iω_n√(1−ζ²) whose shape matches best (MAC).
+#pragma once
+
+#include <vector>
+
+#include "torsion/linear_network.hpp"
+
+namespace torsion {
+
+struct Mode {
+  double frequency_hz = 0.0;         // undamped natural frequency
+  double damped_frequency_hz = 0.0;  // Im λ / 2π; 0 if the mode is overdamped
+  double damping_ratio = 0.0;        // −Re λ/|λ|; overdamped: the modal estimate φᵀCφ/(2ω_n)
+  bool overdamped = false;
+  Eigen::VectorXd shape;             // undamped shape, largest component +1
+};
+
+// Modes sorted by undamped frequency.
+std::vector<Mode> ComputeModes(const LinearNetwork& net);
+
+}  // namespace torsion

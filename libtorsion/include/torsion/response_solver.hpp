@@ -1,0 +1,37 @@
+// ResponseSolver: statistics (mean, std) of a network's outputs at one engine speed under one
+// protocol. Prepare() does the per-design work (an eigen-decomposition, say) once; Compute()
+// is then called for every speed of the grid. One instance per thread.
+#pragma once
+
+#include <memory>
+
+#include "torsion/linear_network.hpp"
+#include "torsion/model_spec.hpp"
+
+namespace torsion {
+
+class ResponseSolver {
+ public:
+  virtual ~ResponseSolver() = default;
+  // false: the design cannot be solved (non-finite matrices, failed decomposition).
+  virtual bool Prepare(const LinearNetwork& net) = 0;
+  // stats[o] for every output o of the prepared network.
+  virtual void Compute(double speed_rpm, SignalStats* stats) = 0;
+};
+
+// How transient statistics are computed. All three agree on linear networks (tests).
+enum class TransientMethod {
+  kExact,       // modal closed form (transient.hpp), Van Loan where eigenvectors are ill-conditioned
+  kVanLoan,     // matrix exponentials (van_loan.hpp): exact, slower, no eigenvectors needed
+  kIntegrator,  // adaptive Dormand–Prince time stepping (integrator.hpp)
+};
+
+struct SolverOptions {
+  TransientMethod method = TransientMethod::kExact;
+  double integrator_tolerance = 1e-8;  // relative; absolute is scaled from it
+};
+
+std::unique_ptr<ResponseSolver> MakeResponseSolver(const ProtocolSpec& protocol,
+                                                   const SolverOptions& options = {});
+
+}  // namespace torsion

@@ -1,0 +1,23 @@
+// Periodic steady state: one complex solve (K − Ω²M + iΩC) X = F per harmonic and speed;
+// std² = Σ_h |Y_h|²/2, mean = static output. Excludes the start-up transient, so it gives
+// about 0.58× the paper's published values (README, "Protocols").
+#pragma once
+
+#include "torsion/response_solver.hpp"
+
+namespace torsion {
+
+class SteadyStateSolver final : public ResponseSolver {
+ public:
+  bool Prepare(const LinearNetwork& net) override;
+  void Compute(double speed_rpm, SignalStats* stats) override;
+  // Complex amplitude of output `o` at harmonic `h`, valid after Compute().
+  std::complex<double> amplitude(int o, int h) const { return amplitudes_(o, h); }
+
+ private:
+  const LinearNetwork* net_ = nullptr;
+  Eigen::VectorXd static_outputs_;
+  Eigen::MatrixXcd amplitudes_;
+};
+
+}  // namespace torsion

@@ -1,0 +1,71 @@
+// Exact transient statistics of a linear network, in closed form.
+//
+// From zero relative state (no twist, every wheel at the engine's mean speed), the state is
+//   x(t) = x_static + Σ_h Re(X_h e^{iΩ_h t}) + Σ_k v_k C_k e^{λ_k t},
+// with λ_k, v_k the eigenpairs of the state matrix and C_k fixed by x(0) = 0. Every output is
+// therefore a finite sum of exponentials, and its mean and mean square over a window [t0, t1]
+// are sums of ∫ e^{st} dt — no time stepping, exact to rounding. The eigen-decomposition is
+// done once per design and reused for every speed; per speed only the harmonic factors
+// 1/(±iΩ − λ_k) and a few window integrals change. Conjugate eigenpairs are folded (one
+// representative each), which halves the per-speed work.
+//
+// When the eigenvector basis is ill-conditioned (nearly repeated or defective eigenvalues,
+// critical damping) the modal sums lose accuracy; Prepare() detects it (reciprocal condition
+// number of V) and the solver then uses VanLoanSolver for that design instead.
+#pragma once
+
+#include <complex>
+#include <memory>
+#include <vector>
+
+#include "torsion/response_solver.hpp"
+
+namespace torsion {
+
+class VanLoanSolver;
+
+class ExactTransientSolver final : public ResponseSolver {
+ public:
+  // Statistics over [start_s, start_s + duration_s].
+  ExactTransientSolver(double start_s, double duration_s);
+  ~ExactTransientSolver() override;
+
+  bool Prepare(const LinearNetwork& net) override;
+  void Compute(double speed_rpm, SignalStats* stats) override;
+
+  // True if the last Prepare() fell back to the Van Loan method.
+  bool used_fallback() const { return use_fallback_; }
+  // Reciprocal condition number of the eigenvector matrix of the last design.
+  double eigenvector_rcond() const { return rcond_; }
+
+  // Below this reciprocal condition number of V the modal sums are not trusted.
+  static constexpr double kMinEigenvectorRcond = 1e-9;
+
+ private:
+  using Complex = std::complex<double>;
+  double t0_, duration_;
+  bool use_fallback_ = false;
+  double rcond_ = 1.0;
+  std::unique_ptr<VanLoanSolver> fallback_;
+
+  int reps_ = 0, outputs_ = 0, harmonics_ = 0;
+  std::vector<Complex> lambda_;       // representative eigenvalues (Im ≥ 0)
+  std::vector<double> weight_;        // 2 for a conjugate pair, 1 for a real eigenvalue
+  std::vector<Complex> exp_t0_, exp_d_;  // e^{λ t0}, e^{λ D}
+  std::vector<Complex> mean_integral_;   // ∫ e^{λt} over the window
+  std::vector<Complex> beta0_over_lambda_;  // (w_k·b0)/λ_k
+  std::vector<Complex> beta_plus_, beta_minus_;  // [h][k]: w_k·b_h, w_k·conj(b_h)
+  std::vector<Complex> gamma_;        // [o][k]: c_o·v_k
+  std::vector<Complex> p_plus_, p_minus_;  // [o][h][k]: γ_ok·β±_hk
+  std::vector<double> order_;         // harmonic orders
+  std::vector<double> phi_;           // [2R×2R] real Gram matrix of the homogeneous part
+  std::vector<double> static_output_;
+  // Per-speed scratch (sized in Prepare, so Compute() never allocates).
+  std::vector<Complex> d_plus_, d_minus_, e_plus_, e_minus_, c_, u_, y_;
+  std::vector<double> xi_;
+};
+
+// ∫_{t0}^{t0+D} e^{s t} dt, accurate also for |s·D| ≪ 1 (where e^{sD} − 1 cancels).
+std::complex<double> WindowIntegral(std::complex<double> s, double t0, double duration);
+
+}  // namespace torsion

@@ -1,0 +1,53 @@
+#include "torsion/error.hpp"
+
+#include <algorithm>
+
+namespace torsion {
+namespace {
+
+std::string Format(const SourceMark& mark, const std::string& key_path,
+                   const std::string& message) {
+  std::string out;
+  if (!mark.file.empty()) out += mark.file + ":";
+  if (mark.line > 0) out += std::to_string(mark.line) + ":" + std::to_string(mark.column) + ":";
+  if (!out.empty()) out += " ";
+  if (!key_path.empty()) out += key_path + ": ";
+  return out + message;
+}
+
+// Levenshtein distance, small strings only.
+int Distance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string DidYouMean(const std::string& name, const std::vector<std::string>& options) {
+  std::string best_name;
+  int best = 3;  // more than two edits away is no longer a typo
+  for (const auto& option : options) {
+    const int d = Distance(name, option);
+    if (d < best) best = d, best_name = option;
+  }
+  return best_name.empty() ? "" : " (did you mean '" + best_name + "'?)";
+}
+
+ModelError::ModelError(const SourceMark& mark, const std::string& key_path,
+                       const std::string& message)
+    : std::runtime_error(Format(mark, key_path, message)),
+      mark_(mark),
+      key_path_(key_path),
+      message_(message) {}
+
+}  // namespace torsion

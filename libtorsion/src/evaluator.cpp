@@ -1,0 +1,152 @@
+#include "torsion/evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace torsion {
+
+const char* ToString(EvalStatus status) {
+  switch (status) {
+    case EvalStatus::kOk: return "ok";
+    case EvalStatus::kSolverFailed: return "solver failed";
+    case EvalStatus::kNonFinite: return "non-finite objective";
+  }
+  return "?";
+}
+
+class Evaluator::Workspace {
+ public:
+  std::vector<double> params;
+  std::unique_ptr<ResponseSolver> solver;
+  std::vector<SignalStats> stats;  // one per output
+};
+
+Evaluator::Evaluator(std::shared_ptr<const Model> model, std::vector<double> parameters,
+                     Protocol protocol, SpeedGrid speeds, SolverOptions options)
+    : model_(std::move(model)),
+      parameters_(std::move(parameters)),
+      protocol_(protocol),
+      speeds_(speeds.Speeds()),
+      options_(options) {
+  const int n = static_cast<int>(speeds_.size());
+  trapezoid_weights_.assign(n, 0.0);
+  if (n == 1) trapezoid_weights_[0] = 1.0;  // one speed: the std itself, no integral
+  for (int i = 0; i + 1 < n; ++i) {
+    const double half = 0.5 * (speeds_[i + 1] - speeds_[i]);
+    trapezoid_weights_[i] += half;
+    trapezoid_weights_[i + 1] += half;
+  }
+  for (const auto& objective : model_->objectives()) {
+    if (objective.kind != ObjectiveSpec::Kind::kStdIntegral) {
+      objective_output_.push_back(-1);
+      continue;
+    }
+    auto it = std::find(signals_.begin(), signals_.end(), objective.signal);
+    if (it == signals_.end()) it = signals_.insert(signals_.end(), objective.signal);
+    objective_output_.push_back(static_cast<int>(it - signals_.begin()));
+  }
+}
+
+std::vector<std::string> Evaluator::objective_names() const {
+  std::vector<std::string> names;
+  for (const auto& o : model_->objectives()) names.push_back(o.name);
+  return names;
+}
+
+std::vector<double> Evaluator::ParametersOf(const double* design) const {
+  std::vector<double> params = parameters_;
+  std::copy(design, design + dimension(), params.begin());
+  return params;
+}
+
+std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
+  auto ws = std::make_unique<Workspace>();
+  ws->params = parameters_;
+  ws->solver = MakeResponseSolver(protocol_, options_);
+  ws->stats.resize(signals_.size());
+  return ws;
+}
+
+EvalStatus Evaluator::Evaluate(const double* design, double* objectives) const {
+  return Evaluate(design, objectives, *MakeWorkspace());
+}
+
+EvalStatus Evaluator::Evaluate(const double* design, double* objectives, Workspace& ws) const {
+  std::copy(design, design + dimension(), ws.params.begin());
+  const double* params = ws.params.data();
+  const auto& model_objectives = model_->objectives();
+  const int m = objective_count();
+  std::fill(objectives, objectives + m, 0.0);
+
+  if (!signals_.empty()) {
+    const LinearNetwork net = model_->Assemble(params, signals_);
+    if (!ws.solver->Prepare(net)) {
+      std::fill(objectives, objectives + m, std::numeric_limits<double>::quiet_NaN());
+      return EvalStatus::kSolverFailed;
+    }
+    for (std::size_t i = 0; i < speeds_.size(); ++i) {
+      ws.solver->Compute(speeds_[i], ws.stats.data());
+      for (int k = 0; k < m; ++k)
+        if (objective_output_[k] >= 0)
+          objectives[k] += trapezoid_weights_[i] * ws.stats[objective_output_[k]].std;
+    }
+  }
+  EvalStatus status = EvalStatus::kOk;
+  for (int k = 0; k < m; ++k) {
+    const auto& objective = model_objectives[k];
+    if (objective.kind == ObjectiveSpec::Kind::kSum)
+      for (int p : objective.sum_params) objectives[k] += params[p];
+    objectives[k] /= objective.divide_by.Get(params);
+    if (!std::isfinite(objectives[k])) status = EvalStatus::kNonFinite;
+  }
+  return status;
+}
+
+std::vector<EvalStatus> Evaluator::EvaluateBatch(const std::vector<double>& designs,
+                                                 std::vector<double>& objectives,
+                                                 int threads) const {
+  const int d = dimension(), m = objective_count();
+  const int count = d == 0 ? 0 : static_cast<int>(designs.size() / d);
+  objectives.assign(static_cast<std::size_t>(count) * m, 0.0);
+  std::vector<EvalStatus> status(count, EvalStatus::kOk);
+  threads = std::max(1, std::min(threads, count));
+  // Contiguous chunks by index: which thread computes a design never changes its result.
+  auto work = [&](int begin, int end) {
+    auto ws = MakeWorkspace();
+    for (int i = begin; i < end; ++i)
+      status[i] = Evaluate(&designs[static_cast<std::size_t>(i) * d],
+                           &objectives[static_cast<std::size_t>(i) * m], *ws);
+  };
+  if (threads == 1) {
+    work(0, count);
+    return status;
+  }
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back(work, count * t / threads, count * (t + 1) / threads);
+  for (auto& thread : pool) thread.join();
+  return status;
+}
+
+std::vector<std::vector<SignalStats>> Evaluator::Sweep(const double* design,
+                                                       const std::vector<int>& signals) const {
+  const std::vector<double> params = ParametersOf(design);
+  const LinearNetwork net = model_->Assemble(params.data(), signals);
+  auto solver = MakeResponseSolver(protocol_, options_);
+  std::vector<std::vector<SignalStats>> result(signals.size(),
+                                               std::vector<SignalStats>(speeds_.size()));
+  std::vector<SignalStats> stats(signals.size());
+  if (!solver->Prepare(net)) {
+    for (auto& row : result)
+      for (auto& s : row) s = {std::nan(""), std::nan("")};
+    return result;
+  }
+  for (std::size_t i = 0; i < speeds_.size(); ++i) {
+    solver->Compute(speeds_[i], stats.data());
+    for (std::size_t s = 0; s < signals.size(); ++s) result[s][i] = stats[s];
+  }
+  return result;
+}
+
+}  // namespace torsion

@@ -1,0 +1,385 @@
+#include "torsion/model.hpp"
+
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "torsion/model_io.hpp"
+
+namespace torsion {
+namespace {
+
+std::string Number(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+int DesignSpace::Find(const std::string& name) const {
+  for (int i = 0; i < size(); ++i)
+    if (names[i] == name) return i;
+  return -1;
+}
+
+std::vector<double> SpeedGrid::Speeds() const {
+  std::vector<double> speeds(points);
+  for (int i = 0; i < points; ++i)
+    speeds[i] = points == 1 ? from_rpm : from_rpm + (to_rpm - from_rpm) * i / (points - 1);
+  return speeds;
+}
+
+std::shared_ptr<const Model> Model::Load(const std::string& path) {
+  return Compile(LoadModelSpec(path));
+}
+
+int Model::FindParameter(const std::string& name) const {
+  for (int i = 0; i < parameter_count(); ++i)
+    if (parameter_names_[i] == name) return i;
+  return -1;
+}
+
+int Model::FindSignal(const std::string& name) const {
+  for (std::size_t i = 0; i < signal_names_.size(); ++i)
+    if (signal_names_[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::FindObjective(const std::string& name) const {
+  for (std::size_t i = 0; i < objectives_.size(); ++i)
+    if (objectives_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+SpeedGrid Model::speeds() const {
+  return SpeedGrid{spec_.speeds.from_rpm, spec_.speeds.to_rpm, spec_.speeds.points};
+}
+
+std::vector<double> Model::NominalParameters() const { return nominal_; }
+
+std::vector<std::string> Model::ScenarioNames() const {
+  std::vector<std::string> names;
+  for (const auto& s : spec_.scenarios) names.push_back(s.name);
+  return names;
+}
+
+std::vector<double> Model::ScenarioParameters(const std::string& scenario) const {
+  std::vector<double> params = nominal_;
+  if (scenario.empty()) return params;
+  for (const auto& s : spec_.scenarios) {
+    if (s.name != scenario) continue;
+    for (const auto& v : s.values) params[FindParameter(v.name)] = v.value;
+    return params;
+  }
+  std::string list;
+  for (const auto& s : spec_.scenarios) list += (list.empty() ? "" : ", ") + s.name;
+  throw ModelError(SourceMark{spec_.file, 0, 0}, "scenarios",
+                   "no scenario '" + scenario + "'" + DidYouMean(scenario, ScenarioNames()) +
+                       "; the model has: " + (list.empty() ? "none" : list));
+}
+
+void Model::CheckValue(int parameter, double value, const SourceMark& mark,
+                       const std::string& key_path) const {
+  const Constraint& c = constraints_[parameter];
+  const std::string& name = parameter_names_[parameter];
+  if (!std::isfinite(value))
+    throw ModelError(mark, key_path, name + " = " + Number(value) + " is not a finite number");
+  if (c.positive && !(value > 0))
+    throw ModelError(mark, key_path,
+                     name + " = " + Number(value) + " is impossible: it is the " + c.used_as +
+                         ", which must be positive");
+  if (c.non_negative && value < 0)
+    throw ModelError(mark, key_path,
+                     name + " = " + Number(value) + " is impossible: it is the " + c.used_as +
+                         ", which must not be negative");
+}
+
+void Model::Override(std::vector<double>& params, const std::string& name, double value) const {
+  const int index = FindParameter(name);
+  if (index < 0) {
+    std::string list;
+    for (const auto& p : parameter_names_) list += (list.empty() ? "" : ", ") + p;
+    throw ModelError(SourceMark{}, "--set " + name,
+                     "model '" + spec_.name + "' has no parameter '" + name + "'" +
+                         DidYouMean(name, parameter_names_) + "; its parameters: " + list);
+  }
+  CheckValue(index, value, SourceMark{}, "--set " + name);
+  params[index] = value;
+}
+
+void Model::CheckPhysical(const std::vector<double>& params) const {
+  for (int i = 0; i < parameter_count(); ++i)
+    CheckValue(i, params[i], parameter_marks_[i], parameter_names_[i]);
+}
+
+ValueRef Model::Resolve(const ValueSpec& value, bool positive, bool non_negative,
+                        const std::string& used_as) {
+  ValueRef ref;
+  if (value.parameter.empty()) {
+    ref.constant = value.number;
+    if (positive && !(value.number > 0))
+      throw ModelError(value.mark, value.key_path, "the " + used_as + " must be positive");
+    if (non_negative && value.number < 0)
+      throw ModelError(value.mark, value.key_path, "the " + used_as + " must not be negative");
+    return ref;
+  }
+  ref.parameter = FindParameter(value.parameter);
+  if (ref.parameter < 0)
+    throw ModelError(value.mark, value.key_path,
+                     "unknown parameter '" + value.parameter + "'" +
+                         DidYouMean(value.parameter, parameter_names_) +
+                         " (define it under 'parameters' or 'design')");
+  Constraint& c = constraints_[ref.parameter];
+  if ((positive && !c.positive) || (non_negative && !c.positive && !c.non_negative)) {
+    c.positive = c.positive || positive;
+    c.non_negative = c.non_negative || non_negative;
+    c.used_as = used_as;
+  }
+  return ref;
+}
+
+std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
+  std::shared_ptr<Model> model(new Model());
+  Model& m = *model;
+  m.spec_ = std::move(spec);
+  const ModelSpec& s = m.spec_;
+  const std::string& file = s.file;
+
+  // Parameters: design first, then fixed; one namespace.
+  auto add_parameter = [&](const std::string& name, double value, const SourceMark& mark) {
+    if (m.FindParameter(name) >= 0)
+      throw ModelError(mark, name, "parameter '" + name + "' is defined twice");
+    m.parameter_names_.push_back(name);
+    m.parameter_marks_.push_back(mark);
+    m.nominal_.push_back(value);
+    m.constraints_.emplace_back();
+  };
+  for (const auto& d : s.design) {
+    add_parameter(d.name, d.nominal, d.mark);
+    m.design_.names.push_back(d.name);
+    m.design_.lower.push_back(d.lower);
+    m.design_.upper.push_back(d.upper);
+    m.design_.nominal.push_back(d.nominal);
+  }
+  for (const auto& p : s.parameters) add_parameter(p.name, p.value, p.mark);
+
+  // Nodes.
+  std::map<std::string, int> dof_of;  // shaft nodes map to -1
+  for (const auto& n : s.nodes) {
+    if (n.is_shaft) {
+      dof_of[n.name] = -1;
+      continue;
+    }
+    dof_of[n.name] = static_cast<int>(m.dof_names_.size());
+    m.dof_names_.push_back(n.name);
+    m.inertia_.push_back(m.Resolve(n.inertia, true, false, "inertia of node '" + n.name + "'"));
+  }
+  if (m.dof_names_.empty())
+    throw ModelError(SourceMark{file, 0, 0}, "nodes", "the model has no inertia node");
+  std::vector<std::string> node_names;
+  for (const auto& n : s.nodes) node_names.push_back(n.name);
+  auto node_index = [&](const std::string& name, const SourceMark& mark, const std::string& path) {
+    const auto it = dof_of.find(name);
+    if (it == dof_of.end())
+      throw ModelError(mark, path, "unknown node '" + name + "'" + DidYouMean(name, node_names));
+    return it->second;
+  };
+
+  // Couplings.
+  for (const auto& c : s.couplings) {
+    const std::string path = "couplings." + c.name;
+    if (dof_of.count(c.name))
+      throw ModelError(c.mark, path, "a coupling cannot share the name of node '" + c.name + "'");
+    Coupling k;
+    k.from = node_index(c.from, c.from_mark, path + ".between");
+    k.to = node_index(c.to, c.to_mark, path + ".between");
+    if (c.from == c.to)
+      throw ModelError(c.from_mark, path + ".between", "a coupling needs two different nodes");
+    if (k.from < 0 && k.to < 0)
+      throw ModelError(c.from_mark, path + ".between", "a coupling between two shafts has no effect");
+    k.stiffness = m.Resolve(c.stiffness, false, true, "stiffness of coupling '" + c.name + "'");
+    k.damping = m.Resolve(c.damping, false, true, "damping of coupling '" + c.name + "'");
+    m.couplings_.push_back(k);
+  }
+
+  // Torques.
+  for (const auto& t : s.torques) {
+    const std::string path = "torques." + t.name;
+    const int dof = node_index(t.node, t.node_mark, path + ".on");
+    if (dof < 0)
+      throw ModelError(t.node_mark, path + ".on",
+                       "a torque on shaft '" + t.node + "' has no effect: the shaft's motion is prescribed");
+    m.mean_torques_.emplace_back(dof, m.Resolve(t.mean, false, false, ""));
+    for (const auto& h : t.harmonics)
+      m.harmonics_.push_back(Harmonic{dof, h.order, m.Resolve(h.amplitude, false, false, ""),
+                                      m.Resolve(h.phase, false, false, "")});
+  }
+
+  // Scenarios override fixed parameters only.
+  for (const auto& sc : s.scenarios) {
+    for (const auto& v : sc.values) {
+      const std::string path = "scenarios." + sc.name + "." + v.name;
+      const int index = m.FindParameter(v.name);
+      if (index < 0)
+        throw ModelError(v.mark, path,
+                         "unknown parameter '" + v.name + "'" + DidYouMean(v.name, m.parameter_names_));
+      if (index < m.design_.size())
+        throw ModelError(v.mark, path,
+                         "'" + v.name + "' is a design parameter; scenarios set fixed parameters");
+    }
+  }
+
+  // Signals.
+  for (std::size_t i = 0; i < s.couplings.size(); ++i) {
+    m.signal_names_.push_back(s.couplings[i].name + ".torque");
+    m.signals_.push_back(Signal{Signal::Kind::kCouplingTorque, static_cast<int>(i)});
+  }
+  for (std::size_t i = 0; i < m.dof_names_.size(); ++i) {
+    m.signal_names_.push_back(m.dof_names_[i] + ".angle");
+    m.signals_.push_back(Signal{Signal::Kind::kAngle, static_cast<int>(i)});
+    m.signal_names_.push_back(m.dof_names_[i] + ".speed");
+    m.signals_.push_back(Signal{Signal::Kind::kSpeed, static_cast<int>(i)});
+  }
+
+  // Objectives.
+  for (const auto& o : s.objectives) {
+    const std::string path = "objectives." + o.name;
+    Objective obj;
+    obj.name = o.name;
+    obj.kind = o.kind;
+    if (o.kind == ObjectiveSpec::Kind::kStdIntegral) {
+      obj.signal = m.FindSignal(o.signal);
+      if (obj.signal < 0) {
+        std::string list;
+        for (const auto& n : m.signal_names_) list += (list.empty() ? "" : ", ") + n;
+        throw ModelError(o.signal_mark, path + ".std_of",
+                         "unknown signal '" + o.signal + "'" + DidYouMean(o.signal, m.signal_names_) +
+                             "; signals: " + list);
+      }
+    } else {
+      for (std::size_t i = 0; i < o.sum_of.size(); ++i) {
+        const int index = m.FindParameter(o.sum_of[i]);
+        if (index < 0)
+          throw ModelError(o.sum_marks[i], path + ".sum_of",
+                           "unknown parameter '" + o.sum_of[i] + "'" +
+                               DidYouMean(o.sum_of[i], m.parameter_names_));
+        obj.sum_params.push_back(index);
+      }
+    }
+    obj.divide_by = m.Resolve(o.divide_by, true, false, "divisor of objective '" + o.name + "'");
+    m.objectives_.push_back(obj);
+  }
+  if (m.objectives_.empty())
+    throw ModelError(SourceMark{file, 0, 0}, "objectives", "the model has no objective");
+
+  // Values: nominal, fixed, scenario values and bounds must be physically possible.
+  m.CheckPhysical(m.nominal_);
+  for (const auto& sc : s.scenarios)
+    for (const auto& v : sc.values)
+      m.CheckValue(m.FindParameter(v.name), v.value, v.mark, "scenarios." + sc.name + "." + v.name);
+  for (int i = 0; i < m.design_.size(); ++i) {
+    const auto& d = s.design[i];
+    m.CheckValue(i, d.lower, d.mark, "design." + d.name + ".bounds");
+    m.CheckValue(i, d.upper, d.mark, "design." + d.name + ".bounds");
+    if (d.nominal < d.lower || d.nominal > d.upper)
+      m.warnings_.push_back(file + ":" + std::to_string(d.mark.line) + ":" +
+                            std::to_string(d.mark.column) + ": design." + d.name +
+                            ": nominal " + Number(d.nominal) + " lies outside the bounds [" +
+                            Number(d.lower) + ", " + Number(d.upper) + "]");
+  }
+  // A design parameter that no element uses is almost always a typo in the model.
+  for (int i = 0; i < m.design_.size(); ++i) {
+    bool used = false;
+    for (const auto& o : m.objectives_)
+      for (int p : o.sum_params) used = used || p == i;
+    if (!used && m.constraints_[i].used_as.empty())
+      m.warnings_.push_back(file + ":" + std::to_string(s.design[i].mark.line) + ":" +
+                            std::to_string(s.design[i].mark.column) + ": design." +
+                            s.design[i].name + ": not used by any element");
+  }
+  m.CheckGrounded();
+  return model;
+}
+
+void Model::CheckGrounded() const {
+  // Structural check: every inertia must reach a shaft through couplings; otherwise the
+  // network can turn freely and K is singular whatever the stiffness values.
+  const int n = static_cast<int>(dof_names_.size());
+  std::vector<int> parent(n + 1);  // n is ground
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& c : couplings_) {
+    const int a = c.from < 0 ? n : c.from, b = c.to < 0 ? n : c.to;
+    parent[find(a)] = find(b);
+  }
+  std::string loose;
+  for (int i = 0; i < n; ++i)
+    if (find(i) != find(n)) loose += (loose.empty() ? "" : ", ") + dof_names_[i];
+  if (!loose.empty())
+    throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
+                     "the network is not grounded: no coupling path from node(s) " + loose +
+                         " to a shaft, so the stiffness matrix is singular");
+  // Numerical check at the nominal design (a zero stiffness can still cut the path).
+  const LinearNetwork net = Assemble(nominal_.data(), {});
+  if (net.K.llt().info() != Eigen::Success)
+    throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
+                     "the stiffness matrix is singular at the nominal design: some inertia is "
+                     "held to a shaft only by couplings of zero stiffness");
+}
+
+LinearNetwork Model::Assemble(const double* params, const std::vector<int>& signals) const {
+  const int n = static_cast<int>(dof_names_.size());
+  LinearNetwork net;
+  net.M = Eigen::MatrixXd::Zero(n, n);
+  net.C = Eigen::MatrixXd::Zero(n, n);
+  net.K = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) net.M(i, i) = inertia_[i].Get(params);
+  auto stamp = [](Eigen::MatrixXd& m, int a, int b, double value) {
+    if (a >= 0) m(a, a) += value;
+    if (b >= 0) m(b, b) += value;
+    if (a >= 0 && b >= 0) m(a, b) -= value, m(b, a) -= value;
+  };
+  for (const auto& c : couplings_) {
+    stamp(net.K, c.from, c.to, c.stiffness.Get(params));
+    stamp(net.C, c.from, c.to, c.damping.Get(params));
+  }
+  net.mean_torque = Eigen::VectorXd::Zero(n);
+  for (const auto& [dof, value] : mean_torques_) net.mean_torque(dof) += value.Get(params);
+  for (const auto& h : harmonics_) {
+    // a·sin(Ωt + φ) = Re(−i·a·e^{iφ} · e^{iΩt})
+    const std::complex<double> amplitude =
+        std::complex<double>(0.0, -h.amplitude.Get(params)) * std::polar(1.0, h.phase.Get(params));
+    auto it = net.harmonics.begin();
+    while (it != net.harmonics.end() && it->order != h.order) ++it;
+    if (it == net.harmonics.end()) {
+      net.harmonics.push_back(LinearNetwork::Harmonic{h.order, Eigen::VectorXcd::Zero(n)});
+      it = net.harmonics.end() - 1;
+    }
+    it->torque(h.dof) += amplitude;
+  }
+  for (int signal : signals) {
+    LinearNetwork::Output out{signal_names_[signal], Eigen::RowVectorXd::Zero(n),
+                              Eigen::RowVectorXd::Zero(n)};
+    const Signal& s = signals_[signal];
+    if (s.kind == Signal::Kind::kCouplingTorque) {
+      const Coupling& c = couplings_[s.index];
+      const double k = c.stiffness.Get(params), d = c.damping.Get(params);
+      if (c.from >= 0) out.angle(c.from) += k, out.speed(c.from) += d;
+      if (c.to >= 0) out.angle(c.to) -= k, out.speed(c.to) -= d;
+    } else if (s.kind == Signal::Kind::kAngle) {
+      out.angle(s.index) = 1.0;
+    } else {
+      out.speed(s.index) = 1.0;
+    }
+    net.outputs.push_back(std::move(out));
+  }
+  return net;
+}
+
+}  // namespace torsion

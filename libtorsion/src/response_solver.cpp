@@ -1,0 +1,25 @@
+#include "torsion/response_solver.hpp"
+
+#include "torsion/integrator.hpp"
+#include "torsion/steady_state.hpp"
+#include "torsion/transient.hpp"
+#include "torsion/van_loan.hpp"
+
+namespace torsion {
+
+std::unique_ptr<ResponseSolver> MakeResponseSolver(const ProtocolSpec& protocol,
+                                                   const SolverOptions& options) {
+  if (protocol.kind == ProtocolSpec::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
+  switch (options.method) {
+    case TransientMethod::kVanLoan:
+      return std::make_unique<VanLoanSolver>(protocol.start_s, protocol.duration_s);
+    case TransientMethod::kIntegrator:
+      return std::make_unique<IntegratorSolver>(protocol.start_s, protocol.duration_s,
+                                                options.integrator_tolerance);
+    case TransientMethod::kExact:
+      break;
+  }
+  return std::make_unique<ExactTransientSolver>(protocol.start_s, protocol.duration_s);
+}
+
+}  // namespace torsion

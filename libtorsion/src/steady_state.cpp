@@ -1,0 +1,38 @@
+#include "torsion/steady_state.hpp"
+
+#include <cmath>
+
+namespace torsion {
+
+bool SteadyStateSolver::Prepare(const LinearNetwork& net) {
+  net_ = &net;
+  const Eigen::VectorXd theta = net.StaticAngles();
+  if (!theta.allFinite()) return false;
+  static_outputs_.resize(net.outputs.size());
+  for (std::size_t o = 0; o < net.outputs.size(); ++o)
+    static_outputs_(o) = net.outputs[o].angle.dot(theta);
+  amplitudes_.resize(net.outputs.size(), net.harmonics.size());
+  return true;
+}
+
+void SteadyStateSolver::Compute(double speed_rpm, SignalStats* stats) {
+  const LinearNetwork& net = *net_;
+  const double omega = AngularSpeed(speed_rpm);
+  for (std::size_t h = 0; h < net.harmonics.size(); ++h) {
+    const double big_omega = net.harmonics[h].order * omega;
+    const Eigen::MatrixXcd z = net.K.cast<std::complex<double>>() -
+                               big_omega * big_omega * net.M.cast<std::complex<double>>() +
+                               std::complex<double>(0, big_omega) * net.C.cast<std::complex<double>>();
+    const Eigen::VectorXcd x = z.partialPivLu().solve(net.harmonics[h].torque);
+    for (std::size_t o = 0; o < net.outputs.size(); ++o)
+      amplitudes_(o, h) = net.outputs[o].angle.cast<std::complex<double>>().dot(x) +
+                          std::complex<double>(0, big_omega) *
+                              net.outputs[o].speed.cast<std::complex<double>>().dot(x);
+  }
+  for (std::size_t o = 0; o < net.outputs.size(); ++o) {
+    stats[o].mean = static_outputs_(o);
+    stats[o].std = std::sqrt(0.5 * amplitudes_.row(o).squaredNorm());
+  }
+}
+
+}  // namespace torsion
