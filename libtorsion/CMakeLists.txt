@@ -18,3 +18,6 @@ target_compile_features(torsion PUBLIC cxx_std_17)
 target_link_libraries(torsion
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE yaml-cpp Boost::headers)
+# Complex products and quotients without the C99 NaN/inf recovery (__muldc3 calls): the hot
+# loop of the exact solver works on finite numbers only.
+set_source_files_properties(src/transient.cpp PROPERTIES COMPILE_OPTIONS -fcx-fortran-rules)

@@ -15,13 +15,6 @@ const char* ToString(EvalStatus status) {
   return "?";
 }
 
-class Evaluator::Workspace {
- public:
-  std::vector<double> params;
-  std::unique_ptr<ResponseSolver> solver;
-  std::vector<SignalStats> stats;  // one per output
-};
-
 Evaluator::Evaluator(std::shared_ptr<const Model> model, std::vector<double> parameters,
                      Protocol protocol, SpeedGrid speeds, SolverOptions options)
     : model_(std::move(model)),
@@ -64,6 +57,7 @@ std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
   auto ws = std::make_unique<Workspace>();
   ws->params = parameters_;
   ws->solver = MakeResponseSolver(protocol_, options_);
+  ws->solver->SetSpeedGrid(speeds_);
   ws->stats.resize(signals_.size());
   return ws;
 }
@@ -86,7 +80,7 @@ EvalStatus Evaluator::Evaluate(const double* design, double* objectives, Workspa
       return EvalStatus::kSolverFailed;
     }
     for (std::size_t i = 0; i < speeds_.size(); ++i) {
-      ws.solver->Compute(speeds_[i], ws.stats.data());
+      ws.solver->ComputeAt(static_cast<int>(i), ws.stats.data());
       for (int k = 0; k < m; ++k)
         if (objective_output_[k] >= 0)
           objectives[k] += trapezoid_weights_[i] * ws.stats[objective_output_[k]].std;

@@ -155,34 +155,87 @@ bool ExactTransientSolver::Prepare(const LinearNetwork& net) {
   return true;
 }
 
+void ExactTransientSolver::FillSpeedFactors(double speed_rpm, int harmonics,
+                                            SpeedFactors& f) const {
+  const double omega = AngularSpeed(speed_rpm);
+  f.rot_t0.resize(harmonics);
+  f.rot_d.resize(harmonics);
+  f.harmonic.resize(harmonics);
+  f.sum.resize(harmonics * harmonics);
+  f.difference.resize(harmonics * harmonics);
+  for (int h = 0; h < harmonics; ++h) {
+    const double big_omega = order_[h] * omega;
+    f.rot_t0[h] = std::polar(1.0, big_omega * t0_);
+    f.rot_d[h] = std::polar(1.0, big_omega * duration_);
+    f.harmonic[h] = WindowIntegral(Complex(0.0, big_omega), t0_, duration_);
+    for (int g = 0; g < harmonics; ++g) {
+      const double other = order_[g] * omega;
+      f.sum[h * harmonics + g] = WindowIntegral(Complex(0.0, big_omega + other), t0_, duration_);
+      f.difference[h * harmonics + g] =
+          WindowIntegral(Complex(0.0, big_omega - other), t0_, duration_);
+    }
+  }
+}
+
+void ExactTransientSolver::SetSpeedGrid(const std::vector<double>& speeds_rpm) {
+  ResponseSolver::SetSpeedGrid(speeds_rpm);
+  grid_.clear();
+  grid_orders_.clear();
+}
+
 void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
   if (use_fallback_) return fallback_->Compute(speed_rpm, stats);
+  FillSpeedFactors(speed_rpm, harmonics_, single_);
+  ComputeWith(speed_rpm, single_, stats);
+}
+
+void ExactTransientSolver::ComputeAt(int index, SignalStats* stats) {
+  if (use_fallback_) return fallback_->Compute(speeds_[index], stats);
+  if (grid_orders_ != order_ || grid_.size() != speeds_.size()) {
+    // First design, or a network with other harmonics: tabulate the grid.
+    grid_orders_ = order_;
+    grid_.resize(speeds_.size());
+    for (std::size_t i = 0; i < speeds_.size(); ++i)
+      FillSpeedFactors(speeds_[i], harmonics_, grid_[i]);
+  }
+  ComputeWith(speeds_[index], grid_[index], stats);
+}
+
+void ExactTransientSolver::ComputeWith(double speed_rpm, const SpeedFactors& f,
+                                       SignalStats* stats) {
   const int r = reps_, nh = harmonics_, m = 2 * r;
   const double omega = AngularSpeed(speed_rpm);
-  const Complex i_unit(0.0, 1.0);
+  const double d2 = duration_ * duration_;
 
   // Shared by all outputs: harmonic factors, homogeneous coefficients, window integrals.
   for (int i = 0; i < r; ++i) c_[i] = beta0_over_lambda_[i];
   for (int h = 0; h < nh; ++h) {
     const double big_omega = order_[h] * omega;
-    const Complex rot_t0 = std::polar(1.0, big_omega * t0_);
-    const Complex rot_d = std::polar(1.0, big_omega * duration_);
+    const Complex rot_t0 = f.rot_t0[h], rot_d = f.rot_d[h];
     for (int i = 0; i < r; ++i) {
       const int j = h * r + i;
-      d_plus_[j] = 1.0 / (Complex(0.0, big_omega) - lambda_[i]);
-      d_minus_[j] = 1.0 / (Complex(0.0, -big_omega) - lambda_[i]);
+      const double sigma = lambda_[i].real(), omega_d = lambda_[i].imag();
+      // d⁺ = 1/(iΩ − λ), d⁻ = 1/(−iΩ − λ), written out (no library complex division).
+      const double ap = -sigma, bp = big_omega - omega_d, am = -sigma, bm = -big_omega - omega_d;
+      const double np = 1.0 / (ap * ap + bp * bp), nm = 1.0 / (am * am + bm * bm);
+      d_plus_[j] = Complex(ap * np, -bp * np);
+      d_minus_[j] = Complex(am * nm, -bm * nm);
       // C_k = β0_k/λ_k − ½ Σ_h (β⁺ d⁺ + β⁻ d⁻) makes x(0) = 0.
       c_[i] -= 0.5 * (beta_plus_[j] * d_plus_[j] + beta_minus_[j] * d_minus_[j]);
-      // ∫ e^{(λ ± iΩ)t}: the products of precomputed factors, unless |sD| is small.
-      const Complex sp = lambda_[i] + i_unit * big_omega, sm = lambda_[i] - i_unit * big_omega;
-      if (std::abs(sp) * duration_ > 0.5)
-        e_plus_[j] = exp_t0_[i] * rot_t0 * (exp_d_[i] * rot_d - 1.0) / sp;
-      else
-        e_plus_[j] = WindowIntegral(sp, t0_, duration_);
-      if (std::abs(sm) * duration_ > 0.5)
-        e_minus_[j] = exp_t0_[i] * std::conj(rot_t0) * (exp_d_[i] * std::conj(rot_d) - 1.0) / sm;
-      else
-        e_minus_[j] = WindowIntegral(sm, t0_, duration_);
+      // ∫ e^{(λ ± iΩ)t} = e^{s t0}(e^{sD} − 1)/s with 1/(λ + iΩ) = −d⁻ and 1/(λ − iΩ) = −d⁺;
+      // where |sD| is small, e^{sD} − 1 cancels and the careful form is used.
+      if (d2 > 0.25 * nm) {  // |λ + iΩ|²·D² > 0.25, as |λ + iΩ|² = 1/nm
+        const Complex start = t0_ == 0.0 ? Complex(1.0) : exp_t0_[i] * rot_t0;
+        e_plus_[j] = -start * (exp_d_[i] * rot_d - 1.0) * d_minus_[j];
+      } else {
+        e_plus_[j] = WindowIntegral(lambda_[i] + Complex(0.0, big_omega), t0_, duration_);
+      }
+      if (d2 > 0.25 * np) {  // |λ − iΩ|² = 1/np
+        const Complex start = t0_ == 0.0 ? Complex(1.0) : exp_t0_[i] * std::conj(rot_t0);
+        e_minus_[j] = -start * (exp_d_[i] * std::conj(rot_d) - 1.0) * d_plus_[j];
+      } else {
+        e_minus_[j] = WindowIntegral(lambda_[i] - Complex(0.0, big_omega), t0_, duration_);
+      }
     }
   }
 
@@ -211,23 +264,18 @@ void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
         if (weight_[i] == 2.0) y += std::conj(pm[i] * d_minus_[j]);
       }
       y_[h] = y;
-      const double big_omega = order_[h] * omega;
-      integral += (y * WindowIntegral(Complex(0.0, big_omega), t0_, duration_)).real();
+      integral += (y * f.harmonic[h]).real();
       for (int i = 0; i < r; ++i) {
         const int j = h * r + i;
         integral_sq += weight_[i] * (u_[i] * (y * e_plus_[j] + std::conj(y) * e_minus_[j])).real();
       }
     }
     // Harmonic × harmonic: ∫Re(Y_h e^{iΩ_h t})Re(Y_g e^{iΩ_g t}) = ½Re[Y_hY_g E(i(Ω_h+Ω_g)) + Y_hȲ_g E(i(Ω_h−Ω_g))].
-    for (int h = 0; h < nh; ++h) {
-      for (int g = 0; g < nh; ++g) {
-        const double wh = order_[h] * omega, wg = order_[g] * omega;
-        integral_sq +=
-            0.5 * (y_[h] * y_[g] * WindowIntegral(Complex(0.0, wh + wg), t0_, duration_) +
-                   y_[h] * std::conj(y_[g]) * WindowIntegral(Complex(0.0, wh - wg), t0_, duration_))
-                      .real();
-      }
-    }
+    for (int h = 0; h < nh; ++h)
+      for (int g = 0; g < nh; ++g)
+        integral_sq += 0.5 * (y_[h] * y_[g] * f.sum[h * nh + g] +
+                              y_[h] * std::conj(y_[g]) * f.difference[h * nh + g])
+                                 .real();
     const double mean = integral / duration_;
     const double variance = integral_sq / duration_ - mean * mean;
     stats[o].mean = static_output_[o] + mean;

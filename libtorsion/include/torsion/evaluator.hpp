@@ -40,7 +40,12 @@ class Evaluator {
   // The full parameter vector of a design.
   std::vector<double> ParametersOf(const double* design) const;
 
-  class Workspace;
+  // Per-thread scratch: the parameter vector being evaluated and a solver.
+  struct Workspace {
+    std::vector<double> params;
+    std::unique_ptr<ResponseSolver> solver;
+    std::vector<SignalStats> stats;  // one per output
+  };
   std::unique_ptr<Workspace> MakeWorkspace() const;
 
   // objectives[m] for m in objective order.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "torsion/linear_network.hpp"
 #include "torsion/model_spec.hpp"
@@ -17,6 +18,15 @@ class ResponseSolver {
   virtual bool Prepare(const LinearNetwork& net) = 0;
   // stats[o] for every output o of the prepared network.
   virtual void Compute(double speed_rpm, SignalStats* stats) = 0;
+
+  // Optional: the speed grid that every design will be evaluated on, so that what depends on
+  // the grid alone (trigonometric factors of the window) is tabulated once, not per design.
+  virtual void SetSpeedGrid(const std::vector<double>& speeds_rpm) { speeds_ = speeds_rpm; }
+  // Compute() at speeds_rpm[index] of the grid given to SetSpeedGrid().
+  virtual void ComputeAt(int index, SignalStats* stats) { Compute(speeds_[index], stats); }
+
+ protected:
+  std::vector<double> speeds_;
 };
 
 // How transient statistics are computed. All three agree on linear networks (tests).

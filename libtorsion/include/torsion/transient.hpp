@@ -32,6 +32,8 @@ class ExactTransientSolver final : public ResponseSolver {
 
   bool Prepare(const LinearNetwork& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
+  void SetSpeedGrid(const std::vector<double>& speeds_rpm) override;
+  void ComputeAt(int index, SignalStats* stats) override;
 
   // True if the last Prepare() fell back to the Van Loan method.
   bool used_fallback() const { return use_fallback_; }
@@ -63,6 +65,17 @@ class ExactTransientSolver final : public ResponseSolver {
   // Per-speed scratch (sized in Prepare, so Compute() never allocates).
   std::vector<Complex> d_plus_, d_minus_, e_plus_, e_minus_, c_, u_, y_;
   std::vector<double> xi_;
+  // What depends on the speed and the window only, per harmonic: e^{iΩt0}, e^{iΩD},
+  // ∫e^{iΩt}, ∫e^{i(Ω_h+Ω_g)t}, ∫e^{i(Ω_h−Ω_g)t}. Tabulated per grid point by SetSpeedGrid(),
+  // or for one speed by Compute().
+  struct SpeedFactors {
+    std::vector<Complex> rot_t0, rot_d, harmonic, sum, difference;
+  };
+  void FillSpeedFactors(double speed_rpm, int harmonics, SpeedFactors& f) const;
+  void ComputeWith(double speed_rpm, const SpeedFactors& f, SignalStats* stats);
+  std::vector<double> grid_orders_;  // the orders the table was made for
+  std::vector<SpeedFactors> grid_;
+  SpeedFactors single_;
 };
 
 // ∫_{t0}^{t0+D} e^{s t} dt, accurate also for |s·D| ≪ 1 (where e^{sD} − 1 cancels).

@@ -1,0 +1,79 @@
+// Speed of one evaluation (F1..F5 at 141 speeds, the shipped transient protocol) by each
+// method, and batch throughput over threads. Read with
+//   torsion_bench --benchmark_filter=psptsTMF --benchmark_format=json
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <string>
+
+#include "torsion/evaluator.hpp"
+
+namespace {
+
+using namespace torsion;
+
+Evaluator MakeEvaluator(const std::string& model_name, TransientMethod method,
+                        double tolerance = 1e-8) {
+  const auto model = Model::Load(std::string(TORSION_MODELS_DIR) + "/" + model_name + ".yaml");
+  SolverOptions options;
+  options.method = method;
+  options.integrator_tolerance = tolerance;
+  return Evaluator(model, model->ScenarioParameters("low"), model->protocol(), model->speeds(),
+                   options);
+}
+
+// The published optimum of Table 1 for psptsTMF (a realistic, lightly damped design).
+const std::vector<double> kPsptsDesign = {1.48, 0.11, 0.34, 2683, 18, 6216, 12, 2764, 12};
+
+void Evaluate(benchmark::State& state, const std::string& model_name, TransientMethod method,
+              double tolerance) {
+  const Evaluator evaluator = MakeEvaluator(model_name, method, tolerance);
+  std::vector<double> design = evaluator.design_space().nominal;
+  if (model_name == "psptsTMF") design = kPsptsDesign;
+  std::vector<double> objectives(evaluator.objective_count());
+  auto workspace = evaluator.MakeWorkspace();
+  for (auto _ : state) {
+    evaluator.Evaluate(design.data(), objectives.data(), *workspace);
+    benchmark::DoNotOptimize(objectives.data());
+  }
+  state.counters["F1"] = objectives[0];
+}
+
+void BM_Exact_psptsTMF(benchmark::State& state) {
+  Evaluate(state, "psptsTMF", TransientMethod::kExact, 0);
+}
+void BM_Exact_DMF(benchmark::State& state) { Evaluate(state, "DMF", TransientMethod::kExact, 0); }
+void BM_VanLoan_psptsTMF(benchmark::State& state) {
+  Evaluate(state, "psptsTMF", TransientMethod::kVanLoan, 0);
+}
+void BM_Integrator1e8_psptsTMF(benchmark::State& state) {
+  Evaluate(state, "psptsTMF", TransientMethod::kIntegrator, 1e-8);
+}
+
+// Random designs within the bounds, evaluated as one batch over state.range(0) threads.
+void BM_Batch_psptsTMF(benchmark::State& state) {
+  const Evaluator evaluator = MakeEvaluator("psptsTMF", TransientMethod::kExact);
+  const int count = 1000, d = evaluator.dimension();
+  std::mt19937_64 rng(1);
+  std::vector<double> designs(count * d);
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < d; ++j)
+      designs[i * d + j] = std::uniform_real_distribution<double>(
+          evaluator.design_space().lower[j], evaluator.design_space().upper[j])(rng);
+  std::vector<double> objectives;
+  for (auto _ : state) {
+    evaluator.EvaluateBatch(designs, objectives, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(objectives.data());
+  }
+  state.SetItemsProcessed(state.iterations() * count);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Exact_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Exact_DMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VanLoan_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Integrator1e8_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Batch_psptsTMF)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();

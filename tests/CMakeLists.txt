@@ -1,0 +1,23 @@
+include(GoogleTest)
+
+# torsion_add_test(name [extra libraries...]): one GoogleTest program per concept.
+function(torsion_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE torsion::torsion GTest::gtest_main ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    TORSION_SIM="$<TARGET_FILE:torsion-sim>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+endfunction()
+
+torsion_add_test(model_io_test)
+torsion_add_test(model_test)
+torsion_add_test(fuzz_loader_test)
+torsion_add_test(modes_test)
+torsion_add_test(steady_state_test)
+torsion_add_test(transient_test)
+torsion_add_test(integrator_test)
+torsion_add_test(evaluator_test)
+torsion_add_test(published_designs_test)
+torsion_add_test(torsion_sim_test nlohmann_json::nlohmann_json)
+add_dependencies(torsion_sim_test torsion-sim)

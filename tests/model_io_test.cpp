@@ -1,0 +1,147 @@
+// Strict loading: every malformed model is a ModelError with file:line:col and the key path.
+#include "torsion/model_io.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test_models.hpp"
+
+namespace torsion {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+
+const std::string kGood = R"(format: 1
+name: tiny
+parameters: {T_m: 300, a_e: 500}
+nodes:
+  p: {inertia: J_p}
+  s: {inertia: 0.5}
+  v: {shaft: engine}
+couplings:
+  ps: {between: [p, s], stiffness: k_ps, damping: 10}
+  g: {between: [s, v], stiffness: 1.0e5, damping: 0.1}
+torques:
+  engine: {on: p, mean: T_m, harmonics: [{order: 3, amplitude: a_e}]}
+design:
+  J_p: {nominal: 1.0, bounds: [0.2, 2.0]}
+  k_ps: {nominal: 5000, bounds: [2000, 12000]}
+scenarios:
+  low: {T_m: 300, a_e: 500}
+speeds: {from: 600, to: 2000, points: 15}
+protocol: {kind: transient, duration: 9.3}
+objectives:
+  F1: {std_of: g.torque, over: speeds, divide_by: T_m}
+  F2: {sum_of: [J_p], divide_by: 4.05}
+)";
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return text.replace(pos, from.size(), to);
+}
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    testing::ModelFromText(yaml);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ModelIo, GoodModelLoads) {
+  const auto model = testing::ModelFromText(kGood);
+  EXPECT_EQ(model->name(), "tiny");
+  EXPECT_EQ(model->design_space().size(), 2);
+  EXPECT_EQ(model->dof_names().size(), 2u);
+  EXPECT_TRUE(model->warnings().empty());
+}
+
+struct BadCase {
+  const char* name;
+  std::string yaml;
+  const char* location;  // "line:col" the message must name
+  const char* says;      // a phrase the message must contain
+};
+
+std::vector<BadCase> BadCases() {
+  return {
+      {"unknown_top_key", kGood + "colour: red\n", "23:1", "unknown key"},
+      {"misspelled_key", Replace(kGood, "stiffness: k_ps", "stifness: k_ps"), "9:25",
+       "did you mean 'stiffness'"},
+      {"missing_key", Replace(kGood, ", damping: 10}", "}"), "9:7", "missing key 'damping'"},
+      {"wrong_type", Replace(kGood, "points: 15", "points: many"), "18:39", "expected a finite number"},
+      {"fractional_count", Replace(kGood, "points: 15", "points: 1.5"), "18:39", "whole number"},
+      {"unknown_node", Replace(kGood, "[p, s]", "[p, q]"), "9:21", "unknown node 'q'"},
+      {"duplicate_node", Replace(kGood, "  s: {inertia: 0.5}\n", "  s: {inertia: 0.5}\n  s: {inertia: 1}\n"),
+       "7:3", "duplicate name"},
+      {"duplicate_parameter", Replace(kGood, "{T_m: 300, a_e: 500}\nnodes", "{T_m: 300, a_e: 500, J_p: 1}\nnodes"),
+       "3:34", "defined twice"},
+      {"zero_inertia", Replace(kGood, "inertia: 0.5", "inertia: 0"), "6:16", "must be positive"},
+      {"negative_stiffness", Replace(kGood, "stiffness: 1.0e5", "stiffness: -1.0e5"), "10:35",
+       "must not be negative"},
+      {"negative_damping_bound", Replace(kGood, "J_p: {nominal: 1.0, bounds: [0.2, 2.0]}",
+                                         "J_p: {nominal: 1.0, bounds: [-0.2, 2.0]}"),
+       "14:3", "must be positive"},
+      {"ungrounded", Replace(kGood, "g: {between: [s, v], stiffness: 1.0e5, damping: 0.1}",
+                             "g: {between: [s, p], stiffness: 1.0e5, damping: 0.1}"),
+       "", "not grounded"},
+      {"bounds_reversed", Replace(kGood, "bounds: [2000, 12000]", "bounds: [12000, 2000]"), "15:33",
+       "lower bound exceeds upper bound"},
+      {"unknown_parameter", Replace(kGood, "stiffness: k_ps", "stiffness: k_pss"), "9:36",
+       "did you mean 'k_ps'"},
+      {"invalid_yaml", Replace(kGood, "nodes:\n", "nodes: [\n"), "", "invalid YAML"},
+      {"empty_file", "", "1:1", "file is empty"},
+      {"unknown_signal", Replace(kGood, "std_of: g.torque", "std_of: g.torq"), "21:16",
+       "unknown signal"},
+      {"bad_protocol", Replace(kGood, "kind: transient", "kind: periodic"), "19:18",
+       "expected 'transient' or 'steady'"},
+      {"not_a_mapping", Replace(kGood, "p: {inertia: J_p}", "p: [J_p]"), "5:6", "expected a mapping"},
+      {"scenario_unknown_parameter", Replace(kGood, "low: {T_m: 300", "low: {T_M: 300"), "17:9",
+       "unknown parameter 'T_M'"},
+      {"torque_on_shaft", Replace(kGood, "{on: p,", "{on: v,"), "12:16", "no effect"},
+      {"infinite_value", Replace(kGood, "damping: 10}", "damping: .inf}"), "9:51", "expected a number"},
+      {"zero_divisor", Replace(kGood, "divide_by: 4.05", "divide_by: 0"), "22:34", "must be positive"},
+  };
+}
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+class BadModel : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadModel, NamesFileLineColumnAndKey) {
+  const BadCase& c = GetParam();
+  const std::string message = ErrorOf(c.yaml);
+  ASSERT_FALSE(message.empty()) << "no error for " << c.name;
+  EXPECT_THAT(message, HasSubstr("test.yaml")) << message;
+  EXPECT_THAT(message, HasSubstr(c.says)) << message;
+  if (std::string(c.location).empty()) {
+    EXPECT_THAT(message, MatchesRegex("test\\.yaml(:[0-9]+:[0-9]+)?: .*")) << message;
+  } else {
+    EXPECT_THAT(message, HasSubstr(std::string("test.yaml:") + c.location + ":")) << message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadModel, ::testing::ValuesIn(BadCases()),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ModelIo, UnreadableFileIsAnError) {
+  try {
+    LoadModelSpec("/nonexistent/model.yaml");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("/nonexistent/model.yaml"));
+  }
+}
+
+TEST(ModelIo, NominalOutsideBoundsIsOnlyAWarning) {
+  const auto model = testing::ShippedModel("psptsTMF");
+  ASSERT_EQ(model->warnings().size(), 1u);
+  EXPECT_THAT(model->warnings()[0], HasSubstr("k_ps"));
+  EXPECT_THAT(model->warnings()[0], HasSubstr("outside the bounds"));
+}
+
+}  // namespace
+}  // namespace torsion

@@ -1,0 +1,110 @@
+// End-to-end: the torsion-sim command-line contract (DESIGN.md).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+
+struct SimResult {
+  int status;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+SimResult Sim(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("torsion_sim_err_" + std::to_string(::getpid()));
+  const std::string command = std::string(TORSION_SIM) + " " + args + " 2>" + err_file.string();
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  std::ifstream in(err_file);
+  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove(err_file);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err};
+}
+
+std::string Model(const std::string& name) { return std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml"; }
+
+TEST(TorsionSim, JsonEvaluationWithSet) {
+  const SimResult run = Sim(Model("psptsTMF") + " --scenario high --set J_p=1.44 --set J_s=0.11 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["model"], "psptsTMF");
+  EXPECT_EQ(json["scenario"], "high");
+  EXPECT_EQ(json["protocol"], "transient");
+  EXPECT_EQ(json["design"]["J_p"], 1.44);
+  EXPECT_NEAR(json["objectives"]["F2"].get<double>(), (1.44 + 0.11 + 0.3) / 4.05, 1e-12);
+  EXPECT_GT(json["objectives"]["F1"].get<double>(), 0);
+}
+
+TEST(TorsionSim, ProtocolDurationAndSpeedsOptions) {
+  const SimResult transient = Sim(Model("DMF") + " --json --speeds 800:1600:9 --duration 5");
+  const SimResult steady = Sim(Model("DMF") + " --json --speeds 800:1600:9 --protocol steady");
+  ASSERT_EQ(transient.status, 0) << transient.err;
+  ASSERT_EQ(steady.status, 0) << steady.err;
+  const auto a = nlohmann::json::parse(transient.out), b = nlohmann::json::parse(steady.out);
+  EXPECT_EQ(a["speeds"][2], 9);
+  EXPECT_EQ(a["window_s"][1], 5.0);
+  EXPECT_EQ(b["protocol"], "steady");
+  EXPECT_LT(b["objectives"]["F1"].get<double>(), a["objectives"]["F1"].get<double>());
+}
+
+TEST(TorsionSim, ModesJson) {
+  const SimResult run = Sim(Model("DMF") + " --modes --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json["modes"].size(), 2u);
+  EXPECT_GT(json["modes"][1]["frequency_hz"].get<double>(), json["modes"][0]["frequency_hz"].get<double>());
+  EXPECT_TRUE(json["modes"][0]["shape"].contains("p"));
+}
+
+TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
+  const fs::path dir = fs::temp_directory_path() / ("torsion_sim_out_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ASSERT_EQ(Sim(Model("ptsTMF") + " --sweep --speeds 600:2000:15 --out " + dir.string()).status, 0);
+  ASSERT_EQ(Sim(Model("ptsTMF") + " --time 1200 --end 0.5 --out " + dir.string()).status, 0);
+  EXPECT_TRUE(fs::exists(dir / "sweep_low.csv"));
+  EXPECT_TRUE(fs::exists(dir / "sweep_low.gp"));
+  EXPECT_TRUE(fs::exists(dir / "time_1200rpm_low.csv"));
+  std::ifstream sweep(dir / "sweep_low.csv");
+  std::string header;
+  std::getline(sweep, header);
+  EXPECT_THAT(header, HasSubstr("g.torque_std"));
+  int rows = 0;
+  for (std::string line; std::getline(sweep, line);) ++rows;
+  EXPECT_EQ(rows, 15);
+  fs::remove_all(dir);
+}
+
+TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
+  const fs::path file = fs::temp_directory_path() / ("bad_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(file) << "format: 1\nname: bad\nnodes:\n  p: {inertia: -1}\n  v: {shaft: engine}\n"
+                          "couplings: {g: {between: [p, v], stiffness: 1e4, damping: 1}}\n"
+                          "torques: {e: {on: p, mean: 10}}\nspeeds: {from: 600, to: 2000, points: 3}\n"
+                          "protocol: {kind: steady}\nobjectives: {F: {std_of: g.torque, over: speeds}}\n";
+  const SimResult run = Sim(file.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr(file.string() + ":4:"));
+  fs::remove(file);
+  EXPECT_EQ(Sim(Model("DMF") + " --set J_q=1").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --set J_p=-1").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --set J_p=abc").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --scenario nope").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --speeds 2000:600:3").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --bogus-option").status, 2);
+  EXPECT_EQ(Sim("/nonexistent.yaml").status, 2);
+}
+
+}  // namespace
