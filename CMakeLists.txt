@@ -31,6 +31,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(libtorsion)
+add_subdirectory(plugins)
 add_subdirectory(apps)
 
 if(TORSION_BUILD_TESTS)

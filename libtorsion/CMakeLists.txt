@@ -10,6 +10,9 @@ add_library(torsion
   src/response_solver.cpp
   src/integrator.cpp
   src/evaluator.cpp
+  src/problem.cpp
+  src/plugin.cpp
+  src/hypervolume.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
 target_include_directories(torsion PUBLIC

@@ -97,6 +97,50 @@ EvalStatus Evaluator::Evaluate(const double* design, double* objectives, Workspa
   return status;
 }
 
+int Evaluator::TermCount(int m) const {
+  const auto& objective = model_->objectives()[m];
+  return objective.kind == ObjectiveSpec::Kind::kStdIntegral
+             ? static_cast<int>(speeds_.size())
+             : static_cast<int>(objective.sum_params.size());
+}
+
+EvalStatus Evaluator::EvaluateTerms(const double* design, int m, double* terms,
+                                    Workspace& ws) const {
+  std::copy(design, design + dimension(), ws.params.begin());
+  const double* params = ws.params.data();
+  const auto& objective = model_->objectives()[m];
+  const double divisor = objective.divide_by.Get(params);
+  if (objective.kind == ObjectiveSpec::Kind::kSum) {
+    for (std::size_t i = 0; i < objective.sum_params.size(); ++i)
+      terms[i] = params[objective.sum_params[i]] / divisor;
+    return EvalStatus::kOk;
+  }
+  const LinearNetwork net = model_->Assemble(params, signals_);
+  if (!ws.solver->Prepare(net)) return EvalStatus::kSolverFailed;
+  const int output = objective_output_[m];
+  EvalStatus status = EvalStatus::kOk;
+  for (std::size_t i = 0; i < speeds_.size(); ++i) {
+    ws.solver->ComputeAt(static_cast<int>(i), ws.stats.data());
+    terms[i] = trapezoid_weights_[i] * ws.stats[output].std / divisor;
+    if (!std::isfinite(terms[i])) status = EvalStatus::kNonFinite;
+  }
+  return status;
+}
+
+std::optional<std::vector<double>> Evaluator::LinearCoefficients(int m) const {
+  const auto& objective = model_->objectives()[m];
+  if (objective.kind != ObjectiveSpec::Kind::kSum) return std::nullopt;
+  if (objective.divide_by.parameter >= 0 && objective.divide_by.parameter < dimension())
+    return std::nullopt;  // divided by a design parameter: not linear
+  const double divisor = objective.divide_by.Get(parameters_.data());
+  std::vector<double> a(dimension(), 0.0);
+  for (int p : objective.sum_params) {
+    if (p >= dimension()) return std::nullopt;  // a fixed parameter: affine, not linear
+    a[p] += 1.0 / divisor;
+  }
+  return a;
+}
+
 std::vector<EvalStatus> Evaluator::EvaluateBatch(const std::vector<double>& designs,
                                                  std::vector<double>& objectives,
                                                  int threads) const {

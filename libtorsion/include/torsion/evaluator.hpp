@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,13 @@ class Evaluator {
   // objectives[m] for m in objective order.
   EvalStatus Evaluate(const double* design, double* objectives, Workspace& workspace) const;
   EvalStatus Evaluate(const double* design, double* objectives) const;
+
+  // Objective m as a sum of terms: one per speed (its trapezoid weight × std / divisor) for a
+  // std integral, one per parameter for a sum. Σ terms equals the objective.
+  int TermCount(int m) const;
+  EvalStatus EvaluateTerms(const double* design, int m, double* terms, Workspace& workspace) const;
+  // a with objective m = a·design, if objective m is a sum of design parameters over a constant.
+  std::optional<std::vector<double>> LinearCoefficients(int m) const;
 
   // Row-major designs (count × dimension) → objectives (count × objective_count).
   std::vector<EvalStatus> EvaluateBatch(const std::vector<double>& designs,

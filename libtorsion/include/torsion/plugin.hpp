@@ -1,0 +1,151 @@
+// The plugin layer: three small interfaces that take a Problem (an Evaluator of a model, or an
+// analytic test function) and return plain result structs, and a registry from the names used
+// in model files (`nsga2`, `ceres`, `mdrm`, `sobol`) to implementations. Each plugin lives in
+// its own folder under plugins/ and registers itself in one explicit Register function.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "torsion/problem.hpp"
+
+namespace torsion {
+
+// ---- Pareto search -------------------------------------------------------------------------
+
+struct ParetoOptions {
+  int population = 100;            // individuals per generation
+  int generations = 100;           // generations after the initial population
+  double pareto_fraction = 1.0;    // at most this share of the population from the first front
+                                   // (controlled elitism, MATLAB gamultiobj's ParetoFraction)
+  int elite_count = 4;             // accepted for gamultiobj profiles; see README (no effect)
+  std::uint64_t seed = 1;          // same seed, same options → same result
+  int threads = 1;                 // evaluation threads; the result does not depend on it
+  double crossover_probability = 0.9;
+  double crossover_eta = 20.0;     // SBX distribution index
+  double mutation_probability = -1.0;  // per variable; < 0 means 1/dimension
+  double mutation_eta = 20.0;      // polynomial mutation distribution index
+  std::vector<double> reference;   // hypervolume reference point; empty: no hypervolume
+
+  // false with a message naming the field and the violated constraint.
+  bool IsValid(std::string* error) const;
+};
+
+struct ParetoPoint {
+  std::vector<double> x;  // design
+  std::vector<double> f;  // objectives
+  bool refined = false;
+};
+
+struct GenerationReport {
+  int generation = 0;      // 0: the initial population
+  long evaluations = 0;    // so far
+  double hypervolume = 0;  // of the current first front (0 without a reference)
+  double best_first = 0;   // lowest first objective in the population
+  double seconds = 0;      // since the start
+};
+using ParetoProgress = std::function<void(const GenerationReport&)>;
+
+struct ParetoResult {
+  std::vector<ParetoPoint> front;          // non-dominated, sorted by the first objective
+  std::vector<double> hypervolume;         // per generation (index 0: initial population)
+  long evaluations = 0;
+  long failed_evaluations = 0;             // designs that could not be evaluated
+  double seconds = 0;
+  std::string BriefReport() const;
+};
+
+class ParetoSearch {
+ public:
+  virtual ~ParetoSearch() = default;
+  virtual ParetoResult Optimize(const Problem& problem, const ParetoOptions& options,
+                                const ParetoProgress& progress = {}) const = 0;
+};
+
+// ---- Local refinement of a front -----------------------------------------------------------
+
+struct RefineOptions {
+  int objective = 0;              // the objective to lower (F̃1)
+  int constraint = 1;             // kept from rising; must be linear in the design (F̃2)
+  int max_iterations = 25;        // per point
+  double function_tolerance = 1e-7;
+  int threads = 1;
+  bool IsValid(std::string* error) const;
+};
+
+struct RefineResult {
+  std::vector<ParetoPoint> front;  // the refined front, non-dominated, sorted
+  int improved = 0;                // points replaced by a better one
+  long evaluations = 0;
+  double seconds = 0;
+  std::string BriefReport() const;
+};
+
+class LocalRefiner {
+ public:
+  virtual ~LocalRefiner() = default;
+  virtual RefineResult Refine(const Problem& problem, const std::vector<ParetoPoint>& front,
+                              const RefineOptions& options) const = 0;
+};
+
+// ---- Global sensitivity --------------------------------------------------------------------
+
+struct SensitivityOptions {
+  enum class Distribution { kNormal, kUniform };
+  Distribution distribution = Distribution::kNormal;  // normal: mean nominal, sd cov·|nominal|
+  double cov = 0.1;
+  int points = 5;          // quadrature points per parameter (M-DRM)
+  int samples = 4096;      // base sample size (Sobol)
+  int bootstrap = 200;     // bootstrap resamples for confidence intervals (Sobol)
+  std::uint64_t seed = 1;
+  int threads = 1;
+  bool IsValid(std::string* error) const;
+};
+
+struct SensitivityResult {
+  std::vector<std::string> parameters, objectives;
+  // [objective][parameter]
+  std::vector<std::vector<double>> total, first;
+  std::vector<std::vector<double>> total_low, total_high;  // confidence interval (if any)
+  long evaluations = 0;
+  long failed_evaluations = 0;
+  double seconds = 0;
+  std::vector<std::string> warnings;  // degenerate cut points and the like
+  std::string BriefReport() const;
+};
+
+class SensitivityMethod {
+ public:
+  virtual ~SensitivityMethod() = default;
+  virtual SensitivityResult Analyze(const Problem& problem,
+                                    const SensitivityOptions& options) const = 0;
+};
+
+// ---- Registry ------------------------------------------------------------------------------
+
+class PluginRegistry {
+ public:
+  using ParetoFactory = std::function<std::unique_ptr<ParetoSearch>()>;
+  using RefinerFactory = std::function<std::unique_ptr<LocalRefiner>()>;
+  using SensitivityFactory = std::function<std::unique_ptr<SensitivityMethod>()>;
+
+  void AddParetoSearch(const std::string& name, ParetoFactory factory);
+  void AddRefiner(const std::string& name, RefinerFactory factory);
+  void AddSensitivity(const std::string& name, SensitivityFactory factory);
+
+  // Throw std::invalid_argument naming the known plugins if `name` is not registered.
+  std::unique_ptr<ParetoSearch> MakeParetoSearch(const std::string& name) const;
+  std::unique_ptr<LocalRefiner> MakeRefiner(const std::string& name) const;
+  std::unique_ptr<SensitivityMethod> MakeSensitivity(const std::string& name) const;
+
+ private:
+  std::map<std::string, ParetoFactory> pareto_;
+  std::map<std::string, RefinerFactory> refiners_;
+  std::map<std::string, SensitivityFactory> sensitivity_;
+};
+
+}  // namespace torsion

@@ -1,0 +1,75 @@
+// Problem: what the plugins (Pareto search, refinement, sensitivity) see — box bounds and an
+// evaluation, never YAML or matrices (after pagmo's "fitness + bounds"). EvaluatorProblem adapts
+// the Evaluator of a model; tests implement analytic problems (ZDT, Ishigami) directly.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "torsion/evaluator.hpp"
+
+namespace torsion {
+
+class Problem {
+ public:
+  // Per-thread scratch of a problem (an evaluator workspace, say); may be null.
+  struct Workspace {
+    virtual ~Workspace() = default;
+  };
+
+  virtual ~Problem() = default;
+  virtual int dimension() const = 0;
+  virtual int objective_count() const = 0;
+  virtual std::vector<double> lower() const = 0;
+  virtual std::vector<double> upper() const = 0;
+  // Centre of sensitivity analyses; default the middle of the box.
+  virtual std::vector<double> nominal() const;
+  virtual std::vector<std::string> variable_names() const;
+  virtual std::vector<std::string> objective_names() const;
+
+  virtual std::unique_ptr<Workspace> MakeWorkspace() const { return nullptr; }
+  // f[m] for every objective; false if the design could not be evaluated. Thread-safe when each
+  // thread uses its own workspace.
+  virtual bool Evaluate(const double* x, double* f, Workspace* workspace) const = 0;
+
+  // Objective m as a sum of non-negative terms (the residual form used by local refinement);
+  // by default the objective itself is the one term.
+  virtual int term_count(int m) const;
+  virtual bool EvaluateTerms(const double* x, int m, double* terms, Workspace* workspace) const;
+  // The coefficients a with f_m(x) = a·x when objective m is linear in x.
+  virtual std::optional<std::vector<double>> LinearCoefficients(int m) const;
+};
+
+// Row-major designs (count × dimension) → objectives (count × objective_count), split over
+// threads by index so the result does not depend on the thread count. ok[i] false: failed.
+std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double>& designs,
+                                std::vector<double>& objectives, int threads);
+
+// A model's Evaluator as a Problem over its design space, with a choice of objectives.
+class EvaluatorProblem final : public Problem {
+ public:
+  EvaluatorProblem(const Evaluator& evaluator, std::vector<int> objectives);
+
+  int dimension() const override { return evaluator_.dimension(); }
+  int objective_count() const override { return static_cast<int>(objectives_.size()); }
+  std::vector<double> lower() const override { return evaluator_.design_space().lower; }
+  std::vector<double> upper() const override { return evaluator_.design_space().upper; }
+  std::vector<double> nominal() const override { return evaluator_.design_space().nominal; }
+  std::vector<std::string> variable_names() const override { return evaluator_.design_space().names; }
+  std::vector<std::string> objective_names() const override;
+  std::unique_ptr<Workspace> MakeWorkspace() const override;
+  bool Evaluate(const double* x, double* f, Workspace* workspace) const override;
+  int term_count(int m) const override;
+  bool EvaluateTerms(const double* x, int m, double* terms, Workspace* workspace) const override;
+  std::optional<std::vector<double>> LinearCoefficients(int m) const override;
+
+  const Evaluator& evaluator() const { return evaluator_; }
+
+ private:
+  const Evaluator& evaluator_;
+  std::vector<int> objectives_;  // indices into the model's objectives
+};
+
+}  // namespace torsion

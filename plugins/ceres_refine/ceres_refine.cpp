@@ -1,0 +1,175 @@
+#include "ceres_refine/ceres_refine.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "torsion/hypervolume.hpp"
+
+namespace torsion {
+namespace {
+
+// x(z): the full design from the free variables, with x_e on the constraint a·x = S.
+struct Elimination {
+  int eliminated = -1;
+  std::vector<double> a;
+  double level = 0;  // S
+  void Expand(const double* z, double* x) const {
+    const int d = static_cast<int>(a.size());
+    double rest = 0;
+    for (int i = 0, j = 0; i < d; ++i) {
+      if (i == eliminated) continue;
+      x[i] = z[j++];
+      rest += a[i] * x[i];
+    }
+    x[eliminated] = (level - rest) / a[eliminated];
+  }
+};
+
+struct Residuals {
+  const Problem* problem;
+  Problem::Workspace* workspace;
+  const Elimination* elimination;
+  int objective;
+  int terms;
+  double lower_e, upper_e;  // bounds of the eliminated variable
+  double penalty_scale;
+  std::atomic<long>* evaluations;
+
+  bool operator()(double const* const* parameters, double* residuals) const {
+    std::vector<double> x(elimination->a.size());
+    elimination->Expand(parameters[0], x.data());
+    ++*evaluations;
+    if (!problem->EvaluateTerms(x.data(), objective, residuals, workspace)) return false;
+    for (int i = 0; i < terms; ++i) residuals[i] = std::sqrt(2.0 * std::max(residuals[i], 0.0));
+    const double xe = x[elimination->eliminated];
+    const double violation = std::max({0.0, lower_e - xe, xe - upper_e});
+    residuals[terms] = penalty_scale * violation / (upper_e - lower_e);
+    return true;
+  }
+};
+
+// Refines one point; returns it unchanged if nothing better is found.
+ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point, const std::vector<double>& a,
+                      const RefineOptions& options, Problem::Workspace* workspace,
+                      std::atomic<long>* evaluations) {
+  const int d = problem.dimension();
+  const std::vector<double> lo = problem.lower(), hi = problem.upper();
+  Elimination elimination;
+  elimination.a = a;
+  elimination.level = 0;
+  for (int i = 0; i < d; ++i) elimination.level += a[i] * point.x[i];
+  double best_room = -1;
+  for (int i = 0; i < d; ++i) {
+    if (a[i] == 0 || !(hi[i] > lo[i])) continue;
+    const double room = std::min(point.x[i] - lo[i], hi[i] - point.x[i]) / (hi[i] - lo[i]);
+    if (room > best_room) best_room = room, elimination.eliminated = i;
+  }
+  if (elimination.eliminated < 0) return point;
+
+  std::vector<double> z;
+  for (int i = 0; i < d; ++i)
+    if (i != elimination.eliminated) z.push_back(std::clamp(point.x[i], lo[i], hi[i]));
+  const int terms = problem.term_count(options.objective);
+  auto* functor = new Residuals{&problem, workspace, &elimination, options.objective, terms,
+                                lo[elimination.eliminated], hi[elimination.eliminated],
+                                100.0 * std::sqrt(2.0 * std::max(point.f[options.objective], 1e-300)),
+                                evaluations};
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<Residuals, ceres::CENTRAL>(
+      functor, ceres::TAKE_OWNERSHIP);
+  cost->AddParameterBlock(static_cast<int>(z.size()));
+  cost->SetNumResiduals(terms + 1);
+  ceres::Problem least_squares;
+  least_squares.AddResidualBlock(cost, nullptr, z.data());
+  for (int i = 0, j = 0; i < d; ++i) {
+    if (i == elimination.eliminated) continue;
+    if (hi[i] > lo[i]) {
+      least_squares.SetParameterLowerBound(z.data(), j, lo[i]);
+      least_squares.SetParameterUpperBound(z.data(), j, hi[i]);
+    }
+    ++j;
+  }
+  if (!(z.size() > 0)) return point;
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &least_squares, &summary);
+
+  ParetoPoint candidate;
+  candidate.x.resize(d);
+  elimination.Expand(z.data(), candidate.x.data());
+  double& xe = candidate.x[elimination.eliminated];
+  const double range = hi[elimination.eliminated] - lo[elimination.eliminated];
+  if (xe < lo[elimination.eliminated] - 1e-9 * range || xe > hi[elimination.eliminated] + 1e-9 * range)
+    return point;
+  xe = std::clamp(xe, lo[elimination.eliminated], hi[elimination.eliminated]);
+  candidate.f.resize(problem.objective_count());
+  ++*evaluations;
+  if (!problem.Evaluate(candidate.x.data(), candidate.f.data(), workspace)) return point;
+  // Rounding in x_e may lift the linear constraint by an ulp; step x_e down until it does not.
+  for (int tries = 0; candidate.f[options.constraint] > point.f[options.constraint] && tries < 8; ++tries) {
+    xe = std::nextafter(xe, a[elimination.eliminated] > 0 ? -INFINITY : INFINITY);
+    ++*evaluations;
+    if (!problem.Evaluate(candidate.x.data(), candidate.f.data(), workspace)) return point;
+  }
+  for (int k = 0; k < problem.objective_count(); ++k)
+    if (!std::isfinite(candidate.f[k])) return point;
+  const bool better = candidate.f[options.objective] < point.f[options.objective] &&
+                      candidate.f[options.constraint] <= point.f[options.constraint] &&
+                      xe >= lo[elimination.eliminated] && xe <= hi[elimination.eliminated];
+  if (!better) return point;
+  candidate.refined = true;
+  return candidate;
+}
+
+}  // namespace
+
+RefineResult CeresRefiner::Refine(const Problem& problem, const std::vector<ParetoPoint>& front,
+                                  const RefineOptions& options) const {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const auto a = problem.LinearCoefficients(options.constraint);
+  if (!a)
+    throw std::invalid_argument("Ceres refinement needs a constraint objective linear in the design");
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ParetoPoint> refined(front.size());
+  std::atomic<long> evaluations{0};
+  const int count = static_cast<int>(front.size());
+  const int threads = std::max(1, std::min(options.threads, count));
+  // Each point is refined on its own by one thread: the result does not depend on `threads`.
+  auto work = [&](int begin, int end) {
+    auto workspace = problem.MakeWorkspace();
+    for (int i = begin; i < end; ++i)
+      refined[i] = RefineOne(problem, front[i], *a, options, workspace.get(), &evaluations);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work, count * t / threads, count * (t + 1) / threads);
+  for (auto& thread : pool) thread.join();
+
+  RefineResult result;
+  for (const auto& p : refined) result.improved += p.refined;
+  const int m = problem.objective_count();
+  std::vector<double> f;
+  for (const auto& p : refined) f.insert(f.end(), p.f.begin(), p.f.end());
+  for (int i : NonDominated(f, m)) result.front.push_back(refined[i]);
+  std::sort(result.front.begin(), result.front.end(),
+            [](const ParetoPoint& x, const ParetoPoint& y) { return x.f < y.f; });
+  result.evaluations = evaluations.load();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void RegisterCeresRefine(PluginRegistry& registry) {
+  registry.AddRefiner("ceres", [] { return std::make_unique<CeresRefiner>(); });
+}
+
+}  // namespace torsion

@@ -1,0 +1,22 @@
+#include "register_plugins.hpp"
+
+#include "ceres_refine/ceres_refine.hpp"
+#include "nsga2/nsga2.hpp"
+
+namespace torsion {
+
+void RegisterAllPlugins(PluginRegistry& registry) {
+  RegisterNsga2(registry);
+  RegisterCeresRefine(registry);
+}
+
+const PluginRegistry& Plugins() {
+  static const PluginRegistry registry = [] {
+    PluginRegistry r;
+    RegisterAllPlugins(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace torsion
