@@ -5,3 +5,6 @@ target_link_libraries(torsion_app PUBLIC torsion::torsion CLI11::CLI11 nlohmann_
 
 add_executable(torsion-sim torsion_sim.cpp)
 target_link_libraries(torsion-sim PRIVATE torsion_app)
+
+add_executable(torsion-opt torsion_opt.cpp)
+target_link_libraries(torsion-opt PRIVATE torsion_app torsion::plugins)

@@ -153,7 +153,7 @@ int Sweep(const app::Setup& setup, const std::string& out) {
   }
   plot << "\n";
   app::RenderPlot(dir, base, plot.str());
-  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".svg\n";
+  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
   return 0;
 }
 
@@ -185,7 +185,7 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const
          << " skip 1 with lines lw 1.5 title '" << net.outputs[o].name << "' noenhanced";
   plot << "\n";
   app::RenderPlot(dir, base, plot.str());
-  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".svg\n";
+  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
   return 0;
 }
 

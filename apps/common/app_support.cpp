@@ -130,25 +130,25 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
 bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body) {
   const std::string script =
       "# Rendered by libtorsion; edit and run `gnuplot " + name + ".gp` to restyle.\n"
-      "set terminal svg size 960,600 dynamic enhanced font 'Sans,13' background rgb 'white'\n"
-      "if (!exists('outfile')) outfile = '" + name + ".svg'\n"
+      "set terminal pngcairo size 1100,680 enhanced font 'Sans,12'\n"
+      "if (!exists('outfile')) outfile = '" + name + ".png'\n"
       "set output outfile\n"
       "set datafile separator ','\n"
       "set grid\n"
       "set key outside right top\n" +
       body;
   WriteFileAtomic((fs::path(dir) / (name + ".gp")).string(), script);
-  const std::string part = name + ".svg.part";
+  const std::string part = name + ".png.part";
   const std::string command = "cd '" + dir + "' && gnuplot -e \"outfile='" + part + "'\" '" +
                               name + ".gp' > /dev/null 2>&1";
   if (std::system(command.c_str()) != 0) {
-    std::cerr << "warning: could not render " << name << ".svg in " << dir
+    std::cerr << "warning: could not render " << name << ".png in " << dir
               << " (is gnuplot installed?); the data files are written\n";
     std::error_code ignored;
     fs::remove(fs::path(dir) / part, ignored);
     return false;
   }
-  fs::rename(fs::path(dir) / part, fs::path(dir) / (name + ".svg"));
+  fs::rename(fs::path(dir) / part, fs::path(dir) / (name + ".png"));
   return true;
 }
 

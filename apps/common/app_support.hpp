@@ -50,7 +50,7 @@ int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body)
 // crash) never sees a half-written file. Creates parent folders.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
-// Writes DIR/NAME.gp (an SVG terminal, the output NAME.svg, then `body`) and renders it with
+// Writes DIR/NAME.gp (a PNG terminal, the output NAME.png, then `body`) and renders it with
 // gnuplot in DIR, atomically. The script stays so users can restyle and re-run it. Returns
 // false (with a warning) if gnuplot is missing or fails; the data files are written anyway.
 bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body);

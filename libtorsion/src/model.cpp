@@ -274,6 +274,18 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
   }
   if (m.objectives_.empty())
     throw ModelError(SourceMark{file, 0, 0}, "objectives", "the model has no objective");
+  const auto& pareto = s.study.pareto;
+  for (const auto& name : pareto.objectives)
+    if (m.FindObjective(name) < 0)
+      throw ModelError(s.study.mark, "study.pareto.objectives",
+                       "unknown objective '" + name + "'" + DidYouMean(name, [&] {
+                         std::vector<std::string> names;
+                         for (const auto& o : m.objectives_) names.push_back(o.name);
+                         return names;
+                       }()));
+  if (!pareto.reference.empty() && pareto.reference.size() != pareto.objectives.size())
+    throw ModelError(s.study.mark, "study.pareto.reference",
+                     "needs one value per objective of study.pareto.objectives");
 
   // Values: nominal, fixed, scenario values and bounds must be physically possible.
   m.CheckPhysical(m.nominal_);

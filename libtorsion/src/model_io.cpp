@@ -386,7 +386,7 @@ void ReadStudy(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
   if (const auto n = r.Optional("pareto")) {
     MapReader m(ctx, *n, "study.pareto",
                 {"method", "objectives", "population", "generations", "pareto_fraction",
-                 "elite_count", "seed"});
+                 "elite_count", "seed", "reference"});
     auto& p = s.pareto;
     if (const auto v = m.Optional("method")) p.method = ReadName(ctx, *v, m.PathOf("method"));
     if (const auto v = m.Optional("objectives")) {
@@ -404,6 +404,12 @@ void ReadStudy(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
         ctx.Fail(*v, m.PathOf("pareto_fraction"), "must lie in (0, 1]");
     }
     if (const auto v = m.Optional("elite_count")) p.elite_count = ReadInt(ctx, *v, m.PathOf("elite_count"), 0, 100000);
+    if (const auto v = m.Optional("reference")) {
+      if (!v->IsSequence() || v->size() < 2)
+        ctx.Fail(*v, m.PathOf("reference"), "expected a list of numbers, one per objective");
+      for (std::size_t i = 0; i < v->size(); ++i)
+        p.reference.push_back(ReadNumber(ctx, (*v)[i], m.PathOf("reference")));
+    }
     if (const auto v = m.Optional("seed")) p.seed = static_cast<std::uint64_t>(ReadInt(ctx, *v, m.PathOf("seed"), 0, 2147483647));
   }
   if (const auto n = r.Optional("refine")) {

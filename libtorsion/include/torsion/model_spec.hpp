@@ -127,6 +127,7 @@ struct StudySpec {
     double pareto_fraction = 1.0;
     int elite_count = 4;
     std::uint64_t seed = 1;
+    std::vector<double> reference;  // hypervolume reference point; empty: 1.5 × nominal
   } pareto;
   struct Refine {
     std::string method = "ceres";
