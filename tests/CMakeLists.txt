@@ -6,7 +6,8 @@ function(torsion_add_test name)
   target_link_libraries(${name} PRIVATE torsion::torsion GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE
     TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
-    TORSION_SIM="$<TARGET_FILE:torsion-sim>")
+    TORSION_SIM="$<TARGET_FILE:torsion-sim>"
+    TORSION_OPT="$<TARGET_FILE:torsion-opt>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
@@ -24,3 +25,5 @@ add_dependencies(torsion_sim_test torsion-sim)
 torsion_add_test(hypervolume_test)
 torsion_add_test(nsga2_test torsion::plugins)
 torsion_add_test(ceres_refine_test torsion::plugins)
+torsion_add_test(torsion_opt_test nlohmann_json::nlohmann_json)
+add_dependencies(torsion_opt_test torsion-sim torsion-opt)

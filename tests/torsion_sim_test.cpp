@@ -1,7 +1,6 @@
 // End-to-end: the torsion-sim command-line contract (DESIGN.md).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,36 +8,24 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "run_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
-struct SimResult {
-  int status;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using torsion::testing::CommandResult;
 
-SimResult Sim(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("torsion_sim_err_" + std::to_string(::getpid()));
-  const std::string command = std::string(TORSION_SIM) + " " + args + " 2>" + err_file.string();
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  std::ifstream in(err_file);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  fs::remove(err_file);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err};
+CommandResult Sim(const std::string& args) {
+  return torsion::testing::RunCommand(std::string(TORSION_SIM) + " " + args);
 }
 
 std::string Model(const std::string& name) { return std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml"; }
 
 TEST(TorsionSim, JsonEvaluationWithSet) {
-  const SimResult run = Sim(Model("psptsTMF") + " --scenario high --set J_p=1.44 --set J_s=0.11 --json");
+  const CommandResult run = Sim(Model("psptsTMF") + " --scenario high --set J_p=1.44 --set J_s=0.11 --json");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_EQ(json["model"], "psptsTMF");
@@ -50,8 +37,8 @@ TEST(TorsionSim, JsonEvaluationWithSet) {
 }
 
 TEST(TorsionSim, ProtocolDurationAndSpeedsOptions) {
-  const SimResult transient = Sim(Model("DMF") + " --json --speeds 800:1600:9 --duration 5");
-  const SimResult steady = Sim(Model("DMF") + " --json --speeds 800:1600:9 --protocol steady");
+  const CommandResult transient = Sim(Model("DMF") + " --json --speeds 800:1600:9 --duration 5");
+  const CommandResult steady = Sim(Model("DMF") + " --json --speeds 800:1600:9 --protocol steady");
   ASSERT_EQ(transient.status, 0) << transient.err;
   ASSERT_EQ(steady.status, 0) << steady.err;
   const auto a = nlohmann::json::parse(transient.out), b = nlohmann::json::parse(steady.out);
@@ -62,7 +49,7 @@ TEST(TorsionSim, ProtocolDurationAndSpeedsOptions) {
 }
 
 TEST(TorsionSim, ModesJson) {
-  const SimResult run = Sim(Model("DMF") + " --modes --json");
+  const CommandResult run = Sim(Model("DMF") + " --modes --json");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   ASSERT_EQ(json["modes"].size(), 2u);
@@ -94,7 +81,7 @@ TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
                           "couplings: {g: {between: [p, v], stiffness: 1e4, damping: 1}}\n"
                           "torques: {e: {on: p, mean: 10}}\nspeeds: {from: 600, to: 2000, points: 3}\n"
                           "protocol: {kind: steady}\nobjectives: {F: {std_of: g.torque, over: speeds}}\n";
-  const SimResult run = Sim(file.string());
+  const CommandResult run = Sim(file.string());
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, HasSubstr(file.string() + ":4:"));
   fs::remove(file);

@@ -1,0 +1,108 @@
+// End-to-end: torsion-opt writes a front whose points torsion-sim reproduces, and the same seed
+// gives the same pareto.csv with 1 and 2 threads.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int Shell(const std::string& command, std::string* out = nullptr) {
+  const auto result = torsion::testing::RunCommand(command);
+  if (out) *out = result.out;
+  return result.status;
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+class TorsionOpt : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("torsion_opt_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Opt(const std::string& model, const std::string& out, const std::string& extra) {
+    return std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR + "/" + model + ".yaml --scenario high" +
+           " --population 20 --generations 6 --quiet --out " + out + " " + extra;
+  }
+  fs::path dir_;
+};
+
+TEST_F(TorsionOpt, ParetoPointsAreReproducedByTorsionSim) {
+  ASSERT_EQ(Shell(Opt("pstsTMF", (dir_ / "a").string(), "--threads 2")), 0);
+  const std::string csv = ReadFile(dir_ / "a/high/pareto.csv");
+  std::stringstream lines(csv);
+  std::string header, row;
+  std::getline(lines, header);
+  const auto names = Split(header);
+  ASSERT_EQ(names.back(), "refined");
+  int checked = 0;
+  while (std::getline(lines, row) && checked < 3) {
+    const auto cells = Split(row);
+    std::string command = std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR + "/pstsTMF.yaml --scenario high --json";
+    const int design = 7;  // J_p J_s J_t k_ps c_ps k_ts c_ts
+    for (int i = 0; i < design; ++i) command += " --set " + names[i] + "=" + cells[i];
+    std::string out;
+    ASSERT_EQ(Shell(command, &out), 0);
+    const auto json = nlohmann::json::parse(out);
+    for (std::size_t i = design; i + 1 < names.size(); ++i)
+      EXPECT_EQ(json["objectives"][names[i]].get<double>(), std::stod(cells[i])) << names[i];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+  const auto summary = nlohmann::json::parse(ReadFile(dir_ / "a/high/summary.json"));
+  EXPECT_EQ(summary["settings"]["population"], 20);
+  EXPECT_GE(summary["hypervolume"]["refined"].get<double>(), summary["hypervolume"]["search"].get<double>());
+  EXPECT_EQ(summary["hypervolume_per_generation"].size(), 7u);
+  EXPECT_TRUE(summary["best"].contains("F1"));
+  EXPECT_TRUE(fs::exists(dir_ / "a/high/front.gp"));
+}
+
+TEST_F(TorsionOpt, SameSeedSameFrontWithOneAndTwoThreads) {
+  ASSERT_EQ(Shell(Opt("DMF", (dir_ / "one").string(), "--threads 1 --seed 5")), 0);
+  ASSERT_EQ(Shell(Opt("DMF", (dir_ / "two").string(), "--threads 2 --seed 5")), 0);
+  const std::string one = ReadFile(dir_ / "one/high/pareto.csv");
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(one, ReadFile(dir_ / "two/high/pareto.csv"));
+}
+
+TEST_F(TorsionOpt, SeveralModelsAddAComparison) {
+  ASSERT_EQ(Shell(std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR + "/DMF.yaml " + TORSION_MODELS_DIR +
+                "/ptsTMF.yaml --scenario low --population 12 --generations 3 --no-refine --quiet --out " +
+                dir_.string()), 0);
+  const std::string table = ReadFile(dir_ / "comparison/low/table.csv");
+  EXPECT_THAT(table, ::testing::HasSubstr("DMF,"));
+  EXPECT_THAT(table, ::testing::HasSubstr("ptsTMF,"));
+  EXPECT_TRUE(fs::exists(dir_ / "DMF/low/pareto.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "comparison/low/table.md"));
+}
+
+TEST_F(TorsionOpt, BadInputIsExitTwoBeforeAnyResult) {
+  EXPECT_EQ(Shell(Opt("DMF", dir_.string(), "--scenario nope")), 2);
+  EXPECT_FALSE(fs::exists(dir_));
+  EXPECT_EQ(Shell(Opt("DMF", dir_.string(), "--population 3")), 2);
+}
+
+}  // namespace
