@@ -8,3 +8,6 @@ target_link_libraries(torsion-sim PRIVATE torsion_app)
 
 add_executable(torsion-opt torsion_opt.cpp)
 target_link_libraries(torsion-opt PRIVATE torsion_app torsion::plugins)
+
+add_executable(torsion-gsa torsion_gsa.cpp)
+target_link_libraries(torsion-gsa PRIVATE torsion_app torsion::plugins)

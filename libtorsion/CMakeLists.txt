@@ -13,6 +13,7 @@ add_library(torsion
   src/problem.cpp
   src/plugin.cpp
   src/hypervolume.cpp
+  src/quadrature.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
 target_include_directories(torsion PUBLIC

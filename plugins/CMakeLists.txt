@@ -1,8 +1,10 @@
 # One folder per plugin, each a library with one Register function; torsion_plugins collects them.
 add_subdirectory(nsga2)
 add_subdirectory(ceres_refine)
+add_subdirectory(mdrm)
+add_subdirectory(sobol)
 
 add_library(torsion_plugins register_plugins.cpp)
 add_library(torsion::plugins ALIAS torsion_plugins)
 target_include_directories(torsion_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(torsion_plugins PUBLIC torsion::torsion torsion_nsga2 torsion_ceres_refine)
+target_link_libraries(torsion_plugins PUBLIC torsion::torsion torsion_nsga2 torsion_ceres_refine torsion_mdrm torsion_sobol)

@@ -7,7 +7,8 @@ function(torsion_add_test name)
   target_compile_definitions(${name} PRIVATE
     TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     TORSION_SIM="$<TARGET_FILE:torsion-sim>"
-    TORSION_OPT="$<TARGET_FILE:torsion-opt>")
+    TORSION_OPT="$<TARGET_FILE:torsion-opt>"
+    TORSION_GSA="$<TARGET_FILE:torsion-gsa>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
@@ -27,3 +28,8 @@ torsion_add_test(nsga2_test torsion::plugins)
 torsion_add_test(ceres_refine_test torsion::plugins)
 torsion_add_test(torsion_opt_test nlohmann_json::nlohmann_json)
 add_dependencies(torsion_opt_test torsion-sim torsion-opt)
+torsion_add_test(quadrature_test)
+torsion_add_test(mdrm_test torsion::plugins)
+torsion_add_test(sobol_test torsion::plugins)
+torsion_add_test(sensitivity_psptstmf_test torsion::plugins nlohmann_json::nlohmann_json)
+add_dependencies(sensitivity_psptstmf_test torsion-gsa)

@@ -38,7 +38,7 @@ void ModelOptions::AddTo(CLI::App& app) {
   app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)")
       ->check(CLI::Range(1e-6, 1e5));
   app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
-  app.add_option("--method", method, "Transient solver: exact | vanloan | integrator")
+  app.add_option("--solver", method, "Transient solver: exact | vanloan | integrator")
       ->check(CLI::IsMember({"exact", "vanloan", "integrator"}));
   app.add_option("--tolerance", tolerance, "Integrator relative tolerance")
       ->check(CLI::Range(1e-14, 1e-2));

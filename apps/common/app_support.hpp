@@ -20,7 +20,7 @@ struct ModelOptions {
   std::string protocol;                // "" = the model's protocol
   double duration_s = 0;               // 0 = the model's duration
   std::string speeds;                  // FROM:TO:POINTS, "" = the model's grid
-  std::string method = "exact";        // exact | vanloan | integrator
+  std::string method = "exact";        // --solver: exact | vanloan | integrator
   double tolerance = 1e-8;             // integrator relative tolerance
 
   void AddTo(CLI::App& app);

@@ -60,6 +60,8 @@ bool SensitivityOptions::IsValid(std::string* error) const {
     return Fail(error, "SensitivityOptions::points. Violated constraint: 1 <= points <= 64");
   if (samples < 16 || samples > (1 << 22))
     return Fail(error, "SensitivityOptions::samples. Violated constraint: 16 <= samples <= 2^22");
+  if (intervals < 1 || intervals > 64)
+    return Fail(error, "SensitivityOptions::intervals. Violated constraint: 1 <= intervals <= 64");
   if (bootstrap < 0) return Fail(error, "SensitivityOptions::bootstrap. Violated constraint: >= 0");
   if (threads < 1) return Fail(error, "SensitivityOptions::threads. Violated constraint: >= 1");
   return true;

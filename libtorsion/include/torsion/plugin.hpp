@@ -99,6 +99,9 @@ struct SensitivityOptions {
   Distribution distribution = Distribution::kNormal;  // normal: mean nominal, sd cov·|nominal|
   double cov = 0.1;
   int points = 5;          // quadrature points per parameter (M-DRM)
+  int intervals = 1;       // uniform inputs: composite Gauss–Legendre over this many equal parts
+                           // (put a kink of the function on a part boundary)
+  std::vector<double> cut_point;  // M-DRM cut point; empty: the input means
   int samples = 4096;      // base sample size (Sobol)
   int bootstrap = 200;     // bootstrap resamples for confidence intervals (Sobol)
   std::uint64_t seed = 1;
@@ -110,7 +113,8 @@ struct SensitivityResult {
   std::vector<std::string> parameters, objectives;
   // [objective][parameter]
   std::vector<std::vector<double>> total, first;
-  std::vector<std::vector<double>> total_low, total_high;  // confidence interval (if any)
+  std::vector<std::vector<double>> total_low, total_high;  // 95% bootstrap interval (if any)
+  std::vector<std::vector<double>> first_low, first_high;
   long evaluations = 0;
   long failed_evaluations = 0;
   double seconds = 0;

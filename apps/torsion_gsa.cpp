@@ -1,0 +1,177 @@
+// torsion-gsa: global sensitivity indices of every objective for every design parameter
+// (paper section 3, Figure 2) by M-DRM (eq. 11) or Sobol/Saltelli sampling.
+// Command-line contract: ../shared/DESIGN.md and README.md ("torsion-gsa").
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "app_support.hpp"
+#include "register_plugins.hpp"
+
+namespace {
+
+using namespace torsion;
+using app::FormatNumber;
+using Json = nlohmann::ordered_json;
+
+Json Indices(const SensitivityResult& r, const std::vector<std::vector<double>>& values) {
+  Json out = Json::object();
+  for (std::size_t o = 0; o < r.objectives.size(); ++o) {
+    Json row = Json::object();
+    for (std::size_t i = 0; i < r.parameters.size(); ++i)
+      row[r.parameters[i]] = std::isfinite(values[o][i]) ? Json(values[o][i]) : Json(nullptr);
+    out[r.objectives[o]] = row;
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"torsion-gsa: global sensitivity indices of a model's objectives"};
+  app::ModelOptions model_options;
+  model_options.AddTo(cli);
+  std::string method, distribution, out;
+  double cov = 0;
+  int points = 0, samples = 0, threads = 0, bootstrap = 200;
+  long long seed = 1;
+  bool json = false;
+  cli.add_option("--method", method, "mdrm | sobol (default: the model's study.sensitivity.method)")
+      ->check(CLI::IsMember({"mdrm", "sobol"}));
+  cli.add_option("--distribution", distribution, "normal (nominal, cov) | uniform (bounds)")
+      ->check(CLI::IsMember({"normal", "uniform"}));
+  cli.add_option("--cov", cov, "Coefficient of variation of normal inputs")->check(CLI::Range(1e-6, 0.999));
+  cli.add_option("--points", points, "M-DRM quadrature points per parameter")->check(CLI::Range(1, 64));
+  cli.add_option("--samples", samples, "Sobol base sample size N (N·(k+2) evaluations)")->check(CLI::Range(16, 1 << 22));
+  cli.add_option("--bootstrap", bootstrap, "Sobol bootstrap resamples for 95% intervals")->check(CLI::Range(0, 100000));
+  cli.add_option("--seed", seed, "Bootstrap seed")->check(CLI::Range(0LL, 2147483647LL));
+  cli.add_option("--threads", threads, "Evaluation threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cli.add_option("--out", out, "Results folder (default: results/<model>/<scenario>)");
+  cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
+  return app::Main(cli, argc, argv, [&]() {
+    const app::Setup setup = app::Resolve(model_options);
+    if (!json)
+      for (const auto& w : setup.model->warnings()) std::cerr << "warning: " << w << "\n";
+    const auto& defaults = setup.model->spec().study.sensitivity;
+    SensitivityOptions o;
+    o.distribution = (distribution.empty() ? defaults.distribution : distribution) == "uniform"
+                         ? SensitivityOptions::Distribution::kUniform
+                         : SensitivityOptions::Distribution::kNormal;
+    o.cov = cov > 0 ? cov : defaults.cov;
+    o.points = points > 0 ? points : defaults.points;
+    o.samples = samples > 0 ? samples : defaults.samples;
+    o.bootstrap = bootstrap;
+    o.seed = static_cast<std::uint64_t>(seed);
+    o.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::string error;
+    if (!o.IsValid(&error)) throw ModelError(SourceMark{}, "options", error);
+    const std::string name = method.empty() ? defaults.method : method;
+
+    const Evaluator evaluator = setup.MakeEvaluator();
+    std::vector<int> all;
+    for (int m = 0; m < evaluator.objective_count(); ++m) all.push_back(m);
+    // Sensitivity is around the design given (nominal + --set), not the model's nominal.
+    struct Centred final : public Problem {
+      const EvaluatorProblem& inner;
+      std::vector<double> centre;
+      Centred(const EvaluatorProblem& p, std::vector<double> c) : inner(p), centre(std::move(c)) {}
+      int dimension() const override { return inner.dimension(); }
+      int objective_count() const override { return inner.objective_count(); }
+      std::vector<double> lower() const override { return inner.lower(); }
+      std::vector<double> upper() const override { return inner.upper(); }
+      std::vector<double> nominal() const override { return centre; }
+      std::vector<std::string> variable_names() const override { return inner.variable_names(); }
+      std::vector<std::string> objective_names() const override { return inner.objective_names(); }
+      std::unique_ptr<Workspace> MakeWorkspace() const override { return inner.MakeWorkspace(); }
+      bool Evaluate(const double* x, double* f, Workspace* ws) const override { return inner.Evaluate(x, f, ws); }
+    };
+    const EvaluatorProblem problem(evaluator, all);
+    const Centred centred(problem, setup.Design());
+    const SensitivityResult r = Plugins().MakeSensitivity(name)->Analyze(centred, o);
+    for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+
+    Json doc;
+    doc["model"] = setup.model->name();
+    doc["scenario"] = setup.scenario;
+    doc["method"] = name;
+    doc["distribution"] = o.distribution == SensitivityOptions::Distribution::kNormal ? "normal" : "uniform";
+    if (o.distribution == SensitivityOptions::Distribution::kNormal) doc["cov"] = o.cov;
+    if (name == "mdrm") doc["points"] = o.points;
+    if (name == "sobol") doc["samples"] = o.samples;
+    doc["evaluations"] = r.evaluations;
+    doc["failed_evaluations"] = r.failed_evaluations;
+    doc["seconds"] = r.seconds;
+    doc["indices"] = Indices(r, r.total);
+    doc["first_order"] = Indices(r, r.first);
+    if (name == "sobol" && o.bootstrap > 0) {
+      doc["indices_low"] = Indices(r, r.total_low);
+      doc["indices_high"] = Indices(r, r.total_high);
+    }
+    doc["warnings"] = r.warnings;
+
+    const std::string dir = out.empty() ? "results/" + setup.model->name() + "/" +
+                                              (setup.scenario.empty() ? "default" : setup.scenario)
+                                        : out;
+    const std::string base = "gsa_" + name;
+    std::ostringstream csv;
+    csv << "parameter";
+    for (const auto& obj : r.objectives) csv << "," << obj << "_total";
+    for (const auto& obj : r.objectives) csv << "," << obj << "_first";
+    csv << "\n";
+    for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+      csv << r.parameters[i];
+      for (std::size_t k = 0; k < r.objectives.size(); ++k) csv << "," << FormatNumber(r.total[k][i]);
+      for (std::size_t k = 0; k < r.objectives.size(); ++k) csv << "," << FormatNumber(r.first[k][i]);
+      csv << "\n";
+    }
+    app::WriteFileAtomic(dir + "/" + base + ".json", doc.dump(2) + "\n");
+    app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+    // Figure 2: total indices, one cluster per objective, one bar per parameter.
+    std::ostringstream plot;
+    plot << "set title '" << setup.model->name() << ", scenario " << setup.scenario
+         << ": total sensitivity indices (" << name << ", Figure 2)' noenhanced\n"
+         << "set style data histograms\nset style histogram cluster gap 1\nset style fill solid 0.85 border -1\n"
+         << "set boxwidth 0.9\nset yrange [0:1]\nset ylabel 'total index'\nset key outside right top noenhanced\n"
+         << "set xtics noenhanced\n"
+         << "plot ";
+    // Transposed for gnuplot's histogram: rows are objectives, columns parameters.
+    std::ostringstream table;
+    table << "objective";
+    for (const auto& p : r.parameters) table << "," << p;
+    table << "\n";
+    for (std::size_t k = 0; k < r.objectives.size(); ++k) {
+      table << r.objectives[k];
+      for (std::size_t i = 0; i < r.parameters.size(); ++i) table << "," << FormatNumber(r.total[k][i]);
+      table << "\n";
+    }
+    app::WriteFileAtomic(dir + "/" + base + "_by_objective.csv", table.str());
+    for (std::size_t i = 0; i < r.parameters.size(); ++i)
+      plot << (i ? ", " : "") << "'" << base << "_by_objective.csv' using " << i + 2
+           << (i ? "" : ":xtic(1)") << " skip 1 title '" << r.parameters[i] << "'";
+    plot << "\n";
+    app::RenderPlot(dir, base, plot.str());
+
+    if (json) {
+      std::cout << Json{{"method", name}, {"model", doc["model"]}, {"scenario", doc["scenario"]},
+                        {"evaluations", r.evaluations}, {"indices", doc["indices"]},
+                        {"first_order", doc["first_order"]}}.dump(2) << "\n";
+    } else {
+      std::cout << setup.model->name() << ", scenario " << setup.scenario << ", " << name << ", "
+                << r.evaluations << " evaluations, " << std::setprecision(3) << r.seconds << " s\n";
+      std::cout << "total indices  ";
+      for (const auto& obj : r.objectives) std::cout << std::setw(8) << obj;
+      std::cout << "\n";
+      for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+        std::cout << std::setw(14) << std::left << r.parameters[i] << std::right;
+        for (std::size_t k = 0; k < r.objectives.size(); ++k)
+          std::cout << std::setw(8) << std::fixed << std::setprecision(4) << r.total[k][i];
+        std::cout << "\n" << std::defaultfloat;
+      }
+      std::cerr << "wrote " << dir << "/" << base << ".json, .csv, .png\n";
+    }
+    return r.failed_evaluations > 0 ? 1 : 0;
+  });
+}
