@@ -4,11 +4,15 @@
 // Command-line contract: ../shared/DESIGN.md and README.md ("torsion-opt").
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <fstream>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -34,8 +38,70 @@ struct OptOptions {
   int threads = 0;           // 0: all cores
   bool no_refine = false;
   bool quiet = false;
+  bool resume = false;
+  bool force = false;
   double time_rpm = 1200;    // Figure 6
 };
+
+// Set by SIGINT/SIGTERM; the search stops after the current generation.
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
+// FNV-1a of the model file: a checkpoint belongs to exactly one version of it.
+std::string FileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t hash = 1469598103934665603ull;
+  for (char c; in.get(c);) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  std::ostringstream out;
+  out << std::hex << std::setw(16) << std::setfill('0') << hash;
+  return out.str();
+}
+
+Json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  try {
+    return Json::parse(in);
+  } catch (const std::exception&) {
+    return Json();  // unreadable: treated as a foreign file
+  }
+}
+
+// One model × scenario study as planned before anything runs.
+struct PlannedStudy {
+  std::size_t model = 0;
+  std::string scenario, dir;
+  ParetoOptions options;
+  bool refine = true;
+  Json fingerprint;               // what must match to reuse a checkpoint or a results folder
+  std::optional<ParetoState> resume;
+};
+
+ParetoState StateFromJson(const Json& j) {
+  ParetoState s;
+  s.generation = j.at("generation").get<int>();
+  s.x = j.at("x").get<std::vector<double>>();
+  s.f = j.at("f").get<std::vector<double>>();
+  s.random_state = j.at("random_state").get<std::string>();
+  s.hypervolume = j.at("hypervolume").get<std::vector<double>>();
+  s.evaluations = j.at("evaluations").get<long>();
+  s.failed_evaluations = j.at("failed_evaluations").get<long>();
+  return s;
+}
+
+Json StateToJson(const ParetoState& s) {
+  return Json{{"generation", s.generation}, {"evaluations", s.evaluations},
+              {"failed_evaluations", s.failed_evaluations}, {"random_state", s.random_state},
+              {"hypervolume", s.hypervolume}, {"x", s.x}, {"f", s.f}};
+}
+
+// The first top-level key in which two fingerprints differ ("" if none).
+std::string Difference(const Json& a, const Json& b) {
+  for (const auto& [key, value] : a.items())
+    if (!b.contains(key) || b.at(key) != value) return key;
+  for (const auto& [key, value] : b.items())
+    if (!a.contains(key)) return key;
+  return "";
+}
 
 // What one model × scenario study produced.
 struct StudyResult {
@@ -188,8 +254,9 @@ void WriteFrontPlot(const StudyResult& r) {
 }
 
 StudyResult RunStudy(const std::string& model_path, const std::shared_ptr<const Model>& model,
-                     const std::string& scenario, const OptOptions& o, const std::string& dir,
-                     Json& summary) {
+                     const PlannedStudy& plan, const OptOptions& o, bool* interrupted) {
+  const std::string& scenario = plan.scenario;
+  const std::string& dir = plan.dir;
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const auto& study = model->spec().study.pareto;
@@ -205,24 +272,8 @@ StudyResult RunStudy(const std::string& model_path, const std::shared_ptr<const 
 
   const Evaluator evaluator(model, r.parameters, model->protocol(), model->speeds());
   const EvaluatorProblem problem(evaluator, r.search_objectives);
-  ParetoOptions options;
-  options.population = o.population > 0 ? o.population : study.population;
-  options.generations = o.generations >= 0 ? o.generations : study.generations;
-  options.pareto_fraction = study.pareto_fraction;
-  options.elite_count = study.elite_count;
-  options.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : study.seed;
-  options.threads = o.threads;
-  if (!study.reference.empty()) {
-    options.reference = study.reference;
-  } else {  // 1.5 × the objectives of the nominal design
-    std::vector<double> f(problem.objective_count());
-    auto ws = problem.MakeWorkspace();
-    problem.Evaluate(model->design_space().nominal.data(), f.data(), ws.get());
-    for (double v : f) options.reference.push_back(1.5 * v);
-  }
+  const ParetoOptions& options = plan.options;
   r.reference = options.reference;
-  std::string error;
-  if (!options.IsValid(&error)) throw ModelError(SourceMark{}, "options", error);
 
   const std::string label = r.model + " " + r.scenario;
   auto progress = [&](const GenerationReport& g) {
@@ -236,14 +287,25 @@ StudyResult RunStudy(const std::string& model_path, const std::shared_ptr<const 
               << " s left   " << std::defaultfloat << std::setprecision(6) << std::flush;
   };
   const auto& plugins = Plugins();
-  const ParetoResult search = plugins.MakeParetoSearch(study.method)->Optimize(problem, options, progress);
+  ParetoHooks hooks;
+  hooks.progress = progress;
+  hooks.stop = [] { return g_stop.load(); };
+  hooks.resume = plan.resume ? &*plan.resume : nullptr;
+  hooks.checkpoint = [&](const ParetoState& state) {
+    app::WriteFileAtomic(dir + "/checkpoint.json",
+                         Json{{"fingerprint", plan.fingerprint}, {"state", StateToJson(state)}}.dump() + "\n");
+  };
+  if (plan.resume && !o.quiet)
+    std::cerr << label << ": resuming after generation " << plan.resume->generation << "\n";
+  const ParetoResult search = plugins.MakeParetoSearch(study.method)->Optimize(problem, options, hooks);
   if (!o.quiet) std::cerr << "\n";
+  *interrupted = search.interrupted;
   const double search_s = seconds();
   const double hv_search = FrontHypervolume(search.front, options.reference);
 
   std::vector<ParetoPoint> front = search.front;
   RefineResult refined;
-  const bool refine = model->spec().study.refine.enabled && !o.no_refine;
+  const bool refine = plan.refine && !search.interrupted;
   if (refine) {
     RefineOptions ro;
     ro.threads = o.threads;
@@ -272,7 +334,7 @@ StudyResult RunStudy(const std::string& model_path, const std::shared_ptr<const 
 
   app::WriteFileAtomic(dir + "/pareto.csv", Csv(r));
   WriteFrontPlot(r);
-  if (!front.empty()) WriteSweepAndTime(r, model_path, o.time_rpm);
+  if (!front.empty() && !search.interrupted) WriteSweepAndTime(r, model_path, o.time_rpm);
 
   Json s;
   s["model"] = r.model;
@@ -287,12 +349,13 @@ StudyResult RunStudy(const std::string& model_path, const std::shared_ptr<const 
                    {"seed", options.seed}, {"threads", options.threads},
                    {"crossover_probability", options.crossover_probability},
                    {"crossover_eta", options.crossover_eta}, {"mutation_eta", options.mutation_eta},
-                   {"refine", refine ? model->spec().study.refine.method : "none"},
+                   {"refine", plan.refine ? model->spec().study.refine.method : "none"},
                    {"hypervolume_reference", options.reference}};
   s["timings_s"] = {{"search", search_s}, {"refine", refine_s}, {"total", seconds()}};
   s["evaluations"] = {{"search", search.evaluations}, {"refine", refined.evaluations},
                       {"failed", search.failed_evaluations},
                       {"per_second", (search.evaluations + refined.evaluations) / std::max(seconds(), 1e-9)}};
+  s["fingerprint"] = plan.fingerprint;
   s["hypervolume_per_generation"] = search.hypervolume;
   s["hypervolume"] = {{"search", hv_search}, {"refined", hv_refined}};
   s["front_size"] = front.size();
@@ -308,9 +371,9 @@ StudyResult RunStudy(const std::string& model_path, const std::shared_ptr<const 
     best[r.objective_names[k]] = {{"design", design}, {"objectives", objectives}, {"refined", front[b].refined}};
   }
   s["best"] = best;
-  s["partial"] = false;
+  s["partial"] = search.interrupted;
+  s["generations_done"] = search.generations_done;
   app::WriteFileAtomic(dir + "/summary.json", s.dump(2) + "\n");
-  summary = s;
   if (!o.quiet)
     std::cerr << label << ": " << front.size() << " points, best "
               << r.objective_names[r.search_objectives[0]] << " " << front[r.best_f1].f[r.search_objectives[0]]
@@ -442,6 +505,8 @@ int main(int argc, char** argv) {
   cli.add_option("--threads", o.threads, "Evaluation threads (default: all cores)")->check(CLI::Range(1, 1024));
   cli.add_flag("--no-refine", o.no_refine, "Skip the Ceres refinement of the front");
   cli.add_flag("--quiet", o.quiet, "No progress on stderr");
+  cli.add_flag("--resume", o.resume, "Continue from the checkpoints in the results folders");
+  cli.add_flag("--force", o.force, "Overwrite results of another model or other settings");
   cli.add_option("--time-rpm", o.time_rpm, "Engine speed of the time-history plot (Figure 6)")->check(CLI::Range(1.0, 1e5));
   return app::Main(cli, argc, argv, [&]() {
     if (o.threads == 0) o.threads = std::max(1u, std::thread::hardware_concurrency());
@@ -461,20 +526,93 @@ int main(int argc, char** argv) {
     for (const auto& model : models)
       for (const auto& s : scenarios) model->ScenarioParameters(s);  // throws if unknown
     const bool several = models.size() > 1;
-    const auto t0 = std::chrono::steady_clock::now();
+    // Plan every study and check its folder before any result is written.
+    std::vector<PlannedStudy> plans;
     for (const auto& scenario : scenarios) {
-      std::vector<StudyResult> results;
       for (std::size_t k = 0; k < models.size(); ++k) {
-        const std::string base = o.out.empty() ? "results/" + models[k]->name()
-                                 : several   ? o.out + "/" + models[k]->name()
+        const Model& model = *models[k];
+        const auto& study = model.spec().study.pareto;
+        PlannedStudy plan;
+        plan.model = k;
+        plan.scenario = scenario;
+        const std::string base = o.out.empty() ? "results/" + model.name()
+                                 : several   ? o.out + "/" + model.name()
                                              : o.out;
-        Json summary;
-        results.push_back(RunStudy(o.models[k], models[k], scenario, o,
-                                   base + "/" + (scenario.empty() ? "default" : scenario), summary));
+        plan.dir = base + "/" + (scenario.empty() ? "default" : scenario);
+        ParetoOptions& options = plan.options;
+        options.population = o.population > 0 ? o.population : study.population;
+        options.generations = o.generations >= 0 ? o.generations : study.generations;
+        options.pareto_fraction = study.pareto_fraction;
+        options.elite_count = study.elite_count;
+        options.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : study.seed;
+        options.threads = o.threads;
+        if (!study.reference.empty()) {
+          options.reference = study.reference;
+        } else {  // 1.5 × the objectives of the nominal design
+          const Evaluator evaluator(models[k], model.ScenarioParameters(scenario), model.protocol(), model.speeds());
+          std::vector<double> f(evaluator.objective_count());
+          evaluator.Evaluate(model.design_space().nominal.data(), f.data());
+          for (const auto& name : study.objectives) options.reference.push_back(1.5 * f[model.FindObjective(name)]);
+        }
+        std::string error;
+        if (!options.IsValid(&error)) throw ModelError(SourceMark{}, "options", error);
+        if (static_cast<double>(options.population) * (options.generations + 1) > 1e9)
+          throw ModelError(SourceMark{}, "--population/--generations",
+                           "more than 1e9 evaluations per study: lower the population or the generations");
+        plan.refine = model.spec().study.refine.enabled && !o.no_refine;
+        plan.fingerprint = Json{{"model", model.name()}, {"model_file_hash", FileHash(o.models[k])},
+                                {"scenario", scenario}, {"population", options.population},
+                                {"generations", options.generations},
+                                {"pareto_fraction", options.pareto_fraction},
+                                {"elite_count", options.elite_count}, {"seed", options.seed},
+                                {"reference", options.reference}, {"refine", plan.refine},
+                                {"method", study.method}, {"objectives", study.objectives}};
+        const fs::path checkpoint = fs::path(plan.dir) / "checkpoint.json";
+        const fs::path summary = fs::path(plan.dir) / "summary.json";
+        for (const fs::path& existing : {checkpoint, summary}) {
+          if (!fs::exists(existing)) continue;
+          const Json old = ReadJson(existing);
+          const Json old_fingerprint = old.contains("fingerprint") ? old["fingerprint"] : Json();
+          const std::string differs = Difference(old_fingerprint, plan.fingerprint);
+          if (differs.empty()) continue;
+          if (o.resume)
+            throw ModelError(SourceMark{existing.string(), 0, 0}, differs,
+                             "cannot resume: the model file or the settings changed since this "
+                             "checkpoint was written (first difference: '" + differs + "')");
+          if (!o.force)
+            throw ModelError(SourceMark{existing.string(), 0, 0}, differs,
+                             "the folder holds results of another model or other settings (first "
+                             "difference: '" + differs + "'); use --force to overwrite, or --out");
+        }
+        if (o.resume && fs::exists(checkpoint)) {
+          try {
+            plan.resume = StateFromJson(ReadJson(checkpoint).at("state"));
+          } catch (const std::exception& e) {
+            throw ModelError(SourceMark{checkpoint.string(), 0, 0}, "state",
+                             std::string("the checkpoint is unreadable: ") + e.what());
+          }
+        }
+        plans.push_back(std::move(plan));
       }
-      if (several)
-        WriteComparison(results, (o.out.empty() ? "results" : o.out) + "/comparison/" +
-                                     (scenario.empty() ? "default" : scenario), scenario);
+    }
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<StudyResult> results;
+    for (const auto& plan : plans) {
+      bool interrupted = false;
+      results.push_back(RunStudy(o.models[plan.model], models[plan.model], plan, o, &interrupted));
+      if (interrupted || g_stop) {
+        std::cerr << "interrupted: the partial front and the checkpoint are in " << plan.dir
+                  << "; continue with --resume\n";
+        return 130;
+      }
+      const bool last_of_scenario = &plan == &plans.back() || (&plan + 1)->scenario != plan.scenario;
+      if (several && last_of_scenario) {
+        std::vector<StudyResult> same(results.end() - static_cast<std::ptrdiff_t>(models.size()), results.end());
+        WriteComparison(same, (o.out.empty() ? "results" : o.out) + "/comparison/" +
+                                  (plan.scenario.empty() ? "default" : plan.scenario), plan.scenario);
+      }
     }
     std::cerr << "done in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
               << " s\n";

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "torsion/hypervolume.hpp"
@@ -19,6 +20,16 @@ class Random {
   explicit Random(std::uint64_t seed) : engine_(seed) {}
   double Uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   int Below(int n) { return static_cast<int>(Uniform() * n); }
+  std::string State() const {
+    std::ostringstream out;
+    out << engine_;
+    return out.str();
+  }
+  void Restore(const std::string& state) {
+    std::istringstream in(state);
+    in >> engine_;
+    if (!in) throw std::invalid_argument("ParetoState::random_state is not a generator state");
+  }
 
  private:
   std::mt19937_64 engine_;
@@ -208,7 +219,7 @@ double FrontHypervolume(Population& p, const std::vector<int>& front, const Pare
 }  // namespace
 
 ParetoResult Nsga2::Optimize(const Problem& problem, const ParetoOptions& options,
-                             const ParetoProgress& progress) const {
+                             const ParetoHooks& hooks) const {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const auto start = std::chrono::steady_clock::now();
@@ -249,15 +260,47 @@ ParetoResult Nsga2::Optimize(const Problem& problem, const ParetoOptions& option
     for (int i = 0; i < n; ++i) r.best_first = std::min(r.best_first, parents.F(i)[0]);
     r.seconds = elapsed();
     result.hypervolume.push_back(r.hypervolume);
-    if (progress) progress(r);
+    result.generations_done = generation;
+    if (hooks.progress) hooks.progress(r);
+    if (hooks.checkpoint) {
+      ParetoState state;
+      state.generation = generation;
+      state.x = parents.x;
+      state.f = parents.f;
+      state.random_state = rng.State();
+      state.hypervolume = result.hypervolume;
+      state.evaluations = result.evaluations;
+      state.failed_evaluations = result.failed_evaluations;
+      hooks.checkpoint(state);
+    }
   };
 
-  result.evaluations += EvaluateRows(problem, pool, 0, n, options.threads, &result.failed_evaluations);
-  report(0, rank_parents());
+  int first_generation = 1;
+  if (const ParetoState* state = hooks.resume) {
+    if (state->x.size() != static_cast<std::size_t>(n) * d || state->f.size() != static_cast<std::size_t>(n) * m ||
+        state->generation < 0 || state->generation > options.generations)
+      throw std::invalid_argument("the checkpoint does not fit these options (population, dimension, generations)");
+    std::copy(state->x.begin(), state->x.end(), pool.x.begin());
+    std::copy(state->f.begin(), state->f.end(), pool.f.begin());
+    rng.Restore(state->random_state);
+    result.evaluations = state->evaluations;
+    result.failed_evaluations = state->failed_evaluations;
+    result.hypervolume = state->hypervolume;
+    result.generations_done = state->generation;
+    rank_parents();
+    first_generation = state->generation + 1;
+  } else {
+    result.evaluations += EvaluateRows(problem, pool, 0, n, options.threads, &result.failed_evaluations);
+    report(0, rank_parents());
+  }
 
   const int first_front_limit =
       std::max(1, static_cast<int>(std::floor(options.pareto_fraction * n + 1e-9)));
-  for (int generation = 1; generation <= options.generations; ++generation) {
+  for (int generation = first_generation; generation <= options.generations; ++generation) {
+    if (hooks.stop && hooks.stop()) {
+      result.interrupted = true;
+      break;
+    }
     // Offspring: tournaments over two shuffles of the parents (each parent competes twice, as
     // in Deb's code), SBX, mutation — all random numbers drawn here, on this thread.
     std::vector<int> contestants = Permutation(n, rng);

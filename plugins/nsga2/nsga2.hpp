@@ -10,6 +10,8 @@
 //
 // Defaults are Deb's: crossover probability 0.9, η_c = 20, mutation probability 1/n, η_m = 20.
 // A design that fails to evaluate is infeasible: dominated by every feasible one.
+// Checkpoints hold the population, its objectives and the generator state, so a resumed run
+// continues bit for bit like one that never stopped.
 #pragma once
 
 #include "torsion/plugin.hpp"
@@ -19,7 +21,7 @@ namespace torsion {
 class Nsga2 final : public ParetoSearch {
  public:
   ParetoResult Optimize(const Problem& problem, const ParetoOptions& options,
-                        const ParetoProgress& progress = {}) const override;
+                        const ParetoHooks& hooks = {}) const override;
 };
 
 void RegisterNsga2(PluginRegistry& registry);

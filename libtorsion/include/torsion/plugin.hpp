@@ -50,12 +50,31 @@ struct GenerationReport {
 };
 using ParetoProgress = std::function<void(const GenerationReport&)>;
 
+// Everything needed to continue a search after a generation, exactly as if it had not stopped.
+struct ParetoState {
+  int generation = -1;              // the last completed generation (0: initial population)
+  std::vector<double> x, f;         // the population, row-major
+  std::string random_state;         // the generator's state, as text
+  std::vector<double> hypervolume;  // per generation so far
+  long evaluations = 0, failed_evaluations = 0;
+};
+
+// Optional hooks of a search: progress, checkpoints, interruption, resumption.
+struct ParetoHooks {
+  ParetoProgress progress;                                // after every generation
+  std::function<void(const ParetoState&)> checkpoint;     // after every generation
+  std::function<bool()> stop;                             // polled after every generation
+  const ParetoState* resume = nullptr;                    // continue from this state
+};
+
 struct ParetoResult {
   std::vector<ParetoPoint> front;          // non-dominated, sorted by the first objective
   std::vector<double> hypervolume;         // per generation (index 0: initial population)
   long evaluations = 0;
   long failed_evaluations = 0;             // designs that could not be evaluated
   double seconds = 0;
+  bool interrupted = false;                // stopped by ParetoHooks::stop before the end
+  int generations_done = 0;
   std::string BriefReport() const;
 };
 
@@ -63,7 +82,7 @@ class ParetoSearch {
  public:
   virtual ~ParetoSearch() = default;
   virtual ParetoResult Optimize(const Problem& problem, const ParetoOptions& options,
-                                const ParetoProgress& progress = {}) const = 0;
+                                const ParetoHooks& hooks = {}) const = 0;
 };
 
 // ---- Local refinement of a front -----------------------------------------------------------

@@ -1,0 +1,129 @@
+// Long runs that survive: SIGKILL or SIGINT in the middle of torsion-opt, then --resume, ends
+// with the same pareto.csv, byte for byte, as a run that was never interrupted.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "run_command.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> OptArgs(const fs::path& out, const std::vector<std::string>& extra,
+                                 const std::string& generations = "250") {
+  std::vector<std::string> args = {TORSION_OPT, std::string(TORSION_MODELS_DIR) + "/psptsTMF.yaml",
+                                   "--scenario", "high", "--population", "60", "--generations", generations,
+                                   "--seed", "3", "--quiet", "--out", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+pid_t Spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int Wait(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+int RunToEnd(const std::vector<std::string>& args) { return Wait(Spawn(args)); }
+
+// Waits until the run's checkpoint reaches `generation`; false if the run ended first.
+bool WaitForGeneration(const fs::path& checkpoint, int generation, pid_t pid) {
+  for (int i = 0; i < 20000; ++i) {
+    if (fs::exists(checkpoint)) {
+      try {
+        const auto json = nlohmann::json::parse(ReadFile(checkpoint));
+        if (json["state"]["generation"].get<int>() >= generation) return true;
+      } catch (const std::exception&) {
+        ADD_FAILURE() << "a checkpoint was half-written";
+      }
+    }
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+class Resume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("torsion_resume_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Resume, SigkillThenResumeGivesTheSameFront) {
+  ASSERT_EQ(RunToEnd(OptArgs(dir_ / "whole", {"--no-refine"})), 0);
+  const pid_t pid = Spawn(OptArgs(dir_ / "killed", {"--no-refine"}));
+  ASSERT_TRUE(WaitForGeneration(dir_ / "killed/high/checkpoint.json", 40, pid));
+  kill(pid, SIGKILL);
+  EXPECT_EQ(Wait(pid), -SIGKILL);
+  // Whatever is there is whole: the checkpoint parses, no temporary file is mistaken for it.
+  EXPECT_NO_THROW(nlohmann::json::parse(ReadFile(dir_ / "killed/high/checkpoint.json")));
+  EXPECT_FALSE(fs::exists(dir_ / "killed/high/pareto.csv"));
+  ASSERT_EQ(RunToEnd(OptArgs(dir_ / "killed", {"--no-refine", "--resume"})), 0);
+  const std::string whole = ReadFile(dir_ / "whole/high/pareto.csv");
+  EXPECT_FALSE(whole.empty());
+  EXPECT_EQ(ReadFile(dir_ / "killed/high/pareto.csv"), whole);
+}
+
+TEST_F(Resume, SigintWritesAPartialFrontAndResumesWithRefinement) {
+  ASSERT_EQ(RunToEnd(OptArgs(dir_ / "whole", {"--threads", "1"})), 0);
+  const pid_t pid = Spawn(OptArgs(dir_ / "stopped", {"--threads", "2"}));
+  ASSERT_TRUE(WaitForGeneration(dir_ / "stopped/high/checkpoint.json", 30, pid));
+  kill(pid, SIGINT);
+  EXPECT_EQ(Wait(pid), 130);
+  const auto summary = nlohmann::json::parse(ReadFile(dir_ / "stopped/high/summary.json"));
+  EXPECT_TRUE(summary["partial"].get<bool>());
+  EXPECT_LT(summary["generations_done"].get<int>(), 250);
+  EXPECT_THAT(ReadFile(dir_ / "stopped/high/pareto.csv"), ::testing::HasSubstr("J_p,"));
+  ASSERT_EQ(RunToEnd(OptArgs(dir_ / "stopped", {"--resume", "--threads", "2"})), 0);
+  EXPECT_EQ(ReadFile(dir_ / "stopped/high/pareto.csv"), ReadFile(dir_ / "whole/high/pareto.csv"));
+  EXPECT_FALSE(nlohmann::json::parse(ReadFile(dir_ / "stopped/high/summary.json"))["partial"].get<bool>());
+}
+
+TEST_F(Resume, ChangedSettingsAreRefusedAndForeignFoldersKept) {
+  ASSERT_EQ(RunToEnd(OptArgs(dir_, {"--no-refine"}, "3")), 0);
+  const std::string before = ReadFile(dir_ / "high/pareto.csv");
+  EXPECT_EQ(RunToEnd(OptArgs(dir_, {"--no-refine", "--resume"}, "4")), 2);
+  EXPECT_EQ(RunToEnd(OptArgs(dir_, {"--no-refine"}, "4")), 2);  // another study's folder
+  EXPECT_EQ(ReadFile(dir_ / "high/pareto.csv"), before);
+  EXPECT_EQ(RunToEnd(OptArgs(dir_, {"--no-refine", "--force"}, "4")), 0);
+  EXPECT_NE(ReadFile(dir_ / "high/pareto.csv"), before);
+}
+
+}  // namespace
