@@ -148,9 +148,13 @@ int main(int argc, char** argv) {
       table << "\n";
     }
     app::WriteFileAtomic(dir + "/" + base + "_by_objective.csv", table.str());
+    // Twelve distinct colours (gnuplot's default cycle repeats after eight).
+    const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+                             "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939"};
     for (std::size_t i = 0; i < r.parameters.size(); ++i)
       plot << (i ? ", " : "") << "'" << base << "_by_objective.csv' using " << i + 2
-           << (i ? "" : ":xtic(1)") << " skip 1 title '" << r.parameters[i] << "'";
+           << (i ? "" : ":xtic(1)") << " skip 1 lc rgb '" << colours[i % 12] << "' title '"
+           << r.parameters[i] << "'";
     plot << "\n";
     app::RenderPlot(dir, base, plot.str());
 

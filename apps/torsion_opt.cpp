@@ -532,6 +532,11 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < models.size(); ++k) {
         const Model& model = *models[k];
         const auto& study = model.spec().study.pareto;
+        for (const auto& name : study.objectives)
+          if (model.FindObjective(name) < 0)
+            throw ModelError(SourceMark{model.spec().file, 0, 0}, "study.pareto.objectives",
+                             "the model has no objective '" + name +
+                                 "' to optimize; name the objectives in study.pareto");
         PlannedStudy plan;
         plan.model = k;
         plan.scenario = scenario;

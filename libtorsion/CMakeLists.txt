@@ -24,4 +24,5 @@ target_link_libraries(torsion
   PRIVATE yaml-cpp Boost::headers)
 # Complex products and quotients without the C99 NaN/inf recovery (__muldc3 calls): the hot
 # loop of the exact solver works on finite numbers only.
-set_source_files_properties(src/transient.cpp PROPERTIES COMPILE_OPTIONS -fcx-fortran-rules)
+set_source_files_properties(src/transient.cpp PROPERTIES COMPILE_OPTIONS
+                            "$<$<CXX_COMPILER_ID:GNU>:-fcx-fortran-rules>")

@@ -8,7 +8,8 @@ function(torsion_add_test name)
     TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     TORSION_SIM="$<TARGET_FILE:torsion-sim>"
     TORSION_OPT="$<TARGET_FILE:torsion-opt>"
-    TORSION_GSA="$<TARGET_FILE:torsion-gsa>")
+    TORSION_GSA="$<TARGET_FILE:torsion-gsa>"
+    TORSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
@@ -35,3 +36,4 @@ torsion_add_test(sensitivity_psptstmf_test torsion::plugins nlohmann_json::nlohm
 add_dependencies(sensitivity_psptstmf_test torsion-gsa)
 torsion_add_test(resume_test nlohmann_json::nlohmann_json)
 add_dependencies(resume_test torsion-opt)
+torsion_add_test(fuzz_regressions_test)

@@ -11,6 +11,12 @@
 namespace torsion {
 namespace {
 
+#ifdef TORSION_SANITIZED
+constexpr int kSpeeds = 4, kFullGridSpeeds = 15;  // sanitizers: ~30× slower code
+#else
+constexpr int kSpeeds = 15, kFullGridSpeeds = 141;
+#endif
+
 std::vector<double> Objectives(const testing::PublishedDesign& d, TransientMethod method,
                                SpeedGrid grid) {
   const auto model = testing::ShippedModel(d.model);
@@ -28,7 +34,7 @@ class PublishedDesignIntegration : public ::testing::TestWithParam<int> {};
 
 TEST_P(PublishedDesignIntegration, ExactEqualsIntegratorToOnePpm) {
   const auto& d = testing::PublishedDesigns()[GetParam()];
-  const SpeedGrid grid{600, 2000, 15};  // the same grid for both: it is the solver under test
+  const SpeedGrid grid{600, 2000, kSpeeds};  // the same grid for both: it is the solver under test
   const auto exact = Objectives(d, TransientMethod::kExact, grid);
   const auto integrated = Objectives(d, TransientMethod::kIntegrator, grid);
   for (std::size_t m = 0; m < exact.size(); ++m)
@@ -40,8 +46,9 @@ INSTANTIATE_TEST_SUITE_P(TablesOneAndTwo, PublishedDesignIntegration, ::testing:
 TEST(Integrator, FullSpeedGridOfTheReferenceDesign) {
   const auto& d = testing::PublishedDesigns()[0];
   const auto model = testing::ShippedModel(d.model);
-  const auto exact = Objectives(d, TransientMethod::kExact, model->speeds());
-  const auto integrated = Objectives(d, TransientMethod::kIntegrator, model->speeds());
+  const SpeedGrid grid{600, 2000, kFullGridSpeeds};
+  const auto exact = Objectives(d, TransientMethod::kExact, grid);
+  const auto integrated = Objectives(d, TransientMethod::kIntegrator, grid);
   for (std::size_t m = 0; m < exact.size(); ++m) EXPECT_NEAR(integrated[m] / exact[m], 1.0, 1e-6);
 }
 

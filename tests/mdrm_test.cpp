@@ -64,3 +64,30 @@ TEST(Mdrm, DegenerateCutPointIsReportedNotComputed) {
 
 }  // namespace
 }  // namespace torsion
+
+namespace torsion {
+namespace {
+
+class FailingG final : public Problem {
+ public:
+  int dimension() const override { return 2; }
+  int objective_count() const override { return 1; }
+  std::vector<double> lower() const override { return {0, 0}; }
+  std::vector<double> upper() const override { return {1, 1}; }
+  bool Evaluate(const double* x, double* f, Workspace*) const override {
+    f[0] = 1 + x[0] + x[1];
+    return x[1] < 0.9;
+  }
+};
+
+TEST(Mdrm, FailedEvaluationsAreReported) {
+  SensitivityOptions o;
+  o.distribution = SensitivityOptions::Distribution::kUniform;
+  const auto r = Mdrm().Analyze(FailingG(), o);
+  EXPECT_GT(r.failed_evaluations, 0);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_TRUE(std::isnan(r.total[0][0]));
+}
+
+}  // namespace
+}  // namespace torsion

@@ -103,6 +103,8 @@ std::vector<BadCase> BadCases() {
        "unknown parameter 'T_M'"},
       {"torque_on_shaft", Replace(kGood, "{on: p,", "{on: v,"), "12:16", "no effect"},
       {"infinite_value", Replace(kGood, "damping: 10}", "damping: .inf}"), "9:51", "expected a number"},
+      {"huge_value", Replace(kGood, "damping: 10}", "damping: 1e300}"), "9:51", "supported range"},
+      {"absurd_speed", Replace(kGood, "to: 2000", "to: 2e9"), "18:25", "must not exceed"},
       {"zero_divisor", Replace(kGood, "divide_by: 4.05", "divide_by: 0"), "22:34", "must be positive"},
   };
 }
@@ -133,6 +135,16 @@ TEST(ModelIo, UnreadableFileIsAnError) {
     FAIL();
   } catch (const ModelError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("/nonexistent/model.yaml"));
+  }
+}
+
+TEST(ModelIo, OversizedFileIsRefusedBeforeParsing) {
+  const std::string huge = kGood + "# " + std::string(kMaxModelFileBytes, 'x') + "\n";
+  try {
+    ParseModelSpec(huge, "big.yaml");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("larger than"));
   }
 }
 

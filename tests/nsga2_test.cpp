@@ -100,3 +100,42 @@ TEST(ParetoOptions, DefaultsAreValidAndBadValuesNamed) {
 
 }  // namespace
 }  // namespace torsion
+
+namespace torsion {
+namespace {
+
+// ZDT1 whose evaluation fails where x1 > 0.8: such designs are data, not crashes.
+class FailingZdt final : public Problem {
+ public:
+  int dimension() const override { return 10; }
+  int objective_count() const override { return 2; }
+  std::vector<double> lower() const override { return std::vector<double>(10, 0.0); }
+  std::vector<double> upper() const override { return std::vector<double>(10, 1.0); }
+  bool Evaluate(const double* x, double* f, Workspace* ws) const override {
+    if (x[0] > 0.8) {
+      f[0] = f[1] = std::nan("");
+      return false;
+    }
+    return inner_.Evaluate(x, f, ws);
+  }
+
+ private:
+  testing::Zdt inner_{1, 10};
+};
+
+TEST(Nsga2, FailedEvaluationsAreInfeasibleAndCounted) {
+  ParetoOptions options;
+  options.population = 40;
+  options.generations = 30;
+  const auto result = Nsga2().Optimize(FailingZdt(), options);
+  EXPECT_GT(result.failed_evaluations, 0);
+  EXPECT_LT(result.failed_evaluations, result.evaluations);
+  ASSERT_FALSE(result.front.empty());
+  for (const auto& p : result.front) {
+    EXPECT_LE(p.x[0], 0.8);
+    EXPECT_TRUE(std::isfinite(p.f[0]) && std::isfinite(p.f[1]));
+  }
+}
+
+}  // namespace
+}  // namespace torsion

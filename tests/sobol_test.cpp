@@ -51,3 +51,35 @@ TEST(Sobol, SameSeedSameIntervals) {
 
 }  // namespace
 }  // namespace torsion
+
+namespace torsion {
+namespace {
+
+// Ishigami that fails on part of the domain.
+class FailingIshigami final : public Problem {
+ public:
+  int dimension() const override { return 3; }
+  int objective_count() const override { return 1; }
+  std::vector<double> lower() const override { return inner_.lower(); }
+  std::vector<double> upper() const override { return inner_.upper(); }
+  bool Evaluate(const double* x, double* f, Workspace* ws) const override {
+    if (x[0] > 3.0) return false;
+    return inner_.Evaluate(x, f, ws);
+  }
+
+ private:
+  testing::Ishigami inner_;
+};
+
+TEST(Sobol, FailedEvaluationsAreCountedAndTheirRowsLeftOut) {
+  SensitivityOptions o;
+  o.distribution = SensitivityOptions::Distribution::kUniform;
+  o.samples = 1024;
+  const auto r = SobolIndices().Analyze(FailingIshigami(), o);
+  EXPECT_GT(r.failed_evaluations, 0);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_TRUE(std::isfinite(r.total[0][0]));
+}
+
+}  // namespace
+}  // namespace torsion

@@ -175,3 +175,37 @@ TEST(ExactTransient, RepeatedEigenvaluesOfTwoIdenticalAbsorbers) {
 
 }  // namespace
 }  // namespace torsion
+
+namespace torsion {
+namespace {
+
+TEST(ExactTransient, VectorizedGridEqualsSpeedBySpeed) {
+  const auto model = testing::ShippedModel("psptsTMF");
+  std::vector<int> signals;
+  for (const char* s : {"g.torque", "ps.torque", "pt.torque", "ts.torque", "t.speed"})
+    signals.push_back(model->FindSignal(s));
+  const std::vector<double> speeds = SpeedGrid{600, 2000, 29}.Speeds();
+  for (double t0 : {0.0, 3.0}) {
+    for (const auto& d : testing::PublishedDesigns()) {
+      if (std::string(d.model) != "psptsTMF") continue;
+      auto params = model->ScenarioParameters(d.scenario);
+      std::copy(d.design.begin(), d.design.end(), params.begin());
+      const LinearNetwork net = model->Assemble(params.data(), signals);
+      ExactTransientSolver solver(t0, 9.3);
+      solver.SetSpeedGrid(speeds);
+      ASSERT_TRUE(solver.Prepare(net));
+      std::vector<SignalStats> grid(speeds.size() * signals.size()), one(signals.size());
+      ASSERT_TRUE(solver.ComputeGrid(grid.data()));
+      for (std::size_t i = 0; i < speeds.size(); ++i) {
+        solver.Compute(speeds[i], one.data());
+        for (std::size_t o = 0; o < signals.size(); ++o) {
+          EXPECT_NEAR(grid[i * signals.size() + o].std / one[o].std, 1.0, 1e-12);
+          EXPECT_NEAR(grid[i * signals.size() + o].mean, one[o].mean, 1e-9 * (1 + std::abs(one[o].mean)));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace torsion

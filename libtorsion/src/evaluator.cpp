@@ -79,12 +79,14 @@ EvalStatus Evaluator::Evaluate(const double* design, double* objectives, Workspa
       std::fill(objectives, objectives + m, std::numeric_limits<double>::quiet_NaN());
       return EvalStatus::kSolverFailed;
     }
-    for (std::size_t i = 0; i < speeds_.size(); ++i) {
-      ws.solver->ComputeAt(static_cast<int>(i), ws.stats.data());
+    const std::size_t no = signals_.size();
+    ws.grid.resize(speeds_.size() * no);
+    if (!ws.solver->ComputeGrid(ws.grid.data()))
+      for (std::size_t i = 0; i < speeds_.size(); ++i) ws.solver->ComputeAt(static_cast<int>(i), &ws.grid[i * no]);
+    for (std::size_t i = 0; i < speeds_.size(); ++i)
       for (int k = 0; k < m; ++k)
         if (objective_output_[k] >= 0)
-          objectives[k] += trapezoid_weights_[i] * ws.stats[objective_output_[k]].std;
-    }
+          objectives[k] += trapezoid_weights_[i] * ws.grid[i * no + objective_output_[k]].std;
   }
   EvalStatus status = EvalStatus::kOk;
   for (int k = 0; k < m; ++k) {
@@ -118,10 +120,13 @@ EvalStatus Evaluator::EvaluateTerms(const double* design, int m, double* terms,
   const LinearNetwork net = model_->Assemble(params, signals_);
   if (!ws.solver->Prepare(net)) return EvalStatus::kSolverFailed;
   const int output = objective_output_[m];
+  const std::size_t no = signals_.size();
+  ws.grid.resize(speeds_.size() * no);
+  if (!ws.solver->ComputeGrid(ws.grid.data()))
+    for (std::size_t i = 0; i < speeds_.size(); ++i) ws.solver->ComputeAt(static_cast<int>(i), &ws.grid[i * no]);
   EvalStatus status = EvalStatus::kOk;
   for (std::size_t i = 0; i < speeds_.size(); ++i) {
-    ws.solver->ComputeAt(static_cast<int>(i), ws.stats.data());
-    terms[i] = trapezoid_weights_[i] * ws.stats[output].std / divisor;
+    terms[i] = trapezoid_weights_[i] * ws.grid[i * no + output].std / divisor;
     if (!std::isfinite(terms[i])) status = EvalStatus::kNonFinite;
   }
   return status;

@@ -275,7 +275,7 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
   if (m.objectives_.empty())
     throw ModelError(SourceMark{file, 0, 0}, "objectives", "the model has no objective");
   const auto& pareto = s.study.pareto;
-  for (const auto& name : pareto.objectives)
+  for (const auto& name : pareto.given ? pareto.objectives : std::vector<std::string>{})
     if (m.FindObjective(name) < 0)
       throw ModelError(s.study.mark, "study.pareto.objectives",
                        "unknown objective '" + name + "'" + DidYouMean(name, [&] {

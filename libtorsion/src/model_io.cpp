@@ -92,6 +92,10 @@ class MapReader {
   std::vector<std::string> allowed_;
 };
 
+// No physical quantity of a drivetrain model comes near this; beyond it products of two
+// values (stiffness × angle, ω² × inertia) could overflow.
+constexpr double kMaxMagnitude = 1e15;
+
 std::optional<double> ParseNumber(const std::string& text) {
   if (text.empty()) return std::nullopt;
   errno = 0;
@@ -116,6 +120,8 @@ double ReadNumber(const Context& ctx, const YAML::Node& node, const std::string&
   if (!node.IsScalar()) ctx.Fail(node, path, "expected a number, found " + Describe(node));
   const auto value = ParseNumber(node.Scalar());
   if (!value) ctx.Fail(node, path, "expected a finite number, found " + Describe(node));
+  if (std::abs(*value) > kMaxMagnitude)
+    ctx.Fail(node, path, "outside the supported range ±1e15, found " + Describe(node));
   return *value;
 }
 
@@ -157,6 +163,8 @@ ValueSpec ReadValue(const Context& ctx, const YAML::Node& node, const std::strin
   value.mark = ctx.MarkOf(node);
   value.key_path = path;
   if (const auto number = ParseNumber(node.Scalar())) {
+    if (std::abs(*number) > kMaxMagnitude)
+      ctx.Fail(node, path, "outside the supported range ±1e15, found " + Describe(node));
     value.number = *number;
   } else if (IsIdentifier(node.Scalar())) {
     value.parameter = node.Scalar();
@@ -300,6 +308,7 @@ void ReadSpeeds(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
   if (!(spec.speeds.from_rpm > 0)) ctx.Fail(r.Required("from"), "speeds.from", "must be positive");
   if (spec.speeds.to_rpm < spec.speeds.from_rpm)
     ctx.Fail(r.Required("to"), "speeds.to", "must not be below speeds.from");
+  if (spec.speeds.to_rpm > 1e5) ctx.Fail(r.Required("to"), "speeds.to", "must not exceed 1e5 rpm");
 }
 
 void ReadProtocol(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
@@ -388,6 +397,7 @@ void ReadStudy(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
                 {"method", "objectives", "population", "generations", "pareto_fraction",
                  "elite_count", "seed", "reference"});
     auto& p = s.pareto;
+    p.given = true;
     if (const auto v = m.Optional("method")) p.method = ReadName(ctx, *v, m.PathOf("method"));
     if (const auto v = m.Optional("objectives")) {
       if (!v->IsSequence() || v->size() < 2)

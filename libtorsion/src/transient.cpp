@@ -189,16 +189,215 @@ void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
   ComputeWith(speed_rpm, single_, stats);
 }
 
+void ExactTransientSolver::EnsureGridTable() {
+  if (grid_orders_ == order_ && grid_.size() == speeds_.size()) return;
+  // First design, or a network with other harmonics: tabulate the grid.
+  grid_orders_ = order_;
+  const int ns = static_cast<int>(speeds_.size()), nh = harmonics_;
+  grid_.resize(ns);
+  for (int i = 0; i < ns; ++i) FillSpeedFactors(speeds_[i], nh, grid_[i]);
+  GridArrays& a = arrays_;
+  for (auto* v : {&a.omega, &a.rot_t0_re, &a.rot_t0_im, &a.rot_d_re, &a.rot_d_im, &a.harmonic_re,
+                  &a.harmonic_im})
+    v->assign(static_cast<std::size_t>(nh) * ns, 0.0);
+  for (auto* v : {&a.sum_re, &a.sum_im, &a.difference_re, &a.difference_im})
+    v->assign(static_cast<std::size_t>(nh) * nh * ns, 0.0);
+  for (int h = 0; h < nh; ++h)
+    for (int i = 0; i < ns; ++i) {
+      const std::size_t j = static_cast<std::size_t>(h) * ns + i;
+      a.omega[j] = order_[h] * AngularSpeed(speeds_[i]);
+      a.rot_t0_re[j] = grid_[i].rot_t0[h].real(), a.rot_t0_im[j] = grid_[i].rot_t0[h].imag();
+      a.rot_d_re[j] = grid_[i].rot_d[h].real(), a.rot_d_im[j] = grid_[i].rot_d[h].imag();
+      a.harmonic_re[j] = grid_[i].harmonic[h].real(), a.harmonic_im[j] = grid_[i].harmonic[h].imag();
+      for (int g = 0; g < nh; ++g) {
+        const std::size_t k = (static_cast<std::size_t>(h) * nh + g) * ns + i;
+        a.sum_re[k] = grid_[i].sum[h * nh + g].real(), a.sum_im[k] = grid_[i].sum[h * nh + g].imag();
+        a.difference_re[k] = grid_[i].difference[h * nh + g].real();
+        a.difference_im[k] = grid_[i].difference[h * nh + g].imag();
+      }
+    }
+}
+
 void ExactTransientSolver::ComputeAt(int index, SignalStats* stats) {
   if (use_fallback_) return fallback_->Compute(speeds_[index], stats);
-  if (grid_orders_ != order_ || grid_.size() != speeds_.size()) {
-    // First design, or a network with other harmonics: tabulate the grid.
-    grid_orders_ = order_;
-    grid_.resize(speeds_.size());
-    for (std::size_t i = 0; i < speeds_.size(); ++i)
-      FillSpeedFactors(speeds_[i], harmonics_, grid_[i]);
-  }
+  EnsureGridTable();
   ComputeWith(speeds_[index], grid_[index], stats);
+}
+
+// The same sums as ComputeWith(), reorganized: every quantity is an array over the speeds and
+// every loop runs over the speeds innermost, with real arithmetic on split real/imaginary
+// parts, which GCC vectorizes. (ComputeWith() stays the reference for single speeds; the tests
+// compare the two.)
+bool ExactTransientSolver::ComputeGrid(SignalStats* stats) {
+  if (use_fallback_) return false;
+  EnsureGridTable();
+  const int ns = static_cast<int>(speeds_.size()), r = reps_, nh = harmonics_, no = outputs_;
+  const std::size_t rs = static_cast<std::size_t>(r) * ns, hrs = static_cast<std::size_t>(nh) * rs;
+  for (auto* v : {&c_re_, &c_im_, &u_re_, &u_im_}) v->resize(rs);
+  for (auto* v : {&dp_re_, &dp_im_, &dm_re_, &dm_im_, &ep_re_, &ep_im_, &em_re_, &em_im_}) v->resize(hrs);
+  for (auto* v : {&y_re_, &y_im_}) v->resize(static_cast<std::size_t>(nh) * ns);
+  integral_.resize(ns);
+  integral_sq_.resize(ns);
+  const GridArrays& g = arrays_;
+  const double d2 = duration_ * duration_;
+
+  // Shared by all outputs: c_k (x(0) = 0), d± = 1/(±iΩ − λ), e± = ∫e^{(λ ± iΩ)t}.
+  for (int i = 0; i < r; ++i) {
+    double* __restrict cr = &c_re_[i * ns];
+    double* __restrict ci = &c_im_[i * ns];
+    for (int s = 0; s < ns; ++s) cr[s] = beta0_over_lambda_[i].real(), ci[s] = beta0_over_lambda_[i].imag();
+  }
+  for (int h = 0; h < nh; ++h) {
+    const double* __restrict omega = &g.omega[h * ns];
+    const double* __restrict t0r = &g.rot_t0_re[h * ns];
+    const double* __restrict t0i = &g.rot_t0_im[h * ns];
+    const double* __restrict rdr = &g.rot_d_re[h * ns];
+    const double* __restrict rdi = &g.rot_d_im[h * ns];
+    for (int i = 0; i < r; ++i) {
+      const std::size_t j = (static_cast<std::size_t>(h) * r + i) * ns;
+      double* __restrict dpr = &dp_re_[j];
+      double* __restrict dpi = &dp_im_[j];
+      double* __restrict dmr = &dm_re_[j];
+      double* __restrict dmi = &dm_im_[j];
+      double* __restrict epr = &ep_re_[j];
+      double* __restrict epi = &ep_im_[j];
+      double* __restrict emr = &em_re_[j];
+      double* __restrict emi = &em_im_[j];
+      double* __restrict cr = &c_re_[i * ns];
+      double* __restrict ci = &c_im_[i * ns];
+      const double sigma = lambda_[i].real(), wd = lambda_[i].imag();
+      const Complex bp = beta_plus_[h * r + i], bm = beta_minus_[h * r + i];
+      const double xdr = exp_d_[i].real(), xdi = exp_d_[i].imag();
+      const double x0r = exp_t0_[i].real(), x0i = exp_t0_[i].imag();
+      const bool at_zero = t0_ == 0.0;
+      for (int s = 0; s < ns; ++s) {
+        const double a = -sigma, b1 = omega[s] - wd, b2 = -omega[s] - wd;
+        const double n1 = 1.0 / (a * a + b1 * b1), n2 = 1.0 / (a * a + b2 * b2);
+        dpr[s] = a * n1, dpi[s] = -b1 * n1;
+        dmr[s] = a * n2, dmi[s] = -b2 * n2;
+        cr[s] -= 0.5 * (bp.real() * dpr[s] - bp.imag() * dpi[s] + bm.real() * dmr[s] - bm.imag() * dmi[s]);
+        ci[s] -= 0.5 * (bp.real() * dpi[s] + bp.imag() * dpr[s] + bm.real() * dmi[s] + bm.imag() * dmr[s]);
+        // e⁺ = −e^{λt0}e^{iΩt0}(e^{λD}e^{iΩD} − 1)·d⁻;  e⁻ the same with −Ω and d⁺.
+        const double s0r = at_zero ? 1.0 : x0r * t0r[s] - x0i * t0i[s];
+        const double s0i = at_zero ? 0.0 : x0r * t0i[s] + x0i * t0r[s];
+        const double qr = xdr * rdr[s] - xdi * rdi[s] - 1.0, qi = xdr * rdi[s] + xdi * rdr[s];
+        const double pr = s0r * qr - s0i * qi, pi = s0r * qi + s0i * qr;
+        epr[s] = -(pr * dmr[s] - pi * dmi[s]), epi[s] = -(pr * dmi[s] + pi * dmr[s]);
+        const double m0r = at_zero ? 1.0 : x0r * t0r[s] + x0i * t0i[s];
+        const double m0i = at_zero ? 0.0 : -x0r * t0i[s] + x0i * t0r[s];
+        const double wr = xdr * rdr[s] + xdi * rdi[s] - 1.0, wi = -xdr * rdi[s] + xdi * rdr[s];
+        const double mr = m0r * wr - m0i * wi, mi = m0r * wi + m0i * wr;
+        emr[s] = -(mr * dpr[s] - mi * dpi[s]), emi[s] = -(mr * dpi[s] + mi * dpr[s]);
+      }
+      // Where |λ ± iΩ|·D is small, e^{sD} − 1 cancels: the careful form (rare, near an
+      // undamped resonance).
+      for (int s = 0; s < ns; ++s) {
+        const double a = -sigma, b1 = omega[s] - wd, b2 = -omega[s] - wd;
+        if (d2 * (a * a + b2 * b2) <= 0.25) {
+          const Complex e = WindowIntegral(lambda_[i] + Complex(0.0, omega[s]), t0_, duration_);
+          epr[s] = e.real(), epi[s] = e.imag();
+        }
+        if (d2 * (a * a + b1 * b1) <= 0.25) {
+          const Complex e = WindowIntegral(lambda_[i] - Complex(0.0, omega[s]), t0_, duration_);
+          emr[s] = e.real(), emi[s] = e.imag();
+        }
+      }
+    }
+  }
+
+  const int m = 2 * r;
+  for (int o = 0; o < no; ++o) {
+    double* __restrict in = integral_.data();
+    double* __restrict sq = integral_sq_.data();
+    for (int s = 0; s < ns; ++s) in[s] = 0.0, sq[s] = 0.0;
+    for (int i = 0; i < r; ++i) {
+      const double gr = gamma_[o * r + i].real(), gi = gamma_[o * r + i].imag();
+      const double mr = weight_[i] * mean_integral_[i].real(), mi = weight_[i] * mean_integral_[i].imag();
+      const double* __restrict cr = &c_re_[i * ns];
+      const double* __restrict ci = &c_im_[i * ns];
+      double* __restrict ur = &u_re_[i * ns];
+      double* __restrict ui = &u_im_[i * ns];
+      for (int s = 0; s < ns; ++s) {
+        ur[s] = gr * cr[s] - gi * ci[s];
+        ui[s] = gr * ci[s] + gi * cr[s];
+        in[s] += ur[s] * mr - ui[s] * mi;
+      }
+    }
+    // ξᵀΦξ with ξ = [Re u; Im u].
+    for (int a = 0; a < m; ++a) {
+      const double* __restrict xa = a < r ? &u_re_[a * ns] : &u_im_[(a - r) * ns];
+      for (int b = a; b < m; ++b) {
+        const double f = (a == b ? 1.0 : 2.0) * phi_[a * m + b];
+        if (f == 0.0) continue;
+        const double* __restrict xb = b < r ? &u_re_[b * ns] : &u_im_[(b - r) * ns];
+        for (int s = 0; s < ns; ++s) sq[s] += f * xa[s] * xb[s];
+      }
+    }
+    for (int h = 0; h < nh; ++h) {
+      double* __restrict yr = &y_re_[h * ns];
+      double* __restrict yi = &y_im_[h * ns];
+      for (int s = 0; s < ns; ++s) yr[s] = 0.0, yi[s] = 0.0;
+      for (int i = 0; i < r; ++i) {
+        const std::size_t j = (static_cast<std::size_t>(h) * r + i) * ns;
+        const Complex pp = p_plus_[(o * nh + h) * r + i];
+        const Complex pm = weight_[i] == 2.0 ? p_minus_[(o * nh + h) * r + i] : Complex(0.0);
+        const double* __restrict dpr = &dp_re_[j];
+        const double* __restrict dpi = &dp_im_[j];
+        const double* __restrict dmr = &dm_re_[j];
+        const double* __restrict dmi = &dm_im_[j];
+        for (int s = 0; s < ns; ++s) {
+          // y += P⁺d⁺ + conj(P⁻d⁻)
+          yr[s] += pp.real() * dpr[s] - pp.imag() * dpi[s] + pm.real() * dmr[s] - pm.imag() * dmi[s];
+          yi[s] += pp.real() * dpi[s] + pp.imag() * dpr[s] - pm.real() * dmi[s] - pm.imag() * dmr[s];
+        }
+      }
+      const double* __restrict hr = &g.harmonic_re[h * ns];
+      const double* __restrict hi = &g.harmonic_im[h * ns];
+      for (int s = 0; s < ns; ++s) in[s] += yr[s] * hr[s] - yi[s] * hi[s];
+      for (int i = 0; i < r; ++i) {
+        const std::size_t j = (static_cast<std::size_t>(h) * r + i) * ns;
+        const double w = weight_[i];
+        const double* __restrict ur = &u_re_[i * ns];
+        const double* __restrict ui = &u_im_[i * ns];
+        const double* __restrict epr = &ep_re_[j];
+        const double* __restrict epi = &ep_im_[j];
+        const double* __restrict emr = &em_re_[j];
+        const double* __restrict emi = &em_im_[j];
+        for (int s = 0; s < ns; ++s) {
+          // t = y e⁺ + ȳ e⁻;  ∫ 2·hom·harm += w Re(u t)
+          const double tr = yr[s] * epr[s] - yi[s] * epi[s] + yr[s] * emr[s] + yi[s] * emi[s];
+          const double ti = yr[s] * epi[s] + yi[s] * epr[s] + yr[s] * emi[s] - yi[s] * emr[s];
+          sq[s] += w * (ur[s] * tr - ui[s] * ti);
+        }
+      }
+    }
+    for (int h = 0; h < nh; ++h)
+      for (int k = 0; k < nh; ++k) {
+        const std::size_t j = (static_cast<std::size_t>(h) * nh + k) * ns;
+        const double* __restrict ahr = &y_re_[h * ns];
+        const double* __restrict ahi = &y_im_[h * ns];
+        const double* __restrict akr = &y_re_[k * ns];
+        const double* __restrict aki = &y_im_[k * ns];
+        const double* __restrict sr = &g.sum_re[j];
+        const double* __restrict si = &g.sum_im[j];
+        const double* __restrict dr = &g.difference_re[j];
+        const double* __restrict di = &g.difference_im[j];
+        for (int s = 0; s < ns; ++s) {
+          // ½Re[Y_h Y_k Σ + Y_h Ȳ_k Δ]
+          const double pr = ahr[s] * akr[s] - ahi[s] * aki[s], pi = ahr[s] * aki[s] + ahi[s] * akr[s];
+          const double qr = ahr[s] * akr[s] + ahi[s] * aki[s], qi = ahi[s] * akr[s] - ahr[s] * aki[s];
+          sq[s] += 0.5 * (pr * sr[s] - pi * si[s] + qr * dr[s] - qi * di[s]);
+        }
+      }
+    const double inv_d = 1.0 / duration_;
+    for (int s = 0; s < ns; ++s) {
+      const double mean = in[s] * inv_d;
+      const double variance = sq[s] * inv_d - mean * mean;
+      stats[static_cast<std::size_t>(s) * no + o].mean = static_output_[o] + mean;
+      stats[static_cast<std::size_t>(s) * no + o].std = std::sqrt(std::max(variance, 0.0));
+    }
+  }
+  return true;
 }
 
 void ExactTransientSolver::ComputeWith(double speed_rpm, const SpeedFactors& f,

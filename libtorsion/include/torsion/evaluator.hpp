@@ -46,6 +46,7 @@ class Evaluator {
     std::vector<double> params;
     std::unique_ptr<ResponseSolver> solver;
     std::vector<SignalStats> stats;  // one per output
+    std::vector<SignalStats> grid;   // [speed][output]
   };
   std::unique_ptr<Workspace> MakeWorkspace() const;
 

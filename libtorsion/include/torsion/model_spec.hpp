@@ -128,6 +128,7 @@ struct StudySpec {
     int elite_count = 4;
     std::uint64_t seed = 1;
     std::vector<double> reference;  // hypervolume reference point; empty: 1.5 × nominal
+    bool given = false;             // the file has a study.pareto section
   } pareto;
   struct Refine {
     std::string method = "ceres";

@@ -24,6 +24,9 @@ class ResponseSolver {
   virtual void SetSpeedGrid(const std::vector<double>& speeds_rpm) { speeds_ = speeds_rpm; }
   // Compute() at speeds_rpm[index] of the grid given to SetSpeedGrid().
   virtual void ComputeAt(int index, SignalStats* stats) { Compute(speeds_[index], stats); }
+  // Every speed of the grid at once, stats[speed * outputs + output]; false if the solver has
+  // no faster way than ComputeAt() speed by speed (then nothing is written).
+  virtual bool ComputeGrid(SignalStats* /*stats*/) { return false; }
 
  protected:
   std::vector<double> speeds_;

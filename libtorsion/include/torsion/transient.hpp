@@ -34,6 +34,8 @@ class ExactTransientSolver final : public ResponseSolver {
   void Compute(double speed_rpm, SignalStats* stats) override;
   void SetSpeedGrid(const std::vector<double>& speeds_rpm) override;
   void ComputeAt(int index, SignalStats* stats) override;
+  // All speeds at once, structure-of-arrays over the speeds so the compiler vectorizes it.
+  bool ComputeGrid(SignalStats* stats) override;
 
   // True if the last Prepare() fell back to the Van Loan method.
   bool used_fallback() const { return use_fallback_; }
@@ -76,6 +78,15 @@ class ExactTransientSolver final : public ResponseSolver {
   std::vector<double> grid_orders_;  // the orders the table was made for
   std::vector<SpeedFactors> grid_;
   SpeedFactors single_;
+  void EnsureGridTable();
+  // The grid table again, as arrays over the speeds ([h][speed] or [h·H + g][speed]).
+  struct GridArrays {
+    std::vector<double> omega, rot_t0_re, rot_t0_im, rot_d_re, rot_d_im, harmonic_re, harmonic_im;
+    std::vector<double> sum_re, sum_im, difference_re, difference_im;
+  } arrays_;
+  // Scratch of ComputeGrid, sized once per grid and network shape.
+  std::vector<double> c_re_, c_im_, dp_re_, dp_im_, dm_re_, dm_im_, ep_re_, ep_im_, em_re_, em_im_;
+  std::vector<double> u_re_, u_im_, y_re_, y_im_, integral_, integral_sq_;
 };
 
 // ∫_{t0}^{t0+D} e^{s t} dt, accurate also for |s·D| ≪ 1 (where e^{sD} − 1 cancels).
