@@ -37,8 +37,12 @@ TEST_P(PublishedDesignIntegration, ExactEqualsIntegratorToOnePpm) {
   const SpeedGrid grid{600, 2000, kSpeeds};  // the same grid for both: it is the solver under test
   const auto exact = Objectives(d, TransientMethod::kExact, grid);
   const auto integrated = Objectives(d, TransientMethod::kIntegrator, grid);
-  for (std::size_t m = 0; m < exact.size(); ++m)
+  double worst = 0;
+  for (std::size_t m = 0; m < exact.size(); ++m) {
     EXPECT_NEAR(integrated[m] / exact[m], 1.0, 1e-6) << d.model << " " << d.scenario << " F" << m;
+    worst = std::max(worst, std::abs(integrated[m] / exact[m] - 1.0));
+  }
+  std::cout << d.model << " " << d.scenario << ": largest relative difference " << worst << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(TablesOneAndTwo, PublishedDesignIntegration, ::testing::Range(0, 10));
