@@ -29,7 +29,9 @@ TEST(PublishedDesigns, PtsTmfIsLowestInBothScenarios) {
   for (const auto& d : testing::PublishedDesigns()) f1[d.scenario][d.model] = F1(d);
   for (const auto& [scenario, values] : f1)
     for (const auto& [model, value] : values)
-      if (model != "ptsTMF") EXPECT_LT(values.at("ptsTMF"), value) << scenario << " " << model;
+      if (model != "ptsTMF") {
+        EXPECT_LT(values.at("ptsTMF"), value) << scenario << " " << model;
+      }
 }
 
 TEST(PublishedDesigns, SteadyStateGivesAboutSixTenthsOfThePublishedValues) {

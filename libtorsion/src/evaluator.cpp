@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
+
+#include "torsion/parallel.hpp"
 
 namespace torsion {
 
@@ -58,7 +59,6 @@ std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
   ws->params = parameters_;
   ws->solver = MakeResponseSolver(protocol_, options_);
   ws->solver->SetSpeedGrid(speeds_);
-  ws->stats.resize(signals_.size());
   return ws;
 }
 
@@ -153,22 +153,12 @@ std::vector<EvalStatus> Evaluator::EvaluateBatch(const std::vector<double>& desi
   const int count = d == 0 ? 0 : static_cast<int>(designs.size() / d);
   objectives.assign(static_cast<std::size_t>(count) * m, 0.0);
   std::vector<EvalStatus> status(count, EvalStatus::kOk);
-  threads = std::max(1, std::min(threads, count));
-  // Contiguous chunks by index: which thread computes a design never changes its result.
-  auto work = [&](int begin, int end) {
+  ParallelRanges(count, threads, [&](int begin, int end) {
     auto ws = MakeWorkspace();
     for (int i = begin; i < end; ++i)
       status[i] = Evaluate(&designs[static_cast<std::size_t>(i) * d],
                            &objectives[static_cast<std::size_t>(i) * m], *ws);
-  };
-  if (threads == 1) {
-    work(0, count);
-    return status;
-  }
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back(work, count * t / threads, count * (t + 1) / threads);
-  for (auto& thread : pool) thread.join();
+  });
   return status;
 }
 

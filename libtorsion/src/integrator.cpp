@@ -56,14 +56,8 @@ bool IntegratorSolver::Prepare(const LinearNetwork& net) {
   net_ = &net;
   a_ = net.StateMatrix();
   if (!a_.allFinite()) return false;
-  const int no = static_cast<int>(net.outputs.size());
-  rows_.resize(no, net.states());
-  static_output_.resize(no);
-  const Eigen::VectorXd theta = net.StaticAngles();
-  for (int o = 0; o < no; ++o) {
-    rows_.row(o) = net.OutputRow(o);
-    static_output_(o) = net.outputs[o].angle.dot(theta);
-  }
+  rows_ = net.OutputRows();
+  static_output_ = net.StaticOutputs();
   return true;
 }
 

@@ -28,4 +28,17 @@ Eigen::RowVectorXd LinearNetwork::OutputRow(int output) const {
 
 Eigen::VectorXd LinearNetwork::StaticAngles() const { return K.ldlt().solve(mean_torque); }
 
+Eigen::MatrixXd LinearNetwork::OutputRows() const {
+  Eigen::MatrixXd rows(outputs.size(), states());
+  for (std::size_t o = 0; o < outputs.size(); ++o) rows.row(o) = OutputRow(static_cast<int>(o));
+  return rows;
+}
+
+Eigen::VectorXd LinearNetwork::StaticOutputs() const {
+  const Eigen::VectorXd theta = StaticAngles();
+  Eigen::VectorXd values(outputs.size());
+  for (std::size_t o = 0; o < outputs.size(); ++o) values(o) = outputs[o].angle.dot(theta);
+  return values;
+}
+
 }  // namespace torsion

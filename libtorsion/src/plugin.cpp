@@ -1,5 +1,6 @@
 #include "torsion/plugin.hpp"
 
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -87,6 +88,18 @@ std::string SensitivityResult::BriefReport() const {
   out << parameters.size() << " parameters, " << objectives.size() << " objectives, "
       << evaluations << " evaluations (" << failed_evaluations << " failed), " << seconds << " s";
   return out.str();
+}
+
+SensitivityResult SensitivityResult::Start(const Problem& problem, const std::vector<char>& ok) {
+  SensitivityResult r;
+  r.parameters = problem.variable_names();
+  r.objectives = problem.objective_names();
+  r.evaluations = static_cast<long>(ok.size());
+  for (char good : ok) r.failed_evaluations += !good;
+  const std::vector<double> nan(r.parameters.size(), std::numeric_limits<double>::quiet_NaN());
+  r.total.assign(r.objectives.size(), nan);
+  r.first = r.total;
+  return r;
 }
 
 void PluginRegistry::AddParetoSearch(const std::string& name, ParetoFactory factory) {

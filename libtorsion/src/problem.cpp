@@ -1,7 +1,8 @@
 #include "torsion/problem.hpp"
 
 #include <algorithm>
-#include <thread>
+
+#include "torsion/parallel.hpp"
 
 namespace torsion {
 
@@ -41,21 +42,12 @@ std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double
   const int count = static_cast<int>(designs.size() / d);
   objectives.assign(static_cast<std::size_t>(count) * m, 0.0);
   std::vector<char> ok(count, 1);
-  threads = std::max(1, std::min(threads, count));
-  auto work = [&](int begin, int end) {
+  ParallelRanges(count, threads, [&](int begin, int end) {
     auto workspace = problem.MakeWorkspace();
     for (int i = begin; i < end; ++i)
       ok[i] = problem.Evaluate(&designs[static_cast<std::size_t>(i) * d],
                                &objectives[static_cast<std::size_t>(i) * m], workspace.get());
-  };
-  if (threads <= 1) {
-    work(0, count);
-    return ok;
-  }
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back(work, count * t / threads, count * (t + 1) / threads);
-  for (auto& thread : pool) thread.join();
+  });
   return ok;
 }
 

@@ -6,11 +6,8 @@ namespace torsion {
 
 bool SteadyStateSolver::Prepare(const LinearNetwork& net) {
   net_ = &net;
-  const Eigen::VectorXd theta = net.StaticAngles();
-  if (!theta.allFinite()) return false;
-  static_outputs_.resize(net.outputs.size());
-  for (std::size_t o = 0; o < net.outputs.size(); ++o)
-    static_outputs_(o) = net.outputs[o].angle.dot(theta);
+  static_outputs_ = net.StaticOutputs();
+  if (!static_outputs_.allFinite()) return false;
   amplitudes_.resize(net.outputs.size(), net.harmonics.size());
   return true;
 }

@@ -105,11 +105,10 @@ bool ExactTransientSolver::Prepare(const LinearNetwork& net) {
   gamma_.resize(no * r);
   p_plus_.resize(no * nh * r);
   p_minus_.resize(no * nh * r);
-  static_output_.resize(no);
-  const Eigen::VectorXd theta_static = net.StaticAngles();
+  const Eigen::VectorXd static_outputs = net.StaticOutputs();
+  static_output_.assign(static_outputs.data(), static_outputs.data() + no);
   for (int o = 0; o < no; ++o) {
     const Eigen::RowVectorXcd row = net.OutputRow(o).cast<Complex>();
-    static_output_[o] = net.outputs[o].angle.dot(theta_static);
     for (int i = 0; i < r; ++i) {
       const Complex gamma = (row * v.col(reps[i]))(0);
       gamma_[o * r + i] = gamma;

@@ -13,14 +13,8 @@ bool VanLoanSolver::Prepare(const LinearNetwork& net) {
   // Eigenvalues only (no eigenvectors), robust also for defective matrices.
   decay_ = a_.eigenvalues().real().cwiseAbs().maxCoeff();
   b0_ = net.StateInput(net.mean_torque.cast<std::complex<double>>()).real();
-  const int no = static_cast<int>(net.outputs.size());
-  rows_.resize(no, net.states());
-  static_output_.resize(no);
-  const Eigen::VectorXd theta = net.StaticAngles();
-  for (int o = 0; o < no; ++o) {
-    rows_.row(o) = net.OutputRow(o);
-    static_output_(o) = net.outputs[o].angle.dot(theta);
-  }
+  rows_ = net.OutputRows();
+  static_output_ = net.StaticOutputs();
   return true;
 }
 

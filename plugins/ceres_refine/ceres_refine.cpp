@@ -7,7 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
+
+#include "torsion/parallel.hpp"
 
 #include "torsion/hypervolume.hpp"
 
@@ -144,16 +145,12 @@ RefineResult CeresRefiner::Refine(const Problem& problem, const std::vector<Pare
   std::vector<ParetoPoint> refined(front.size());
   std::atomic<long> evaluations{0};
   const int count = static_cast<int>(front.size());
-  const int threads = std::max(1, std::min(options.threads, count));
   // Each point is refined on its own by one thread: the result does not depend on `threads`.
-  auto work = [&](int begin, int end) {
+  ParallelRanges(count, options.threads, [&](int begin, int end) {
     auto workspace = problem.MakeWorkspace();
     for (int i = begin; i < end; ++i)
       refined[i] = RefineOne(problem, front[i], *a, options, workspace.get(), &evaluations);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work, count * t / threads, count * (t + 1) / threads);
-  for (auto& thread : pool) thread.join();
+  });
 
   RefineResult result;
   for (const auto& p : refined) result.improved += p.refined;

@@ -49,14 +49,7 @@ SensitivityResult Mdrm::Analyze(const Problem& problem, const SensitivityOptions
   std::vector<double> f;
   const auto ok = EvaluateBatch(problem, designs, f, options.threads);
 
-  SensitivityResult result;
-  result.parameters = problem.variable_names();
-  result.objectives = problem.objective_names();
-  result.evaluations = static_cast<long>(ok.size());
-  for (char good : ok) result.failed_evaluations += !good;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  result.total.assign(m, std::vector<double>(k, nan));
-  result.first.assign(m, std::vector<double>(k, nan));
+  SensitivityResult result = SensitivityResult::Start(problem, ok);
   if (result.failed_evaluations > 0)
     result.warnings.push_back(std::to_string(result.failed_evaluations) +
                               " of the designs could not be evaluated; indices are not computed");

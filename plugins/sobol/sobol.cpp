@@ -87,11 +87,7 @@ SensitivityResult SobolIndices::Analyze(const Problem& problem,
   std::vector<double> f;
   const auto ok = EvaluateBatch(problem, designs, f, options.threads);
 
-  SensitivityResult result;
-  result.parameters = problem.variable_names();
-  result.objectives = problem.objective_names();
-  result.evaluations = static_cast<long>(ok.size());
-  for (char good : ok) result.failed_evaluations += !good;
+  SensitivityResult result = SensitivityResult::Start(problem, ok);
   // A row of the scheme with any failed evaluation is left out of the estimates.
   std::vector<int> rows;
   for (int r = 0; r < n; ++r) {
@@ -102,9 +98,7 @@ SensitivityResult SobolIndices::Analyze(const Problem& problem,
   if (static_cast<int>(rows.size()) < n)
     result.warnings.push_back(std::to_string(n - rows.size()) + " of " + std::to_string(n) +
                               " sample rows had a failed evaluation and were left out");
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  result.total.assign(m, std::vector<double>(k, nan));
-  result.first = result.total_low = result.total_high = result.first_low = result.first_high = result.total;
+  result.total_low = result.total_high = result.first_low = result.first_high = result.total;
   if (rows.size() < 2) return result;
   std::mt19937_64 rng(options.seed);
   for (int o = 0; o < m; ++o) {

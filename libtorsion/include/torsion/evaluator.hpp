@@ -45,7 +45,6 @@ class Evaluator {
   struct Workspace {
     std::vector<double> params;
     std::unique_ptr<ResponseSolver> solver;
-    std::vector<SignalStats> stats;  // one per output
     std::vector<SignalStats> grid;   // [speed][output]
   };
   std::unique_ptr<Workspace> MakeWorkspace() const;

@@ -38,6 +38,9 @@ struct LinearNetwork {
   Eigen::RowVectorXd OutputRow(int output) const;
   // Static response to the mean torque: θ_s = K⁻¹ f_mean.
   Eigen::VectorXd StaticAngles() const;
+  // Every output row over x (outputs × states), and every output at the static response.
+  Eigen::MatrixXd OutputRows() const;
+  Eigen::VectorXd StaticOutputs() const;
 };
 
 // Mean and standard deviation of one signal over a window (or over a period in steady state).

@@ -139,6 +139,8 @@ struct SensitivityResult {
   double seconds = 0;
   std::vector<std::string> warnings;  // degenerate cut points and the like
   std::string BriefReport() const;
+  // Names from the problem, evaluation counts from a batch's ok flags, indices all NaN.
+  static SensitivityResult Start(const Problem& problem, const std::vector<char>& ok);
 };
 
 class SensitivityMethod {
