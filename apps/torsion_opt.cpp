@@ -128,7 +128,9 @@ std::string Colour(const std::string& model) {
   return "";
 }
 
+// 2-D hypervolume of the front's search objectives (0 for other than two objectives).
 double FrontHypervolume(const std::vector<ParetoPoint>& front, const std::vector<double>& ref) {
+  if (ref.size() != 2) return 0.0;
   std::vector<double> f;
   for (const auto& p : front) f.insert(f.end(), p.f.begin(), p.f.begin() + 2);
   return Hypervolume2D(f, ref[0], ref[1]);
