@@ -7,17 +7,13 @@
 #include <random>
 #include <sstream>
 
+#include "run_command.hpp"
 #include "test_models.hpp"
 
 namespace torsion {
 namespace {
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::ReadFile;
 
 // Ok if it loads, or fails as a ModelError with a location; anything else fails the test.
 void Exercise(const std::string& text) {

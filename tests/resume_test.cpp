@@ -22,12 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using torsion::testing::ReadFile;
 
 std::vector<std::string> OptArgs(const fs::path& out, const std::vector<std::string>& extra,
                                  const std::string& generations = "250") {

@@ -1,4 +1,4 @@
-// Runs a shell command for the end-to-end tests: exit status, stdout and stderr.
+// For the end-to-end tests: run a shell command (exit status, stdout, stderr); read a file.
 #pragma once
 
 #include <sys/wait.h>
@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace torsion::testing {
@@ -30,6 +31,14 @@ inline CommandResult RunCommand(const std::string& command) {
   result.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   std::filesystem::remove(err_file);
   return result;
+}
+
+// The whole file ("" if it cannot be read).
+inline std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace torsion::testing

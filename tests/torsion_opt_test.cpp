@@ -22,12 +22,7 @@ int Shell(const std::string& command, std::string* out = nullptr) {
   return result.status;
 }
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using torsion::testing::ReadFile;
 
 std::vector<std::string> Split(const std::string& line) {
   std::vector<std::string> cells;
