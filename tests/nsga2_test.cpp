@@ -16,6 +16,8 @@ struct ZdtCase {
   double reference_100, reference_250;  // mean hypervolume of the reference NSGA-II
 };
 
+void PrintTo(const ZdtCase& c, std::ostream* os) { *os << "ZDT" << c.which; }
+
 class ZdtHypervolume : public ::testing::TestWithParam<ZdtCase> {};
 
 TEST_P(ZdtHypervolume, AtLeastTheReferenceAt100And250Generations) {
