@@ -62,6 +62,17 @@ std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
   return ws;
 }
 
+bool Evaluator::SolveGrid(const double* params, Workspace& ws) const {
+  const LinearNetwork net = model_->Assemble(params, signals_);
+  if (!ws.solver->Prepare(net)) return false;
+  const std::size_t no = signals_.size();
+  ws.grid.resize(speeds_.size() * no);
+  if (!ws.solver->ComputeGrid(ws.grid.data()))
+    for (std::size_t i = 0; i < speeds_.size(); ++i)
+      ws.solver->ComputeAt(static_cast<int>(i), &ws.grid[i * no]);
+  return true;
+}
+
 EvalStatus Evaluator::Evaluate(const double* design, double* objectives) const {
   return Evaluate(design, objectives, *MakeWorkspace());
 }
@@ -74,15 +85,11 @@ EvalStatus Evaluator::Evaluate(const double* design, double* objectives, Workspa
   std::fill(objectives, objectives + m, 0.0);
 
   if (!signals_.empty()) {
-    const LinearNetwork net = model_->Assemble(params, signals_);
-    if (!ws.solver->Prepare(net)) {
+    if (!SolveGrid(params, ws)) {
       std::fill(objectives, objectives + m, std::numeric_limits<double>::quiet_NaN());
       return EvalStatus::kSolverFailed;
     }
     const std::size_t no = signals_.size();
-    ws.grid.resize(speeds_.size() * no);
-    if (!ws.solver->ComputeGrid(ws.grid.data()))
-      for (std::size_t i = 0; i < speeds_.size(); ++i) ws.solver->ComputeAt(static_cast<int>(i), &ws.grid[i * no]);
     for (std::size_t i = 0; i < speeds_.size(); ++i)
       for (int k = 0; k < m; ++k)
         if (objective_output_[k] >= 0)
@@ -117,13 +124,9 @@ EvalStatus Evaluator::EvaluateTerms(const double* design, int m, double* terms,
       terms[i] = params[objective.sum_params[i]] / divisor;
     return EvalStatus::kOk;
   }
-  const LinearNetwork net = model_->Assemble(params, signals_);
-  if (!ws.solver->Prepare(net)) return EvalStatus::kSolverFailed;
+  if (!SolveGrid(params, ws)) return EvalStatus::kSolverFailed;
   const int output = objective_output_[m];
   const std::size_t no = signals_.size();
-  ws.grid.resize(speeds_.size() * no);
-  if (!ws.solver->ComputeGrid(ws.grid.data()))
-    for (std::size_t i = 0; i < speeds_.size(); ++i) ws.solver->ComputeAt(static_cast<int>(i), &ws.grid[i * no]);
   EvalStatus status = EvalStatus::kOk;
   for (std::size_t i = 0; i < speeds_.size(); ++i) {
     terms[i] = trapezoid_weights_[i] * ws.grid[i * no + output].std / divisor;

@@ -19,12 +19,6 @@ std::string Number(double value) {
 
 }  // namespace
 
-int DesignSpace::Find(const std::string& name) const {
-  for (int i = 0; i < size(); ++i)
-    if (names[i] == name) return i;
-  return -1;
-}
-
 std::vector<double> SpeedGrid::Speeds() const {
   std::vector<double> speeds(points);
   for (int i = 0; i < points; ++i)

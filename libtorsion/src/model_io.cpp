@@ -116,12 +116,17 @@ bool IsIdentifier(const std::string& text) {
   });
 }
 
+void CheckMagnitude(const Context& ctx, const YAML::Node& node, const std::string& path,
+                    double value) {
+  if (std::abs(value) > kMaxMagnitude)
+    ctx.Fail(node, path, "outside the supported range ±1e15, found " + Describe(node));
+}
+
 double ReadNumber(const Context& ctx, const YAML::Node& node, const std::string& path) {
   if (!node.IsScalar()) ctx.Fail(node, path, "expected a number, found " + Describe(node));
   const auto value = ParseNumber(node.Scalar());
   if (!value) ctx.Fail(node, path, "expected a finite number, found " + Describe(node));
-  if (std::abs(*value) > kMaxMagnitude)
-    ctx.Fail(node, path, "outside the supported range ±1e15, found " + Describe(node));
+  CheckMagnitude(ctx, node, path, *value);
   return *value;
 }
 
@@ -163,8 +168,7 @@ ValueSpec ReadValue(const Context& ctx, const YAML::Node& node, const std::strin
   value.mark = ctx.MarkOf(node);
   value.key_path = path;
   if (const auto number = ParseNumber(node.Scalar())) {
-    if (std::abs(*number) > kMaxMagnitude)
-      ctx.Fail(node, path, "outside the supported range ±1e15, found " + Describe(node));
+    CheckMagnitude(ctx, node, path, *number);
     value.number = *number;
   } else if (IsIdentifier(node.Scalar())) {
     value.parameter = node.Scalar();

@@ -178,7 +178,6 @@ void ExactTransientSolver::FillSpeedFactors(double speed_rpm, int harmonics,
 
 void ExactTransientSolver::SetSpeedGrid(const std::vector<double>& speeds_rpm) {
   ResponseSolver::SetSpeedGrid(speeds_rpm);
-  grid_.clear();
   grid_orders_.clear();
 }
 
@@ -189,38 +188,33 @@ void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
 }
 
 void ExactTransientSolver::EnsureGridTable() {
-  if (grid_orders_ == order_ && grid_.size() == speeds_.size()) return;
+  const int ns = static_cast<int>(speeds_.size()), nh = harmonics_;
+  if (grid_orders_ == order_ && arrays_.omega.size() == static_cast<std::size_t>(nh) * ns) return;
   // First design, or a network with other harmonics: tabulate the grid.
   grid_orders_ = order_;
-  const int ns = static_cast<int>(speeds_.size()), nh = harmonics_;
-  grid_.resize(ns);
-  for (int i = 0; i < ns; ++i) FillSpeedFactors(speeds_[i], nh, grid_[i]);
   GridArrays& a = arrays_;
   for (auto* v : {&a.omega, &a.rot_t0_re, &a.rot_t0_im, &a.rot_d_re, &a.rot_d_im, &a.harmonic_re,
                   &a.harmonic_im})
     v->assign(static_cast<std::size_t>(nh) * ns, 0.0);
   for (auto* v : {&a.sum_re, &a.sum_im, &a.difference_re, &a.difference_im})
     v->assign(static_cast<std::size_t>(nh) * nh * ns, 0.0);
-  for (int h = 0; h < nh; ++h)
-    for (int i = 0; i < ns; ++i) {
+  SpeedFactors f;
+  for (int i = 0; i < ns; ++i) {
+    FillSpeedFactors(speeds_[i], nh, f);
+    for (int h = 0; h < nh; ++h) {
       const std::size_t j = static_cast<std::size_t>(h) * ns + i;
       a.omega[j] = order_[h] * AngularSpeed(speeds_[i]);
-      a.rot_t0_re[j] = grid_[i].rot_t0[h].real(), a.rot_t0_im[j] = grid_[i].rot_t0[h].imag();
-      a.rot_d_re[j] = grid_[i].rot_d[h].real(), a.rot_d_im[j] = grid_[i].rot_d[h].imag();
-      a.harmonic_re[j] = grid_[i].harmonic[h].real(), a.harmonic_im[j] = grid_[i].harmonic[h].imag();
+      a.rot_t0_re[j] = f.rot_t0[h].real(), a.rot_t0_im[j] = f.rot_t0[h].imag();
+      a.rot_d_re[j] = f.rot_d[h].real(), a.rot_d_im[j] = f.rot_d[h].imag();
+      a.harmonic_re[j] = f.harmonic[h].real(), a.harmonic_im[j] = f.harmonic[h].imag();
       for (int g = 0; g < nh; ++g) {
         const std::size_t k = (static_cast<std::size_t>(h) * nh + g) * ns + i;
-        a.sum_re[k] = grid_[i].sum[h * nh + g].real(), a.sum_im[k] = grid_[i].sum[h * nh + g].imag();
-        a.difference_re[k] = grid_[i].difference[h * nh + g].real();
-        a.difference_im[k] = grid_[i].difference[h * nh + g].imag();
+        a.sum_re[k] = f.sum[h * nh + g].real(), a.sum_im[k] = f.sum[h * nh + g].imag();
+        a.difference_re[k] = f.difference[h * nh + g].real();
+        a.difference_im[k] = f.difference[h * nh + g].imag();
       }
     }
-}
-
-void ExactTransientSolver::ComputeAt(int index, SignalStats* stats) {
-  if (use_fallback_) return fallback_->Compute(speeds_[index], stats);
-  EnsureGridTable();
-  ComputeWith(speeds_[index], grid_[index], stats);
+  }
 }
 
 // The same sums as ComputeWith(), reorganized: every quantity is an array over the speeds and

@@ -70,6 +70,10 @@ class Evaluator {
                                               const std::vector<int>& signals) const;
 
  private:
+  // Assembles the network of `params` and fills ws.grid with the stats of every objective
+  // signal at every speed; false if the design cannot be solved.
+  bool SolveGrid(const double* params, Workspace& ws) const;
+
   std::shared_ptr<const Model> model_;
   std::vector<double> parameters_;
   Protocol protocol_;

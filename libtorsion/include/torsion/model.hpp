@@ -17,7 +17,6 @@ struct DesignSpace {
   std::vector<std::string> names;
   std::vector<double> lower, upper, nominal;
   int size() const { return static_cast<int>(names.size()); }
-  int Find(const std::string& name) const;  // -1 if absent
 };
 
 struct SpeedGrid {

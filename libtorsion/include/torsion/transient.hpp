@@ -33,15 +33,11 @@ class ExactTransientSolver final : public ResponseSolver {
   bool Prepare(const LinearNetwork& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
   void SetSpeedGrid(const std::vector<double>& speeds_rpm) override;
-  void ComputeAt(int index, SignalStats* stats) override;
   // All speeds at once, structure-of-arrays over the speeds so the compiler vectorizes it.
   bool ComputeGrid(SignalStats* stats) override;
 
   // True if the last Prepare() fell back to the Van Loan method.
   bool used_fallback() const { return use_fallback_; }
-  // Reciprocal condition number of the eigenvector matrix of the last design.
-  double eigenvector_rcond() const { return rcond_; }
-
   // Below this reciprocal condition number of V the modal sums are not trusted.
   static constexpr double kMinEigenvectorRcond = 1e-9;
 
@@ -68,18 +64,17 @@ class ExactTransientSolver final : public ResponseSolver {
   std::vector<Complex> d_plus_, d_minus_, e_plus_, e_minus_, c_, u_, y_;
   std::vector<double> xi_;
   // What depends on the speed and the window only, per harmonic: e^{iΩt0}, e^{iΩD},
-  // ∫e^{iΩt}, ∫e^{i(Ω_h+Ω_g)t}, ∫e^{i(Ω_h−Ω_g)t}. Tabulated per grid point by SetSpeedGrid(),
-  // or for one speed by Compute().
+  // ∫e^{iΩt}, ∫e^{i(Ω_h+Ω_g)t}, ∫e^{i(Ω_h−Ω_g)t}: for one speed by Compute(), for the
+  // whole grid (as arrays_) by ComputeGrid().
   struct SpeedFactors {
     std::vector<Complex> rot_t0, rot_d, harmonic, sum, difference;
   };
   void FillSpeedFactors(double speed_rpm, int harmonics, SpeedFactors& f) const;
   void ComputeWith(double speed_rpm, const SpeedFactors& f, SignalStats* stats);
-  std::vector<double> grid_orders_;  // the orders the table was made for
-  std::vector<SpeedFactors> grid_;
+  std::vector<double> grid_orders_;  // the orders arrays_ was made for
   SpeedFactors single_;
   void EnsureGridTable();
-  // The grid table again, as arrays over the speeds ([h][speed] or [h·H + g][speed]).
+  // The speed factors of the grid as arrays over the speeds ([h][speed] or [h·H + g][speed]).
   struct GridArrays {
     std::vector<double> omega, rot_t0_re, rot_t0_im, rot_d_re, rot_d_im, harmonic_re, harmonic_im;
     std::vector<double> sum_re, sum_im, difference_re, difference_im;
