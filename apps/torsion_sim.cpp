@@ -88,23 +88,29 @@ int Modes(const app::Setup& setup, bool json) {
     std::cout << nlohmann::ordered_json{{"model", setup.model->name()}, {"modes", list}}.dump(2) << "\n";
     return 0;
   }
-  std::cout << "mode  f_n [Hz]   f_d [Hz]   zeta     shape (" ;
-  for (const auto& d : dofs) std::cout << d << " ";
-  std::cout << ")\n";
+  // Each line formats its numbers in its own stream: no precision or fixed flag leaks on.
+  std::ostringstream header;
+  header << "mode  f_n [Hz]   f_d [Hz]   zeta     shape (";
+  for (const auto& d : dofs) header << d << " ";
+  std::cout << header.str() << ")\n";
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const auto& m = modes[k];
-    std::cout << std::setw(4) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
-              << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " "
-              << std::setw(8) << std::setprecision(4) << m.damping_ratio << "  ";
-    for (std::size_t i = 0; i < dofs.size(); ++i) std::cout << std::setw(8) << m.shape(i) << " ";
-    if (m.overdamped) std::cout << " (overdamped)";
-    std::cout << "\n";
+    std::ostringstream line;
+    line << std::setw(4) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
+         << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " "
+         << std::setw(8) << std::setprecision(4) << m.damping_ratio << "  ";
+    for (std::size_t i = 0; i < dofs.size(); ++i) line << std::setw(8) << m.shape(i) << " ";
+    if (m.overdamped) line << " (overdamped)";
+    std::cout << line.str() << "\n";
   }
   // Engine-order crossings: where order·speed meets a natural frequency.
   for (const auto& h : net.harmonics)
-    for (const auto& m : modes)
-      std::cout << "order " << h.order << " meets mode at " << std::setprecision(0)
-                << m.frequency_hz * 60.0 / h.order << " rpm\n";
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      std::ostringstream line;
+      line << "order " << FormatNumber(h.order) << " meets mode " << k + 1 << " at " << std::fixed
+           << std::setprecision(0) << modes[k].frequency_hz * 60.0 / h.order << " rpm";
+      std::cout << line.str() << "\n";
+    }
   return 0;
 }
 
@@ -160,7 +166,8 @@ int Sweep(const app::Setup& setup, const std::string& out) {
 int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const std::string& out) {
   const std::vector<int> signals = CouplingSignals(*setup.model);
   const LinearNetwork net = setup.model->Assemble(setup.parameters.data(), signals);
-  const TimeHistory history = SimulateTimeHistory(net, rpm, end_s, step_s, 1e-9);
+  const TimeHistory history =
+      SimulateTimeHistory(net, rpm, end_s, step_s, setup.solver.integrator_tolerance);
   std::ostringstream csv;
   csv << "time_s";
   for (const auto& o : net.outputs) csv << "," << o.name;
@@ -210,6 +217,26 @@ int main(int argc, char** argv) {
   modes_flag->excludes(sweep_flag)->excludes(time_option);
   sweep_flag->excludes(time_option);
   return app::Main(cli, argc, argv, [&]() {
+    // An option that would not act on the chosen action is refused, not ignored.
+    if (modes) {
+      app::RefuseOptions(cli, "--modes", {"--protocol", "--duration", "--speeds", "--solver",
+                                          "--tolerance", "--end", "--step", "--out"});
+    } else if (sweep) {
+      app::RefuseOptions(cli, "--sweep", {"--json", "--end", "--step"});
+    } else if (time_rpm > 0) {
+      app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
+      if (options.method != "integrator" && cli.count("--solver"))
+        throw ModelError(SourceMark{}, "--solver", "a time history is always integrated: --time "
+                                                   "takes only --solver integrator");
+    } else {
+      app::RefuseOptions(cli, "an evaluation (no --modes, --sweep or --time)",
+                         {"--end", "--step", "--out"});
+    }
+    if (!time_rpm && options.method != "integrator" && cli.count("--tolerance"))
+      throw ModelError(SourceMark{}, "--tolerance",
+                       "is the integrator's tolerance: it acts only with --solver integrator");
+    // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
+    if (time_rpm > 0 && !cli.count("--tolerance")) options.tolerance = 1e-9;
     const app::Setup setup = app::Resolve(options);
     for (const auto& w : setup.model->warnings()) std::cerr << "warning: " << w << "\n";
     if (modes) return Modes(setup, json);

@@ -6,7 +6,10 @@
 #include <random>
 #include <string>
 
+#include <Eigen/Eigenvalues>
+
 #include "torsion/evaluator.hpp"
+#include "torsion/modes.hpp"
 
 namespace {
 
@@ -68,8 +71,40 @@ void BM_Batch_psptsTMF(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * count);
 }
 
+// A chain of n equal inertias, lightly damped, the last held to the shaft.
+LinearNetwork Chain(int n) {
+  LinearNetwork net;
+  net.M = 0.05 * Eigen::MatrixXd::Identity(n, n);
+  net.K = Eigen::MatrixXd::Zero(n, n);
+  const double k = 1.2e6;  // N·m/rad
+  for (int i = 0; i + 1 < n; ++i) {
+    net.K(i, i) += k, net.K(i + 1, i + 1) += k;
+    net.K(i, i + 1) = net.K(i + 1, i) = -k;
+  }
+  net.K(n - 1, n - 1) += k;
+  net.C = 1e-5 * net.K;
+  net.mean_torque = Eigen::VectorXd::Zero(n);
+  return net;
+}
+
+// --modes on a chain of state.range(0) inertias, against the state-space eigen-decomposition it
+// starts from: the pairing of damped eigenvalues with modes must cost less than that.
+void BM_Modes_Chain(benchmark::State& state) {
+  const LinearNetwork net = Chain(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeModes(net));
+}
+void BM_StateEigen_Chain(benchmark::State& state) {
+  const LinearNetwork net = Chain(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Eigen::EigenSolver<Eigen::MatrixXd> solver(net.StateMatrix());
+    benchmark::DoNotOptimize(solver.eigenvectors());
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_Modes_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StateEigen_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Exact_DMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_VanLoan_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(3);

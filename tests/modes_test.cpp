@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "test_models.hpp"
 
@@ -43,6 +44,44 @@ TEST(Modes, TwoInertiaFrequency) {
   EXPECT_NEAR(modes[0].frequency_hz, std::sqrt(eps / (j1 + j2)) / kTwoPi, 1e-6);
   // Shape: the wheels swing against each other with amplitudes in ratio J2/J1.
   EXPECT_NEAR(modes[1].shape(0) / modes[1].shape(1), -j2 / j1, 1e-6);
+}
+
+// A grounded crankshaft chain whose flywheel is held to the shaft by a soft, heavily damped
+// coupling: an overdamped rigid-like mode (0.328 Hz) sits below a lightly damped one
+// (216.58 Hz) of similar shape. Pairing damped eigenvalues by shape alone gave the overdamped
+// mode its neighbour's pair (issue 13, bug 4).
+std::string CrankshaftChainYaml() {
+  const double inertia[] = {0.017, 0.009, 0.0467, 0.0327, 0.0467, 0.0467, 0.0327, 0.0487, 2.075};
+  const double stiffness[] = {1.106e6, 1.631e6, 1.253e6, 1.253e6, 1.678e6, 1.253e6, 1.253e6, 1.976e6};
+  std::string nodes, couplings;
+  for (int i = 0; i < 9; ++i) nodes += "  n" + std::to_string(i) + ": {inertia: " + std::to_string(inertia[i]) + "}\n";
+  for (int i = 0; i < 8; ++i)
+    couplings += "  c" + std::to_string(i) + ": {between: [n" + std::to_string(i) + ", n" +
+                 std::to_string(i + 1) + "], stiffness: " + std::to_string(stiffness[i]) + ", damping: 0}\n";
+  return "format: 1\nname: crankshaft\nnodes:\n" + nodes + "  v: {shaft: engine}\ncouplings:\n" +
+         couplings + "  g: {between: [n8, v], stiffness: 10, damping: 20}\n" +
+         "torques: {e: {on: n0, mean: 0}}\nspeeds: {from: 600, to: 2000, points: 2}\n"
+         "protocol: {kind: steady}\nobjectives: {F: {std_of: g.torque, over: speeds}}\n";
+}
+
+TEST(Modes, OverdampedModeKeepsItsOwnEigenvalues) {
+  const auto model = testing::ModelFromText(CrankshaftChainYaml());
+  const auto params = model->NominalParameters();
+  const auto modes = ComputeModes(model->Assemble(params.data(), {}));
+  ASSERT_EQ(modes.size(), 9u);
+  // Mode 1: λ = −0.53 and −7.96 /s (overdamped), ω_n = √(λ1·λ2) ≈ 2.06 rad/s.
+  EXPECT_TRUE(modes[0].overdamped);
+  EXPECT_EQ(modes[0].damped_frequency_hz, 0.0);
+  EXPECT_NEAR(modes[0].frequency_hz, 0.328, 5e-4);
+  // Mode 2: λ = −0.46 ± 1360.8i /s.
+  EXPECT_FALSE(modes[1].overdamped);
+  EXPECT_NEAR(modes[1].damped_frequency_hz, 216.58, 0.01);
+  EXPECT_NEAR(modes[1].damping_ratio, 0.46 / 1360.8, 2e-5);
+  // Every other mode is lightly damped, its damped frequency next to its undamped one.
+  for (std::size_t k = 1; k < modes.size(); ++k) {
+    EXPECT_FALSE(modes[k].overdamped) << "mode " << k + 1;
+    EXPECT_NEAR(modes[k].damped_frequency_hz / modes[k].frequency_hz, 1.0, 1e-3) << "mode " << k + 1;
+  }
 }
 
 }  // namespace

@@ -75,6 +75,58 @@ TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
   fs::remove_all(dir);
 }
 
+// A model file in the temp folder, removed with the object.
+struct TempModel {
+  explicit TempModel(const std::string& text)
+      : path(fs::temp_directory_path() / ("sim_model_" + std::to_string(::getpid()) + ".yaml")) {
+    std::ofstream(path) << text;
+  }
+  ~TempModel() { fs::remove(path); }
+  fs::path path;
+};
+
+// Issue 13, bug 2: stream formatting leaked from the mode table into the crossing lines
+// ("order 3.0000", and order 1.5 printed as "order 2").
+TEST(TorsionSim, ModesNamesEveryEngineOrderExactly) {
+  const TempModel model(
+      "format: 1\nname: two_orders\nnodes: {p: {inertia: 0.5}, v: {shaft: engine}}\n"
+      "couplings: {g: {between: [p, v], stiffness: 1.0e4, damping: 1}}\n"
+      "torques: {e: {on: p, mean: 10, harmonics: [{order: 3, amplitude: 5}, {order: 1.5, amplitude: 2}]}}\n"
+      "speeds: {from: 600, to: 2000, points: 3}\nprotocol: {kind: steady}\n"
+      "objectives: {F: {std_of: g.torque, over: speeds}}\n");
+  const CommandResult run = Sim(model.path.string() + " --modes");
+  ASSERT_EQ(run.status, 0) << run.err;
+  // f_n = √(k/J)/2π = 22.508 Hz: order 3 meets it at 450 rpm, order 1.5 at 900 rpm.
+  EXPECT_THAT(run.out, HasSubstr("order 3 meets mode 1 at 450 rpm"));
+  EXPECT_THAT(run.out, HasSubstr("order 1.5 meets mode 1 at 900 rpm"));
+}
+
+// Issue 13, bug 5: --time ignored --tolerance. Every option acts, or is refused.
+TEST(TorsionSim, TimeHistoryUsesTheTolerance) {
+  const fs::path dir = fs::temp_directory_path() / ("torsion_sim_tol_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string csv = (dir / "time_1200rpm_low.csv").string();
+  ASSERT_EQ(Sim(Model("DMF") + " --time 1200 --end 0.2 --tolerance 1e-3 --solver integrator --out " + dir.string()).status, 0);
+  const std::string coarse = torsion::testing::ReadFile(csv);
+  ASSERT_EQ(Sim(Model("DMF") + " --time 1200 --end 0.2 --tolerance 1e-12 --solver integrator --out " + dir.string()).status, 0);
+  const std::string fine = torsion::testing::ReadFile(csv);
+  EXPECT_FALSE(coarse.empty());
+  EXPECT_NE(coarse, fine);
+  fs::remove_all(dir);
+}
+
+TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
+  const CommandResult tolerance = Sim(Model("DMF") + " --tolerance 1e-6");
+  EXPECT_EQ(tolerance.status, 2);
+  EXPECT_THAT(tolerance.err, HasSubstr("--tolerance"));
+  EXPECT_EQ(Sim(Model("DMF") + " --modes --speeds 600:2000:5").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --modes --solver vanloan").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --time 1200 --solver exact").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --time 1200 --speeds 600:2000:5").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --end 1").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --json --sweep").status, 2);
+}
+
 TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
   const fs::path file = fs::temp_directory_path() / ("bad_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(file) << "format: 1\nname: bad\nnodes:\n  p: {inertia: -1}\n  v: {shaft: engine}\n"

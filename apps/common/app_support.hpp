@@ -42,6 +42,11 @@ struct Setup {
 // Loads and applies the options. Throws ModelError on bad input (exit status 2).
 Setup Resolve(const ModelOptions& options);
 
+// Throws ModelError (exit status 2) naming the first of `flags` given on the command line:
+// they have no effect on `action`.
+void RefuseOptions(const CLI::App& app, const std::string& action,
+                   const std::vector<std::string>& flags);
+
 // Runs `body` and maps errors to exit statuses: ModelError and bad options → 2 (message on
 // stderr), anything else → 1. Prints model warnings to stderr once.
 int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body);

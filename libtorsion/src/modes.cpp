@@ -1,48 +1,88 @@
 #include "torsion/modes.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace torsion {
+namespace {
+
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+// How well oscillatory eigenvalue k belongs to undamped mode i: the shape correlation (MAC of
+// the angle part) times the closeness of |λ| to ω_n (|λ| = ω_n exactly for one degree of
+// freedom). Shape alone is not enough: a heavily damped rigid-like mode and the lightly damped
+// mode above it can have nearly the same shape.
+double PairScore(double mac, double omega, double magnitude) {
+  const double hi = std::max(omega, magnitude), lo = std::min(omega, magnitude);
+  return hi > 0 ? mac * lo / hi : mac;
+}
+
+}  // namespace
 
 std::vector<Mode> ComputeModes(const LinearNetwork& net) {
   const int n = net.dofs();
-  const double two_pi = 2.0 * 3.14159265358979323846;
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(net.K, net.M);
   Eigen::EigenSolver<Eigen::MatrixXd> damped(net.StateMatrix());
+  // Both are computed once: EigenSolver rebuilds the complex eigenvectors on every call.
+  const Eigen::VectorXcd lambda = damped.eigenvalues();
+  const Eigen::MatrixXcd vectors = damped.eigenvectors();
+  const Eigen::MatrixXd& phi = undamped.eigenvectors();  // mass-normalized shapes
+
+  std::vector<int> oscillatory;  // one eigenvalue of each conjugate pair: Im λ > 0
+  for (int k = 0; k < 2 * n; ++k)
+    if (lambda(k).imag() > 0) oscillatory.push_back(k);
+  const int p = static_cast<int>(oscillatory.size());
+  Eigen::MatrixXcd angles(n, p);
+  for (int j = 0; j < p; ++j) angles.col(j) = vectors.col(oscillatory[j]).head(n);
+
+  // MAC of every undamped shape with every oscillatory angle part, by one matrix product.
+  const Eigen::MatrixXcd overlap = phi.cast<std::complex<double>>().transpose() * angles;
+  const Eigen::VectorXd shape_norms = phi.colwise().squaredNorm().transpose();
+  const Eigen::VectorXd angle_norms = angles.colwise().squaredNorm().transpose();
 
   std::vector<Mode> modes(n);
-  std::vector<bool> taken(2 * n, false);
+  std::vector<double> omega(n);
+  for (int i = 0; i < n; ++i) {
+    omega[i] = std::sqrt(std::max(undamped.eigenvalues()(i), 0.0));
+    modes[i].frequency_hz = omega[i] / kTwoPi;
+    Eigen::Index largest;
+    phi.col(i).cwiseAbs().maxCoeff(&largest);
+    modes[i].shape = phi.col(i) / phi(largest, i);
+  }
+
+  // Every oscillatory pair belongs to exactly one mode: assign all pairs at once, best score
+  // first (greedy on the assignment problem); the modes left without a pair are overdamped.
+  std::vector<std::tuple<double, int, int>> candidates;  // (score, mode, pair)
+  candidates.reserve(static_cast<std::size_t>(n) * p);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < p; ++j) {
+      const double mac = std::norm(overlap(i, j)) / (shape_norms(i) * angle_norms(j));
+      candidates.emplace_back(PairScore(mac, omega[i], std::abs(lambda(oscillatory[j]))), i, j);
+    }
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) > std::get<0>(b);
+    return std::make_pair(std::get<1>(a), std::get<2>(a)) < std::make_pair(std::get<1>(b), std::get<2>(b));
+  });
+  std::vector<int> pair_of(n, -1);
+  std::vector<bool> pair_taken(p, false);
+  for (const auto& [score, i, j] : candidates) {
+    if (pair_of[i] >= 0 || pair_taken[j]) continue;
+    pair_of[i] = j;
+    pair_taken[j] = true;
+  }
+
   for (int i = 0; i < n; ++i) {
     Mode& mode = modes[i];
-    const double omega = std::sqrt(std::max(undamped.eigenvalues()(i), 0.0));
-    mode.frequency_hz = omega / two_pi;
-    Eigen::VectorXd shape = undamped.eigenvectors().col(i);
-    Eigen::Index largest;
-    shape.cwiseAbs().maxCoeff(&largest);
-    mode.shape = shape / shape(largest);
-
-    // The oscillatory state-space mode whose angle part is most like this shape (MAC).
-    int best = -1;
-    double best_mac = 0.0;
-    for (int k = 0; k < 2 * n; ++k) {
-      const std::complex<double> lambda = damped.eigenvalues()(k);
-      if (taken[k] || lambda.imag() <= 0) continue;
-      const Eigen::VectorXcd phi = damped.eigenvectors().col(k).head(n);
-      const double mac = std::norm(phi.dot(shape.cast<std::complex<double>>())) /
-                         (phi.squaredNorm() * shape.squaredNorm());
-      if (mac > best_mac) best_mac = mac, best = k;
-    }
-    if (best >= 0 && best_mac > 0.5) {
-      taken[best] = true;
-      const std::complex<double> lambda = damped.eigenvalues()(best);
-      mode.damped_frequency_hz = lambda.imag() / two_pi;
-      mode.damping_ratio = -lambda.real() / std::abs(lambda);
+    if (pair_of[i] >= 0) {
+      const std::complex<double> l = lambda(oscillatory[pair_of[i]]);
+      mode.damped_frequency_hz = l.imag() / kTwoPi;
+      mode.damping_ratio = -l.real() / std::abs(l);
     } else {
       // Overdamped: two real roots with λ1·λ2 = ω_n², λ1 + λ2 = −2ζω_n (modal estimate of the sum).
       mode.overdamped = true;
-      const Eigen::VectorXd phi = undamped.eigenvectors().col(i);  // mass-normalized
-      mode.damping_ratio = omega > 0 ? phi.dot(net.C * phi) / (2.0 * omega) : 0.0;
+      mode.damping_ratio = omega[i] > 0 ? phi.col(i).dot(net.C * phi.col(i)) / (2.0 * omega[i]) : 0.0;
     }
   }
   return modes;

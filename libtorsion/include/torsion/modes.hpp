@@ -1,6 +1,7 @@
 // Natural modes of a linear network: undamped frequencies and shapes from the generalized
 // eigenproblem K φ = ω² M φ, and for each the damped frequency and damping ratio of the
-// state-space eigenvalue λ = −ζω_n ± iω_n√(1−ζ²) whose shape matches best (MAC).
+// state-space eigenvalue pair λ = −ζω_n ± iω_n√(1−ζ²) that belongs to it: all pairs are
+// assigned at once, by shape (MAC) and by |λ| ≈ ω_n together.
 #pragma once
 
 #include <vector>
