@@ -1,12 +1,16 @@
 # Shared by the command-line programs: argument helpers, atomic result files, gnuplot.
-add_library(torsion_app STATIC common/app_support.cpp)
+add_library(torsion_app STATIC common/app_support.cpp common/folder_lock.cpp)
 target_include_directories(torsion_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(torsion_app PUBLIC torsion::torsion CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(torsion-sim torsion_sim.cpp)
 target_link_libraries(torsion-sim PRIVATE torsion_app)
 
-add_executable(torsion-opt torsion_opt.cpp)
+# torsion-opt, by job: planning and the folder guard, running a study, writing its results, the
+# comparison of several models.
+add_executable(torsion-opt torsion_opt.cpp opt/study_plan.cpp opt/study_run.cpp
+               opt/study_outputs.cpp opt/comparison.cpp)
+target_include_directories(torsion-opt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/opt)
 target_link_libraries(torsion-opt PRIVATE torsion_app torsion::plugins)
 
 add_executable(torsion-gsa torsion_gsa.cpp)

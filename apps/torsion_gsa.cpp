@@ -4,12 +4,14 @@
 #include <nlohmann/json.hpp>
 
 #include <iomanip>
+#include <optional>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 #include "app_support.hpp"
 #include "register_plugins.hpp"
+#include "torsion/enum_names.hpp"
+#include "torsion/evaluator_problem.hpp"
 
 namespace {
 
@@ -35,61 +37,41 @@ int main(int argc, char** argv) {
   app::ModelOptions model_options;
   model_options.AddTo(cli);
   std::string method, distribution, out;
-  double cov = 0;
-  int points = 0, samples = 0, threads = 0, bootstrap = 200;
-  long long seed = 1;
+  std::optional<double> cov;
+  std::optional<int> points, samples, threads;
+  SensitivityOptions o;  // --bootstrap and --seed default to these; the rest to the model's
   bool json = false;
   cli.add_option("--method", method, "mdrm | sobol (default: the model's study.sensitivity.method)")
       ->check(CLI::IsMember({"mdrm", "sobol"}));
   cli.add_option("--distribution", distribution, "normal (nominal, cov) | uniform (bounds)")
-      ->check(CLI::IsMember({"normal", "uniform"}));
-  cli.add_option("--cov", cov, "Coefficient of variation of normal inputs")->check(CLI::Range(1e-6, 0.999));
-  cli.add_option("--points", points, "M-DRM quadrature points per parameter")->check(CLI::Range(1, 64));
-  cli.add_option("--samples", samples, "Sobol base sample size N (N·(k+2) evaluations)")->check(CLI::Range(16, 1 << 22));
-  cli.add_option("--bootstrap", bootstrap, "Sobol bootstrap resamples for 95% intervals")->check(CLI::Range(0, 100000));
-  cli.add_option("--seed", seed, "Bootstrap seed")->check(CLI::Range(0LL, 2147483647LL));
-  cli.add_option("--threads", threads, "Evaluation threads (default: all cores)")->check(CLI::Range(1, 1024));
+      ->check(CLI::IsMember(Names<SensitivityOptions::Distribution>()));
+  cli.add_option("--cov", cov, "Coefficient of variation of normal inputs");
+  cli.add_option("--points", points, "M-DRM quadrature points per parameter");
+  cli.add_option("--samples", samples, "Sobol base sample size N (N·(k+2) evaluations)");
+  cli.add_option("--bootstrap", o.bootstrap, "Sobol bootstrap resamples for 95% intervals");
+  cli.add_option("--seed", o.seed, "Bootstrap seed");
+  cli.add_option("--threads", threads, "Evaluation threads (default: all cores)");
   cli.add_option("--out", out, "Results folder (default: results/<model>/<scenario>)");
   cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
   return app::Main(cli, argc, argv, [&]() {
     const app::Setup setup = app::Resolve(model_options);
-    if (!json)
-      for (const auto& w : setup.model->warnings()) std::cerr << "warning: " << w << "\n";
+    if (!json) app::PrintWarnings(*setup.model);
     const auto& defaults = setup.model->spec().study.sensitivity;
-    SensitivityOptions o;
-    o.distribution = (distribution.empty() ? defaults.distribution : distribution) == "uniform"
-                         ? SensitivityOptions::Distribution::kUniform
-                         : SensitivityOptions::Distribution::kNormal;
-    o.cov = cov > 0 ? cov : defaults.cov;
-    o.points = points > 0 ? points : defaults.points;
-    o.samples = samples > 0 ? samples : defaults.samples;
-    o.bootstrap = bootstrap;
-    o.seed = static_cast<std::uint64_t>(seed);
-    o.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::string error;
-    if (!o.IsValid(&error)) throw ModelError(SourceMark{}, "options", error);
+    o.distribution = distribution.empty() ? defaults.options.distribution
+                                          : *Parse<SensitivityOptions::Distribution>(distribution);
+    o.cov = cov.value_or(defaults.options.cov);
+    o.points = points.value_or(defaults.options.points);
+    o.samples = samples.value_or(defaults.options.samples);
+    o.threads = threads.value_or(app::DefaultThreads());
+    app::FailIf(o.Check(), {{"cov", "--cov"}, {"points", "--points"}, {"samples", "--samples"},
+                            {"bootstrap", "--bootstrap"}, {"seed", "--seed"}, {"threads", "--threads"}});
     const std::string name = method.empty() ? defaults.method : method;
 
     const Evaluator evaluator = setup.MakeEvaluator();
     std::vector<int> all;
     for (int m = 0; m < evaluator.objective_count(); ++m) all.push_back(m);
     // Sensitivity is around the design given (nominal + --set), not the model's nominal.
-    struct Centred final : public Problem {
-      const EvaluatorProblem& inner;
-      std::vector<double> centre;
-      Centred(const EvaluatorProblem& p, std::vector<double> c) : inner(p), centre(std::move(c)) {}
-      int dimension() const override { return inner.dimension(); }
-      int objective_count() const override { return inner.objective_count(); }
-      std::vector<double> lower() const override { return inner.lower(); }
-      std::vector<double> upper() const override { return inner.upper(); }
-      std::vector<double> nominal() const override { return centre; }
-      std::vector<std::string> variable_names() const override { return inner.variable_names(); }
-      std::vector<std::string> objective_names() const override { return inner.objective_names(); }
-      std::unique_ptr<Workspace> MakeWorkspace() const override { return inner.MakeWorkspace(); }
-      bool Evaluate(const double* x, double* f, Workspace* ws) const override { return inner.Evaluate(x, f, ws); }
-    };
-    const EvaluatorProblem problem(evaluator, all);
-    const Centred centred(problem, setup.Design());
+    const EvaluatorProblem centred(evaluator, all, setup.Design());
     const SensitivityResult r = Plugins().MakeSensitivity(name)->Analyze(centred, o);
     for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 
@@ -97,7 +79,7 @@ int main(int argc, char** argv) {
     doc["model"] = setup.model->name();
     doc["scenario"] = setup.scenario;
     doc["method"] = name;
-    doc["distribution"] = o.distribution == SensitivityOptions::Distribution::kNormal ? "normal" : "uniform";
+    doc["distribution"] = ToString(o.distribution);
     if (o.distribution == SensitivityOptions::Distribution::kNormal) doc["cov"] = o.cov;
     if (name == "mdrm") doc["points"] = o.points;
     if (name == "sobol") doc["samples"] = o.samples;
@@ -112,9 +94,8 @@ int main(int argc, char** argv) {
     }
     doc["warnings"] = r.warnings;
 
-    const std::string dir = out.empty() ? "results/" + setup.model->name() + "/" +
-                                              (setup.scenario.empty() ? "default" : setup.scenario)
-                                        : out;
+    const std::string dir =
+        out.empty() ? app::ResultsDir(*setup.model) + "/" + app::ScenarioLabel(setup.scenario) : out;
     const std::string base = "gsa_" + name;
     std::ostringstream csv;
     csv << "parameter";

@@ -17,7 +17,7 @@ using namespace torsion;
 using app::FormatNumber;
 
 const char* ProtocolName(const Protocol& p) {
-  return p.kind == ProtocolSpec::Kind::kSteady ? "steady" : "transient";
+  return p.kind == Protocol::Kind::kSteady ? "steady" : "transient";
 }
 
 nlohmann::ordered_json DesignJson(const app::Setup& setup) {
@@ -38,7 +38,7 @@ int Evaluate(const app::Setup& setup, bool json) {
     out["model"] = setup.model->name();
     out["scenario"] = setup.scenario;
     out["protocol"] = ProtocolName(setup.protocol);
-    if (setup.protocol.kind == ProtocolSpec::Kind::kTransient) {
+    if (setup.protocol.kind == Protocol::Kind::kTransient) {
       out["window_s"] = {setup.protocol.start_s, setup.protocol.start_s + setup.protocol.duration_s};
     }
     out["speeds"] = {setup.speeds.from_rpm, setup.speeds.to_rpm, setup.speeds.points};
@@ -51,7 +51,7 @@ int Evaluate(const app::Setup& setup, bool json) {
   } else {
     std::cout << setup.model->name() << ", scenario " << (setup.scenario.empty() ? "-" : setup.scenario)
               << ", protocol " << ProtocolName(setup.protocol);
-    if (setup.protocol.kind == ProtocolSpec::Kind::kTransient)
+    if (setup.protocol.kind == Protocol::Kind::kTransient)
       std::cout << " [" << setup.protocol.start_s << ", "
                 << setup.protocol.start_s + setup.protocol.duration_s << "] s";
     std::cout << ", " << setup.speeds.points << " speeds " << setup.speeds.from_rpm << "–"
@@ -225,14 +225,14 @@ int main(int argc, char** argv) {
       app::RefuseOptions(cli, "--sweep", {"--json", "--end", "--step"});
     } else if (time_rpm > 0) {
       app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
-      if (options.method != "integrator" && cli.count("--solver"))
+      if (options.solver != "integrator" && cli.count("--solver"))
         throw ModelError(SourceMark{}, "--solver", "a time history is always integrated: --time "
                                                    "takes only --solver integrator");
     } else {
       app::RefuseOptions(cli, "an evaluation (no --modes, --sweep or --time)",
                          {"--end", "--step", "--out"});
     }
-    if (!time_rpm && options.method != "integrator" && cli.count("--tolerance"))
+    if (!time_rpm && options.solver != "integrator" && cli.count("--tolerance"))
       throw ModelError(SourceMark{}, "--tolerance",
                        "is the integrator's tolerance: it acts only with --solver integrator");
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "torsion/model_io.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/modes.hpp"
 
@@ -17,7 +18,7 @@ using namespace torsion;
 
 Evaluator MakeEvaluator(const std::string& model_name, TransientMethod method,
                         double tolerance = 1e-8) {
-  const auto model = Model::Load(std::string(TORSION_MODELS_DIR) + "/" + model_name + ".yaml");
+  const auto model = LoadModel(std::string(TORSION_MODELS_DIR) + "/" + model_name + ".yaml");
   SolverOptions options;
   options.method = method;
   options.integrator_tolerance = tolerance;

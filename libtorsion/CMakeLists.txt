@@ -2,6 +2,8 @@ add_library(torsion
   src/error.cpp
   src/model_io.cpp
   src/model.cpp
+  src/protocol.cpp
+  src/speed_grid.cpp
   src/linear_network.cpp
   src/modes.cpp
   src/steady_state.cpp
@@ -11,8 +13,11 @@ add_library(torsion
   src/integrator.cpp
   src/evaluator.cpp
   src/problem.cpp
+  src/evaluator_problem.cpp
   src/plugin.cpp
+  src/study_options.cpp
   src/hypervolume.cpp
+  src/pareto.cpp
   src/quadrature.cpp
 )
 add_library(torsion::torsion ALIAS torsion)

@@ -5,7 +5,8 @@
 
 #include "nsga2/nsga2.hpp"
 #include "test_models.hpp"
-#include "torsion/hypervolume.hpp"
+#include "torsion/evaluator_problem.hpp"
+#include "torsion/pareto.hpp"
 
 namespace torsion {
 namespace {
@@ -32,12 +33,7 @@ TEST(CeresRefine, ImprovesAShortTorsionSearchAndNeverWorsens) {
     const auto lo = problem.lower(), hi = problem.upper();
     for (int i = 0; i < problem.dimension(); ++i) EXPECT_TRUE(p.x[i] >= lo[i] && p.x[i] <= hi[i]);
   }
-  auto hv = [](const std::vector<ParetoPoint>& front) {
-    std::vector<double> f;
-    for (const auto& p : front) f.insert(f.end(), p.f.begin(), p.f.end());
-    return Hypervolume2D(f, 400, 1.0);
-  };
-  EXPECT_GT(hv(refined.front), hv(search.front));
+  EXPECT_GT(FrontHypervolume(refined.front, {400, 1.0}), FrontHypervolume(search.front, {400, 1.0}));
 }
 
 TEST(CeresRefine, NeedsALinearConstraint) {

@@ -61,7 +61,7 @@ TEST(Evaluator, BatchIsBitIdenticalForAnyThreadCount) {
 TEST(Evaluator, SteadyProtocolIsBelowTransient) {
   const auto model = testing::ShippedModel("DMF");
   Protocol steady = model->protocol();
-  steady.kind = ProtocolSpec::Kind::kSteady;
+  steady.kind = Protocol::Kind::kSteady;
   const Evaluator transient(model, model->NominalParameters(), model->protocol(), model->speeds());
   const Evaluator periodic(model, model->NominalParameters(), steady, model->speeds());
   std::vector<double> a(3), b(3);

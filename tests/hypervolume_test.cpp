@@ -26,10 +26,5 @@ TEST(Hypervolume2D, DenseZdt1FrontApproachesTheKnownValue) {
   EXPECT_NEAR(Hypervolume2D(points, 1.1, 1.1), 1.21 - 1.0 / 3.0, 1e-4);
 }
 
-TEST(NonDominated, KeepsFirstOfDuplicatesAndSkipsNonFinite) {
-  const std::vector<double> p = {1, 2, 2, 1, 1, 2, 2, 2, INFINITY, 0};
-  EXPECT_EQ(NonDominated(p, 2), (std::vector<int>{0, 1}));
-}
-
 }  // namespace
 }  // namespace torsion

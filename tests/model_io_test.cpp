@@ -104,8 +104,23 @@ std::vector<BadCase> BadCases() {
       {"torque_on_shaft", Replace(kGood, "{on: p,", "{on: v,"), "12:16", "no effect"},
       {"infinite_value", Replace(kGood, "damping: 10}", "damping: .inf}"), "9:51", "expected a number"},
       {"huge_value", Replace(kGood, "damping: 10}", "damping: 1e300}"), "9:51", "supported range"},
-      {"absurd_speed", Replace(kGood, "to: 2000", "to: 2e9"), "18:25", "must not exceed"},
+      {"absurd_speed", Replace(kGood, "to: 2000", "to: 2e9"), "18:25", "to <= 1e5 rpm"},
       {"zero_divisor", Replace(kGood, "divide_by: 4.05", "divide_by: 0"), "22:34", "must be positive"},
+      // Issue 13, bug 1: every limit of a model file is checked at load, at its key.
+      {"odd_population", kGood + "study:\n  pareto: {population: 5}\n", "24:24",
+       "study.pareto.population: must satisfy population even"},
+      {"too_many_generations", kGood + "study:\n  pareto: {population: 100000, generations: 100000}\n",
+       "24:45", "1e9 evaluations"},
+      {"elite_count_above_population", kGood + "study:\n  pareto: {population: 10, elite_count: 11}\n",
+       "24:41", "elite_count <= population"},
+      {"negative_seed", kGood + "study:\n  pareto: {seed: -1}\n", "24:18", "seed"},
+      {"sensitivity_points", kGood + "study:\n  sensitivity: {points: 0}\n", "24:25",
+       "study.sensitivity.points: must satisfy 1 <= points <= 64"},
+      {"sensitivity_cov", kGood + "study:\n  sensitivity: {cov: 1.5}\n", "24:22", "0 < cov < 1"},
+      {"long_window", Replace(kGood, "duration: 9.3", "duration: 2e5"), "19:39", "duration <= 1e5"},
+      // Issue 13, bug 3: a grid of one speed, or of zero width, has no integral over speeds.
+      {"one_speed_point", Replace(kGood, "points: 15", "points: 1"), "18:39", "2 <= points"},
+      {"zero_width_speeds", Replace(kGood, "to: 2000", "to: 600"), "18:25", "to > from"},
   };
 }
 

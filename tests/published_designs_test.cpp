@@ -38,7 +38,7 @@ TEST(PublishedDesigns, SteadyStateGivesAboutSixTenthsOfThePublishedValues) {
   for (const auto& d : testing::PublishedDesigns()) {
     const auto model = testing::ShippedModel(d.model);
     Protocol steady = model->protocol();
-    steady.kind = ProtocolSpec::Kind::kSteady;
+    steady.kind = Protocol::Kind::kSteady;
     const Evaluator evaluator(model, model->ScenarioParameters(d.scenario), steady, model->speeds());
     std::vector<double> f(evaluator.objective_count());
     evaluator.Evaluate(d.design.data(), f.data());

@@ -121,4 +121,23 @@ TEST_F(Resume, ChangedSettingsAreRefusedAndForeignFoldersKept) {
   EXPECT_NE(ReadFile(dir_ / "high/pareto.csv"), before);
 }
 
+// Issue 13, bug 6: a second run into a folder that a running one holds is refused before it
+// touches anything; a killed run leaves no stale lock.
+TEST_F(Resume, ConcurrentRunIntoTheSameFolderIsRefused) {
+  const pid_t first = Spawn(OptArgs(dir_, {"--no-refine"}));
+  ASSERT_TRUE(WaitForGeneration(dir_ / "high/checkpoint.json", 5, first));
+  const auto second = torsion::testing::RunCommand(
+      std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +
+      "/psptsTMF.yaml --scenario high --population 20 --generations 2 --seed 9 --force --quiet --out " +
+      dir_.string());
+  EXPECT_EQ(second.status, 2);
+  EXPECT_THAT(second.err, ::testing::HasSubstr("another run is writing into this folder"));
+  kill(first, SIGKILL);
+  EXPECT_EQ(Wait(first), -SIGKILL);
+  // The first run's checkpoint is its own: the refused run wrote nothing.
+  const auto checkpoint = nlohmann::json::parse(ReadFile(dir_ / "high/checkpoint.json"));
+  EXPECT_EQ(checkpoint["fingerprint"]["seed"].get<int>(), 3);
+  EXPECT_EQ(RunToEnd(OptArgs(dir_, {"--no-refine", "--resume"}, "250")), 0);
+}
+
 }  // namespace

@@ -9,6 +9,7 @@
 #include "run_command.hpp"
 #include "sobol/sobol.hpp"
 #include "test_models.hpp"
+#include "torsion/evaluator_problem.hpp"
 
 namespace torsion {
 namespace {

@@ -10,7 +10,7 @@
 namespace torsion::testing {
 
 inline std::shared_ptr<const Model> ShippedModel(const std::string& name) {
-  return Model::Load(std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml");
+  return LoadModel(std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml");
 }
 
 inline std::shared_ptr<const Model> ModelFromText(const std::string& yaml) {

@@ -100,4 +100,14 @@ TEST_F(TorsionOpt, BadInputIsExitTwoBeforeAnyResult) {
   EXPECT_EQ(Shell(Opt("DMF", dir_.string(), "--population 3")), 2);
 }
 
+// Issue 13, bug 1: the limits of study.pareto are those of ParetoOptions, named by their flag.
+TEST_F(TorsionOpt, InvalidSearchOptionsNameTheirFlag) {
+  const auto run = torsion::testing::RunCommand(std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +
+                                                "/DMF.yaml --population 5 --generations 2 --quiet --out " +
+                                                dir_.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, ::testing::HasSubstr("--population: must satisfy population even"));
+  EXPECT_FALSE(fs::exists(dir_ / "high/pareto.csv"));
+}
+
 }  // namespace

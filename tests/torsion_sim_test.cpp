@@ -142,6 +142,12 @@ TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
   EXPECT_EQ(Sim(Model("DMF") + " --set J_p=abc").status, 2);
   EXPECT_EQ(Sim(Model("DMF") + " --scenario nope").status, 2);
   EXPECT_EQ(Sim(Model("DMF") + " --speeds 2000:600:3").status, 2);
+  // Issue 13, bug 3: one speed, or a range of zero width, has no integral over speeds.
+  const CommandResult one_point = Sim(Model("DMF") + " --speeds 600:2000:1");
+  EXPECT_EQ(one_point.status, 2);
+  EXPECT_THAT(one_point.err, HasSubstr("--speeds: must satisfy 2 <= points"));
+  EXPECT_EQ(Sim(Model("DMF") + " --speeds 1200:1200:5").status, 2);
+  EXPECT_EQ(Sim(Model("DMF") + " --duration 0").status, 2);
   EXPECT_EQ(Sim(Model("DMF") + " --bogus-option").status, 2);
   EXPECT_EQ(Sim("/nonexistent.yaml").status, 2);
 }

@@ -11,7 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
+#include "torsion/model_io.hpp"
+#include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
 
 namespace torsion::app {
@@ -35,14 +38,12 @@ void ModelOptions::AddTo(CLI::App& app) {
   app.add_option("--scenario", scenario, "Scenario of the model (default: its first)");
   app.add_option("--set", sets, "Override a parameter: NAME=VALUE (repeatable)");
   app.add_option("--protocol", protocol, "transient | steady (default: the model's)")
-      ->check(CLI::IsMember({"transient", "steady"}));
-  app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)")
-      ->check(CLI::Range(1e-6, 1e5));
+      ->check(CLI::IsMember(Names<Protocol::Kind>()));
+  app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)");
   app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
-  app.add_option("--solver", method, "Transient solver: exact | vanloan | integrator")
-      ->check(CLI::IsMember({"exact", "vanloan", "integrator"}));
-  app.add_option("--tolerance", tolerance, "Integrator relative tolerance")
-      ->check(CLI::Range(1e-14, 1e-2));
+  app.add_option("--solver", solver, "Transient solver: exact | vanloan | integrator")
+      ->check(CLI::IsMember(Names<TransientMethod>()));
+  app.add_option("--tolerance", tolerance, "Integrator relative tolerance");
 }
 
 Evaluator Setup::MakeEvaluator() const {
@@ -55,7 +56,7 @@ std::vector<double> Setup::Design() const {
 
 Setup Resolve(const ModelOptions& options) {
   Setup setup;
-  setup.model = Model::Load(options.model_path);
+  setup.model = LoadModel(options.model_path);
   const auto names = setup.model->ScenarioNames();
   setup.scenario = options.scenario.empty() ? (names.empty() ? "" : names.front()) : options.scenario;
   setup.parameters = setup.model->ScenarioParameters(setup.scenario);
@@ -67,12 +68,14 @@ Setup Resolve(const ModelOptions& options) {
     setup.model->Override(setup.parameters, name, ParseDouble(set.substr(eq + 1), "--set " + name));
   }
   setup.protocol = setup.model->protocol();
-  if (options.protocol == "steady") setup.protocol.kind = ProtocolSpec::Kind::kSteady;
-  if (options.protocol == "transient") {
-    if (setup.protocol.kind == ProtocolSpec::Kind::kSteady) setup.protocol.start_s = 0;
-    setup.protocol.kind = ProtocolSpec::Kind::kTransient;
+  if (!options.protocol.empty()) {
+    const auto kind = *Parse<Protocol::Kind>(options.protocol);
+    if (kind == Protocol::Kind::kTransient && setup.protocol.kind == Protocol::Kind::kSteady)
+      setup.protocol.start_s = 0;
+    setup.protocol.kind = kind;
   }
-  if (options.duration_s > 0) setup.protocol.duration_s = options.duration_s;
+  if (options.duration_s) setup.protocol.duration_s = *options.duration_s;
+  FailIf(setup.protocol.Check(), {{"duration", "--duration"}, {"start", "--duration"}});
   setup.speeds = setup.model->speeds();
   if (!options.speeds.empty()) {
     const auto a = options.speeds.find(':'), b = options.speeds.rfind(':');
@@ -81,16 +84,32 @@ Setup Resolve(const ModelOptions& options) {
     setup.speeds.from_rpm = ParseDouble(options.speeds.substr(0, a), "--speeds");
     setup.speeds.to_rpm = ParseDouble(options.speeds.substr(a + 1, b - a - 1), "--speeds");
     const double points = ParseDouble(options.speeds.substr(b + 1), "--speeds");
-    if (!(setup.speeds.from_rpm > 0) || setup.speeds.to_rpm < setup.speeds.from_rpm ||
-        points < 1 || points > 100000 || points != std::floor(points))
-      throw ModelError(SourceMark{}, "--speeds",
-                       "need 0 < FROM <= TO and a whole number of POINTS in [1, 100000]");
+    if (points != std::floor(points) || std::abs(points) > 1e9)
+      throw ModelError(SourceMark{}, "--speeds", "POINTS must be a whole number, found '" +
+                                                     options.speeds.substr(b + 1) + "'");
     setup.speeds.points = static_cast<int>(points);
+    FailIf(setup.speeds.Check(), {{"from", "--speeds"}, {"to", "--speeds"}, {"points", "--speeds"}});
   }
-  if (options.method == "vanloan") setup.solver.method = TransientMethod::kVanLoan;
-  if (options.method == "integrator") setup.solver.method = TransientMethod::kIntegrator;
+  setup.solver.method = *Parse<TransientMethod>(options.solver);
   setup.solver.integrator_tolerance = options.tolerance;
+  FailIf(setup.solver.Check(), {{"integrator_tolerance", "--tolerance"}});
   return setup;
+}
+
+void FailIf(const std::optional<Violation>& violation, const std::map<std::string, std::string>& flags) {
+  if (!violation) return;
+  const auto it = flags.find(violation->field);
+  throw ViolationError(*violation, SourceMark{}, it == flags.end() ? violation->field : it->second);
+}
+
+int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+std::string ResultsDir(const Model& model) { return "results/" + model.name(); }
+
+std::string ScenarioLabel(const std::string& scenario) { return scenario.empty() ? "nominal" : scenario; }
+
+void PrintWarnings(const Model& model) {
+  for (const auto& w : model.warnings()) std::cerr << "warning: " << w << "\n";
 }
 
 void RefuseOptions(const CLI::App& app, const std::string& action,

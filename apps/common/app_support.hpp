@@ -1,9 +1,13 @@
 // What the command-line programs share: the common model options (--scenario, --set, --protocol,
-// --duration, --speeds), atomic result files and gnuplot plots.
+// --duration, --speeds, --solver, --tolerance), the policies every program follows (results
+// folder, scenario label, thread count, warnings, refused options), atomic result files and
+// gnuplot plots.
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,10 +22,10 @@ struct ModelOptions {
   std::string scenario;                // "" = the model's first scenario (or none)
   std::vector<std::string> sets;       // NAME=VALUE
   std::string protocol;                // "" = the model's protocol
-  double duration_s = 0;               // 0 = the model's duration
+  std::optional<double> duration_s;    // none = the model's duration
   std::string speeds;                  // FROM:TO:POINTS, "" = the model's grid
-  std::string method = "exact";        // --solver: exact | vanloan | integrator
-  double tolerance = 1e-8;             // integrator relative tolerance
+  std::string solver = "exact";        // exact | vanloan | integrator
+  double tolerance = SolverOptions().integrator_tolerance;  // integrator relative tolerance
 
   void AddTo(CLI::App& app);
 };
@@ -41,6 +45,22 @@ struct Setup {
 
 // Loads and applies the options. Throws ModelError on bad input (exit status 2).
 Setup Resolve(const ModelOptions& options);
+
+// A violated option constraint as a ModelError naming the flag (`flags`: field → flag).
+void FailIf(const std::optional<Violation>& violation, const std::map<std::string, std::string>& flags);
+
+// Evaluation threads when --threads is not given: all cores.
+int DefaultThreads();
+
+// The results folder of a model when --out is not given: results/<model>.
+std::string ResultsDir(const Model& model);
+
+// A scenario as folder and file names and titles show it: its name, or "nominal" for a model
+// without scenarios (its own parameter values).
+std::string ScenarioLabel(const std::string& scenario);
+
+// The model's warnings on stderr, one line each ("warning: ...").
+void PrintWarnings(const Model& model);
 
 // Throws ModelError (exit status 2) naming the first of `flags` given on the command line:
 // they have no effect on `action`.

@@ -1,6 +1,7 @@
 #include "torsion/error.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 namespace torsion {
 namespace {
@@ -49,5 +50,24 @@ ModelError::ModelError(const SourceMark& mark, const std::string& key_path,
       mark_(mark),
       key_path_(key_path),
       message_(message) {}
+
+std::string ShortestText(double value) {
+  char buffer[32];
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
+}
+
+std::string Violation::Message(const std::string& owner) const {
+  return owner + "::" + field + " = " + value + ". Violated constraint: " + constraint;
+}
+
+bool NoViolation(const std::optional<Violation>& violation, const std::string& owner,
+                 std::string* error) {
+  if (violation && error) *error = violation->Message(owner);
+  return !violation;
+}
+
+ModelError ViolationError(const Violation& violation, const SourceMark& mark, const std::string& key) {
+  return ModelError(mark, key, "must satisfy " + violation.constraint + ", found " + violation.value);
+}
 
 }  // namespace torsion

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace torsion {
 
@@ -23,33 +22,6 @@ double Hypervolume2D(const std::vector<double>& points, double reference_x, doub
     ceiling = y;
   }
   return volume;
-}
-
-std::vector<int> NonDominated(const std::vector<double>& points, int m) {
-  const int n = static_cast<int>(points.size() / m);
-  std::vector<int> result;
-  auto finite = [&](int i) {
-    for (int k = 0; k < m; ++k)
-      if (!std::isfinite(points[i * m + k])) return false;
-    return true;
-  };
-  for (int i = 0; i < n; ++i) {
-    if (!finite(i)) continue;
-    bool dominated = false;
-    for (int j = 0; j < n && !dominated; ++j) {
-      if (j == i || !finite(j)) continue;
-      bool all_le = true, some_lt = false, equal = true;
-      for (int k = 0; k < m; ++k) {
-        const double a = points[j * m + k], b = points[i * m + k];
-        all_le = all_le && a <= b;
-        some_lt = some_lt || a < b;
-        equal = equal && a == b;
-      }
-      dominated = (all_le && some_lt) || (equal && j < i);
-    }
-    if (!dominated) result.push_back(i);
-  }
-  return result;
 }
 
 }  // namespace torsion

@@ -5,7 +5,6 @@
 #include <numeric>
 #include <sstream>
 
-#include "torsion/model_io.hpp"
 
 namespace torsion {
 namespace {
@@ -18,17 +17,6 @@ std::string Number(double value) {
 }
 
 }  // namespace
-
-std::vector<double> SpeedGrid::Speeds() const {
-  std::vector<double> speeds(points);
-  for (int i = 0; i < points; ++i)
-    speeds[i] = points == 1 ? from_rpm : from_rpm + (to_rpm - from_rpm) * i / (points - 1);
-  return speeds;
-}
-
-std::shared_ptr<const Model> Model::Load(const std::string& path) {
-  return Compile(LoadModelSpec(path));
-}
 
 int Model::FindParameter(const std::string& name) const {
   for (int i = 0; i < parameter_count(); ++i)
@@ -46,10 +34,6 @@ int Model::FindObjective(const std::string& name) const {
   for (std::size_t i = 0; i < objectives_.size(); ++i)
     if (objectives_[i].name == name) return static_cast<int>(i);
   return -1;
-}
-
-SpeedGrid Model::speeds() const {
-  return SpeedGrid{spec_.speeds.from_rpm, spec_.speeds.to_rpm, spec_.speeds.points};
 }
 
 std::vector<double> Model::NominalParameters() const { return nominal_; }
@@ -277,7 +261,8 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
                          for (const auto& o : m.objectives_) names.push_back(o.name);
                          return names;
                        }()));
-  if (!pareto.reference.empty() && pareto.reference.size() != pareto.objectives.size())
+  if (!pareto.options.reference.empty() &&
+      pareto.options.reference.size() != pareto.objectives.size())
     throw ModelError(s.study.mark, "study.pareto.reference",
                      "needs one value per objective of study.pareto.objectives");
 

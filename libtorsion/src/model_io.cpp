@@ -8,9 +8,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
+
+#include "torsion/enum_names.hpp"
 
 namespace torsion {
 namespace {
@@ -79,10 +82,6 @@ class MapReader {
     if (value.IsNull()) ctx_.Fail(value, Join(path_, key), "has no value");
     return value;
   }
-  std::optional<YAML::Node> Optional(const std::string& key) const {
-    if (!Has(key)) return std::nullopt;
-    return Required(key);
-  }
   std::string PathOf(const std::string& key) const { return Join(path_, key); }
 
  private:
@@ -130,16 +129,20 @@ double ReadNumber(const Context& ctx, const YAML::Node& node, const std::string&
   return *value;
 }
 
-int ReadInt(const Context& ctx, const YAML::Node& node, const std::string& path, int min,
-            int max) {
+// A whole number that fits an int; its limits are those of the struct it fills.
+int ReadInt(const Context& ctx, const YAML::Node& node, const std::string& path) {
   const double value = ReadNumber(ctx, node, path);
   if (value != std::floor(value))
     ctx.Fail(node, path, "expected a whole number, found " + Describe(node));
-  if (value < min || value > max)
-    ctx.Fail(node, path,
-             "must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " +
-                 Describe(node));
+  if (std::abs(value) > std::numeric_limits<int>::max())
+    ctx.Fail(node, path, "expected a whole number below 2^31, found " + Describe(node));
   return static_cast<int>(value);
+}
+
+std::uint64_t ReadSeed(const Context& ctx, const YAML::Node& node, const std::string& path) {
+  const int value = ReadInt(ctx, node, path);
+  if (value < 0) ctx.Fail(node, path, "a seed is a whole number >= 0, found " + Describe(node));
+  return static_cast<std::uint64_t>(value);
 }
 
 std::string ReadString(const Context& ctx, const YAML::Node& node, const std::string& path) {
@@ -190,97 +193,360 @@ void ForEachNamed(const Context& ctx, const YAML::Node& node, const std::string&
   }
 }
 
-void ReadDesign(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  ForEachNamed(ctx, node, "design", [&](const std::string& name, const YAML::Node& key,
-                                        const YAML::Node& entry, const std::string& path) {
-    MapReader r(ctx, entry, path, {"nominal", "bounds"});
-    DesignParameterSpec d;
-    d.name = name;
-    d.mark = ctx.MarkOf(key);
-    d.nominal = ReadNumber(ctx, r.Required("nominal"), r.PathOf("nominal"));
-    const YAML::Node bounds = r.Required("bounds");
-    if (!bounds.IsSequence() || bounds.size() != 2)
-      ctx.Fail(bounds, r.PathOf("bounds"), "expected [lower, upper], found " + Describe(bounds));
-    d.lower = ReadNumber(ctx, bounds[0], r.PathOf("bounds"));
-    d.upper = ReadNumber(ctx, bounds[1], r.PathOf("bounds"));
-    if (d.lower > d.upper)
-      ctx.Fail(bounds, r.PathOf("bounds"), "lower bound exceeds upper bound");
-    spec.design.push_back(d);
-  });
+// ---- The schema: one table per block --------------------------------------------------------
+// A block's table lists its keys in reading order, says which are required and how each value
+// is read into the block's struct. The allowed keys of the strictness check are the table's
+// keys, so a new key is one row. Defaults are those of the structs (model_spec.hpp and the
+// options headers) and limits those of their Check(), which the tables' `finish` step calls.
+
+template <typename T>
+struct Field {
+  const char* key;
+  bool required;
+  void (*read)(const Context& ctx, const YAML::Node& value, const std::string& path, T& out);
+};
+
+// Cross-key rules and the struct's own Check(), after every key is read.
+template <typename T>
+using Finish = void (*)(const Context& ctx, const YAML::Node& block, const std::string& path,
+                        T& out);
+
+template <typename T>
+void ReadBlock(const Context& ctx, const YAML::Node& node, const std::string& path,
+               const std::vector<Field<T>>& schema, T& out, Finish<T> finish = nullptr) {
+  std::vector<std::string> keys;
+  for (const auto& field : schema) keys.push_back(field.key);
+  const MapReader r(ctx, node, path, keys);
+  for (const auto& field : schema) {
+    if (field.required || r.Has(field.key)) field.read(ctx, r.Required(field.key), r.PathOf(field.key), out);
+  }
+  if (finish) finish(ctx, node, path, out);
 }
 
-void ReadNodes(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  ForEachNamed(ctx, node, "nodes", [&](const std::string& name, const YAML::Node& key,
-                                       const YAML::Node& entry, const std::string& path) {
-    MapReader r(ctx, entry, path, {"inertia", "shaft"});
-    NodeSpec n;
-    n.name = name;
-    n.mark = ctx.MarkOf(key);
-    if (r.Has("inertia") == r.Has("shaft"))
-      ctx.Fail(entry, path, "give exactly one of 'inertia' (a wheel) or 'shaft' (prescribed speed)");
-    if (r.Has("inertia")) {
-      n.inertia = ReadValue(ctx, r.Required("inertia"), r.PathOf("inertia"));
-    } else {
-      n.is_shaft = true;
-      const YAML::Node shaft = r.Required("shaft");
-      if (ReadString(ctx, shaft, r.PathOf("shaft")) != "engine")
-        ctx.Fail(shaft, r.PathOf("shaft"),
-                 "the only prescribed motion is 'engine' (turns at the engine's mean speed)");
-    }
-    spec.nodes.push_back(n);
-  });
+// A violated constraint of an options struct, reported at its key (or at the block when the
+// key is absent and the default is what violates it).
+void FailIf(const Context& ctx, const YAML::Node& block, const std::string& path,
+            const std::optional<Violation>& violation) {
+  if (!violation) return;
+  const YAML::Node key = block[violation->field];
+  throw ViolationError(*violation, ctx.MarkOf(key ? key : block), Join(path, violation->field));
 }
 
-void ReadCouplings(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  ForEachNamed(ctx, node, "couplings", [&](const std::string& name, const YAML::Node& key,
-                                           const YAML::Node& entry, const std::string& path) {
-    MapReader r(ctx, entry, path, {"between", "stiffness", "damping"});
-    CouplingSpec c;
-    c.name = name;
-    c.mark = ctx.MarkOf(key);
-    const YAML::Node between = r.Required("between");
-    if (!between.IsSequence() || between.size() != 2)
-      ctx.Fail(between, r.PathOf("between"), "expected [node, node], found " + Describe(between));
-    c.from = ReadName(ctx, between[0], r.PathOf("between"));
-    c.to = ReadName(ctx, between[1], r.PathOf("between"));
-    c.from_mark = ctx.MarkOf(between[0]);
-    c.to_mark = ctx.MarkOf(between[1]);
-    c.stiffness = ReadValue(ctx, r.Required("stiffness"), r.PathOf("stiffness"));
-    c.damping = ReadValue(ctx, r.Required("damping"), r.PathOf("damping"));
-    spec.couplings.push_back(c);
-  });
+// A list of names.
+std::vector<std::string> ReadNames(const Context& ctx, const YAML::Node& list, const std::string& path,
+                                   std::size_t min_size, std::vector<SourceMark>* marks = nullptr) {
+  if (!list.IsSequence() || list.size() < min_size)
+    ctx.Fail(list, path,
+             "expected a list of " + std::string(min_size > 1 ? "at least two " : "") + "names, found " +
+                 Describe(list));
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    names.push_back(ReadName(ctx, list[i], path));
+    if (marks) marks->push_back(ctx.MarkOf(list[i]));
+  }
+  return names;
 }
 
-void ReadTorques(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  ForEachNamed(ctx, node, "torques", [&](const std::string& name, const YAML::Node& key,
-                                         const YAML::Node& entry, const std::string& path) {
-    MapReader r(ctx, entry, path, {"on", "mean", "harmonics"});
-    TorqueSpec t;
-    t.name = name;
-    t.mark = ctx.MarkOf(key);
-    const YAML::Node on = r.Required("on");
-    t.node = ReadName(ctx, on, r.PathOf("on"));
-    t.node_mark = ctx.MarkOf(on);
-    t.mean = r.Has("mean") ? ReadValue(ctx, r.Required("mean"), r.PathOf("mean"))
-                           : ValueSpec::Number(0.0);
-    if (const auto list = r.Optional("harmonics")) {
-      if (!list->IsSequence())
-        ctx.Fail(*list, r.PathOf("harmonics"), "expected a list, found " + Describe(*list));
-      for (std::size_t i = 0; i < list->size(); ++i) {
-        const std::string hpath = r.PathOf("harmonics") + "[" + std::to_string(i) + "]";
-        MapReader h(ctx, (*list)[i], hpath, {"order", "amplitude", "phase"});
-        HarmonicSpec harmonic;
-        harmonic.mark = ctx.MarkOf((*list)[i]);
-        const YAML::Node order = h.Required("order");
-        harmonic.order = ReadNumber(ctx, order, h.PathOf("order"));
-        if (!(harmonic.order > 0)) ctx.Fail(order, h.PathOf("order"), "must be positive");
-        harmonic.amplitude = ReadValue(ctx, h.Required("amplitude"), h.PathOf("amplitude"));
-        harmonic.phase = h.Has("phase") ? ReadValue(ctx, h.Required("phase"), h.PathOf("phase"))
-                                        : ValueSpec::Number(0.0);
-        t.harmonics.push_back(harmonic);
-      }
-    }
-    spec.torques.push_back(t);
+const std::vector<Field<DesignParameterSpec>> kDesignSchema = {
+    {"nominal", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, DesignParameterSpec& d) {
+       d.nominal = ReadNumber(ctx, v, path);
+     }},
+    {"bounds", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, DesignParameterSpec& d) {
+       if (!v.IsSequence() || v.size() != 2)
+         ctx.Fail(v, path, "expected [lower, upper], found " + Describe(v));
+       d.lower = ReadNumber(ctx, v[0], path);
+       d.upper = ReadNumber(ctx, v[1], path);
+       if (d.lower > d.upper) ctx.Fail(v, path, "lower bound exceeds upper bound");
+     }},
+};
+
+const std::vector<Field<NodeSpec>> kNodeSchema = {
+    {"inertia", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, NodeSpec& n) {
+       n.inertia = ReadValue(ctx, v, path);
+     }},
+    {"shaft", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, NodeSpec& n) {
+       n.is_shaft = true;
+       if (ReadString(ctx, v, path) != "engine")
+         ctx.Fail(v, path, "the only prescribed motion is 'engine' (turns at the engine's mean speed)");
+     }},
+};
+void FinishNode(const Context& ctx, const YAML::Node& block, const std::string& path, NodeSpec&) {
+  if (static_cast<bool>(block["inertia"]) == static_cast<bool>(block["shaft"]))
+    ctx.Fail(block, path, "give exactly one of 'inertia' (a wheel) or 'shaft' (prescribed speed)");
+}
+
+const std::vector<Field<CouplingSpec>> kCouplingSchema = {
+    {"between", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       if (!v.IsSequence() || v.size() != 2)
+         ctx.Fail(v, path, "expected [node, node], found " + Describe(v));
+       c.from = ReadName(ctx, v[0], path);
+       c.to = ReadName(ctx, v[1], path);
+       c.from_mark = ctx.MarkOf(v[0]);
+       c.to_mark = ctx.MarkOf(v[1]);
+     }},
+    {"stiffness", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       c.stiffness = ReadValue(ctx, v, path);
+     }},
+    {"damping", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       c.damping = ReadValue(ctx, v, path);
+     }},
+};
+
+const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
+    {"order", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, HarmonicSpec& h) {
+       h.order = ReadNumber(ctx, v, path);
+       if (!(h.order > 0)) ctx.Fail(v, path, "must be positive");
+     }},
+    {"amplitude", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, HarmonicSpec& h) {
+       h.amplitude = ReadValue(ctx, v, path);
+     }},
+    {"phase", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, HarmonicSpec& h) {
+       h.phase = ReadValue(ctx, v, path);
+     }},
+};
+
+const std::vector<Field<TorqueSpec>> kTorqueSchema = {
+    {"on", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
+       t.node = ReadName(ctx, v, path);
+       t.node_mark = ctx.MarkOf(v);
+     }},
+    {"mean", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
+       t.mean = ReadValue(ctx, v, path);
+     }},
+    {"harmonics", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
+       if (!v.IsSequence()) ctx.Fail(v, path, "expected a list, found " + Describe(v));
+       for (std::size_t i = 0; i < v.size(); ++i) {
+         HarmonicSpec h;
+         h.mark = ctx.MarkOf(v[i]);
+         ReadBlock(ctx, v[i], path + "[" + std::to_string(i) + "]", kHarmonicSchema, h);
+         t.harmonics.push_back(h);
+       }
+     }},
+};
+
+const std::vector<Field<SpeedGrid>> kSpeedsSchema = {
+    {"from", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, SpeedGrid& g) {
+       g.from_rpm = ReadNumber(ctx, v, path);
+     }},
+    {"to", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, SpeedGrid& g) {
+       g.to_rpm = ReadNumber(ctx, v, path);
+     }},
+    {"points", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, SpeedGrid& g) {
+       g.points = ReadInt(ctx, v, path);
+     }},
+};
+void FinishSpeeds(const Context& ctx, const YAML::Node& block, const std::string& path,
+                  SpeedGrid& grid) {
+  FailIf(ctx, block, path, grid.Check());
+}
+
+const std::vector<Field<Protocol>> kProtocolSchema = {
+    {"kind", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, Protocol& p) {
+       const auto kind = Parse<Protocol::Kind>(ReadString(ctx, v, path));
+       if (!kind)
+         ctx.Fail(v, path, "expected " + NameList<Protocol::Kind>() + ", found " + Describe(v));
+       p.kind = *kind;
+     }},
+    {"start", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, Protocol& p) {
+       p.start_s = ReadNumber(ctx, v, path);
+     }},
+    {"duration", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, Protocol& p) {
+       p.duration_s = ReadNumber(ctx, v, path);
+     }},
+};
+void FinishProtocol(const Context& ctx, const YAML::Node& block, const std::string& path,
+                    Protocol& p) {
+  if (p.kind == Protocol::Kind::kSteady && (block["duration"] || block["start"]))
+    ctx.Fail(block, path, "a steady protocol takes no 'start' or 'duration'");
+  if (p.kind == Protocol::Kind::kTransient && !block["duration"])
+    ctx.Fail(block, path, "missing key 'duration' (the window length of a transient protocol)");
+  FailIf(ctx, block, path, p.Check());
+}
+
+const std::vector<Field<ObjectiveSpec>> kObjectiveSchema = {
+    {"std_of", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec& o) {
+       o.kind = ObjectiveSpec::Kind::kStdIntegral;
+       o.signal = ReadString(ctx, v, path);
+       o.signal_mark = ctx.MarkOf(v);
+     }},
+    {"over", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec&) {
+       if (ReadString(ctx, v, path) != "speeds")
+         ctx.Fail(v, path, "the only integration domain is 'speeds'");
+     }},
+    {"sum_of", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec& o) {
+       o.kind = ObjectiveSpec::Kind::kSum;
+       o.sum_of = ReadNames(ctx, v, path, 1, &o.sum_marks);
+     }},
+    {"divide_by", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec& o) {
+       o.divide_by = ReadValue(ctx, v, path);
+     }},
+};
+void FinishObjective(const Context& ctx, const YAML::Node& block, const std::string& path,
+                     ObjectiveSpec&) {
+  if (static_cast<bool>(block["std_of"]) == static_cast<bool>(block["sum_of"]))
+    ctx.Fail(block, path, "give exactly one of 'std_of' (a signal) or 'sum_of' (parameters)");
+  if (block["std_of"] && !block["over"]) ctx.Fail(block, path, "missing key 'over'");
+  if (block["sum_of"] && block["over"])
+    ctx.Fail(block, Join(path, "over"), "'over' belongs to 'std_of'");
+}
+
+const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = {
+    {"method", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
+       s.method = ReadName(ctx, v, path);
+     }},
+    {"distribution", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
+       const auto d = Parse<SensitivityOptions::Distribution>(ReadString(ctx, v, path));
+       if (!d) ctx.Fail(v, path, "expected " + NameList<SensitivityOptions::Distribution>());
+       s.options.distribution = *d;
+     }},
+    {"cov", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
+       s.options.cov = ReadNumber(ctx, v, path);
+     }},
+    {"points", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
+       s.options.points = ReadInt(ctx, v, path);
+     }},
+    {"samples", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
+       s.options.samples = ReadInt(ctx, v, path);
+     }},
+};
+void FinishSensitivity(const Context& ctx, const YAML::Node& block, const std::string& path,
+                       StudySpec::Sensitivity& s) {
+  FailIf(ctx, block, path, s.options.Check());
+}
+
+const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
+    {"method", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       p.method = ReadName(ctx, v, path);
+     }},
+    {"objectives", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       p.objectives = ReadNames(ctx, v, path, 2);
+     }},
+    {"population", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       p.options.population = ReadInt(ctx, v, path);
+     }},
+    {"generations", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       p.options.generations = ReadInt(ctx, v, path);
+     }},
+    {"pareto_fraction", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       p.options.pareto_fraction = ReadNumber(ctx, v, path);
+     }},
+    {"elite_count", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       p.options.elite_count = ReadInt(ctx, v, path);
+     }},
+    {"seed", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       p.options.seed = ReadSeed(ctx, v, path);
+     }},
+    {"reference", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
+       if (!v.IsSequence() || v.size() < 2)
+         ctx.Fail(v, path, "expected a list of numbers, one per objective");
+       for (std::size_t i = 0; i < v.size(); ++i) p.options.reference.push_back(ReadNumber(ctx, v[i], path));
+     }},
+};
+void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string& path,
+                  StudySpec::Pareto& p) {
+  p.given = true;
+  FailIf(ctx, block, path, p.options.Check());
+}
+
+const std::vector<Field<StudySpec::Refine>> kRefineSchema = {
+    {"method", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Refine& r) {
+       r.method = ReadName(ctx, v, path);
+     }},
+    {"enabled", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Refine& r) {
+       r.enabled = ReadBool(ctx, v, path);
+     }},
+};
+
+bool IsColour(const std::string& text) {
+  if (text.size() == 7 && text[0] == '#')
+    return std::all_of(text.begin() + 1, text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+  return IsIdentifier(text);
+}
+
+const std::vector<Field<StudySpec::Report>> kReportSchema = {
+    {"colour", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Report& r) {
+       r.colour = ReadString(ctx, v, path);
+       if (!IsColour(r.colour))
+         ctx.Fail(v, path, "expected a colour, '#rrggbb' or a name such as black, found " + Describe(v));
+     }},
+    {"baseline", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Report& r) {
+       r.baseline = ReadString(ctx, v, path);
+       r.baseline_mark = ctx.MarkOf(v);
+       if (r.baseline.empty()) ctx.Fail(v, path, "expected a model file name");
+     }},
+};
+
+const std::vector<Field<StudySpec>> kStudySchema = {
+    {"sensitivity", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
+       ReadBlock(ctx, v, path, kSensitivitySchema, s.sensitivity, &FinishSensitivity);
+     }},
+    {"pareto", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
+       ReadBlock(ctx, v, path, kParetoSchema, s.pareto, &FinishPareto);
+     }},
+    {"refine", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
+       ReadBlock(ctx, v, path, kRefineSchema, s.refine);
+     }},
+    {"report", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
+       ReadBlock(ctx, v, path, kReportSchema, s.report);
+     }},
+};
+
+// A mapping of named entries (nodes, couplings, ...), each read by `schema`, in file order.
+template <typename T>
+void ReadNamedEntries(const Context& ctx, const YAML::Node& node, const std::string& path,
+                      const std::vector<Field<T>>& schema, std::vector<T>& out,
+                      Finish<T> finish = nullptr) {
+  ForEachNamed(ctx, node, path, [&](const std::string& name, const YAML::Node& key,
+                                    const YAML::Node& entry, const std::string& entry_path) {
+    T item;
+    item.name = name;
+    item.mark = ctx.MarkOf(key);
+    ReadBlock(ctx, entry, entry_path, schema, item, finish);
+    out.push_back(std::move(item));
   });
 }
 
@@ -292,146 +558,69 @@ void ReadParameters(const Context& ctx, const YAML::Node& node, const std::strin
   });
 }
 
-void ReadScenarios(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  ForEachNamed(ctx, node, "scenarios", [&](const std::string& name, const YAML::Node& key,
-                                           const YAML::Node& entry, const std::string& path) {
-    ScenarioSpec s;
-    s.name = name;
-    s.mark = ctx.MarkOf(key);
-    ReadParameters(ctx, entry, path, s.values);
-    spec.scenarios.push_back(s);
-  });
-}
-
-void ReadSpeeds(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  MapReader r(ctx, node, "speeds", {"from", "to", "points"});
-  spec.speeds.mark = ctx.MarkOf(node);
-  spec.speeds.from_rpm = ReadNumber(ctx, r.Required("from"), "speeds.from");
-  spec.speeds.to_rpm = ReadNumber(ctx, r.Required("to"), "speeds.to");
-  spec.speeds.points = ReadInt(ctx, r.Required("points"), "speeds.points", 1, 100000);
-  if (!(spec.speeds.from_rpm > 0)) ctx.Fail(r.Required("from"), "speeds.from", "must be positive");
-  if (spec.speeds.to_rpm < spec.speeds.from_rpm)
-    ctx.Fail(r.Required("to"), "speeds.to", "must not be below speeds.from");
-  if (spec.speeds.to_rpm > 1e5) ctx.Fail(r.Required("to"), "speeds.to", "must not exceed 1e5 rpm");
-}
-
-void ReadProtocol(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  MapReader r(ctx, node, "protocol", {"kind", "start", "duration"});
-  ProtocolSpec& p = spec.protocol;
-  p.mark = ctx.MarkOf(node);
-  const YAML::Node kind = r.Required("kind");
-  const std::string text = ReadString(ctx, kind, "protocol.kind");
-  if (text == "transient") {
-    p.kind = ProtocolSpec::Kind::kTransient;
-    const YAML::Node duration = r.Required("duration");
-    p.duration_s = ReadNumber(ctx, duration, "protocol.duration");
-    if (!(p.duration_s > 0) || p.duration_s > 1e5)
-      ctx.Fail(duration, "protocol.duration", "must lie in (0, 1e5] s");
-    if (const auto start = r.Optional("start")) {
-      p.start_s = ReadNumber(ctx, *start, "protocol.start");
-      if (p.start_s < 0 || p.start_s > 1e5)
-        ctx.Fail(*start, "protocol.start", "must lie in [0, 1e5] s");
-    }
-  } else if (text == "steady") {
-    p.kind = ProtocolSpec::Kind::kSteady;
-    if (r.Has("duration") || r.Has("start"))
-      ctx.Fail(node, "protocol", "a steady protocol takes no 'start' or 'duration'");
-  } else {
-    ctx.Fail(kind, "protocol.kind", "expected 'transient' or 'steady', found " + Describe(kind));
-  }
-}
-
-void ReadObjectives(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  ForEachNamed(ctx, node, "objectives", [&](const std::string& name, const YAML::Node& key,
-                                            const YAML::Node& entry, const std::string& path) {
-    MapReader r(ctx, entry, path, {"std_of", "over", "sum_of", "divide_by"});
-    ObjectiveSpec o;
-    o.name = name;
-    o.mark = ctx.MarkOf(key);
-    if (r.Has("std_of") == r.Has("sum_of"))
-      ctx.Fail(entry, path, "give exactly one of 'std_of' (a signal) or 'sum_of' (parameters)");
-    if (r.Has("std_of")) {
-      o.kind = ObjectiveSpec::Kind::kStdIntegral;
-      const YAML::Node signal = r.Required("std_of");
-      o.signal = ReadString(ctx, signal, r.PathOf("std_of"));
-      o.signal_mark = ctx.MarkOf(signal);
-      const YAML::Node over = r.Required("over");
-      if (ReadString(ctx, over, r.PathOf("over")) != "speeds")
-        ctx.Fail(over, r.PathOf("over"), "the only integration domain is 'speeds'");
-    } else {
-      o.kind = ObjectiveSpec::Kind::kSum;
-      if (r.Has("over")) ctx.Fail(entry, r.PathOf("over"), "'over' belongs to 'std_of'");
-      const YAML::Node list = r.Required("sum_of");
-      if (!list.IsSequence() || list.size() == 0)
-        ctx.Fail(list, r.PathOf("sum_of"), "expected a list of parameter names");
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        o.sum_of.push_back(ReadName(ctx, list[i], r.PathOf("sum_of")));
-        o.sum_marks.push_back(ctx.MarkOf(list[i]));
-      }
-    }
-    if (const auto divide = r.Optional("divide_by"))
-      o.divide_by = ReadValue(ctx, *divide, r.PathOf("divide_by"));
-    spec.objectives.push_back(o);
-  });
-}
-
-void ReadStudy(const Context& ctx, const YAML::Node& node, ModelSpec& spec) {
-  MapReader r(ctx, node, "study", {"sensitivity", "pareto", "refine"});
-  StudySpec& s = spec.study;
-  s.mark = ctx.MarkOf(node);
-  if (const auto n = r.Optional("sensitivity")) {
-    MapReader m(ctx, *n, "study.sensitivity",
-                {"method", "distribution", "cov", "points", "samples"});
-    if (const auto v = m.Optional("method")) s.sensitivity.method = ReadName(ctx, *v, m.PathOf("method"));
-    if (const auto v = m.Optional("distribution")) {
-      s.sensitivity.distribution = ReadString(ctx, *v, m.PathOf("distribution"));
-      if (s.sensitivity.distribution != "normal" && s.sensitivity.distribution != "uniform")
-        ctx.Fail(*v, m.PathOf("distribution"), "expected 'normal' or 'uniform'");
-    }
-    if (const auto v = m.Optional("cov")) {
-      s.sensitivity.cov = ReadNumber(ctx, *v, m.PathOf("cov"));
-      if (!(s.sensitivity.cov > 0) || s.sensitivity.cov >= 1)
-        ctx.Fail(*v, m.PathOf("cov"), "must lie in (0, 1)");
-    }
-    if (const auto v = m.Optional("points")) s.sensitivity.points = ReadInt(ctx, *v, m.PathOf("points"), 1, 64);
-    if (const auto v = m.Optional("samples")) s.sensitivity.samples = ReadInt(ctx, *v, m.PathOf("samples"), 16, 1 << 22);
-  }
-  if (const auto n = r.Optional("pareto")) {
-    MapReader m(ctx, *n, "study.pareto",
-                {"method", "objectives", "population", "generations", "pareto_fraction",
-                 "elite_count", "seed", "reference"});
-    auto& p = s.pareto;
-    p.given = true;
-    if (const auto v = m.Optional("method")) p.method = ReadName(ctx, *v, m.PathOf("method"));
-    if (const auto v = m.Optional("objectives")) {
-      if (!v->IsSequence() || v->size() < 2)
-        ctx.Fail(*v, m.PathOf("objectives"), "expected a list of at least two objective names");
-      p.objectives.clear();
-      for (std::size_t i = 0; i < v->size(); ++i)
-        p.objectives.push_back(ReadName(ctx, (*v)[i], m.PathOf("objectives")));
-    }
-    if (const auto v = m.Optional("population")) p.population = ReadInt(ctx, *v, m.PathOf("population"), 4, 100000);
-    if (const auto v = m.Optional("generations")) p.generations = ReadInt(ctx, *v, m.PathOf("generations"), 1, 1000000);
-    if (const auto v = m.Optional("pareto_fraction")) {
-      p.pareto_fraction = ReadNumber(ctx, *v, m.PathOf("pareto_fraction"));
-      if (!(p.pareto_fraction > 0) || p.pareto_fraction > 1)
-        ctx.Fail(*v, m.PathOf("pareto_fraction"), "must lie in (0, 1]");
-    }
-    if (const auto v = m.Optional("elite_count")) p.elite_count = ReadInt(ctx, *v, m.PathOf("elite_count"), 0, 100000);
-    if (const auto v = m.Optional("reference")) {
-      if (!v->IsSequence() || v->size() < 2)
-        ctx.Fail(*v, m.PathOf("reference"), "expected a list of numbers, one per objective");
-      for (std::size_t i = 0; i < v->size(); ++i)
-        p.reference.push_back(ReadNumber(ctx, (*v)[i], m.PathOf("reference")));
-    }
-    if (const auto v = m.Optional("seed")) p.seed = static_cast<std::uint64_t>(ReadInt(ctx, *v, m.PathOf("seed"), 0, 2147483647));
-  }
-  if (const auto n = r.Optional("refine")) {
-    MapReader m(ctx, *n, "study.refine", {"method", "enabled"});
-    if (const auto v = m.Optional("method")) s.refine.method = ReadName(ctx, *v, m.PathOf("method"));
-    if (const auto v = m.Optional("enabled")) s.refine.enabled = ReadBool(ctx, *v, m.PathOf("enabled"));
-  }
-}
+const std::vector<Field<ModelSpec>> kModelSchema = {
+    {"format", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       m.format = ReadInt(ctx, v, path);
+       if (m.format != 1) ctx.Fail(v, path, "the only format is 1, found " + Describe(v));
+     }},
+    {"name", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       m.name = ReadName(ctx, v, path);
+     }},
+    {"description", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       m.description = ReadString(ctx, v, path);
+     }},
+    {"parameters", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       ReadParameters(ctx, v, path, m.parameters);
+     }},
+    {"nodes", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       ReadNamedEntries(ctx, v, path, kNodeSchema, m.nodes, &FinishNode);
+     }},
+    {"couplings", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       ReadNamedEntries(ctx, v, path, kCouplingSchema, m.couplings);
+     }},
+    {"torques", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       ReadNamedEntries(ctx, v, path, kTorqueSchema, m.torques);
+     }},
+    {"design", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       ReadNamedEntries(ctx, v, path, kDesignSchema, m.design);
+     }},
+    {"scenarios", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       ForEachNamed(ctx, v, path, [&](const std::string& name, const YAML::Node& key,
+                                      const YAML::Node& entry, const std::string& entry_path) {
+         ScenarioSpec s{name, {}, ctx.MarkOf(key)};
+         ReadParameters(ctx, entry, entry_path, s.values);
+         m.scenarios.push_back(s);
+       });
+     }},
+    {"speeds", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       m.speeds_mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kSpeedsSchema, m.speeds, &FinishSpeeds);
+     }},
+    {"protocol", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       m.protocol_mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kProtocolSchema, m.protocol, &FinishProtocol);
+     }},
+    {"objectives", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       ReadNamedEntries(ctx, v, path, kObjectiveSchema, m.objectives, &FinishObjective);
+     }},
+    {"study", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       m.study.mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kStudySchema, m.study);
+     }},
+};
 
 }  // namespace
 
@@ -451,22 +640,7 @@ ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name) 
 
   ModelSpec spec;
   spec.file = file_name;
-  MapReader r(ctx, root, "",
-              {"format", "name", "description", "parameters", "nodes", "couplings", "torques",
-               "design", "scenarios", "speeds", "protocol", "objectives", "study"});
-  spec.format = ReadInt(ctx, r.Required("format"), "format", 1, 1);
-  spec.name = ReadName(ctx, r.Required("name"), "name");
-  if (const auto d = r.Optional("description")) spec.description = ReadString(ctx, *d, "description");
-  if (const auto p = r.Optional("parameters")) ReadParameters(ctx, *p, "parameters", spec.parameters);
-  ReadNodes(ctx, r.Required("nodes"), spec);
-  ReadCouplings(ctx, r.Required("couplings"), spec);
-  ReadTorques(ctx, r.Required("torques"), spec);
-  if (const auto d = r.Optional("design")) ReadDesign(ctx, *d, spec);
-  if (const auto s = r.Optional("scenarios")) ReadScenarios(ctx, *s, spec);
-  ReadSpeeds(ctx, r.Required("speeds"), spec);
-  ReadProtocol(ctx, r.Required("protocol"), spec);
-  ReadObjectives(ctx, r.Required("objectives"), spec);
-  if (const auto s = r.Optional("study")) ReadStudy(ctx, *s, spec);
+  ReadBlock(ctx, root, "", kModelSchema, spec);
   return spec;
 }
 
@@ -484,6 +658,10 @@ ModelSpec LoadModelSpec(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) throw ModelError(SourceMark{path, 0, 0}, "", "cannot read the file");
   return ParseModelSpec(text.str(), path);
+}
+
+std::shared_ptr<const Model> LoadModel(const std::string& path) {
+  return Model::Compile(LoadModelSpec(path));
 }
 
 }  // namespace torsion

@@ -7,9 +7,16 @@
 
 namespace torsion {
 
-std::unique_ptr<ResponseSolver> MakeResponseSolver(const ProtocolSpec& protocol,
+std::optional<Violation> SolverOptions::Check() const {
+  if (!(integrator_tolerance >= 1e-14 && integrator_tolerance <= 1e-2))
+    return Violation{"integrator_tolerance", "1e-14 <= tolerance <= 1e-2",
+                     ShortestText(integrator_tolerance)};
+  return std::nullopt;
+}
+
+std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
                                                    const SolverOptions& options) {
-  if (protocol.kind == ProtocolSpec::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
+  if (protocol.kind == Protocol::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
   switch (options.method) {
     case TransientMethod::kVanLoan:
       return std::make_unique<VanLoanSolver>(protocol.start_s, protocol.duration_s);

@@ -9,8 +9,7 @@
 #include <stdexcept>
 
 #include "torsion/parallel.hpp"
-
-#include "torsion/hypervolume.hpp"
+#include "torsion/pareto.hpp"
 
 namespace torsion {
 namespace {
@@ -154,12 +153,7 @@ RefineResult CeresRefiner::Refine(const Problem& problem, const std::vector<Pare
 
   RefineResult result;
   for (const auto& p : refined) result.improved += p.refined;
-  const int m = problem.objective_count();
-  std::vector<double> f;
-  for (const auto& p : refined) f.insert(f.end(), p.f.begin(), p.f.end());
-  for (int i : NonDominated(f, m)) result.front.push_back(refined[i]);
-  std::sort(result.front.begin(), result.front.end(),
-            [](const ParetoPoint& x, const ParetoPoint& y) { return x.f < y.f; });
+  result.front = FinishedFront(refined);
   result.evaluations = evaluations.load();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

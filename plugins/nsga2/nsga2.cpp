@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "torsion/hypervolume.hpp"
+#include "torsion/pareto.hpp"
 
 namespace torsion {
 namespace {
@@ -44,60 +44,12 @@ struct Population {
   double* F(int i) { return &f[static_cast<std::size_t>(i) * m]; }
 };
 
-bool Dominates(const double* a, const double* b, int m) {
-  bool better = false;
-  for (int k = 0; k < m; ++k) {
-    if (a[k] > b[k]) return false;
-    if (a[k] < b[k]) better = true;
-  }
-  return better;
-}
-
-// Fast non-dominated sort: fronts of indices, first front first.
+// Ranks and crowding distances of all rows of p (fronts returned, the first first).
 std::vector<std::vector<int>> SortFronts(Population& p) {
-  const int n = p.size;
-  std::vector<std::vector<int>> dominated(n);
-  std::vector<int> count(n, 0);
-  std::vector<std::vector<int>> fronts(1);
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) {
-      if (Dominates(p.F(i), p.F(j), p.m)) dominated[i].push_back(j), ++count[j];
-      else if (Dominates(p.F(j), p.F(i), p.m)) dominated[j].push_back(i), ++count[i];
-    }
-  }
-  for (int i = 0; i < n; ++i)
-    if (count[i] == 0) fronts[0].push_back(i);
-  p.rank.assign(n, 0);
-  for (std::size_t r = 0; r < fronts.size() && !fronts[r].empty(); ++r) {
-    std::vector<int> next;
-    for (int i : fronts[r]) {
-      p.rank[i] = static_cast<int>(r);
-      for (int j : dominated[i])
-        if (--count[j] == 0) next.push_back(j);
-    }
-    if (!next.empty()) fronts.push_back(std::move(next));
-  }
+  const auto fronts = NonDominatedSort(p.f, p.m, p.rank);
+  p.crowding.assign(p.size, 0.0);
+  for (const auto& front : fronts) CrowdingDistance(p.f, p.m, front, p.crowding);
   return fronts;
-}
-
-// Crowding distance within one front (objective space); boundary points get +inf.
-void Crowding(Population& p, const std::vector<int>& front) {
-  for (int i : front) p.crowding[i] = 0.0;
-  if (front.size() <= 2) {
-    for (int i : front) p.crowding[i] = std::numeric_limits<double>::infinity();
-    return;
-  }
-  std::vector<int> order = front;
-  for (int k = 0; k < p.m; ++k) {
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return p.F(a)[k] < p.F(b)[k] || (p.F(a)[k] == p.F(b)[k] && a < b);
-    });
-    const double lo = p.F(order.front())[k], hi = p.F(order.back())[k];
-    p.crowding[order.front()] = p.crowding[order.back()] = std::numeric_limits<double>::infinity();
-    if (!(hi > lo) || !std::isfinite(hi - lo)) continue;
-    for (std::size_t j = 1; j + 1 < order.size(); ++j)
-      p.crowding[order[j]] += (p.F(order[j + 1])[k] - p.F(order[j - 1])[k]) / (hi - lo);
-  }
 }
 
 // The `count` members of a front to keep. Instead of one crowding sort, the most crowded member
@@ -105,7 +57,7 @@ void Crowding(Population& p, const std::vector<int>& front) {
 // non-dominated solutions based on crowding distance", CEC 2006): a more even front for the
 // same population. Leaves p.crowding of the kept members as computed among them.
 std::vector<int> LeastCrowded(Population& p, std::vector<int> front, int count) {
-  Crowding(p, front);
+  CrowdingDistance(p.f, p.m, front, p.crowding);
   while (static_cast<int>(front.size()) > count) {
     std::size_t worst = 0;
     for (std::size_t j = 1; j < front.size(); ++j)
@@ -113,7 +65,7 @@ std::vector<int> LeastCrowded(Population& p, std::vector<int> front, int count) 
           (p.crowding[front[j]] == p.crowding[front[worst]] && front[j] > front[worst]))
         worst = j;
     front.erase(front.begin() + static_cast<std::ptrdiff_t>(worst));
-    Crowding(p, front);
+    CrowdingDistance(p.f, p.m, front, p.crowding);
   }
   std::stable_sort(front.begin(), front.end(),
                    [&](int a, int b) { return p.crowding[a] > p.crowding[b]; });
@@ -209,12 +161,174 @@ long EvaluateRows(const Problem& problem, Population& p, int begin, int end, int
   return static_cast<long>(ok.size());
 }
 
-double FrontHypervolume(Population& p, const std::vector<int>& front, const ParetoOptions& o) {
-  if (o.reference.size() != 2 || p.m != 2) return 0.0;
-  std::vector<double> points;
-  for (int i : front) points.insert(points.end(), p.F(i), p.F(i) + 2);
-  return Hypervolume2D(points, o.reference[0], o.reference[1]);
-}
+// One run of the algorithm, pass by pass. Every random number is drawn on the calling thread,
+// in the same order whatever the thread count; only the evaluations run in parallel.
+class Run {
+ public:
+  Run(const Problem& problem, const ParetoOptions& options, const ParetoHooks& hooks)
+      : problem_(problem), options_(options), hooks_(hooks), n_(options.population),
+        d_(problem.dimension()), m_(problem.objective_count()), lo_(problem.lower()),
+        hi_(problem.upper()),
+        mutation_(options.mutation_probability < 0 ? 1.0 / d_ : options.mutation_probability),
+        first_front_limit_(std::max(1, static_cast<int>(std::floor(options.pareto_fraction * n_ + 1e-9)))),
+        rng_(options.seed), start_(std::chrono::steady_clock::now()) {
+    // Combined parent + offspring storage: rows [0, n) parents, [n, 2n) offspring.
+    pool_.size = 2 * n_, pool_.d = d_, pool_.m = m_;
+    pool_.x.resize(static_cast<std::size_t>(2 * n_) * d_);
+    pool_.f.resize(static_cast<std::size_t>(2 * n_) * m_);
+    pool_.crowding.assign(2 * n_, 0.0);
+  }
+
+  // The random initial population, evaluated (generation 0). Returns the next generation.
+  int Start() {
+    for (int i = 0; i < n_; ++i)
+      for (int j = 0; j < d_; ++j) pool_.X(i)[j] = lo_[j] + rng_.Uniform() * (hi_[j] - lo_[j]);
+    result_.evaluations += EvaluateRows(problem_, pool_, 0, n_, options_.threads, &result_.failed_evaluations);
+    Report(0, RankParents());
+    return 1;
+  }
+
+  // The state of a checkpoint, as if the run had never stopped. Returns the next generation.
+  int Resume(const ParetoState& state) {
+    if (state.x.size() != static_cast<std::size_t>(n_) * d_ ||
+        state.f.size() != static_cast<std::size_t>(n_) * m_ || state.generation < 0 ||
+        state.generation > options_.generations)
+      throw std::invalid_argument("the checkpoint does not fit these options (population, dimension, generations)");
+    std::copy(state.x.begin(), state.x.end(), pool_.x.begin());
+    std::copy(state.f.begin(), state.f.end(), pool_.f.begin());
+    rng_.Restore(state.random_state);
+    result_.evaluations = state.evaluations;
+    result_.failed_evaluations = state.failed_evaluations;
+    result_.hypervolume = state.hypervolume;
+    result_.generations_done = state.generation;
+    RankParents();
+    return state.generation + 1;
+  }
+
+  void Generation(int generation) {
+    Breed();
+    result_.evaluations += EvaluateRows(problem_, pool_, n_, 2 * n_, options_.threads, &result_.failed_evaluations);
+    Survive();
+    Report(generation, RankParents());
+  }
+
+  ParetoResult Finish(bool interrupted) {
+    std::vector<ParetoPoint> points;
+    for (int i = 0; i < n_; ++i)
+      points.push_back(ParetoPoint{std::vector<double>(parents_.X(i), parents_.X(i) + d_),
+                                   std::vector<double>(parents_.F(i), parents_.F(i) + m_), false});
+    result_.front = FinishedFront(points);
+    result_.interrupted = interrupted;
+    result_.seconds = Elapsed();
+    return result_;
+  }
+
+ private:
+  double Elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  // Copies the first n rows of the pool into parents_ and ranks them; returns the first front.
+  std::vector<int> RankParents() {
+    parents_.size = n_, parents_.d = d_, parents_.m = m_;
+    parents_.x.assign(pool_.x.begin(), pool_.x.begin() + static_cast<std::ptrdiff_t>(n_) * d_);
+    parents_.f.assign(pool_.f.begin(), pool_.f.begin() + static_cast<std::ptrdiff_t>(n_) * m_);
+    return SortFronts(parents_).front();
+  }
+
+  // Offspring in rows [n, 2n): tournaments over two shuffles of the parents (each parent
+  // competes twice, as in Deb's code), SBX, mutation.
+  void Breed() {
+    std::vector<int> contestants = Permutation(n_, rng_);
+    const std::vector<int> second = Permutation(n_, rng_);
+    contestants.insert(contestants.end(), second.begin(), second.end());
+    const int pairs = 2 * n_;
+    for (int i = n_, c = 0; i < 2 * n_; i += 2, c = (c + 4) % pairs) {
+      const int a = Tournament(parents_, contestants[c], contestants[(c + 1) % pairs], rng_);
+      const int b = Tournament(parents_, contestants[(c + 2) % pairs], contestants[(c + 3) % pairs], rng_);
+      Sbx(parents_.X(a), parents_.X(b), pool_.X(i), pool_.X(i + 1), lo_, hi_, options_, rng_);
+      for (int child : {i, i + 1}) {
+        Mutate(pool_.X(child), lo_, hi_, mutation_, options_.mutation_eta, rng_);
+        // A copy of a parent or of an earlier child is a wasted evaluation and a loss of
+        // diversity: mutate it again (a few times at most).
+        for (int tries = 0; tries < 5 && IsCopy(pool_, child); ++tries)
+          Mutate(pool_.X(child), lo_, hi_, std::max(mutation_, 1.0 / d_), options_.mutation_eta, rng_);
+      }
+    }
+  }
+
+  // Survival of the best n of parents ∪ offspring, front by front, into rows [0, n); at most
+  // first_front_limit_ from the first front (controlled elitism) unless the others run out.
+  void Survive() {
+    const auto fronts = SortFronts(pool_);
+    const std::vector<int> first = LeastCrowded(pool_, fronts[0], std::min(first_front_limit_, n_));
+    std::vector<int> chosen = first;
+    for (std::size_t r = 1; r < fronts.size() && static_cast<int>(chosen.size()) < n_; ++r) {
+      const auto take = LeastCrowded(pool_, fronts[r], n_ - static_cast<int>(chosen.size()));
+      chosen.insert(chosen.end(), take.begin(), take.end());
+    }
+    if (static_cast<int>(chosen.size()) < n_) {  // not enough below the first front: refill from it
+      CrowdingDistance(pool_.f, m_, fronts[0], pool_.crowding);
+      std::vector<int> by_crowding = fronts[0];
+      std::stable_sort(by_crowding.begin(), by_crowding.end(),
+                       [&](int a, int b) { return pool_.crowding[a] > pool_.crowding[b]; });
+      std::vector<int> rest;
+      for (int i : by_crowding)
+        if (std::find(first.begin(), first.end(), i) == first.end()) rest.push_back(i);
+      rest.resize(std::min<std::size_t>(rest.size(), n_ - chosen.size()));
+      chosen.insert(chosen.end(), rest.begin(), rest.end());
+    }
+    std::vector<double> x(static_cast<std::size_t>(n_) * d_), f(static_cast<std::size_t>(n_) * m_);
+    for (int i = 0; i < n_; ++i) {
+      std::copy(pool_.X(chosen[i]), pool_.X(chosen[i]) + d_, &x[static_cast<std::size_t>(i) * d_]);
+      std::copy(pool_.F(chosen[i]), pool_.F(chosen[i]) + m_, &f[static_cast<std::size_t>(i) * m_]);
+    }
+    std::copy(x.begin(), x.end(), pool_.x.begin());
+    std::copy(f.begin(), f.end(), pool_.f.begin());
+  }
+
+  // Progress and checkpoint after a generation.
+  void Report(int generation, const std::vector<int>& first) {
+    GenerationReport r;
+    r.generation = generation;
+    r.evaluations = result_.evaluations;
+    if (m_ == 2) {
+      std::vector<ParetoPoint> front;
+      for (int i : first) front.push_back(ParetoPoint{{}, {parents_.F(i)[0], parents_.F(i)[1]}, false});
+      r.hypervolume = FrontHypervolume(front, options_.reference);
+    }
+    r.best_first = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n_; ++i) r.best_first = std::min(r.best_first, parents_.F(i)[0]);
+    r.seconds = Elapsed();
+    result_.hypervolume.push_back(r.hypervolume);
+    result_.generations_done = generation;
+    if (hooks_.progress) hooks_.progress(r);
+    if (hooks_.checkpoint) {
+      ParetoState state;
+      state.generation = generation;
+      state.x = parents_.x;
+      state.f = parents_.f;
+      state.random_state = rng_.State();
+      state.hypervolume = result_.hypervolume;
+      state.evaluations = result_.evaluations;
+      state.failed_evaluations = result_.failed_evaluations;
+      hooks_.checkpoint(state);
+    }
+  }
+
+  const Problem& problem_;
+  const ParetoOptions& options_;
+  const ParetoHooks& hooks_;
+  const int n_, d_, m_;
+  const std::vector<double> lo_, hi_;
+  const double mutation_;         // per-variable mutation probability
+  const int first_front_limit_;   // pareto_fraction × population
+  Random rng_;
+  const std::chrono::steady_clock::time_point start_;
+  Population pool_;     // parents and offspring
+  Population parents_;  // the first n rows of the pool, ranked, for selection
+  ParetoResult result_;
+};
 
 }  // namespace
 
@@ -222,144 +336,13 @@ ParetoResult Nsga2::Optimize(const Problem& problem, const ParetoOptions& option
                              const ParetoHooks& hooks) const {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  const int n = options.population, d = problem.dimension(), m = problem.objective_count();
-  const std::vector<double> lo = problem.lower(), hi = problem.upper();
-  const double mutation = options.mutation_probability < 0 ? 1.0 / d : options.mutation_probability;
-  Random rng(options.seed);
-  ParetoResult result;
-
-  // Combined parent + offspring storage: rows [0, n) parents, [n, 2n) offspring.
-  Population pool;
-  pool.size = 2 * n, pool.d = d, pool.m = m;
-  pool.x.resize(static_cast<std::size_t>(2 * n) * d);
-  pool.f.resize(static_cast<std::size_t>(2 * n) * m);
-  pool.crowding.assign(2 * n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < d; ++j) pool.X(i)[j] = lo[j] + rng.Uniform() * (hi[j] - lo[j]);
-
-  Population parents;  // view of the first n rows for selection
-  auto rank_parents = [&]() {
-    parents.size = n, parents.d = d, parents.m = m;
-    parents.x.assign(pool.x.begin(), pool.x.begin() + static_cast<std::ptrdiff_t>(n) * d);
-    parents.f.assign(pool.f.begin(), pool.f.begin() + static_cast<std::ptrdiff_t>(n) * m);
-    parents.crowding.assign(n, 0.0);
-    const auto fronts = SortFronts(parents);
-    for (const auto& front : fronts) Crowding(parents, front);
-    return fronts.front();
-  };
-  auto report = [&](int generation, const std::vector<int>& first) {
-    GenerationReport r;
-    r.generation = generation;
-    r.evaluations = result.evaluations;
-    r.hypervolume = FrontHypervolume(parents, first, options);
-    r.best_first = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) r.best_first = std::min(r.best_first, parents.F(i)[0]);
-    r.seconds = elapsed();
-    result.hypervolume.push_back(r.hypervolume);
-    result.generations_done = generation;
-    if (hooks.progress) hooks.progress(r);
-    if (hooks.checkpoint) {
-      ParetoState state;
-      state.generation = generation;
-      state.x = parents.x;
-      state.f = parents.f;
-      state.random_state = rng.State();
-      state.hypervolume = result.hypervolume;
-      state.evaluations = result.evaluations;
-      state.failed_evaluations = result.failed_evaluations;
-      hooks.checkpoint(state);
-    }
-  };
-
-  int first_generation = 1;
-  if (const ParetoState* state = hooks.resume) {
-    if (state->x.size() != static_cast<std::size_t>(n) * d || state->f.size() != static_cast<std::size_t>(n) * m ||
-        state->generation < 0 || state->generation > options.generations)
-      throw std::invalid_argument("the checkpoint does not fit these options (population, dimension, generations)");
-    std::copy(state->x.begin(), state->x.end(), pool.x.begin());
-    std::copy(state->f.begin(), state->f.end(), pool.f.begin());
-    rng.Restore(state->random_state);
-    result.evaluations = state->evaluations;
-    result.failed_evaluations = state->failed_evaluations;
-    result.hypervolume = state->hypervolume;
-    result.generations_done = state->generation;
-    rank_parents();
-    first_generation = state->generation + 1;
-  } else {
-    result.evaluations += EvaluateRows(problem, pool, 0, n, options.threads, &result.failed_evaluations);
-    report(0, rank_parents());
+  Run run(problem, options, hooks);
+  const int first = hooks.resume ? run.Resume(*hooks.resume) : run.Start();
+  for (int generation = first; generation <= options.generations; ++generation) {
+    if (hooks.stop && hooks.stop()) return run.Finish(true);
+    run.Generation(generation);
   }
-
-  const int first_front_limit =
-      std::max(1, static_cast<int>(std::floor(options.pareto_fraction * n + 1e-9)));
-  for (int generation = first_generation; generation <= options.generations; ++generation) {
-    if (hooks.stop && hooks.stop()) {
-      result.interrupted = true;
-      break;
-    }
-    // Offspring: tournaments over two shuffles of the parents (each parent competes twice, as
-    // in Deb's code), SBX, mutation — all random numbers drawn here, on this thread.
-    std::vector<int> contestants = Permutation(n, rng);
-    const std::vector<int> second = Permutation(n, rng);
-    contestants.insert(contestants.end(), second.begin(), second.end());
-    for (int i = n, c = 0; i < 2 * n; i += 2, c = (c + 4) % (2 * n)) {
-      const int a = Tournament(parents, contestants[c], contestants[(c + 1) % (2 * n)], rng);
-      const int b = Tournament(parents, contestants[(c + 2) % (2 * n)], contestants[(c + 3) % (2 * n)], rng);
-      Sbx(parents.X(a), parents.X(b), pool.X(i), pool.X(i + 1), lo, hi, options, rng);
-      for (int child : {i, i + 1}) {
-        Mutate(pool.X(child), lo, hi, mutation, options.mutation_eta, rng);
-        // A copy of a parent or of an earlier child is a wasted evaluation and a loss of
-        // diversity: mutate it again (a few times at most).
-        for (int tries = 0; tries < 5 && IsCopy(pool, child); ++tries)
-          Mutate(pool.X(child), lo, hi, std::max(mutation, 1.0 / d), options.mutation_eta, rng);
-      }
-    }
-    result.evaluations += EvaluateRows(problem, pool, n, 2 * n, options.threads, &result.failed_evaluations);
-
-    // Survival of the best n of parents ∪ offspring, front by front.
-    pool.crowding.assign(2 * n, 0.0);
-    const auto fronts = SortFronts(pool);
-    for (const auto& front : fronts) Crowding(pool, front);
-    std::vector<int> chosen;
-    std::vector<int> first = LeastCrowded(pool, fronts[0], std::min<int>(first_front_limit, n));
-    chosen = first;
-    for (std::size_t r = 1; r < fronts.size() && static_cast<int>(chosen.size()) < n; ++r) {
-      const auto take = LeastCrowded(pool, fronts[r], n - static_cast<int>(chosen.size()));
-      chosen.insert(chosen.end(), take.begin(), take.end());
-    }
-    if (static_cast<int>(chosen.size()) < n) {  // not enough below the first front: refill from it
-      std::vector<int> rest;
-      Crowding(pool, fronts[0]);
-      std::vector<int> by_crowding = fronts[0];
-      std::stable_sort(by_crowding.begin(), by_crowding.end(),
-                       [&](int a, int b) { return pool.crowding[a] > pool.crowding[b]; });
-      for (int i : by_crowding)
-        if (std::find(first.begin(), first.end(), i) == first.end()) rest.push_back(i);
-      rest.resize(std::min<std::size_t>(rest.size(), n - chosen.size()));
-      chosen.insert(chosen.end(), rest.begin(), rest.end());
-    }
-    std::vector<double> x(static_cast<std::size_t>(n) * d), f(static_cast<std::size_t>(n) * m);
-    for (int i = 0; i < n; ++i) {
-      std::copy(pool.X(chosen[i]), pool.X(chosen[i]) + d, &x[static_cast<std::size_t>(i) * d]);
-      std::copy(pool.F(chosen[i]), pool.F(chosen[i]) + m, &f[static_cast<std::size_t>(i) * m]);
-    }
-    std::copy(x.begin(), x.end(), pool.x.begin());
-    std::copy(f.begin(), f.end(), pool.f.begin());
-    report(generation, rank_parents());
-  }
-
-  // The final front: non-dominated, distinct, sorted by the first objective.
-  for (int i : NonDominated(parents.f, m))
-    result.front.push_back(ParetoPoint{std::vector<double>(parents.X(i), parents.X(i) + d),
-                                       std::vector<double>(parents.F(i), parents.F(i) + m), false});
-  std::sort(result.front.begin(), result.front.end(),
-            [](const ParetoPoint& a, const ParetoPoint& b) { return a.f < b.f; });
-  result.seconds = elapsed();
-  return result;
+  return run.Finish(false);
 }
 
 void RegisterNsga2(PluginRegistry& registry) {

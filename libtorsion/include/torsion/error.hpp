@@ -3,6 +3,7 @@
 // can jump straight to it. The apps turn it into exit status 2.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +32,29 @@ class ModelError : public std::runtime_error {
   std::string key_path_;
   std::string message_;
 };
+
+// A violated constraint of an options struct (Ceres style). `field` is the struct's field name,
+// which is also its key in a model file, so the loader can point at the key's line and column
+// and an app at its flag; `constraint` says what the field must satisfy ("population >= 4 and
+// even"), `value` what it holds.
+struct Violation {
+  std::string field;
+  std::string constraint;
+  std::string value;
+  // "Owner::field = value. Violated constraint: constraint"
+  std::string Message(const std::string& owner) const;
+};
+
+// For IsValid(error): true if there is no violation, else false with its message in *error.
+bool NoViolation(const std::optional<Violation>& violation, const std::string& owner,
+                 std::string* error);
+
+// A violation in a ModelError: at `mark` (the key's place in a model file, or none for a
+// command-line value) under `key` (its key path, or its flag).
+ModelError ViolationError(const Violation& violation, const SourceMark& mark, const std::string& key);
+
+// The shortest text that reads back to the same double ("0.1", "1e+15", "inf").
+std::string ShortestText(double value);
 
 // " (did you mean 'x'?)" for the closest of `options` to a misspelled `name`, or "".
 std::string DidYouMean(const std::string& name, const std::vector<std::string>& options);

@@ -10,8 +10,4 @@ namespace torsion {
 // points: row-major n × 2. Points not strictly better than `reference` in both count nothing.
 double Hypervolume2D(const std::vector<double>& points, double reference_x, double reference_y);
 
-// Indices of the non-dominated rows of a row-major n × m matrix (minimization); rows with a
-// non-finite value are never non-dominated. Duplicates keep their first occurrence.
-std::vector<int> NonDominated(const std::vector<double>& points, int m);
-
 }  // namespace torsion

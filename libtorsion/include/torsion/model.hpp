@@ -19,15 +19,6 @@ struct DesignSpace {
   int size() const { return static_cast<int>(names.size()); }
 };
 
-struct SpeedGrid {
-  double from_rpm = 600.0;
-  double to_rpm = 2000.0;
-  int points = 141;
-  std::vector<double> Speeds() const;  // evenly spaced, both ends included
-};
-
-using Protocol = ProtocolSpec;
-
 // A number or a parameter index, resolved at compile time.
 struct ValueRef {
   int parameter = -1;  // -1: constant
@@ -46,13 +37,13 @@ class Model {
   };
 
   // Throws ModelError naming the file, line, column and key of the first problem found.
+  // (Reading a file and compiling it: LoadModel in model_io.hpp.)
   static std::shared_ptr<const Model> Compile(ModelSpec spec);
-  static std::shared_ptr<const Model> Load(const std::string& path);
 
   const ModelSpec& spec() const { return spec_; }
   const std::string& name() const { return spec_.name; }
   const DesignSpace& design_space() const { return design_; }
-  SpeedGrid speeds() const;
+  const SpeedGrid& speeds() const { return spec_.speeds; }
   const Protocol& protocol() const { return spec_.protocol; }
   // Non-fatal remarks found while compiling (a nominal outside its bounds, ...).
   const std::vector<std::string>& warnings() const { return warnings_; }

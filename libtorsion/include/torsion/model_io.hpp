@@ -3,8 +3,10 @@
 // silent default except the optional keys documented in README.md ("Model files").
 #pragma once
 
+#include <memory>
 #include <string>
 
+#include "torsion/model.hpp"
 #include "torsion/model_spec.hpp"
 
 namespace torsion {
@@ -14,6 +16,10 @@ ModelSpec LoadModelSpec(const std::string& path);
 
 // Parses YAML text; `file_name` is used in messages only.
 ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name);
+
+// Reads, parses and compiles `path`. Throws ModelError naming the file, line, column and key
+// of the first problem found.
+std::shared_ptr<const Model> LoadModel(const std::string& path);
 
 // Largest model file we read; anything bigger is refused before parsing.
 inline constexpr std::size_t kMaxModelFileBytes = 1 << 20;

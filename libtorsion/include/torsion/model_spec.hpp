@@ -8,6 +8,9 @@
 #include <vector>
 
 #include "torsion/error.hpp"
+#include "torsion/protocol.hpp"
+#include "torsion/speed_grid.hpp"
+#include "torsion/study_options.hpp"
 
 namespace torsion {
 
@@ -81,23 +84,6 @@ struct ScenarioSpec {
   SourceMark mark;
 };
 
-struct SpeedGridSpec {
-  double from_rpm = 600.0;
-  double to_rpm = 2000.0;
-  int points = 141;
-  SourceMark mark;
-};
-
-// How the std of a signal at one speed is defined.
-struct ProtocolSpec {
-  enum class Kind { kTransient, kSteady };
-  Kind kind = Kind::kTransient;
-  // Transient: start from zero relative state, statistics over [start, start + duration] s.
-  double start_s = 0.0;
-  double duration_s = 9.3;
-  SourceMark mark;
-};
-
 struct ObjectiveSpec {
   enum class Kind { kStdIntegral, kSum };
   std::string name;
@@ -110,30 +96,30 @@ struct ObjectiveSpec {
   SourceMark mark;
 };
 
-// Defaults of the analyses (later issues read them; parsed strictly now).
+// The analyses a model file sets up: which plugin, and its options (defaults and limits are
+// those of the options structs).
 struct StudySpec {
   struct Sensitivity {
     std::string method = "mdrm";
-    std::string distribution = "normal";  // normal (nominal, cov) | uniform (bounds)
-    double cov = 0.1;
-    int points = 5;
-    int samples = 4096;
+    SensitivityOptions options;
   } sensitivity;
   struct Pareto {
     std::string method = "nsga2";
     std::vector<std::string> objectives = {"F1", "F2"};
-    int population = 100;
-    int generations = 100;
-    double pareto_fraction = 1.0;
-    int elite_count = 4;
-    std::uint64_t seed = 1;
-    std::vector<double> reference;  // hypervolume reference point; empty: 1.5 × nominal
-    bool given = false;             // the file has a study.pareto section
+    ParetoOptions options;  // options.reference empty: 1.5 × the nominal design's objectives
+    bool given = false;     // the file has a study.pareto section
   } pareto;
   struct Refine {
     std::string method = "ceres";
     bool enabled = true;
   } refine;
+  // How torsion-opt draws this model beside others (data of the comparison, not of the program).
+  struct Report {
+    std::string colour;       // gnuplot colour of its curves, "#rrggbb" or a name; "": the palette
+    std::string baseline;     // model file (relative to this one) whose nominal design the sweep
+                              // and time plots show beside the best design; "": this model's own
+    SourceMark baseline_mark;
+  } report;
   SourceMark mark;
 };
 
@@ -148,8 +134,10 @@ struct ModelSpec {
   std::vector<TorqueSpec> torques;
   std::vector<DesignParameterSpec> design;
   std::vector<ScenarioSpec> scenarios;
-  SpeedGridSpec speeds;
-  ProtocolSpec protocol;
+  SpeedGrid speeds;
+  SourceMark speeds_mark;
+  Protocol protocol;
+  SourceMark protocol_mark;
   std::vector<ObjectiveSpec> objectives;
   StudySpec study;
 };

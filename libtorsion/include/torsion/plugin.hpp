@@ -11,35 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "torsion/pareto.hpp"
 #include "torsion/problem.hpp"
+#include "torsion/study_options.hpp"
 
 namespace torsion {
 
 // ---- Pareto search -------------------------------------------------------------------------
-
-struct ParetoOptions {
-  int population = 100;            // individuals per generation
-  int generations = 100;           // generations after the initial population
-  double pareto_fraction = 1.0;    // at most this share of the population from the first front
-                                   // (controlled elitism, MATLAB gamultiobj's ParetoFraction)
-  int elite_count = 4;             // accepted for gamultiobj profiles; see README (no effect)
-  std::uint64_t seed = 1;          // same seed, same options → same result
-  int threads = 1;                 // evaluation threads; the result does not depend on it
-  double crossover_probability = 0.9;
-  double crossover_eta = 20.0;     // SBX distribution index
-  double mutation_probability = -1.0;  // per variable; < 0 means 1/dimension
-  double mutation_eta = 20.0;      // polynomial mutation distribution index
-  std::vector<double> reference;   // hypervolume reference point; empty: no hypervolume
-
-  // false with a message naming the field and the violated constraint.
-  bool IsValid(std::string* error) const;
-};
-
-struct ParetoPoint {
-  std::vector<double> x;  // design
-  std::vector<double> f;  // objectives
-  bool refined = false;
-};
 
 struct GenerationReport {
   int generation = 0;      // 0: the initial population
@@ -87,15 +65,6 @@ class ParetoSearch {
 
 // ---- Local refinement of a front -----------------------------------------------------------
 
-struct RefineOptions {
-  int objective = 0;              // the objective to lower (F̃1)
-  int constraint = 1;             // kept from rising; must be linear in the design (F̃2)
-  int max_iterations = 25;        // per point
-  double function_tolerance = 1e-7;
-  int threads = 1;
-  bool IsValid(std::string* error) const;
-};
-
 struct RefineResult {
   std::vector<ParetoPoint> front;  // the refined front, non-dominated, sorted
   int improved = 0;                // points replaced by a better one
@@ -112,21 +81,6 @@ class LocalRefiner {
 };
 
 // ---- Global sensitivity --------------------------------------------------------------------
-
-struct SensitivityOptions {
-  enum class Distribution { kNormal, kUniform };
-  Distribution distribution = Distribution::kNormal;  // normal: mean nominal, sd cov·|nominal|
-  double cov = 0.1;
-  int points = 5;          // quadrature points per parameter (M-DRM)
-  int intervals = 1;       // uniform inputs: composite Gauss–Legendre over this many equal parts
-                           // (put a kink of the function on a part boundary)
-  std::vector<double> cut_point;  // M-DRM cut point; empty: the input means
-  int samples = 4096;      // base sample size (Sobol)
-  int bootstrap = 200;     // bootstrap resamples for confidence intervals (Sobol)
-  std::uint64_t seed = 1;
-  int threads = 1;
-  bool IsValid(std::string* error) const;
-};
 
 struct SensitivityResult {
   std::vector<std::string> parameters, objectives;

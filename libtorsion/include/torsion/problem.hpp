@@ -1,6 +1,7 @@
 // Problem: what the plugins (Pareto search, refinement, sensitivity) see — box bounds and an
-// evaluation, never YAML or matrices (after pagmo's "fitness + bounds"). EvaluatorProblem adapts
-// the Evaluator of a model; tests implement analytic problems (ZDT, Ishigami) directly.
+// evaluation, never YAML or matrices (after pagmo's "fitness + bounds"). EvaluatorProblem
+// (evaluator_problem.hpp) adapts the Evaluator of a model; tests implement analytic problems
+// (ZDT, Ishigami) directly.
 #pragma once
 
 #include <memory>
@@ -8,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "torsion/evaluator.hpp"
 
 namespace torsion {
 
@@ -46,30 +46,5 @@ class Problem {
 // threads by index so the result does not depend on the thread count. ok[i] false: failed.
 std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double>& designs,
                                 std::vector<double>& objectives, int threads);
-
-// A model's Evaluator as a Problem over its design space, with a choice of objectives.
-class EvaluatorProblem final : public Problem {
- public:
-  EvaluatorProblem(const Evaluator& evaluator, std::vector<int> objectives);
-
-  int dimension() const override { return evaluator_.dimension(); }
-  int objective_count() const override { return static_cast<int>(objectives_.size()); }
-  std::vector<double> lower() const override { return evaluator_.design_space().lower; }
-  std::vector<double> upper() const override { return evaluator_.design_space().upper; }
-  std::vector<double> nominal() const override { return evaluator_.design_space().nominal; }
-  std::vector<std::string> variable_names() const override { return evaluator_.design_space().names; }
-  std::vector<std::string> objective_names() const override;
-  std::unique_ptr<Workspace> MakeWorkspace() const override;
-  bool Evaluate(const double* x, double* f, Workspace* workspace) const override;
-  int term_count(int m) const override;
-  bool EvaluateTerms(const double* x, int m, double* terms, Workspace* workspace) const override;
-  std::optional<std::vector<double>> LinearCoefficients(int m) const override;
-
-  const Evaluator& evaluator() const { return evaluator_; }
-
- private:
-  const Evaluator& evaluator_;
-  std::vector<int> objectives_;  // indices into the model's objectives
-};
 
 }  // namespace torsion

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "torsion/linear_network.hpp"
-#include "torsion/model_spec.hpp"
+#include "torsion/protocol.hpp"
 
 namespace torsion {
 
@@ -41,10 +41,13 @@ enum class TransientMethod {
 
 struct SolverOptions {
   TransientMethod method = TransientMethod::kExact;
-  double integrator_tolerance = 1e-8;  // relative; absolute is scaled from it
+  double integrator_tolerance = 1e-8;  // relative, 1e-14 … 1e-2; absolute is scaled from it
+
+  std::optional<Violation> Check() const;
 };
 
-std::unique_ptr<ResponseSolver> MakeResponseSolver(const ProtocolSpec& protocol,
+// The solver of a protocol: steady state, or transient statistics over the protocol's window.
+std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
                                                    const SolverOptions& options = {});
 
 }  // namespace torsion

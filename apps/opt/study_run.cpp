@@ -1,0 +1,93 @@
+#include "study_run.hpp"
+
+#include <iomanip>
+#include <iostream>
+
+#include "app_support.hpp"
+#include "register_plugins.hpp"
+#include "torsion/evaluator_problem.hpp"
+#include "torsion/pareto.hpp"
+
+namespace torsion::opt {
+
+double StudyResult::Seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& model,
+                     const PlannedStudy& plan, const std::atomic<bool>& stop) {
+  StudyResult r;
+  r.start = std::chrono::steady_clock::now();
+  r.model = model;
+  r.model_path = o.models[plan.model];
+  r.plan = &plan;
+  r.scenario = app::ScenarioLabel(plan.scenario);
+  r.parameters = model->ScenarioParameters(plan.scenario);
+  r.design_names = model->design_space().names;
+  for (const auto& obj : model->objectives()) r.objective_names.push_back(obj.name);
+  const auto& study = model->spec().study;
+  for (const auto& name : study.pareto.objectives) r.search_objectives.push_back(model->FindObjective(name));
+
+  const Evaluator evaluator(model, r.parameters, model->protocol(), model->speeds());
+  const EvaluatorProblem problem(evaluator, r.search_objectives);
+  const ParetoOptions& options = plan.options;
+
+  const std::string label = model->name() + " " + r.scenario;
+  ParetoHooks hooks;
+  hooks.progress = [&](const GenerationReport& g) {
+    if (o.quiet) return;
+    const double per_gen = g.generation > 0 ? g.seconds / g.generation : 0;
+    std::cerr << "\r" << label << ": generation " << g.generation << "/" << options.generations
+              << ", " << g.evaluations << " evaluations, hypervolume " << std::setprecision(5)
+              << g.hypervolume << ", best " << r.objective_names[r.search_objectives[0]] << " "
+              << std::setprecision(5) << g.best_first << ", " << std::setprecision(2) << std::fixed
+              << g.seconds << " s, ~" << per_gen * (options.generations - g.generation)
+              << " s left   " << std::defaultfloat << std::setprecision(6) << std::flush;
+  };
+  hooks.stop = [&stop] { return stop.load(); };
+  hooks.resume = plan.resume ? &*plan.resume : nullptr;
+  hooks.checkpoint = [&](const ParetoState& state) {
+    app::WriteFileAtomic(plan.dir + "/checkpoint.json",
+                         Json{{"fingerprint", plan.fingerprint}, {"state", StateToJson(state)}}.dump() + "\n");
+  };
+  if (plan.resume && !o.quiet)
+    std::cerr << label << ": resuming after generation " << plan.resume->generation << "\n";
+  const auto& plugins = Plugins();
+  r.search = plugins.MakeParetoSearch(study.pareto.method)->Optimize(problem, options, hooks);
+  if (!o.quiet) std::cerr << "\n";
+  r.search_s = r.Seconds();
+  r.hypervolume_search = FrontHypervolume(r.search.front, options.reference);
+
+  std::vector<ParetoPoint> front = r.search.front;
+  r.refined = plan.refine && !r.search.interrupted;
+  if (r.refined) {
+    RefineOptions ro;
+    ro.threads = o.threads;
+    r.refinement = plugins.MakeRefiner(study.refine.method)->Refine(problem, front, ro);
+    front = r.refinement.front;
+  }
+  r.refine_s = r.Seconds() - r.search_s;
+  r.hypervolume_refined = FrontHypervolume(front, options.reference);
+  if (!o.quiet && r.refined)
+    std::cerr << label << ": refinement improved " << r.refinement.improved << " of "
+              << r.search.front.size() << " points, hypervolume " << std::setprecision(7)
+              << r.hypervolume_search << " → " << r.hypervolume_refined << " (+"
+              << std::setprecision(3) << 100 * (r.hypervolume_refined / r.hypervolume_search - 1)
+              << "%), " << r.refine_s << " s\n" << std::setprecision(6);
+
+  // Every objective of the model at each front point, for the table and for re-evaluation.
+  std::vector<double> designs;
+  for (const auto& p : front) designs.insert(designs.end(), p.x.begin(), p.x.end());
+  std::vector<double> all;
+  evaluator.EvaluateBatch(designs, all, o.threads);
+  const int m = evaluator.objective_count();
+  for (std::size_t i = 0; i < front.size(); ++i)
+    front[i].f.assign(all.begin() + i * m, all.begin() + (i + 1) * m);
+  r.front = front;
+  const int first = r.search_objectives[0];
+  for (std::size_t i = 0; i < front.size(); ++i)
+    if (front[i].f[first] < front[r.best_f1].f[first]) r.best_f1 = static_cast<int>(i);
+  return r;
+}
+
+}  // namespace torsion::opt
