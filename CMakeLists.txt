@@ -19,7 +19,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # -fno-math-errno lets GCC vectorize loops that call std::sqrt; it changes no result
-# (unlike -ffast-math). See DESIGN.md, performance notes.
+# (unlike -ffast-math): GCC 12 does not vectorize a loop with std::sqrt without it.
 add_compile_options(-fno-math-errno)
 if(TORSION_NATIVE)
   add_compile_options(-march=native)

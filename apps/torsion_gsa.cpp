@@ -1,6 +1,6 @@
 // torsion-gsa: global sensitivity indices of every objective for every design parameter
 // (paper section 3, Figure 2) by M-DRM (eq. 11) or Sobol/Saltelli sampling.
-// Command-line contract: ../shared/DESIGN.md and README.md ("torsion-gsa").
+// Command-line contract: README.md ("torsion-gsa").
 #include <nlohmann/json.hpp>
 
 #include <iomanip>
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   cli.add_option("--out", out, "Results folder (default: results/<model>/<scenario>)");
   cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
   return app::Main(cli, argc, argv, [&]() {
-    const app::Setup setup = app::Resolve(model_options);
+    const app::Setup setup = app::LoadSetup(model_options);
     if (!json) app::PrintWarnings(*setup.model);
     const auto& defaults = setup.model->spec().study.sensitivity;
     o.distribution = distribution.empty() ? defaults.options.distribution

@@ -1,5 +1,5 @@
 // torsion-sim: evaluate one design of a model — objectives, modes, speed sweeps, time histories.
-// Command-line contract: ../shared/DESIGN.md and README.md ("torsion-sim").
+// Command-line contract: README.md ("torsion-sim").
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "torsion/enum_names.hpp"
 #include "torsion/integrator.hpp"
 #include "torsion/modes.hpp"
 
@@ -15,10 +16,6 @@ namespace {
 
 using namespace torsion;
 using app::FormatNumber;
-
-const char* ProtocolName(const Protocol& p) {
-  return p.kind == Protocol::Kind::kSteady ? "steady" : "transient";
-}
 
 nlohmann::ordered_json DesignJson(const app::Setup& setup) {
   nlohmann::ordered_json design;
@@ -37,7 +34,7 @@ int Evaluate(const app::Setup& setup, bool json) {
     nlohmann::ordered_json out;
     out["model"] = setup.model->name();
     out["scenario"] = setup.scenario;
-    out["protocol"] = ProtocolName(setup.protocol);
+    out["protocol"] = ToString(setup.protocol.kind);
     if (setup.protocol.kind == Protocol::Kind::kTransient) {
       out["window_s"] = {setup.protocol.start_s, setup.protocol.start_s + setup.protocol.duration_s};
     }
@@ -49,8 +46,8 @@ int Evaluate(const app::Setup& setup, bool json) {
     out["status"] = ToString(status);
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << setup.model->name() << ", scenario " << (setup.scenario.empty() ? "-" : setup.scenario)
-              << ", protocol " << ProtocolName(setup.protocol);
+    std::cout << setup.model->name() << ", scenario " << app::ScenarioLabel(setup.scenario)
+              << ", protocol " << ToString(setup.protocol.kind);
     if (setup.protocol.kind == Protocol::Kind::kTransient)
       std::cout << " [" << setup.protocol.start_s << ", "
                 << setup.protocol.start_s + setup.protocol.duration_s << "] s";
@@ -115,7 +112,7 @@ int Modes(const app::Setup& setup, bool json) {
 }
 
 std::string OutDir(const std::string& out, const app::Setup& setup) {
-  return out.empty() ? "results/" + setup.model->name() : out;
+  return out.empty() ? app::ResultsDir(*setup.model) : out;
 }
 
 std::vector<int> CouplingSignals(const Model& model) {
@@ -142,11 +139,11 @@ int Sweep(const app::Setup& setup, const std::string& out) {
     csv << "\n";
   }
   const std::string dir = OutDir(out, setup);
-  const std::string base = "sweep_" + (setup.scenario.empty() ? std::string("nominal") : setup.scenario);
+  const std::string base = "sweep_" + app::ScenarioLabel(setup.scenario);
   app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
   // Like the paper's Figures 4–5: std of each coupling torque against engine speed.
   std::ostringstream plot;
-  plot << "set title '" << setup.model->name() << ": std of coupling torques (" << ProtocolName(setup.protocol)
+  plot << "set title '" << setup.model->name() << ": std of coupling torques (" << ToString(setup.protocol.kind)
        << ", scenario " << setup.scenario << ")' noenhanced\n"
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset logscale y\n"
        << "plot ";
@@ -179,7 +176,7 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const
   }
   const std::string dir = OutDir(out, setup);
   std::ostringstream base_name;
-  base_name << "time_" << rpm << "rpm_" << (setup.scenario.empty() ? std::string("nominal") : setup.scenario);
+  base_name << "time_" << rpm << "rpm_" << app::ScenarioLabel(setup.scenario);
   const std::string base = base_name.str();
   app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
   // Like the paper's Figure 6: the coupling torques against time from zero relative state.
@@ -237,8 +234,8 @@ int main(int argc, char** argv) {
                        "is the integrator's tolerance: it acts only with --solver integrator");
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
     if (time_rpm > 0 && !cli.count("--tolerance")) options.tolerance = 1e-9;
-    const app::Setup setup = app::Resolve(options);
-    for (const auto& w : setup.model->warnings()) std::cerr << "warning: " << w << "\n";
+    const app::Setup setup = app::LoadSetup(options);
+    app::PrintWarnings(*setup.model);
     if (modes) return Modes(setup, json);
     if (sweep) return Sweep(setup, out);
     if (time_rpm > 0) {

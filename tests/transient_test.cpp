@@ -192,10 +192,10 @@ TEST(ExactTransient, VectorizedGridEqualsSpeedBySpeed) {
       std::copy(d.design.begin(), d.design.end(), params.begin());
       const LinearNetwork net = model->Assemble(params.data(), signals);
       ExactTransientSolver solver(t0, 9.3);
-      solver.SetSpeedGrid(speeds);
       ASSERT_TRUE(solver.Prepare(net));
+      ASSERT_FALSE(solver.used_fallback());  // the vectorized path, not Van Loan's
       std::vector<SignalStats> grid(speeds.size() * signals.size()), one(signals.size());
-      ASSERT_TRUE(solver.ComputeGrid(grid.data()));
+      solver.ComputeGrid(speeds, grid.data());
       for (std::size_t i = 0; i < speeds.size(); ++i) {
         solver.Compute(speeds[i], one.data());
         for (std::size_t o = 0; o < signals.size(); ++o) {

@@ -54,7 +54,7 @@ std::vector<double> Setup::Design() const {
   return std::vector<double>(parameters.begin(), parameters.begin() + model->design_space().size());
 }
 
-Setup Resolve(const ModelOptions& options) {
+Setup LoadSetup(const ModelOptions& options) {
   Setup setup;
   setup.model = LoadModel(options.model_path);
   const auto names = setup.model->ScenarioNames();

@@ -44,7 +44,7 @@ struct Setup {
 };
 
 // Loads and applies the options. Throws ModelError on bad input (exit status 2).
-Setup Resolve(const ModelOptions& options);
+Setup LoadSetup(const ModelOptions& options);
 
 // A violated option constraint as a ModelError naming the flag (`flags`: field → flag).
 void FailIf(const std::optional<Violation>& violation, const std::map<std::string, std::string>& flags);

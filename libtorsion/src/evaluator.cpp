@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "torsion/parallel.hpp"
 
@@ -23,9 +24,11 @@ Evaluator::Evaluator(std::shared_ptr<const Model> model, std::vector<double> par
       protocol_(protocol),
       speeds_(speeds.Speeds()),
       options_(options) {
+  if (const auto violation = speeds.Check()) throw std::invalid_argument(violation->Message("SpeedGrid"));
+  if (const auto violation = protocol.Check()) throw std::invalid_argument(violation->Message("Protocol"));
+  if (const auto violation = options.Check()) throw std::invalid_argument(violation->Message("SolverOptions"));
   const int n = static_cast<int>(speeds_.size());
   trapezoid_weights_.assign(n, 0.0);
-  if (n == 1) trapezoid_weights_[0] = 1.0;  // one speed: the std itself, no integral
   for (int i = 0; i + 1 < n; ++i) {
     const double half = 0.5 * (speeds_[i + 1] - speeds_[i]);
     trapezoid_weights_[i] += half;
@@ -58,7 +61,6 @@ std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
   auto ws = std::make_unique<Workspace>();
   ws->params = parameters_;
   ws->solver = MakeResponseSolver(protocol_, options_);
-  ws->solver->SetSpeedGrid(speeds_);
   return ws;
 }
 
@@ -67,9 +69,7 @@ bool Evaluator::SolveGrid(const double* params, Workspace& ws) const {
   if (!ws.solver->Prepare(net)) return false;
   const std::size_t no = signals_.size();
   ws.grid.resize(speeds_.size() * no);
-  if (!ws.solver->ComputeGrid(ws.grid.data()))
-    for (std::size_t i = 0; i < speeds_.size(); ++i)
-      ws.solver->ComputeAt(static_cast<int>(i), &ws.grid[i * no]);
+  ws.solver->ComputeGrid(speeds_, ws.grid.data());
   return true;
 }
 

@@ -83,10 +83,7 @@ void IntegratorSolver::Compute(double speed_rpm, SignalStats* stats) {
   system.quadrature = true;
   odeint::integrate_adaptive(stepper, system, s, t0_, t0_ + duration_, first_step, count);
   for (int o = 0; o < no; ++o) {
-    const double mean = s[n + o] / duration_;
-    const double variance = s[n + no + o] / duration_ - mean * mean;
-    stats[o].mean = static_output_(o) + mean;
-    stats[o].std = std::sqrt(std::max(variance, 0.0));
+    stats[o] = StatsFromMoments(static_output_(o), s[n + o] / duration_, s[n + no + o] / duration_);
   }
 }
 

@@ -1,7 +1,6 @@
 #include "torsion/model.hpp"
 
 #include <cmath>
-#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -93,7 +92,7 @@ void Model::CheckPhysical(const std::vector<double>& params) const {
     CheckValue(i, params[i], parameter_marks_[i], parameter_names_[i]);
 }
 
-ValueRef Model::Resolve(const ValueSpec& value, bool positive, bool non_negative,
+ValueRef Model::ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
                         const std::string& used_as) {
   ValueRef ref;
   if (value.parameter.empty()) {
@@ -121,178 +120,198 @@ ValueRef Model::Resolve(const ValueSpec& value, bool positive, bool non_negative
 
 std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
   std::shared_ptr<Model> model(new Model());
-  Model& m = *model;
-  m.spec_ = std::move(spec);
-  const ModelSpec& s = m.spec_;
-  const std::string& file = s.file;
+  model->spec_ = std::move(spec);
+  model->CompileParameters();
+  model->CompileNodes();
+  model->CompileCouplings();
+  model->CompileTorques();
+  model->CheckScenarios();
+  model->CompileSignals();
+  model->CompileObjectives();
+  model->CheckStudy();
+  model->CheckValues();
+  model->CheckGrounded();
+  model->node_dof_.clear();  // only the passes need it
+  return model;
+}
 
-  // Parameters: design first, then fixed; one namespace.
-  auto add_parameter = [&](const std::string& name, double value, const SourceMark& mark) {
-    if (m.FindParameter(name) >= 0)
-      throw ModelError(mark, name, "parameter '" + name + "' is defined twice");
-    m.parameter_names_.push_back(name);
-    m.parameter_marks_.push_back(mark);
-    m.nominal_.push_back(value);
-    m.constraints_.emplace_back();
+// Design parameters first, then fixed ones; one namespace.
+void Model::CompileParameters() {
+  auto add = [&](const std::string& name, double value, const SourceMark& mark) {
+    if (FindParameter(name) >= 0) throw ModelError(mark, name, "parameter '" + name + "' is defined twice");
+    parameter_names_.push_back(name);
+    parameter_marks_.push_back(mark);
+    nominal_.push_back(value);
+    constraints_.emplace_back();
   };
-  for (const auto& d : s.design) {
-    add_parameter(d.name, d.nominal, d.mark);
-    m.design_.names.push_back(d.name);
-    m.design_.lower.push_back(d.lower);
-    m.design_.upper.push_back(d.upper);
-    m.design_.nominal.push_back(d.nominal);
+  for (const auto& d : spec_.design) {
+    add(d.name, d.nominal, d.mark);
+    design_.names.push_back(d.name);
+    design_.lower.push_back(d.lower);
+    design_.upper.push_back(d.upper);
+    design_.nominal.push_back(d.nominal);
   }
-  for (const auto& p : s.parameters) add_parameter(p.name, p.value, p.mark);
+  for (const auto& p : spec_.parameters) add(p.name, p.value, p.mark);
+}
 
-  // Nodes.
-  std::map<std::string, int> dof_of;  // shaft nodes map to -1
-  for (const auto& n : s.nodes) {
+void Model::CompileNodes() {
+  for (const auto& n : spec_.nodes) {
     if (n.is_shaft) {
-      dof_of[n.name] = -1;
+      node_dof_[n.name] = -1;
       continue;
     }
-    dof_of[n.name] = static_cast<int>(m.dof_names_.size());
-    m.dof_names_.push_back(n.name);
-    m.inertia_.push_back(m.Resolve(n.inertia, true, false, "inertia of node '" + n.name + "'"));
+    node_dof_[n.name] = static_cast<int>(dof_names_.size());
+    dof_names_.push_back(n.name);
+    inertia_.push_back(ResolveValue(n.inertia, true, false, "inertia of node '" + n.name + "'"));
   }
-  if (m.dof_names_.empty())
-    throw ModelError(SourceMark{file, 0, 0}, "nodes", "the model has no inertia node");
-  std::vector<std::string> node_names;
-  for (const auto& n : s.nodes) node_names.push_back(n.name);
-  auto node_index = [&](const std::string& name, const SourceMark& mark, const std::string& path) {
-    const auto it = dof_of.find(name);
-    if (it == dof_of.end())
-      throw ModelError(mark, path, "unknown node '" + name + "'" + DidYouMean(name, node_names));
-    return it->second;
-  };
+  if (dof_names_.empty())
+    throw ModelError(SourceMark{spec_.file, 0, 0}, "nodes", "the model has no inertia node");
+}
 
-  // Couplings.
-  for (const auto& c : s.couplings) {
+int Model::NodeDof(const std::string& name, const SourceMark& mark, const std::string& path) const {
+  const auto it = node_dof_.find(name);
+  if (it == node_dof_.end()) {
+    std::vector<std::string> names;
+    for (const auto& n : spec_.nodes) names.push_back(n.name);
+    throw ModelError(mark, path, "unknown node '" + name + "'" + DidYouMean(name, names));
+  }
+  return it->second;
+}
+
+void Model::CompileCouplings() {
+  for (const auto& c : spec_.couplings) {
     const std::string path = "couplings." + c.name;
-    if (dof_of.count(c.name))
+    if (node_dof_.count(c.name))
       throw ModelError(c.mark, path, "a coupling cannot share the name of node '" + c.name + "'");
     Coupling k;
-    k.from = node_index(c.from, c.from_mark, path + ".between");
-    k.to = node_index(c.to, c.to_mark, path + ".between");
+    k.from = NodeDof(c.from, c.from_mark, path + ".between");
+    k.to = NodeDof(c.to, c.to_mark, path + ".between");
     if (c.from == c.to)
       throw ModelError(c.from_mark, path + ".between", "a coupling needs two different nodes");
     if (k.from < 0 && k.to < 0)
       throw ModelError(c.from_mark, path + ".between", "a coupling between two shafts has no effect");
-    k.stiffness = m.Resolve(c.stiffness, false, true, "stiffness of coupling '" + c.name + "'");
-    k.damping = m.Resolve(c.damping, false, true, "damping of coupling '" + c.name + "'");
-    m.couplings_.push_back(k);
+    k.stiffness = ResolveValue(c.stiffness, false, true, "stiffness of coupling '" + c.name + "'");
+    k.damping = ResolveValue(c.damping, false, true, "damping of coupling '" + c.name + "'");
+    couplings_.push_back(k);
   }
+}
 
-  // Torques.
-  for (const auto& t : s.torques) {
+void Model::CompileTorques() {
+  for (const auto& t : spec_.torques) {
     const std::string path = "torques." + t.name;
-    const int dof = node_index(t.node, t.node_mark, path + ".on");
+    const int dof = NodeDof(t.node, t.node_mark, path + ".on");
     if (dof < 0)
       throw ModelError(t.node_mark, path + ".on",
                        "a torque on shaft '" + t.node + "' has no effect: the shaft's motion is prescribed");
-    m.mean_torques_.emplace_back(dof, m.Resolve(t.mean, false, false, ""));
+    mean_torques_.emplace_back(dof, ResolveValue(t.mean, false, false, ""));
     for (const auto& h : t.harmonics)
-      m.harmonics_.push_back(Harmonic{dof, h.order, m.Resolve(h.amplitude, false, false, ""),
-                                      m.Resolve(h.phase, false, false, "")});
+      harmonics_.push_back(Harmonic{dof, h.order, ResolveValue(h.amplitude, false, false, ""),
+                                    ResolveValue(h.phase, false, false, "")});
   }
+}
 
-  // Scenarios override fixed parameters only.
-  for (const auto& sc : s.scenarios) {
+// Scenarios override fixed parameters only.
+void Model::CheckScenarios() const {
+  for (const auto& sc : spec_.scenarios) {
     for (const auto& v : sc.values) {
       const std::string path = "scenarios." + sc.name + "." + v.name;
-      const int index = m.FindParameter(v.name);
+      const int index = FindParameter(v.name);
       if (index < 0)
         throw ModelError(v.mark, path,
-                         "unknown parameter '" + v.name + "'" + DidYouMean(v.name, m.parameter_names_));
-      if (index < m.design_.size())
+                         "unknown parameter '" + v.name + "'" + DidYouMean(v.name, parameter_names_));
+      if (index < design_.size())
         throw ModelError(v.mark, path,
                          "'" + v.name + "' is a design parameter; scenarios set fixed parameters");
     }
   }
+}
 
-  // Signals.
-  for (std::size_t i = 0; i < s.couplings.size(); ++i) {
-    m.signal_names_.push_back(s.couplings[i].name + ".torque");
-    m.signals_.push_back(Signal{Signal::Kind::kCouplingTorque, static_cast<int>(i)});
+void Model::CompileSignals() {
+  for (std::size_t i = 0; i < spec_.couplings.size(); ++i) {
+    signal_names_.push_back(spec_.couplings[i].name + ".torque");
+    signals_.push_back(Signal{Signal::Kind::kCouplingTorque, static_cast<int>(i)});
   }
-  for (std::size_t i = 0; i < m.dof_names_.size(); ++i) {
-    m.signal_names_.push_back(m.dof_names_[i] + ".angle");
-    m.signals_.push_back(Signal{Signal::Kind::kAngle, static_cast<int>(i)});
-    m.signal_names_.push_back(m.dof_names_[i] + ".speed");
-    m.signals_.push_back(Signal{Signal::Kind::kSpeed, static_cast<int>(i)});
+  for (std::size_t i = 0; i < dof_names_.size(); ++i) {
+    signal_names_.push_back(dof_names_[i] + ".angle");
+    signals_.push_back(Signal{Signal::Kind::kAngle, static_cast<int>(i)});
+    signal_names_.push_back(dof_names_[i] + ".speed");
+    signals_.push_back(Signal{Signal::Kind::kSpeed, static_cast<int>(i)});
   }
+}
 
-  // Objectives.
-  for (const auto& o : s.objectives) {
+void Model::CompileObjectives() {
+  for (const auto& o : spec_.objectives) {
     const std::string path = "objectives." + o.name;
     Objective obj;
     obj.name = o.name;
     obj.kind = o.kind;
     if (o.kind == ObjectiveSpec::Kind::kStdIntegral) {
-      obj.signal = m.FindSignal(o.signal);
+      obj.signal = FindSignal(o.signal);
       if (obj.signal < 0) {
         std::string list;
-        for (const auto& n : m.signal_names_) list += (list.empty() ? "" : ", ") + n;
+        for (const auto& n : signal_names_) list += (list.empty() ? "" : ", ") + n;
         throw ModelError(o.signal_mark, path + ".std_of",
-                         "unknown signal '" + o.signal + "'" + DidYouMean(o.signal, m.signal_names_) +
+                         "unknown signal '" + o.signal + "'" + DidYouMean(o.signal, signal_names_) +
                              "; signals: " + list);
       }
     } else {
       for (std::size_t i = 0; i < o.sum_of.size(); ++i) {
-        const int index = m.FindParameter(o.sum_of[i]);
+        const int index = FindParameter(o.sum_of[i]);
         if (index < 0)
           throw ModelError(o.sum_marks[i], path + ".sum_of",
                            "unknown parameter '" + o.sum_of[i] + "'" +
-                               DidYouMean(o.sum_of[i], m.parameter_names_));
+                               DidYouMean(o.sum_of[i], parameter_names_));
         obj.sum_params.push_back(index);
       }
     }
-    obj.divide_by = m.Resolve(o.divide_by, true, false, "divisor of objective '" + o.name + "'");
-    m.objectives_.push_back(obj);
+    obj.divide_by = ResolveValue(o.divide_by, true, false, "divisor of objective '" + o.name + "'");
+    objectives_.push_back(obj);
   }
-  if (m.objectives_.empty())
-    throw ModelError(SourceMark{file, 0, 0}, "objectives", "the model has no objective");
-  const auto& pareto = s.study.pareto;
+  if (objectives_.empty())
+    throw ModelError(SourceMark{spec_.file, 0, 0}, "objectives", "the model has no objective");
+}
+
+// study.pareto names objectives of this model, and its reference point has one value each.
+void Model::CheckStudy() const {
+  const auto& pareto = spec_.study.pareto;
+  std::vector<std::string> names;
+  for (const auto& o : objectives_) names.push_back(o.name);
   for (const auto& name : pareto.given ? pareto.objectives : std::vector<std::string>{})
-    if (m.FindObjective(name) < 0)
-      throw ModelError(s.study.mark, "study.pareto.objectives",
-                       "unknown objective '" + name + "'" + DidYouMean(name, [&] {
-                         std::vector<std::string> names;
-                         for (const auto& o : m.objectives_) names.push_back(o.name);
-                         return names;
-                       }()));
+    if (FindObjective(name) < 0)
+      throw ModelError(spec_.study.mark, "study.pareto.objectives",
+                       "unknown objective '" + name + "'" + DidYouMean(name, names));
   if (!pareto.options.reference.empty() &&
       pareto.options.reference.size() != pareto.objectives.size())
-    throw ModelError(s.study.mark, "study.pareto.reference",
+    throw ModelError(spec_.study.mark, "study.pareto.reference",
                      "needs one value per objective of study.pareto.objectives");
+}
 
-  // Values: nominal, fixed, scenario values and bounds must be physically possible.
-  m.CheckPhysical(m.nominal_);
-  for (const auto& sc : s.scenarios)
+// Nominal, fixed, scenario values and bounds must be physically possible; a nominal outside
+// its bounds and a design parameter no element uses (almost always a typo) are warnings.
+void Model::CheckValues() {
+  const std::string& file = spec_.file;
+  CheckPhysical(nominal_);
+  for (const auto& sc : spec_.scenarios)
     for (const auto& v : sc.values)
-      m.CheckValue(m.FindParameter(v.name), v.value, v.mark, "scenarios." + sc.name + "." + v.name);
-  for (int i = 0; i < m.design_.size(); ++i) {
-    const auto& d = s.design[i];
-    m.CheckValue(i, d.lower, d.mark, "design." + d.name + ".bounds");
-    m.CheckValue(i, d.upper, d.mark, "design." + d.name + ".bounds");
+      CheckValue(FindParameter(v.name), v.value, v.mark, "scenarios." + sc.name + "." + v.name);
+  auto where = [&](const DesignParameterSpec& d) {
+    return file + ":" + std::to_string(d.mark.line) + ":" + std::to_string(d.mark.column) + ": design." + d.name;
+  };
+  for (int i = 0; i < design_.size(); ++i) {
+    const auto& d = spec_.design[i];
+    CheckValue(i, d.lower, d.mark, "design." + d.name + ".bounds");
+    CheckValue(i, d.upper, d.mark, "design." + d.name + ".bounds");
     if (d.nominal < d.lower || d.nominal > d.upper)
-      m.warnings_.push_back(file + ":" + std::to_string(d.mark.line) + ":" +
-                            std::to_string(d.mark.column) + ": design." + d.name +
-                            ": nominal " + Number(d.nominal) + " lies outside the bounds [" +
-                            Number(d.lower) + ", " + Number(d.upper) + "]");
+      warnings_.push_back(where(d) + ": nominal " + Number(d.nominal) + " lies outside the bounds [" +
+                          Number(d.lower) + ", " + Number(d.upper) + "]");
   }
-  // A design parameter that no element uses is almost always a typo in the model.
-  for (int i = 0; i < m.design_.size(); ++i) {
+  for (int i = 0; i < design_.size(); ++i) {
     bool used = false;
-    for (const auto& o : m.objectives_)
+    for (const auto& o : objectives_)
       for (int p : o.sum_params) used = used || p == i;
-    if (!used && m.constraints_[i].used_as.empty())
-      m.warnings_.push_back(file + ":" + std::to_string(s.design[i].mark.line) + ":" +
-                            std::to_string(s.design[i].mark.column) + ": design." +
-                            s.design[i].name + ": not used by any element");
+    if (!used && constraints_[i].used_as.empty())
+      warnings_.push_back(where(spec_.design[i]) + ": not used by any element");
   }
-  m.CheckGrounded();
-  return model;
 }
 
 void Model::CheckGrounded() const {

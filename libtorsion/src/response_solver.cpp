@@ -7,6 +7,11 @@
 
 namespace torsion {
 
+void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<double>& speeds_rpm,
+                         SignalStats* stats) {
+  for (std::size_t i = 0; i < speeds_rpm.size(); ++i) solver.Compute(speeds_rpm[i], stats + i * outputs);
+}
+
 std::optional<Violation> SolverOptions::Check() const {
   if (!(integrator_tolerance >= 1e-14 && integrator_tolerance <= 1e-2))
     return Violation{"integrator_tolerance", "1e-14 <= tolerance <= 1e-2",

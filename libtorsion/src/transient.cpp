@@ -26,12 +26,79 @@ Complex WindowIntegral(Complex s, double t0, double duration) {
   return t0 == 0.0 ? integral : integral * std::exp(s * t0);
 }
 
+// Everything the solver keeps between Prepare() and Compute(): the modal products of the
+// design, the tables of the speed grid and the scratch of the per-speed sums.
+struct ExactTransientSolver::Impl {
+  Impl(double start_s, double duration_s) : t0_(start_s), duration_(duration_s) {}
+  bool Prepare(const LinearNetwork& net);
+  void Compute(double speed_rpm, SignalStats* stats);
+  void ComputeGrid(SignalStats* stats);  // at speeds_
+
+  using Complex = std::complex<double>;
+  double t0_, duration_;
+  bool use_fallback_ = false;
+  double rcond_ = 1.0;
+  std::unique_ptr<VanLoanSolver> fallback_;
+
+  int reps_ = 0, outputs_ = 0, harmonics_ = 0;
+  std::vector<Complex> lambda_;       // representative eigenvalues (Im ≥ 0)
+  std::vector<double> weight_;        // 2 for a conjugate pair, 1 for a real eigenvalue
+  std::vector<Complex> exp_t0_, exp_d_;  // e^{λ t0}, e^{λ D}
+  std::vector<Complex> mean_integral_;   // ∫ e^{λt} over the window
+  std::vector<Complex> beta0_over_lambda_;  // (w_k·b0)/λ_k
+  std::vector<Complex> beta_plus_, beta_minus_;  // [h][k]: w_k·b_h, w_k·conj(b_h)
+  std::vector<Complex> gamma_;        // [o][k]: c_o·v_k
+  std::vector<Complex> p_plus_, p_minus_;  // [o][h][k]: γ_ok·β±_hk
+  std::vector<double> order_;         // harmonic orders
+  std::vector<double> phi_;           // [2R×2R] real Gram matrix of the homogeneous part
+  std::vector<double> static_output_;
+  // Per-speed scratch (sized in Prepare, so Compute() never allocates).
+  std::vector<Complex> d_plus_, d_minus_, e_plus_, e_minus_, c_, u_, y_;
+  std::vector<double> xi_;
+  // What depends on the speed and the window only, per harmonic: e^{iΩt0}, e^{iΩD},
+  // ∫e^{iΩt}, ∫e^{i(Ω_h+Ω_g)t}, ∫e^{i(Ω_h−Ω_g)t}: for one speed by Compute(), for the
+  // whole grid (as arrays_) by ComputeGrid().
+  struct SpeedFactors {
+    std::vector<Complex> rot_t0, rot_d, harmonic, sum, difference;
+  };
+  void FillSpeedFactors(double speed_rpm, int harmonics, SpeedFactors& f) const;
+  void ComputeWith(double speed_rpm, const SpeedFactors& f, SignalStats* stats);
+  std::vector<double> speeds_;       // the grid of ComputeGrid()
+  std::vector<double> grid_orders_;  // the orders arrays_ was made for
+  SpeedFactors single_;
+  void EnsureGridTable();
+  // The speed factors of the grid as arrays over the speeds ([h][speed] or [h·H + g][speed]).
+  struct GridArrays {
+    std::vector<double> omega, rot_t0_re, rot_t0_im, rot_d_re, rot_d_im, harmonic_re, harmonic_im;
+    std::vector<double> sum_re, sum_im, difference_re, difference_im;
+  } arrays_;
+  // Scratch of ComputeGrid, sized once per grid and network shape.
+  std::vector<double> c_re_, c_im_, dp_re_, dp_im_, dm_re_, dm_im_, ep_re_, ep_im_, em_re_, em_im_;
+  std::vector<double> u_re_, u_im_, y_re_, y_im_, integral_, integral_sq_;
+};
+
 ExactTransientSolver::ExactTransientSolver(double start_s, double duration_s)
-    : t0_(start_s), duration_(duration_s) {}
+    : impl_(std::make_unique<Impl>(start_s, duration_s)) {}
 
 ExactTransientSolver::~ExactTransientSolver() = default;
 
-bool ExactTransientSolver::Prepare(const LinearNetwork& net) {
+bool ExactTransientSolver::Prepare(const LinearNetwork& net) { return impl_->Prepare(net); }
+
+void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) { impl_->Compute(speed_rpm, stats); }
+
+void ExactTransientSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
+  Impl& m = *impl_;
+  if (m.use_fallback_) return m.fallback_->ComputeGrid(speeds_rpm, stats);
+  if (speeds_rpm != m.speeds_) {  // a new grid: tabulate it again
+    m.speeds_ = speeds_rpm;
+    m.grid_orders_.clear();
+  }
+  m.ComputeGrid(stats);
+}
+
+bool ExactTransientSolver::used_fallback() const { return impl_->use_fallback_; }
+
+bool ExactTransientSolver::Impl::Prepare(const LinearNetwork& net) {
   const int n_states = net.states();
   const Eigen::MatrixXd a = net.StateMatrix();
   if (!a.allFinite()) return false;
@@ -154,7 +221,7 @@ bool ExactTransientSolver::Prepare(const LinearNetwork& net) {
   return true;
 }
 
-void ExactTransientSolver::FillSpeedFactors(double speed_rpm, int harmonics,
+void ExactTransientSolver::Impl::FillSpeedFactors(double speed_rpm, int harmonics,
                                             SpeedFactors& f) const {
   const double omega = AngularSpeed(speed_rpm);
   f.rot_t0.resize(harmonics);
@@ -176,18 +243,13 @@ void ExactTransientSolver::FillSpeedFactors(double speed_rpm, int harmonics,
   }
 }
 
-void ExactTransientSolver::SetSpeedGrid(const std::vector<double>& speeds_rpm) {
-  ResponseSolver::SetSpeedGrid(speeds_rpm);
-  grid_orders_.clear();
-}
-
-void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
+void ExactTransientSolver::Impl::Compute(double speed_rpm, SignalStats* stats) {
   if (use_fallback_) return fallback_->Compute(speed_rpm, stats);
   FillSpeedFactors(speed_rpm, harmonics_, single_);
   ComputeWith(speed_rpm, single_, stats);
 }
 
-void ExactTransientSolver::EnsureGridTable() {
+void ExactTransientSolver::Impl::EnsureGridTable() {
   const int ns = static_cast<int>(speeds_.size()), nh = harmonics_;
   if (grid_orders_ == order_ && arrays_.omega.size() == static_cast<std::size_t>(nh) * ns) return;
   // First design, or a network with other harmonics: tabulate the grid.
@@ -221,8 +283,7 @@ void ExactTransientSolver::EnsureGridTable() {
 // every loop runs over the speeds innermost, with real arithmetic on split real/imaginary
 // parts, which GCC vectorizes. (ComputeWith() stays the reference for single speeds; the tests
 // compare the two.)
-bool ExactTransientSolver::ComputeGrid(SignalStats* stats) {
-  if (use_fallback_) return false;
+void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
   EnsureGridTable();
   const int ns = static_cast<int>(speeds_.size()), r = reps_, nh = harmonics_, no = outputs_;
   const std::size_t rs = static_cast<std::size_t>(r) * ns, hrs = static_cast<std::size_t>(nh) * rs;
@@ -384,16 +445,13 @@ bool ExactTransientSolver::ComputeGrid(SignalStats* stats) {
       }
     const double inv_d = 1.0 / duration_;
     for (int s = 0; s < ns; ++s) {
-      const double mean = in[s] * inv_d;
-      const double variance = sq[s] * inv_d - mean * mean;
-      stats[static_cast<std::size_t>(s) * no + o].mean = static_output_[o] + mean;
-      stats[static_cast<std::size_t>(s) * no + o].std = std::sqrt(std::max(variance, 0.0));
+      stats[static_cast<std::size_t>(s) * no + o] =
+          StatsFromMoments(static_output_[o], in[s] * inv_d, sq[s] * inv_d);
     }
   }
-  return true;
 }
 
-void ExactTransientSolver::ComputeWith(double speed_rpm, const SpeedFactors& f,
+void ExactTransientSolver::Impl::ComputeWith(double speed_rpm, const SpeedFactors& f,
                                        SignalStats* stats) {
   const int r = reps_, nh = harmonics_, m = 2 * r;
   const double omega = AngularSpeed(speed_rpm);
@@ -468,10 +526,7 @@ void ExactTransientSolver::ComputeWith(double speed_rpm, const SpeedFactors& f,
         integral_sq += 0.5 * (y_[h] * y_[g] * f.sum[h * nh + g] +
                               y_[h] * std::conj(y_[g]) * f.difference[h * nh + g])
                                  .real();
-    const double mean = integral / duration_;
-    const double variance = integral_sq / duration_ - mean * mean;
-    stats[o].mean = static_output_[o] + mean;
-    stats[o].std = std::sqrt(std::max(variance, 0.0));
+    stats[o] = StatsFromMoments(static_output_[o], integral / duration_, integral_sq / duration_);
   }
 }
 

@@ -86,10 +86,8 @@ void VanLoanSolver::Compute(double speed_rpm, SignalStats* stats) {
     Eigen::VectorXd c = Eigen::VectorXd::Zero(size);
     c.head(n) = rows_.row(o).transpose();
     c(n) = -static_output_(o);
-    const double mean = c.dot(integral) / duration_;
-    const double variance = c.dot(gram * c) / duration_ - mean * mean;
-    stats[o].mean = static_output_(o) + mean;
-    stats[o].std = std::sqrt(std::max(variance, 0.0));
+    stats[o] = StatsFromMoments(static_output_(o), c.dot(integral) / duration_,
+                                c.dot(gram * c) / duration_);
   }
 }
 

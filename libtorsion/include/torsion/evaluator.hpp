@@ -1,6 +1,5 @@
 // Evaluator: design vector(s) → objective vector(s) for one model, scenario and protocol.
-// This is the problem interface every plugin (sensitivity, Pareto search, refinement) sees.
-// Thread-safe: the model is shared read-only, each thread has its own Workspace; a batch is
+// Plugins see it through EvaluatorProblem (evaluator_problem.hpp), as a Problem. Thread-safe: the model is shared read-only, each thread has its own Workspace; a batch is
 // split over threads by index, and each design is computed by the same code whatever the
 // thread count, so results are bit-identical for any number of threads.
 #pragma once
@@ -25,7 +24,8 @@ const char* ToString(EvalStatus status);
 class Evaluator {
  public:
   // `parameters` is a full parameter vector of the model (nominal + scenario + --set);
-  // evaluating a design replaces its first design_space().size() entries.
+  // evaluating a design replaces its first design_space().size() entries. Throws
+  // std::invalid_argument if the speeds, protocol or options violate their Check().
   Evaluator(std::shared_ptr<const Model> model, std::vector<double> parameters,
             Protocol protocol, SpeedGrid speeds, SolverOptions options = {});
 

@@ -16,6 +16,9 @@ class IntegratorSolver final : public ResponseSolver {
       : t0_(start_s), duration_(duration_s), tolerance_(tolerance) {}
   bool Prepare(const LinearNetwork& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
+  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override {
+    ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
+  }
   long steps() const { return steps_; }  // accepted steps of the last Compute()
 
  private:

@@ -3,6 +3,9 @@
 // ground there):  M θ̈ + C θ̇ + K θ = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Dense>
 #include <complex>
 #include <string>
@@ -48,6 +51,13 @@ struct SignalStats {
   double mean = 0.0;
   double std = 0.0;
 };
+
+// The stats of y = y_static + z from the window means of z and z² (what the transient solvers
+// integrate: z has no large static offset, so the variance keeps its digits). Rounding can
+// make the variance slightly negative: it is clipped at 0.
+inline SignalStats StatsFromMoments(double static_value, double mean, double mean_square) {
+  return {static_value + mean, std::sqrt(std::max(mean_square - mean * mean, 0.0))};
+}
 
 // ω [rad/s] of an engine speed n [rpm].
 inline double AngularSpeed(double speed_rpm) { return speed_rpm * (2.0 * 3.14159265358979323846 / 60.0); }

@@ -3,6 +3,7 @@
 // Immutable and shared by threads; Assemble() turns a parameter vector into a LinearNetwork.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -94,11 +95,24 @@ class Model {
   };
 
   Model() = default;
-  ValueRef Resolve(const ValueSpec& value, bool positive, bool non_negative,
-                   const std::string& used_as);
+  // The passes of Compile, in order.
+  void CompileParameters();
+  void CompileNodes();
+  void CompileCouplings();
+  void CompileTorques();
+  void CheckScenarios() const;
+  void CompileSignals();
+  void CompileObjectives();
+  void CheckStudy() const;
+  void CheckValues();
+  void CheckGrounded() const;
+
+  // A value as a constant or a parameter index; records what the parameter must satisfy.
+  ValueRef ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
+                        const std::string& used_as);
+  int NodeDof(const std::string& name, const SourceMark& mark, const std::string& path) const;
   void CheckValue(int parameter, double value, const SourceMark& mark,
                   const std::string& key_path) const;
-  void CheckGrounded() const;
 
   ModelSpec spec_;
   DesignSpace design_;
@@ -115,6 +129,7 @@ class Model {
   std::vector<Signal> signals_;
   std::vector<Objective> objectives_;
   std::vector<std::string> warnings_;
+  std::map<std::string, int> node_dof_;  // while compiling: node name → dof, −1 for a shaft
 };
 
 }  // namespace torsion

@@ -1,9 +1,12 @@
-// ResponseSolver: statistics (mean, std) of a network's outputs at one engine speed under one
-// protocol. Prepare() does the per-design work (an eigen-decomposition, say) once; Compute()
-// is then called for every speed of the grid. One instance per thread.
+// ResponseSolver: statistics (mean, std) of a network's outputs under one protocol, at one
+// engine speed or over a whole speed grid. Prepare() does the per-design work (an
+// eigen-decomposition, say) once; Compute() and ComputeGrid() then give the statistics.
+// A solver keeps a reference to the network it was prepared with: the network must live until
+// the last Compute() or ComputeGrid() before the next Prepare(). One instance per thread.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "torsion/linear_network.hpp"
@@ -16,21 +19,16 @@ class ResponseSolver {
   virtual ~ResponseSolver() = default;
   // false: the design cannot be solved (non-finite matrices, failed decomposition).
   virtual bool Prepare(const LinearNetwork& net) = 0;
-  // stats[o] for every output o of the prepared network.
+  // stats[o] for every output o of the prepared network at one speed.
   virtual void Compute(double speed_rpm, SignalStats* stats) = 0;
-
-  // Optional: the speed grid that every design will be evaluated on, so that what depends on
-  // the grid alone (trigonometric factors of the window) is tabulated once, not per design.
-  virtual void SetSpeedGrid(const std::vector<double>& speeds_rpm) { speeds_ = speeds_rpm; }
-  // Compute() at speeds_rpm[index] of the grid given to SetSpeedGrid().
-  virtual void ComputeAt(int index, SignalStats* stats) { Compute(speeds_[index], stats); }
-  // Every speed of the grid at once, stats[speed * outputs + output]; false if the solver has
-  // no faster way than ComputeAt() speed by speed (then nothing is written).
-  virtual bool ComputeGrid(SignalStats* /*stats*/) { return false; }
-
- protected:
-  std::vector<double> speeds_;
+  // stats[i * outputs + o] at every speed i of the grid. An evaluator gives the same grid for
+  // every design, so what depends on the grid alone may be tabulated on the first call.
+  virtual void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) = 0;
 };
+
+// ComputeGrid() as Compute() at one speed after the other, for solvers with no faster way.
+void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<double>& speeds_rpm,
+                         SignalStats* stats);
 
 // How transient statistics are computed. All three agree on linear networks (tests).
 enum class TransientMethod {

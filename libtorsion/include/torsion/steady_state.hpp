@@ -11,6 +11,9 @@ class SteadyStateSolver final : public ResponseSolver {
  public:
   bool Prepare(const LinearNetwork& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
+  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override {
+    ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
+  }
   // Complex amplitude of output `o` at harmonic `h`, valid after Compute().
   std::complex<double> amplitude(int o, int h) const { return amplitudes_(o, h); }
 

@@ -16,6 +16,9 @@ class VanLoanSolver final : public ResponseSolver {
   VanLoanSolver(double start_s, double duration_s) : t0_(start_s), duration_(duration_s) {}
   bool Prepare(const LinearNetwork& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
+  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override {
+    ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
+  }
 
  private:
   double t0_, duration_;
