@@ -1,5 +1,22 @@
-add_library(torsion
+# torsion_core: what the plugins see — Problem, the plugin interfaces and their options, Pareto
+# tools, quadrature, errors. No model, no solver, no Eigen in its headers.
+add_library(torsion_core
   src/error.cpp
+  src/problem.cpp
+  src/plugin.cpp
+  src/study_options.cpp
+  src/pareto.cpp
+  src/hypervolume.cpp
+  src/quadrature.cpp
+)
+add_library(torsion::core ALIAS torsion_core)
+target_include_directories(torsion_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(torsion_core PUBLIC cxx_std_17)
+target_link_libraries(torsion_core PUBLIC Threads::Threads PRIVATE Eigen3::Eigen)
+
+# torsion: models, networks and solvers, the evaluator, and the Problem adapter over it.
+add_library(torsion
   src/model_io.cpp
   src/model.cpp
   src/protocol.cpp
@@ -12,20 +29,11 @@ add_library(torsion
   src/response_solver.cpp
   src/integrator.cpp
   src/evaluator.cpp
-  src/problem.cpp
   src/evaluator_problem.cpp
-  src/plugin.cpp
-  src/study_options.cpp
-  src/hypervolume.cpp
-  src/pareto.cpp
-  src/quadrature.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
-target_include_directories(torsion PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_compile_features(torsion PUBLIC cxx_std_17)
 target_link_libraries(torsion
-  PUBLIC Eigen3::Eigen Threads::Threads
+  PUBLIC torsion::core Eigen3::Eigen Threads::Threads
   PRIVATE yaml-cpp Boost::headers)
 # Complex products and quotients without the C99 NaN/inf recovery (__muldc3 calls): the hot
 # loop of the exact solver works on finite numbers only.
