@@ -1,11 +1,10 @@
 // torsion-gsa: global sensitivity indices of every objective for every design parameter
 // (paper section 3, Figure 2) by M-DRM (eq. 11) or Sobol/Saltelli sampling.
 // Command-line contract: README.md ("torsion-gsa").
-#include <nlohmann/json.hpp>
-
 #include <iomanip>
-#include <optional>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "app_support.hpp"
@@ -63,8 +62,12 @@ int main(int argc, char** argv) {
     o.points = points.value_or(defaults.options.points);
     o.samples = samples.value_or(defaults.options.samples);
     o.threads = threads.value_or(app::DefaultThreads());
-    app::FailIf(o.Check(), {{"cov", "--cov"}, {"points", "--points"}, {"samples", "--samples"},
-                            {"bootstrap", "--bootstrap"}, {"seed", "--seed"}, {"threads", "--threads"}});
+    app::FailIf(o.Check(), {{"cov", "--cov"},
+                            {"points", "--points"},
+                            {"samples", "--samples"},
+                            {"bootstrap", "--bootstrap"},
+                            {"seed", "--seed"},
+                            {"threads", "--threads"}});
     const std::string name = method.empty() ? defaults.method : method;
 
     const Evaluator evaluator = setup.MakeEvaluator();
@@ -95,7 +98,8 @@ int main(int argc, char** argv) {
     doc["warnings"] = r.warnings;
 
     const std::string dir =
-        out.empty() ? app::ResultsDir(*setup.model) + "/" + app::ScenarioLabel(setup.scenario) : out;
+        out.empty() ? app::ResultsDir(*setup.model) + "/" + app::ScenarioLabel(setup.scenario)
+                    : out;
     const std::string base = "gsa_" + name;
     std::ostringstream csv;
     csv << "parameter";
@@ -104,8 +108,10 @@ int main(int argc, char** argv) {
     csv << "\n";
     for (std::size_t i = 0; i < r.parameters.size(); ++i) {
       csv << r.parameters[i];
-      for (std::size_t k = 0; k < r.objectives.size(); ++k) csv << "," << FormatNumber(r.total[k][i]);
-      for (std::size_t k = 0; k < r.objectives.size(); ++k) csv << "," << FormatNumber(r.first[k][i]);
+      for (std::size_t k = 0; k < r.objectives.size(); ++k)
+        csv << "," << FormatNumber(r.total[k][i]);
+      for (std::size_t k = 0; k < r.objectives.size(); ++k)
+        csv << "," << FormatNumber(r.first[k][i]);
       csv << "\n";
     }
     app::WriteFileAtomic(dir + "/" + base + ".json", doc.dump(2) + "\n");
@@ -114,8 +120,10 @@ int main(int argc, char** argv) {
     std::ostringstream plot;
     plot << "set title '" << setup.model->name() << ", scenario " << setup.scenario
          << ": total sensitivity indices (" << name << ", Figure 2)' noenhanced\n"
-         << "set style data histograms\nset style histogram cluster gap 1\nset style fill solid 0.85 border -1\n"
-         << "set boxwidth 0.9\nset yrange [0:1]\nset ylabel 'total index'\nset key outside right top noenhanced\n"
+         << "set style data histograms\nset style histogram cluster gap 1\nset style fill solid "
+            "0.85 border -1\n"
+         << "set boxwidth 0.9\nset yrange [0:1]\nset ylabel 'total index'\nset key outside right "
+            "top noenhanced\n"
          << "set xtics noenhanced\n"
          << "plot ";
     // Transposed for gnuplot's histogram: rows are objectives, columns parameters.
@@ -125,7 +133,8 @@ int main(int argc, char** argv) {
     table << "\n";
     for (std::size_t k = 0; k < r.objectives.size(); ++k) {
       table << r.objectives[k];
-      for (std::size_t i = 0; i < r.parameters.size(); ++i) table << "," << FormatNumber(r.total[k][i]);
+      for (std::size_t i = 0; i < r.parameters.size(); ++i)
+        table << "," << FormatNumber(r.total[k][i]);
       table << "\n";
     }
     app::WriteFileAtomic(dir + "/" + base + "_by_objective.csv", table.str());
@@ -140,9 +149,14 @@ int main(int argc, char** argv) {
     app::RenderPlot(dir, base, plot.str());
 
     if (json) {
-      std::cout << Json{{"method", name}, {"model", doc["model"]}, {"scenario", doc["scenario"]},
-                        {"evaluations", r.evaluations}, {"indices", doc["indices"]},
-                        {"first_order", doc["first_order"]}}.dump(2) << "\n";
+      std::cout << Json{{"method", name},
+                        {"model", doc["model"]},
+                        {"scenario", doc["scenario"]},
+                        {"evaluations", r.evaluations},
+                        {"indices", doc["indices"]},
+                        {"first_order", doc["first_order"]}}
+                       .dump(2)
+                << "\n";
     } else {
       std::cout << setup.model->name() << ", scenario " << setup.scenario << ", " << name << ", "
                 << r.evaluations << " evaluations, " << std::setprecision(3) << r.seconds << " s\n";

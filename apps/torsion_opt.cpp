@@ -67,13 +67,14 @@ int main(int argc, char** argv) {
       const bool last_of_scenario =
           &study == &plan.studies.back() || (&study + 1)->scenario != study.scenario;
       if (models.size() > 1 && last_of_scenario) {
-        const std::vector<StudyResult> same(results.end() - static_cast<std::ptrdiff_t>(models.size()),
-                                            results.end());
+        const std::vector<StudyResult> same(
+            results.end() - static_cast<std::ptrdiff_t>(models.size()), results.end());
         WriteComparison(same, ComparisonDir(o, study.scenario), study.scenario);
       }
     }
     std::cerr << "done in "
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+              << " s\n";
     return 0;
   });
 }

@@ -1,10 +1,9 @@
 // torsion-sim: evaluate one design of a model — objectives, modes, speed sweeps, time histories.
 // Command-line contract: README.md ("torsion-sim").
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app_support.hpp"
@@ -36,7 +35,8 @@ int Evaluate(const app::Setup& setup, bool json) {
     out["scenario"] = setup.scenario;
     out["protocol"] = ToString(setup.protocol.kind);
     if (setup.protocol.kind == Protocol::Kind::kTransient) {
-      out["window_s"] = {setup.protocol.start_s, setup.protocol.start_s + setup.protocol.duration_s};
+      out["window_s"] = {setup.protocol.start_s,
+                         setup.protocol.start_s + setup.protocol.duration_s};
     }
     out["speeds"] = {setup.speeds.from_rpm, setup.speeds.to_rpm, setup.speeds.points};
     out["design"] = DesignJson(setup);
@@ -82,7 +82,8 @@ int Modes(const app::Setup& setup, bool json) {
       mode["shape"] = shape;
       list.push_back(mode);
     }
-    std::cout << nlohmann::ordered_json{{"model", setup.model->name()}, {"modes", list}}.dump(2) << "\n";
+    std::cout << nlohmann::ordered_json{{"model", setup.model->name()}, {"modes", list}}.dump(2)
+              << "\n";
     return 0;
   }
   // Each line formats its numbers in its own stream: no precision or fixed flag leaks on.
@@ -94,8 +95,8 @@ int Modes(const app::Setup& setup, bool json) {
     const auto& m = modes[k];
     std::ostringstream line;
     line << std::setw(4) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
-         << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " "
-         << std::setw(8) << std::setprecision(4) << m.damping_ratio << "  ";
+         << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " " << std::setw(8)
+         << std::setprecision(4) << m.damping_ratio << "  ";
     for (std::size_t i = 0; i < dofs.size(); ++i) line << std::setw(8) << m.shape(i) << " ";
     if (m.overdamped) line << " (overdamped)";
     std::cout << line.str() << "\n";
@@ -117,7 +118,8 @@ std::string OutDir(const std::string& out, const app::Setup& setup) {
 
 std::vector<int> CouplingSignals(const Model& model) {
   std::vector<int> signals;
-  for (const auto& c : model.spec().couplings) signals.push_back(model.FindSignal(c.name + ".torque"));
+  for (const auto& c : model.spec().couplings)
+    signals.push_back(model.FindSignal(c.name + ".torque"));
   return signals;
 }
 
@@ -125,7 +127,8 @@ int Sweep(const app::Setup& setup, const std::string& out) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
   std::vector<int> signals;
-  for (int i = 0; i < static_cast<int>(setup.model->signal_names().size()); ++i) signals.push_back(i);
+  for (int i = 0; i < static_cast<int>(setup.model->signal_names().size()); ++i)
+    signals.push_back(i);
   const auto stats = evaluator.Sweep(design.data(), signals);
   const auto& names = setup.model->signal_names();
   std::ostringstream csv;
@@ -143,8 +146,8 @@ int Sweep(const app::Setup& setup, const std::string& out) {
   app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
   // Like the paper's Figures 4–5: std of each coupling torque against engine speed.
   std::ostringstream plot;
-  plot << "set title '" << setup.model->name() << ": std of coupling torques (" << ToString(setup.protocol.kind)
-       << ", scenario " << setup.scenario << ")' noenhanced\n"
+  plot << "set title '" << setup.model->name() << ": std of coupling torques ("
+       << ToString(setup.protocol.kind) << ", scenario " << setup.scenario << ")' noenhanced\n"
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset logscale y\n"
        << "plot ";
   bool first = true;
@@ -203,28 +206,34 @@ int main(int argc, char** argv) {
   double time_rpm = 0, time_end = 0, time_step = 1e-3;
   std::string out;
   cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
-  auto* modes_flag = cli.add_flag("--modes", modes, "Natural frequencies, damping ratios, mode shapes");
+  auto* modes_flag =
+      cli.add_flag("--modes", modes, "Natural frequencies, damping ratios, mode shapes");
   auto* sweep_flag = cli.add_flag("--sweep", sweep, "std of every signal per speed (CSV + plot)");
-  auto* time_option = cli.add_option("--time", time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
-                          ->check(CLI::Range(1e-3, 1e5));
-  cli.add_option("--end", time_end, "With --time: end time [s] (default: the protocol's window end)")
+  auto* time_option =
+      cli.add_option("--time", time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
+          ->check(CLI::Range(1e-3, 1e5));
+  cli.add_option("--end", time_end,
+                 "With --time: end time [s] (default: the protocol's window end)")
       ->check(CLI::Range(1e-6, 1e4));
-  cli.add_option("--step", time_step, "With --time: sampling step [s]")->check(CLI::Range(1e-7, 10.0));
+  cli.add_option("--step", time_step, "With --time: sampling step [s]")
+      ->check(CLI::Range(1e-7, 10.0));
   cli.add_option("--out", out, "Results folder (default: results/<model>)");
   modes_flag->excludes(sweep_flag)->excludes(time_option);
   sweep_flag->excludes(time_option);
   return app::Main(cli, argc, argv, [&]() {
     // An option that would not act on the chosen action is refused, not ignored.
     if (modes) {
-      app::RefuseOptions(cli, "--modes", {"--protocol", "--duration", "--speeds", "--solver",
-                                          "--tolerance", "--end", "--step", "--out"});
+      app::RefuseOptions(cli, "--modes",
+                         {"--protocol", "--duration", "--speeds", "--solver", "--tolerance",
+                          "--end", "--step", "--out"});
     } else if (sweep) {
       app::RefuseOptions(cli, "--sweep", {"--json", "--end", "--step"});
     } else if (time_rpm > 0) {
       app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
       if (options.solver != "integrator" && cli.count("--solver"))
-        throw ModelError(SourceMark{}, "--solver", "a time history is always integrated: --time "
-                                                   "takes only --solver integrator");
+        throw ModelError(SourceMark{}, "--solver",
+                         "a time history is always integrated: --time "
+                         "takes only --solver integrator");
     } else {
       app::RefuseOptions(cli, "an evaluation (no --modes, --sweep or --time)",
                          {"--end", "--step", "--out"});
@@ -239,9 +248,11 @@ int main(int argc, char** argv) {
     if (modes) return Modes(setup, json);
     if (sweep) return Sweep(setup, out);
     if (time_rpm > 0) {
-      const double end = time_end > 0 ? time_end : setup.protocol.start_s + setup.protocol.duration_s;
+      const double end =
+          time_end > 0 ? time_end : setup.protocol.start_s + setup.protocol.duration_s;
       if (end / time_step > 2e7)
-        throw ModelError(SourceMark{}, "--step", "more than 2e7 samples: raise --step or lower --end");
+        throw ModelError(SourceMark{}, "--step",
+                         "more than 2e7 samples: raise --step or lower --end");
       return Time(setup, time_rpm, end, time_step, out);
     }
     return Evaluate(setup, json);

@@ -3,13 +3,12 @@
 //   torsion_bench --benchmark_filter=psptsTMF --benchmark_format=json
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Eigenvalues>
 #include <random>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-
-#include "torsion/model_io.hpp"
 #include "torsion/evaluator.hpp"
+#include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
 
 namespace {

@@ -17,7 +17,8 @@ class SobolG final : public Problem {
   std::vector<double> upper() const override { return std::vector<double>(a_.size(), 1.0); }
   bool Evaluate(const double* x, double* f, Workspace*) const override {
     f[0] = 1;
-    for (std::size_t i = 0; i < a_.size(); ++i) f[0] *= (std::abs(4 * x[i] - 2) + a_[i]) / (1 + a_[i]);
+    for (std::size_t i = 0; i < a_.size(); ++i)
+      f[0] *= (std::abs(4 * x[i] - 2) + a_[i]) / (1 + a_[i]);
     return true;
   }
   // Analytic total index of x_i.
@@ -49,7 +50,8 @@ class Ishigami final : public Problem {
 // exp(Σ c_i x_i) with normal inputs around `nominal`: a product of one-variable functions.
 class ExpSum final : public Problem {
  public:
-  ExpSum(std::vector<double> c, std::vector<double> nominal) : c_(std::move(c)), nominal_(std::move(nominal)) {}
+  ExpSum(std::vector<double> c, std::vector<double> nominal)
+      : c_(std::move(c)), nominal_(std::move(nominal)) {}
   int dimension() const override { return static_cast<int>(c_.size()); }
   int objective_count() const override { return 1; }
   std::vector<double> lower() const override { return std::vector<double>(c_.size(), -1e9); }

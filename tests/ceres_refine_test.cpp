@@ -33,12 +33,14 @@ TEST(CeresRefine, ImprovesAShortTorsionSearchAndNeverWorsens) {
     const auto lo = problem.lower(), hi = problem.upper();
     for (int i = 0; i < problem.dimension(); ++i) EXPECT_TRUE(p.x[i] >= lo[i] && p.x[i] <= hi[i]);
   }
-  EXPECT_GT(FrontHypervolume(refined.front, {400, 1.0}), FrontHypervolume(search.front, {400, 1.0}));
+  EXPECT_GT(FrontHypervolume(refined.front, {400, 1.0}),
+            FrontHypervolume(search.front, {400, 1.0}));
 }
 
 TEST(CeresRefine, NeedsALinearConstraint) {
   const auto model = testing::ShippedModel("DMF");
-  const Evaluator evaluator(model, model->NominalParameters(), model->protocol(), SpeedGrid{600, 2000, 5});
+  const Evaluator evaluator(model, model->NominalParameters(), model->protocol(),
+                            SpeedGrid{600, 2000, 5});
   const EvaluatorProblem problem(evaluator, {0, 2});  // F1 against F3: F3 is not linear
   std::vector<ParetoPoint> front = {{model->design_space().nominal, {1, 1}, false}};
   RefineOptions options;

@@ -12,7 +12,8 @@ namespace {
 
 TEST(Evaluator, SumObjectiveAndDivisor) {
   const auto model = testing::ShippedModel("psptsTMF");
-  const Evaluator evaluator(model, model->ScenarioParameters("low"), model->protocol(), model->speeds());
+  const Evaluator evaluator(model, model->ScenarioParameters("low"), model->protocol(),
+                            model->speeds());
   const auto& d = testing::PublishedDesigns()[0].design;
   std::vector<double> f(evaluator.objective_count());
   ASSERT_EQ(evaluator.Evaluate(d.data(), f.data()), EvalStatus::kOk);
@@ -37,14 +38,16 @@ TEST(Evaluator, TrapezoidRuleOverTheSpeedGrid) {
 
 TEST(Evaluator, BatchIsBitIdenticalForAnyThreadCount) {
   const auto model = testing::ShippedModel("psptsTMF");
-  const Evaluator evaluator(model, model->ScenarioParameters("high"), model->protocol(), model->speeds());
+  const Evaluator evaluator(model, model->ScenarioParameters("high"), model->protocol(),
+                            model->speeds());
   const auto& space = evaluator.design_space();
   std::mt19937_64 rng(7);
   const int count = 37;
   std::vector<double> designs;
   for (int i = 0; i < count; ++i)
     for (int j = 0; j < space.size(); ++j)
-      designs.push_back(std::uniform_real_distribution<double>(space.lower[j], space.upper[j])(rng));
+      designs.push_back(
+          std::uniform_real_distribution<double>(space.lower[j], space.upper[j])(rng));
   std::vector<double> one, two, three;
   const auto s1 = evaluator.EvaluateBatch(designs, one, 1);
   evaluator.EvaluateBatch(designs, two, 2);
@@ -55,7 +58,8 @@ TEST(Evaluator, BatchIsBitIdenticalForAnyThreadCount) {
   // And each row equals a single evaluation.
   std::vector<double> f(evaluator.objective_count());
   evaluator.Evaluate(&designs[5 * space.size()], f.data());
-  for (int m = 0; m < evaluator.objective_count(); ++m) EXPECT_EQ(f[m], one[5 * evaluator.objective_count() + m]);
+  for (int m = 0; m < evaluator.objective_count(); ++m)
+    EXPECT_EQ(f[m], one[5 * evaluator.objective_count() + m]);
 }
 
 TEST(Evaluator, SteadyProtocolIsBelowTransient) {

@@ -48,9 +48,9 @@ TEST_P(ShippedModelFuzz, MutationsNeverCrash) {
       const std::size_t pos = rng() % mutated.size();
       switch (rng() % 4) {
         case 0: mutated[pos] = alphabet[rng() % alphabet.size()]; break;  // replace
-        case 1: mutated.erase(pos, 1 + rng() % 8); break;                  // delete
+        case 1: mutated.erase(pos, 1 + rng() % 8); break;                 // delete
         case 2: mutated.insert(pos, 1, alphabet[rng() % alphabet.size()]); break;
-        default: {                                                         // duplicate a line
+        default: {  // duplicate a line
           const std::size_t begin = mutated.rfind('\n', pos);
           const std::size_t end = mutated.find('\n', pos);
           if (begin != std::string::npos && end != std::string::npos)

@@ -12,7 +12,8 @@ namespace torsion {
 namespace {
 
 TEST(FuzzRegressions, EveryKeptInputLoadsOrFailsCleanly) {
-  const std::filesystem::path dir = std::filesystem::path(TORSION_SOURCE_DIR) / "tests/data/fuzz_regressions";
+  const std::filesystem::path dir =
+      std::filesystem::path(TORSION_SOURCE_DIR) / "tests/data/fuzz_regressions";
   ASSERT_TRUE(std::filesystem::is_directory(dir));
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -22,7 +23,8 @@ TEST(FuzzRegressions, EveryKeptInputLoadsOrFailsCleanly) {
     text << in.rdbuf();
     try {
       const auto model = Model::Compile(ParseModelSpec(text.str(), "fuzz.yaml"));
-      const Evaluator evaluator(model, model->NominalParameters(), model->protocol(), SpeedGrid{600, 2000, 3});
+      const Evaluator evaluator(model, model->NominalParameters(), model->protocol(),
+                                SpeedGrid{600, 2000, 3});
       std::vector<double> objectives(evaluator.objective_count());
       evaluator.Evaluate(model->design_space().nominal.data(), objectives.data());
     } catch (const ModelError&) {

@@ -13,7 +13,7 @@ using ::testing::HasSubstr;
 
 TEST(Model, ShippedModelsHaveThePapersParameters) {
   const auto model = testing::ShippedModel("psptsTMF");
-  const std::vector<std::string> names = {"J_p", "J_s", "J_t", "k_ps", "c_ps",
+  const std::vector<std::string> names = {"J_p",  "J_s",  "J_t",  "k_ps", "c_ps",
                                           "k_pt", "c_pt", "k_ts", "c_ts"};
   EXPECT_EQ(model->design_space().names, names);
   EXPECT_EQ(model->ScenarioNames(), (std::vector<std::string>{"low", "high"}));

@@ -52,12 +52,15 @@ TEST(Modes, TwoInertiaFrequency) {
 // mode its neighbour's pair (issue 13, bug 4).
 std::string CrankshaftChainYaml() {
   const double inertia[] = {0.017, 0.009, 0.0467, 0.0327, 0.0467, 0.0467, 0.0327, 0.0487, 2.075};
-  const double stiffness[] = {1.106e6, 1.631e6, 1.253e6, 1.253e6, 1.678e6, 1.253e6, 1.253e6, 1.976e6};
+  const double stiffness[] = {1.106e6, 1.631e6, 1.253e6, 1.253e6,
+                              1.678e6, 1.253e6, 1.253e6, 1.976e6};
   std::string nodes, couplings;
-  for (int i = 0; i < 9; ++i) nodes += "  n" + std::to_string(i) + ": {inertia: " + std::to_string(inertia[i]) + "}\n";
+  for (int i = 0; i < 9; ++i)
+    nodes += "  n" + std::to_string(i) + ": {inertia: " + std::to_string(inertia[i]) + "}\n";
   for (int i = 0; i < 8; ++i)
     couplings += "  c" + std::to_string(i) + ": {between: [n" + std::to_string(i) + ", n" +
-                 std::to_string(i + 1) + "], stiffness: " + std::to_string(stiffness[i]) + ", damping: 0}\n";
+                 std::to_string(i + 1) + "], stiffness: " + std::to_string(stiffness[i]) +
+                 ", damping: 0}\n";
   return "format: 1\nname: crankshaft\nnodes:\n" + nodes + "  v: {shaft: engine}\ncouplings:\n" +
          couplings + "  g: {between: [n8, v], stiffness: 10, damping: 20}\n" +
          "torques: {e: {on: n0, mean: 0}}\nspeeds: {from: 600, to: 2000, points: 2}\n"
@@ -80,7 +83,8 @@ TEST(Modes, OverdampedModeKeepsItsOwnEigenvalues) {
   // Every other mode is lightly damped, its damped frequency next to its undamped one.
   for (std::size_t k = 1; k < modes.size(); ++k) {
     EXPECT_FALSE(modes[k].overdamped) << "mode " << k + 1;
-    EXPECT_NEAR(modes[k].damped_frequency_hz / modes[k].frequency_hz, 1.0, 1e-3) << "mode " << k + 1;
+    EXPECT_NEAR(modes[k].damped_frequency_hz / modes[k].frequency_hz, 1.0, 1e-3)
+        << "mode " << k + 1;
   }
 }
 

@@ -57,8 +57,8 @@ TEST(Pareto, FinishedFrontIsNonDominatedDistinctAndSorted) {
 }
 
 TEST(Pareto, FrontHypervolumeUsesTheFirstTwoObjectives) {
-  const std::vector<ParetoPoint> front = {{{}, {1, 3, 9}, false}, {{}, {2, 2, 9}, false},
-                                          {{}, {3, 1, 9}, false}};
+  const std::vector<ParetoPoint> front = {
+      {{}, {1, 3, 9}, false}, {{}, {2, 2, 9}, false}, {{}, {3, 1, 9}, false}};
   EXPECT_DOUBLE_EQ(FrontHypervolume(front, {4, 4}), 6.0);
   EXPECT_EQ(FrontHypervolume(front, {}), 0.0);
 }

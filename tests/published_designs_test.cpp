@@ -39,7 +39,8 @@ TEST(PublishedDesigns, SteadyStateGivesAboutSixTenthsOfThePublishedValues) {
     const auto model = testing::ShippedModel(d.model);
     Protocol steady = model->protocol();
     steady.kind = Protocol::Kind::kSteady;
-    const Evaluator evaluator(model, model->ScenarioParameters(d.scenario), steady, model->speeds());
+    const Evaluator evaluator(model, model->ScenarioParameters(d.scenario), steady,
+                              model->speeds());
     std::vector<double> f(evaluator.objective_count());
     evaluator.Evaluate(d.design.data(), f.data());
     EXPECT_GT(f[0] / d.f1, 0.50);

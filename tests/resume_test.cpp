@@ -1,8 +1,8 @@
 // Long runs that survive: SIGKILL or SIGINT in the middle of torsion-opt, then --resume, ends
 // with the same pareto.csv, byte for byte, as a run that was never interrupted.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -26,9 +26,14 @@ using torsion::testing::ReadFile;
 
 std::vector<std::string> OptArgs(const fs::path& out, const std::vector<std::string>& extra,
                                  const std::string& generations = "250") {
-  std::vector<std::string> args = {TORSION_OPT, std::string(TORSION_MODELS_DIR) + "/psptsTMF.yaml",
-                                   "--scenario", "high", "--population", "60", "--generations", generations,
-                                   "--seed", "3", "--quiet", "--out", out.string()};
+  std::vector<std::string> args = {
+      TORSION_OPT,     std::string(TORSION_MODELS_DIR) + "/psptsTMF.yaml",
+      "--scenario",    "high",
+      "--population",  "60",
+      "--generations", generations,
+      "--seed",        "3",
+      "--quiet",       "--out",
+      out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
@@ -108,7 +113,8 @@ TEST_F(Resume, SigintWritesAPartialFrontAndResumesWithRefinement) {
   EXPECT_THAT(ReadFile(dir_ / "stopped/high/pareto.csv"), ::testing::HasSubstr("J_p,"));
   ASSERT_EQ(RunToEnd(OptArgs(dir_ / "stopped", {"--resume", "--threads", "2"})), 0);
   EXPECT_EQ(ReadFile(dir_ / "stopped/high/pareto.csv"), ReadFile(dir_ / "whole/high/pareto.csv"));
-  EXPECT_FALSE(nlohmann::json::parse(ReadFile(dir_ / "stopped/high/summary.json"))["partial"].get<bool>());
+  EXPECT_FALSE(
+      nlohmann::json::parse(ReadFile(dir_ / "stopped/high/summary.json"))["partial"].get<bool>());
 }
 
 TEST_F(Resume, ChangedSettingsAreRefusedAndForeignFoldersKept) {
@@ -126,10 +132,11 @@ TEST_F(Resume, ChangedSettingsAreRefusedAndForeignFoldersKept) {
 TEST_F(Resume, ConcurrentRunIntoTheSameFolderIsRefused) {
   const pid_t first = Spawn(OptArgs(dir_, {"--no-refine"}));
   ASSERT_TRUE(WaitForGeneration(dir_ / "high/checkpoint.json", 5, first));
-  const auto second = torsion::testing::RunCommand(
-      std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +
-      "/psptsTMF.yaml --scenario high --population 20 --generations 2 --seed 9 --force --quiet --out " +
-      dir_.string());
+  const auto second =
+      torsion::testing::RunCommand(std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +
+                                   "/psptsTMF.yaml --scenario high --population 20 --generations 2 "
+                                   "--seed 9 --force --quiet --out " +
+                                   dir_.string());
   EXPECT_EQ(second.status, 2);
   EXPECT_THAT(second.err, ::testing::HasSubstr("another run is writing into this folder"));
   kill(first, SIGKILL);

@@ -19,12 +19,13 @@ struct CommandResult {
 };
 
 inline CommandResult RunCommand(const std::string& command) {
-  const auto err_file = std::filesystem::temp_directory_path() /
-                        ("torsion_test_err_" + std::to_string(::getpid()));
+  const auto err_file =
+      std::filesystem::temp_directory_path() / ("torsion_test_err_" + std::to_string(::getpid()));
   FILE* pipe = popen((command + " 2>" + err_file.string()).c_str(), "r");
   CommandResult result;
   std::array<char, 4096> buffer;
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) result.out.append(buffer.data(), n);
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe))
+    result.out.append(buffer.data(), n);
   const int status = pclose(pipe);
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(err_file);

@@ -39,8 +39,9 @@ class TorsionOpt : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Opt(const std::string& model, const std::string& out, const std::string& extra) {
-    return std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR + "/" + model + ".yaml --scenario high" +
-           " --population 20 --generations 6 --quiet --out " + out + " " + extra;
+    return std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR + "/" + model +
+           ".yaml --scenario high" + " --population 20 --generations 6 --quiet --out " + out + " " +
+           extra;
   }
   fs::path dir_;
 };
@@ -56,7 +57,8 @@ TEST_F(TorsionOpt, ParetoPointsAreReproducedByTorsionSim) {
   int checked = 0;
   while (std::getline(lines, row) && checked < 3) {
     const auto cells = Split(row);
-    std::string command = std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR + "/pstsTMF.yaml --scenario high --json";
+    std::string command = std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR +
+                          "/pstsTMF.yaml --scenario high --json";
     const int design = 7;  // J_p J_s J_t k_ps c_ps k_ts c_ts
     for (int i = 0; i < design; ++i) command += " --set " + names[i] + "=" + cells[i];
     std::string out;
@@ -69,7 +71,8 @@ TEST_F(TorsionOpt, ParetoPointsAreReproducedByTorsionSim) {
   EXPECT_EQ(checked, 3);
   const auto summary = nlohmann::json::parse(ReadFile(dir_ / "a/high/summary.json"));
   EXPECT_EQ(summary["settings"]["population"], 20);
-  EXPECT_GE(summary["hypervolume"]["refined"].get<double>(), summary["hypervolume"]["search"].get<double>());
+  EXPECT_GE(summary["hypervolume"]["refined"].get<double>(),
+            summary["hypervolume"]["search"].get<double>());
   EXPECT_EQ(summary["hypervolume_per_generation"].size(), 7u);
   EXPECT_TRUE(summary["best"].contains("F1"));
   EXPECT_TRUE(fs::exists(dir_ / "a/high/front.gp"));
@@ -84,9 +87,12 @@ TEST_F(TorsionOpt, SameSeedSameFrontWithOneAndTwoThreads) {
 }
 
 TEST_F(TorsionOpt, SeveralModelsAddAComparison) {
-  ASSERT_EQ(Shell(std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR + "/DMF.yaml " + TORSION_MODELS_DIR +
-                "/ptsTMF.yaml --scenario low --population 12 --generations 3 --no-refine --quiet --out " +
-                dir_.string()), 0);
+  ASSERT_EQ(
+      Shell(
+          std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR + "/DMF.yaml " + TORSION_MODELS_DIR +
+          "/ptsTMF.yaml --scenario low --population 12 --generations 3 --no-refine --quiet --out " +
+          dir_.string()),
+      0);
   const std::string table = ReadFile(dir_ / "comparison/low/table.csv");
   EXPECT_THAT(table, ::testing::HasSubstr("DMF,"));
   EXPECT_THAT(table, ::testing::HasSubstr("ptsTMF,"));
@@ -102,9 +108,9 @@ TEST_F(TorsionOpt, BadInputIsExitTwoBeforeAnyResult) {
 
 // Issue 13, bug 1: the limits of study.pareto are those of ParetoOptions, named by their flag.
 TEST_F(TorsionOpt, InvalidSearchOptionsNameTheirFlag) {
-  const auto run = torsion::testing::RunCommand(std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +
-                                                "/DMF.yaml --population 5 --generations 2 --quiet --out " +
-                                                dir_.string());
+  const auto run = torsion::testing::RunCommand(
+      std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +
+      "/DMF.yaml --population 5 --generations 2 --quiet --out " + dir_.string());
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, ::testing::HasSubstr("--population: must satisfy population even"));
   EXPECT_FALSE(fs::exists(dir_ / "high/pareto.csv"));

@@ -22,10 +22,13 @@ CommandResult Sim(const std::string& args) {
   return torsion::testing::RunCommand(std::string(TORSION_SIM) + " " + args);
 }
 
-std::string Model(const std::string& name) { return std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml"; }
+std::string Model(const std::string& name) {
+  return std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml";
+}
 
 TEST(TorsionSim, JsonEvaluationWithSet) {
-  const CommandResult run = Sim(Model("psptsTMF") + " --scenario high --set J_p=1.44 --set J_s=0.11 --json");
+  const CommandResult run =
+      Sim(Model("psptsTMF") + " --scenario high --set J_p=1.44 --set J_s=0.11 --json");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_EQ(json["model"], "psptsTMF");
@@ -53,12 +56,14 @@ TEST(TorsionSim, ModesJson) {
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   ASSERT_EQ(json["modes"].size(), 2u);
-  EXPECT_GT(json["modes"][1]["frequency_hz"].get<double>(), json["modes"][0]["frequency_hz"].get<double>());
+  EXPECT_GT(json["modes"][1]["frequency_hz"].get<double>(),
+            json["modes"][0]["frequency_hz"].get<double>());
   EXPECT_TRUE(json["modes"][0]["shape"].contains("p"));
 }
 
 TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
-  const fs::path dir = fs::temp_directory_path() / ("torsion_sim_out_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("torsion_sim_out_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   ASSERT_EQ(Sim(Model("ptsTMF") + " --sweep --speeds 600:2000:15 --out " + dir.string()).status, 0);
   ASSERT_EQ(Sim(Model("ptsTMF") + " --time 1200 --end 0.5 --out " + dir.string()).status, 0);
@@ -91,7 +96,8 @@ TEST(TorsionSim, ModesNamesEveryEngineOrderExactly) {
   const TempModel model(
       "format: 1\nname: two_orders\nnodes: {p: {inertia: 0.5}, v: {shaft: engine}}\n"
       "couplings: {g: {between: [p, v], stiffness: 1.0e4, damping: 1}}\n"
-      "torques: {e: {on: p, mean: 10, harmonics: [{order: 3, amplitude: 5}, {order: 1.5, amplitude: 2}]}}\n"
+      "torques: {e: {on: p, mean: 10, harmonics: [{order: 3, amplitude: 5}, {order: 1.5, "
+      "amplitude: 2}]}}\n"
       "speeds: {from: 600, to: 2000, points: 3}\nprotocol: {kind: steady}\n"
       "objectives: {F: {std_of: g.torque, over: speeds}}\n");
   const CommandResult run = Sim(model.path.string() + " --modes");
@@ -103,12 +109,20 @@ TEST(TorsionSim, ModesNamesEveryEngineOrderExactly) {
 
 // Issue 13, bug 5: --time ignored --tolerance. Every option acts, or is refused.
 TEST(TorsionSim, TimeHistoryUsesTheTolerance) {
-  const fs::path dir = fs::temp_directory_path() / ("torsion_sim_tol_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("torsion_sim_tol_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string csv = (dir / "time_1200rpm_low.csv").string();
-  ASSERT_EQ(Sim(Model("DMF") + " --time 1200 --end 0.2 --tolerance 1e-3 --solver integrator --out " + dir.string()).status, 0);
+  ASSERT_EQ(Sim(Model("DMF") +
+                " --time 1200 --end 0.2 --tolerance 1e-3 --solver integrator --out " + dir.string())
+                .status,
+            0);
   const std::string coarse = torsion::testing::ReadFile(csv);
-  ASSERT_EQ(Sim(Model("DMF") + " --time 1200 --end 0.2 --tolerance 1e-12 --solver integrator --out " + dir.string()).status, 0);
+  ASSERT_EQ(
+      Sim(Model("DMF") + " --time 1200 --end 0.2 --tolerance 1e-12 --solver integrator --out " +
+          dir.string())
+          .status,
+      0);
   const std::string fine = torsion::testing::ReadFile(csv);
   EXPECT_FALSE(coarse.empty());
   EXPECT_NE(coarse, fine);
@@ -129,10 +143,11 @@ TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
 
 TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
   const fs::path file = fs::temp_directory_path() / ("bad_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(file) << "format: 1\nname: bad\nnodes:\n  p: {inertia: -1}\n  v: {shaft: engine}\n"
-                          "couplings: {g: {between: [p, v], stiffness: 1e4, damping: 1}}\n"
-                          "torques: {e: {on: p, mean: 10}}\nspeeds: {from: 600, to: 2000, points: 3}\n"
-                          "protocol: {kind: steady}\nobjectives: {F: {std_of: g.torque, over: speeds}}\n";
+  std::ofstream(file)
+      << "format: 1\nname: bad\nnodes:\n  p: {inertia: -1}\n  v: {shaft: engine}\n"
+         "couplings: {g: {between: [p, v], stiffness: 1e4, damping: 1}}\n"
+         "torques: {e: {on: p, mean: 10}}\nspeeds: {from: 600, to: 2000, points: 3}\n"
+         "protocol: {kind: steady}\nobjectives: {F: {std_of: g.torque, over: speeds}}\n";
   const CommandResult run = Sim(file.string());
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, HasSubstr(file.string() + ":4:"));

@@ -39,7 +39,8 @@ double OneDofTransientStd(double j, double k, double c, double mean, double a, d
   auto torque = [&](double t) {
     const Complex e = std::exp(Complex(0, w * t));
     const double decay = std::exp(-zeta * wn * t);
-    const double x = mean / k + (x_h * e).real() + decay * (amp_a * std::cos(wd * t) + amp_b * std::sin(wd * t));
+    const double x =
+        mean / k + (x_h * e).real() + decay * (amp_a * std::cos(wd * t) + amp_b * std::sin(wd * t));
     const double v = (Complex(0, w) * x_h * e).real() +
                      decay * ((-zeta * wn * amp_a + wd * amp_b) * std::cos(wd * t) +
                               (-zeta * wn * amp_b - wd * amp_a) * std::sin(wd * t));
@@ -103,7 +104,8 @@ void ExpectExactMatchesVanLoan(const std::shared_ptr<const Model>& model,
                                std::vector<double> params, double tolerance,
                                bool* used_fallback = nullptr) {
   std::vector<int> signals;
-  for (const auto& c : model->spec().couplings) signals.push_back(model->FindSignal(c.name + ".torque"));
+  for (const auto& c : model->spec().couplings)
+    signals.push_back(model->FindSignal(c.name + ".torque"));
   const LinearNetwork net = model->Assemble(params.data(), signals);
   ExactTransientSolver exact(0.0, 9.3);
   VanLoanSolver van_loan(0.0, 9.3);
@@ -121,7 +123,8 @@ void ExpectExactMatchesVanLoan(const std::shared_ptr<const Model>& model,
   }
 }
 
-std::vector<double> WithDesign(const std::shared_ptr<const Model>& model, const std::string& scenario,
+std::vector<double> WithDesign(const std::shared_ptr<const Model>& model,
+                               const std::string& scenario,
                                const std::vector<std::pair<const char*, double>>& sets) {
   auto params = model->ScenarioParameters(scenario);
   const auto& published = testing::PublishedDesigns()[0].design;  // psptsTMF, Table 1
@@ -137,20 +140,24 @@ TEST(ExactTransient, AgreesWithVanLoanOnPublishedDesign) {
 
 TEST(ExactTransient, ZeroDampingOnTheAbsorberCouplings) {
   const auto model = testing::ShippedModel("psptsTMF");
-  ExpectExactMatchesVanLoan(model, WithDesign(model, "low", {{"c_ps", 0}, {"c_pt", 0}, {"c_ts", 0}}), 1e-8);
+  ExpectExactMatchesVanLoan(
+      model, WithDesign(model, "low", {{"c_ps", 0}, {"c_pt", 0}, {"c_ts", 0}}), 1e-8);
 }
 
 TEST(ExactTransient, LargestDamping) {
   const auto model = testing::ShippedModel("psptsTMF");
   ExpectExactMatchesVanLoan(
-      model, WithDesign(model, "high", {{"c_ps", 150}, {"c_pt", 150}, {"c_ts", 150}, {"J_t", 0.05}}), 1e-8);
+      model,
+      WithDesign(model, "high", {{"c_ps", 150}, {"c_pt", 150}, {"c_ts", 150}, {"J_t", 0.05}}),
+      1e-8);
 }
 
 TEST(ExactTransient, CriticalDampingFallsBackAndStaysAccurate) {
   const double j = 0.5, k = 2.0e4;
   const double critical = 2 * std::sqrt(k * j);
   for (double factor : {1.0, 1.0 - 1e-9, 1.0 + 1e-9}) {
-    const auto model = testing::ModelFromText(testing::OneDofYaml(j, k, critical * factor, 100, 50));
+    const auto model =
+        testing::ModelFromText(testing::OneDofYaml(j, k, critical * factor, 100, 50));
     bool fallback = false;
     ExpectExactMatchesVanLoan(model, model->NominalParameters(), 1e-7, &fallback);
     EXPECT_TRUE(fallback) << "eigenvectors nearly parallel at factor " << factor;
@@ -200,7 +207,8 @@ TEST(ExactTransient, VectorizedGridEqualsSpeedBySpeed) {
         solver.Compute(speeds[i], one.data());
         for (std::size_t o = 0; o < signals.size(); ++o) {
           EXPECT_NEAR(grid[i * signals.size() + o].std / one[o].std, 1.0, 1e-12);
-          EXPECT_NEAR(grid[i * signals.size() + o].mean, one[o].mean, 1e-9 * (1 + std::abs(one[o].mean)));
+          EXPECT_NEAR(grid[i * signals.size() + o].mean, one[o].mean,
+                      1e-9 * (1 + std::abs(one[o].mean)));
         }
       }
     }

@@ -13,9 +13,9 @@
 #include <iostream>
 #include <thread>
 
-#include "torsion/model_io.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
+#include "torsion/model_io.hpp"
 
 namespace torsion::app {
 namespace fs = std::filesystem;
@@ -58,7 +58,8 @@ Setup LoadSetup(const ModelOptions& options) {
   Setup setup;
   setup.model = LoadModel(options.model_path);
   const auto names = setup.model->ScenarioNames();
-  setup.scenario = options.scenario.empty() ? (names.empty() ? "" : names.front()) : options.scenario;
+  setup.scenario =
+      options.scenario.empty() ? (names.empty() ? "" : names.front()) : options.scenario;
   setup.parameters = setup.model->ScenarioParameters(setup.scenario);
   for (const auto& set : options.sets) {
     const auto eq = set.find('=');
@@ -80,15 +81,18 @@ Setup LoadSetup(const ModelOptions& options) {
   if (!options.speeds.empty()) {
     const auto a = options.speeds.find(':'), b = options.speeds.rfind(':');
     if (a == std::string::npos || a == b)
-      throw ModelError(SourceMark{}, "--speeds", "expected FROM:TO:POINTS, found '" + options.speeds + "'");
+      throw ModelError(SourceMark{}, "--speeds",
+                       "expected FROM:TO:POINTS, found '" + options.speeds + "'");
     setup.speeds.from_rpm = ParseDouble(options.speeds.substr(0, a), "--speeds");
     setup.speeds.to_rpm = ParseDouble(options.speeds.substr(a + 1, b - a - 1), "--speeds");
     const double points = ParseDouble(options.speeds.substr(b + 1), "--speeds");
     if (points != std::floor(points) || std::abs(points) > 1e9)
-      throw ModelError(SourceMark{}, "--speeds", "POINTS must be a whole number, found '" +
-                                                     options.speeds.substr(b + 1) + "'");
+      throw ModelError(
+          SourceMark{}, "--speeds",
+          "POINTS must be a whole number, found '" + options.speeds.substr(b + 1) + "'");
     setup.speeds.points = static_cast<int>(points);
-    FailIf(setup.speeds.Check(), {{"from", "--speeds"}, {"to", "--speeds"}, {"points", "--speeds"}});
+    FailIf(setup.speeds.Check(),
+           {{"from", "--speeds"}, {"to", "--speeds"}, {"points", "--speeds"}});
   }
   setup.solver.method = *Parse<TransientMethod>(options.solver);
   setup.solver.integrator_tolerance = options.tolerance;
@@ -96,7 +100,8 @@ Setup LoadSetup(const ModelOptions& options) {
   return setup;
 }
 
-void FailIf(const std::optional<Violation>& violation, const std::map<std::string, std::string>& flags) {
+void FailIf(const std::optional<Violation>& violation,
+            const std::map<std::string, std::string>& flags) {
   if (!violation) return;
   const auto it = flags.find(violation->field);
   throw ViolationError(*violation, SourceMark{}, it == flags.end() ? violation->field : it->second);
@@ -106,7 +111,9 @@ int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardwar
 
 std::string ResultsDir(const Model& model) { return "results/" + model.name(); }
 
-std::string ScenarioLabel(const std::string& scenario) { return scenario.empty() ? "nominal" : scenario; }
+std::string ScenarioLabel(const std::string& scenario) {
+  return scenario.empty() ? "nominal" : scenario;
+}
 
 void PrintWarnings(const Model& model) {
   for (const auto& w : model.warnings()) std::cerr << "warning: " << w << "\n";
@@ -162,19 +169,21 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
 }
 
 bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body) {
-  const std::string script =
-      "# Rendered by libtorsion; edit and run `gnuplot " + name + ".gp` to restyle.\n"
-      "set terminal pngcairo size 1100,680 enhanced font 'Sans,12'\n"
-      "if (!exists('outfile')) outfile = '" + name + ".png'\n"
-      "set output outfile\n"
-      "set datafile separator ','\n"
-      "set grid\n"
-      "set key outside right top\n" +
-      body;
+  const std::string script = "# Rendered by libtorsion; edit and run `gnuplot " + name +
+                             ".gp` to restyle.\n"
+                             "set terminal pngcairo size 1100,680 enhanced font 'Sans,12'\n"
+                             "if (!exists('outfile')) outfile = '" +
+                             name +
+                             ".png'\n"
+                             "set output outfile\n"
+                             "set datafile separator ','\n"
+                             "set grid\n"
+                             "set key outside right top\n" +
+                             body;
   WriteFileAtomic((fs::path(dir) / (name + ".gp")).string(), script);
   const std::string part = name + ".png.part";
-  const std::string command = "cd '" + dir + "' && gnuplot -e \"outfile='" + part + "'\" '" +
-                              name + ".gp' > /dev/null 2>&1";
+  const std::string command = "cd '" + dir + "' && gnuplot -e \"outfile='" + part + "'\" '" + name +
+                              ".gp' > /dev/null 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::cerr << "warning: could not render " << name << ".png in " << dir
               << " (is gnuplot installed?); the data files are written\n";

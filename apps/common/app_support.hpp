@@ -19,12 +19,12 @@ namespace torsion::app {
 // Options every program takes after MODEL.
 struct ModelOptions {
   std::string model_path;
-  std::string scenario;                // "" = the model's first scenario (or none)
-  std::vector<std::string> sets;       // NAME=VALUE
-  std::string protocol;                // "" = the model's protocol
-  std::optional<double> duration_s;    // none = the model's duration
-  std::string speeds;                  // FROM:TO:POINTS, "" = the model's grid
-  std::string solver = "exact";        // exact | vanloan | integrator
+  std::string scenario;              // "" = the model's first scenario (or none)
+  std::vector<std::string> sets;     // NAME=VALUE
+  std::string protocol;              // "" = the model's protocol
+  std::optional<double> duration_s;  // none = the model's duration
+  std::string speeds;                // FROM:TO:POINTS, "" = the model's grid
+  std::string solver = "exact";      // exact | vanloan | integrator
   double tolerance = SolverOptions().integrator_tolerance;  // integrator relative tolerance
 
   void AddTo(CLI::App& app);
@@ -33,8 +33,8 @@ struct ModelOptions {
 // A loaded model with everything the options say applied.
 struct Setup {
   std::shared_ptr<const Model> model;
-  std::string scenario;                // resolved name ("" if the model has none)
-  std::vector<double> parameters;      // full parameter vector
+  std::string scenario;            // resolved name ("" if the model has none)
+  std::vector<double> parameters;  // full parameter vector
   Protocol protocol;
   SpeedGrid speeds;
   SolverOptions solver;
@@ -47,7 +47,8 @@ struct Setup {
 Setup LoadSetup(const ModelOptions& options);
 
 // A violated option constraint as a ModelError naming the flag (`flags`: field → flag).
-void FailIf(const std::optional<Violation>& violation, const std::map<std::string, std::string>& flags);
+void FailIf(const std::optional<Violation>& violation,
+            const std::map<std::string, std::string>& flags);
 
 // Evaluation threads when --threads is not given: all cores.
 int DefaultThreads();

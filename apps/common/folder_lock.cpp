@@ -18,15 +18,18 @@ FolderLock::FolderLock(const std::string& dir) {
   const std::string path = (std::filesystem::path(dir) / ".lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)
-    throw ModelError(SourceMark{dir, 0, 0}, "", std::string("cannot create the lock file: ") + std::strerror(errno));
+    throw ModelError(SourceMark{dir, 0, 0}, "",
+                     std::string("cannot create the lock file: ") + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     ::close(fd_);
     fd_ = -1;
     if (error == EWOULDBLOCK)
-      throw ModelError(SourceMark{dir, 0, 0}, "",
-                       "another run is writing into this folder; wait for it to finish, or use --out");
-    throw ModelError(SourceMark{dir, 0, 0}, "", std::string("cannot lock the folder: ") + std::strerror(error));
+      throw ModelError(
+          SourceMark{dir, 0, 0}, "",
+          "another run is writing into this folder; wait for it to finish, or use --out");
+    throw ModelError(SourceMark{dir, 0, 0}, "",
+                     std::string("cannot lock the folder: ") + std::strerror(error));
   }
 }
 

@@ -52,8 +52,9 @@ void WriteTable(const std::vector<StudyResult>& results, const std::string& dir)
     }
     const double f1 = best.f[r.search_objectives[0]];
     csv << "," << FormatNumber(f1) << "," << FormatNumber(inertia) << "\n";
-    md << " " << std::fixed << std::setprecision(1) << f1 << " | " << std::setprecision(2) << inertia
-       << " |\n" << std::defaultfloat;
+    md << " " << std::fixed << std::setprecision(1) << f1 << " | " << std::setprecision(2)
+       << inertia << " |\n"
+       << std::defaultfloat;
   }
   app::WriteFileAtomic(dir + "/table.csv", csv.str());
   app::WriteFileAtomic(dir + "/table.md", md.str());
@@ -64,9 +65,11 @@ void WriteFrontsPlot(const std::vector<StudyResult>& results, const std::string&
                      const std::string& scenario) {
   std::ostringstream plot;
   plot << "set title 'Pareto fronts, scenario " << scenario << " (Figure 3)' noenhanced\n"
-       << "set xlabel 'F1 (normalized torque oscillation)'\nset ylabel 'F2 (J / J_max)' noenhanced\n";
+       << "set xlabel 'F1 (normalized torque oscillation)'\nset ylabel 'F2 (J / J_max)' "
+          "noenhanced\n";
   double lowest = INFINITY;
-  for (const auto& r : results) lowest = std::min(lowest, r.front[r.best_f1].f[r.search_objectives[0]]);
+  for (const auto& r : results)
+    lowest = std::min(lowest, r.front[r.best_f1].f[r.search_objectives[0]]);
   plot << "set xrange [" << 0.95 * lowest << ":" << 2.5 * lowest << "]\nplot ";
   for (std::size_t k = 0; k < results.size(); ++k) {
     const auto& r = results[k];
@@ -74,8 +77,8 @@ void WriteFrontsPlot(const std::vector<StudyResult>& results, const std::string&
     const int c1 = static_cast<int>(r.design_names.size()) + r.search_objectives[0] + 1;
     const int c2 = static_cast<int>(r.design_names.size()) + r.search_objectives[1] + 1;
     plot << (k ? ", " : "") << "'" << file << "' using " << c1 << ":" << c2
-         << " skip 1 with linespoints pt 7 ps 0.5 lw 2" << PlotColour(*r.model) << " title '" << r.model->name()
-         << "' noenhanced";
+         << " skip 1 with linespoints pt 7 ps 0.5 lw 2" << PlotColour(*r.model) << " title '"
+         << r.model->name() << "' noenhanced";
   }
   plot << "\n";
 
@@ -96,13 +99,15 @@ void WriteSweepsAndTimes(const std::vector<StudyResult>& results, const std::str
   for (std::size_t i = 0; i < first.sweep_speeds.size(); ++i) {
     sweep << FormatNumber(first.sweep_speeds[i]) << ","
           << (first.baseline_sweep.empty() ? "" : FormatNumber(first.baseline_sweep[i]));
-    for (const auto& r : results) sweep << "," << (i < r.best_sweep.size() ? FormatNumber(r.best_sweep[i]) : "");
+    for (const auto& r : results)
+      sweep << "," << (i < r.best_sweep.size() ? FormatNumber(r.best_sweep[i]) : "");
     sweep << "\n";
   }
   for (std::size_t i = 0; i < first.best_time.size(); ++i) {
     time << FormatNumber(i * kTimeStep) << ","
          << (first.baseline_time.empty() ? "" : FormatNumber(first.baseline_time[i]));
-    for (const auto& r : results) time << "," << (i < r.best_time.size() ? FormatNumber(r.best_time[i]) : "");
+    for (const auto& r : results)
+      time << "," << (i < r.best_time.size() ? FormatNumber(r.best_time[i]) : "");
     time << "\n";
   }
   app::WriteFileAtomic(dir + "/sweep.csv", sweep.str());
@@ -113,12 +118,14 @@ void WriteSweepsAndTimes(const std::vector<StudyResult>& results, const std::str
     p << "set title 'std of the transmission torque, best F1 designs, scenario " << scenario
       << " (Figure " << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
       << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset xrange " << range
-      << "\n" << (name == "sweep" ? "set logscale y\n" : "")
+      << "\n"
+      << (name == "sweep" ? "set logscale y\n" : "")
       << "plot 'sweep.csv' using 1:2 skip 1 with lines lw 2 dt 2 lc rgb 'black' title '"
       << first.baseline_name << "' noenhanced";
     for (std::size_t k = 0; k < results.size(); ++k)
-      p << ", 'sweep.csv' using 1:" << k + 3 << " skip 1 with lines lw 2" << PlotColour(*results[k].model)
-        << " title '" << results[k].model->name() << "' noenhanced";
+      p << ", 'sweep.csv' using 1:" << k + 3 << " skip 1 with lines lw 2"
+        << PlotColour(*results[k].model) << " title '" << results[k].model->name()
+        << "' noenhanced";
     p << "\n";
     app::RenderPlot(dir, name, p.str());
   }
@@ -128,8 +135,8 @@ void WriteSweepsAndTimes(const std::vector<StudyResult>& results, const std::str
      << "plot 'time.csv' using 1:2 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '"
      << first.baseline_name << "' noenhanced";
   for (std::size_t k = 0; k < results.size(); ++k)
-    tp << ", 'time.csv' using 1:" << k + 3 << " skip 1 with lines lw 1.2" << PlotColour(*results[k].model)
-       << " title '" << results[k].model->name() << "' noenhanced";
+    tp << ", 'time.csv' using 1:" << k + 3 << " skip 1 with lines lw 1.2"
+       << PlotColour(*results[k].model) << " title '" << results[k].model->name() << "' noenhanced";
   tp << "\n";
   app::RenderPlot(dir, "time", tp.str());
 }
@@ -141,7 +148,8 @@ void WriteComparison(const std::vector<StudyResult>& results, const std::string&
   WriteSweepsAndTimes(results, dir, scenario);
   WriteTable(results, dir);
   WriteFrontsPlot(results, dir, scenario);
-  std::cerr << "comparison of " << results.size() << " models, scenario " << scenario << " → " << dir << "\n";
+  std::cerr << "comparison of " << results.size() << " models, scenario " << scenario << " → "
+            << dir << "\n";
 }
 
 }  // namespace torsion::opt

@@ -56,13 +56,16 @@ void WriteSweepAndTime(StudyResult& r, double time_rpm) {
   const std::vector<double> base_params =
       baseline_signal >= 0 ? baseline.ScenarioParameters(r.plan->scenario) : std::vector<double>{};
   const SpeedGrid wide{50, 2000, 391};
-  auto sweep = [&](const Model& m, const std::vector<double>& params, const std::vector<double>& design, int s) {
-    const Evaluator e(std::shared_ptr<const Model>(&m, [](const Model*) {}), params, m.protocol(), wide);
+  auto sweep = [&](const Model& m, const std::vector<double>& params,
+                   const std::vector<double>& design, int s) {
+    const Evaluator e(std::shared_ptr<const Model>(&m, [](const Model*) {}), params, m.protocol(),
+                      wide);
     return e.Sweep(design.data(), {s})[0];
   };
   const auto best = sweep(model, r.parameters, r.front[r.best_f1].x, objective.signal);
   std::vector<SignalStats> base;
-  if (baseline_signal >= 0) base = sweep(baseline, base_params, baseline.design_space().nominal, baseline_signal);
+  if (baseline_signal >= 0)
+    base = sweep(baseline, base_params, baseline.design_space().nominal, baseline_signal);
   std::ostringstream csv;
   csv << "speed_rpm,best_std" << (base.empty() ? "" : ",baseline_std") << "\n";
   const auto speeds = wide.Speeds();
@@ -79,25 +82,29 @@ void WriteSweepAndTime(StudyResult& r, double time_rpm) {
     plot << "set title '" << model.name() << ", scenario " << r.scenario << ": std of " << signal
          << " (Figure " << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
          << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\n"
-         << "set xrange " << range << "\n" << (name == "sweep" ? "set logscale y\n" : "")
-         << "plot 'sweep.csv' using 1:2 skip 1 with lines lw 2 lc rgb '#d62728' title '" << model.name()
-         << " best F1' noenhanced";
+         << "set xrange " << range << "\n"
+         << (name == "sweep" ? "set logscale y\n" : "")
+         << "plot 'sweep.csv' using 1:2 skip 1 with lines lw 2 lc rgb '#d62728' title '"
+         << model.name() << " best F1' noenhanced";
     if (!base.empty())
-      plot << ", 'sweep.csv' using 1:3 skip 1 with lines lw 2 dt 2 lc rgb 'black' title '" << base_title
-           << "' noenhanced";
+      plot << ", 'sweep.csv' using 1:3 skip 1 with lines lw 2 dt 2 lc rgb 'black' title '"
+           << base_title << "' noenhanced";
     plot << "\n";
     app::RenderPlot(dir, name, plot.str());
   }
 
   const double end = model.protocol().start_s + model.protocol().duration_s;
-  auto history = [&](const Model& m, const std::vector<double>& params, const std::vector<double>& design, int s) {
+  auto history = [&](const Model& m, const std::vector<double>& params,
+                     const std::vector<double>& design, int s) {
     std::vector<double> p = params;
     std::copy(design.begin(), design.end(), p.begin());
-    return SimulateTimeHistory(m.Assemble(p.data(), {s}), time_rpm, std::min(end, 2.0), kTimeStep).outputs[0];
+    return SimulateTimeHistory(m.Assemble(p.data(), {s}), time_rpm, std::min(end, 2.0), kTimeStep)
+        .outputs[0];
   };
   const auto best_t = history(model, r.parameters, r.front[r.best_f1].x, objective.signal);
   std::vector<double> base_t;
-  if (baseline_signal >= 0) base_t = history(baseline, base_params, baseline.design_space().nominal, baseline_signal);
+  if (baseline_signal >= 0)
+    base_t = history(baseline, base_params, baseline.design_space().nominal, baseline_signal);
   std::ostringstream tcsv;
   tcsv << "time_s,best" << (base_t.empty() ? "" : ",baseline") << "\n";
   for (std::size_t i = 0; i < best_t.size(); ++i) {
@@ -117,7 +124,8 @@ void WriteSweepAndTime(StudyResult& r, double time_rpm) {
        << time_rpm << " rpm from rest (Figure 6)' noenhanced\n"
        << "set xlabel 'time [s]'\nset ylabel 'torque [N·m]'\n";
   if (!base_t.empty())
-    plot << "plot 'time.csv' using 1:3 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '" << base_title
+    plot << "plot 'time.csv' using 1:3 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '"
+         << base_title
          << "' noenhanced, 'time.csv' using 1:2 skip 1 with lines lw 1.5 lc rgb '#d62728' title '"
          << model.name() << " best F1' noenhanced\n";
   else
@@ -135,9 +143,11 @@ Json BestPerObjective(const StudyResult& r) {
     for (std::size_t i = 0; i < front.size(); ++i)
       if (front[i].f[k] < front[b].f[k]) b = i;
     Json design, objectives;
-    for (std::size_t j = 0; j < r.design_names.size(); ++j) design[r.design_names[j]] = front[b].x[j];
+    for (std::size_t j = 0; j < r.design_names.size(); ++j)
+      design[r.design_names[j]] = front[b].x[j];
     for (int j = 0; j < m; ++j) objectives[r.objective_names[j]] = front[b].f[j];
-    best[r.objective_names[k]] = {{"design", design}, {"objectives", objectives}, {"refined", front[b].refined}};
+    best[r.objective_names[k]] = {
+        {"design", design}, {"objectives", objectives}, {"refined", front[b].refined}};
   }
   return best;
 }
@@ -152,21 +162,29 @@ void WriteSummary(const StudyResult& r) {
   s["model_file"] = r.model_path;
   s["scenario"] = r.scenario;
   s["protocol"] = ToString(model.protocol().kind);
-  s["window_s"] = {model.protocol().start_s, model.protocol().start_s + model.protocol().duration_s};
+  s["window_s"] = {model.protocol().start_s,
+                   model.protocol().start_s + model.protocol().duration_s};
   s["speeds"] = {model.speeds().from_rpm, model.speeds().to_rpm, model.speeds().points};
-  s["settings"] = {{"method", study.pareto.method}, {"objectives", study.pareto.objectives},
-                   {"population", options.population}, {"generations", options.generations},
-                   {"pareto_fraction", options.pareto_fraction}, {"elite_count", options.elite_count},
-                   {"seed", options.seed}, {"threads", options.threads},
+  s["settings"] = {{"method", study.pareto.method},
+                   {"objectives", study.pareto.objectives},
+                   {"population", options.population},
+                   {"generations", options.generations},
+                   {"pareto_fraction", options.pareto_fraction},
+                   {"elite_count", options.elite_count},
+                   {"seed", options.seed},
+                   {"threads", options.threads},
                    {"crossover_probability", options.crossover_probability},
-                   {"crossover_eta", options.crossover_eta}, {"mutation_eta", options.mutation_eta},
+                   {"crossover_eta", options.crossover_eta},
+                   {"mutation_eta", options.mutation_eta},
                    {"refine", plan.refine ? study.refine.method : "none"},
                    {"hypervolume_reference", options.reference}};
   const double total_s = r.Seconds();
   s["timings_s"] = {{"search", r.search_s}, {"refine", r.refine_s}, {"total", total_s}};
-  s["evaluations"] = {{"search", r.search.evaluations}, {"refine", r.refinement.evaluations},
-                      {"failed", r.search.failed_evaluations},
-                      {"per_second", (r.search.evaluations + r.refinement.evaluations) / std::max(total_s, 1e-9)}};
+  s["evaluations"] = {
+      {"search", r.search.evaluations},
+      {"refine", r.refinement.evaluations},
+      {"failed", r.search.failed_evaluations},
+      {"per_second", (r.search.evaluations + r.refinement.evaluations) / std::max(total_s, 1e-9)}};
   s["fingerprint"] = plan.fingerprint;
   s["hypervolume_per_generation"] = r.search.hypervolume;
   s["hypervolume"] = {{"search", r.hypervolume_search}, {"refined", r.hypervolume_refined}};

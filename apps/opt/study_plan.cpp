@@ -51,13 +51,17 @@ ParetoOptions SearchOptions(const OptOptions& o, const Model& model, const std::
   if (o.generations) options.generations = *o.generations;
   if (o.seed) options.seed = *o.seed;
   options.threads = o.threads;
-  app::FailIf(options.Check(), {{"population", "--population"}, {"generations", "--generations"},
-                                {"seed", "--seed"}, {"threads", "--threads"}});
+  app::FailIf(options.Check(), {{"population", "--population"},
+                                {"generations", "--generations"},
+                                {"seed", "--seed"},
+                                {"threads", "--threads"}});
   if (options.reference.empty()) {  // 1.5 × the objectives of the nominal design
-    const Evaluator evaluator(shared, model.ScenarioParameters(scenario), model.protocol(), model.speeds());
+    const Evaluator evaluator(shared, model.ScenarioParameters(scenario), model.protocol(),
+                              model.speeds());
     std::vector<double> f(evaluator.objective_count());
     evaluator.Evaluate(model.design_space().nominal.data(), f.data());
-    for (const auto& name : study.objectives) options.reference.push_back(1.5 * f[model.FindObjective(name)]);
+    for (const auto& name : study.objectives)
+      options.reference.push_back(1.5 * f[model.FindObjective(name)]);
   }
   return options;
 }
@@ -76,11 +80,13 @@ void GuardFolder(const OptOptions& o, PlannedStudy& plan) {
     if (o.resume)
       throw ModelError(SourceMark{existing.string(), 0, 0}, differs,
                        "cannot resume: the model file or the settings changed since this "
-                       "checkpoint was written (first difference: '" + differs + "')");
+                       "checkpoint was written (first difference: '" +
+                           differs + "')");
     if (!o.force)
       throw ModelError(SourceMark{existing.string(), 0, 0}, differs,
                        "the folder holds results of another model or other settings (first "
-                       "difference: '" + differs + "'); use --force to overwrite, or --out");
+                       "difference: '" +
+                           differs + "'); use --force to overwrite, or --out");
   }
   if (o.resume && fs::exists(checkpoint)) {
     try {
@@ -100,14 +106,16 @@ std::shared_ptr<const Model> Baseline(const std::string& model_path,
   if (report.baseline.empty()) return model;
   const fs::path path = fs::path(model_path).parent_path() / report.baseline;
   if (!fs::is_regular_file(path))
-    throw ModelError(report.baseline_mark, "study.report.baseline", "no such file: " + path.string());
+    throw ModelError(report.baseline_mark, "study.report.baseline",
+                     "no such file: " + path.string());
   return LoadModel(path.string());
 }
 
 }  // namespace
 
 std::string ComparisonDir(const OptOptions& options, const std::string& scenario) {
-  return (options.out.empty() ? "results" : options.out) + "/comparison/" + app::ScenarioLabel(scenario);
+  return (options.out.empty() ? "results" : options.out) + "/comparison/" +
+         app::ScenarioLabel(scenario);
 }
 
 Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Model>>& models) {
@@ -142,13 +150,18 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
       plan.refine = model.spec().study.refine.enabled && !o.no_refine;
       plan.baseline = Baseline(o.models[k], models[k]);
       const ParetoOptions& options = plan.options;
-      plan.fingerprint = Json{{"model", model.name()}, {"model_file_hash", FileHash(o.models[k])},
-                              {"scenario", scenario}, {"population", options.population},
+      plan.fingerprint = Json{{"model", model.name()},
+                              {"model_file_hash", FileHash(o.models[k])},
+                              {"scenario", scenario},
+                              {"population", options.population},
                               {"generations", options.generations},
                               {"pareto_fraction", options.pareto_fraction},
-                              {"elite_count", options.elite_count}, {"seed", options.seed},
-                              {"reference", options.reference}, {"refine", plan.refine},
-                              {"method", study.method}, {"objectives", study.objectives}};
+                              {"elite_count", options.elite_count},
+                              {"seed", options.seed},
+                              {"reference", options.reference},
+                              {"refine", plan.refine},
+                              {"method", study.method},
+                              {"objectives", study.objectives}};
       // The lock first: a concurrent run's files are not read as if they were finished.
       result.locks.emplace_back(plan.dir);
       GuardFolder(o, plan);
@@ -160,9 +173,13 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
 }
 
 Json StateToJson(const ParetoState& s) {
-  return Json{{"generation", s.generation}, {"evaluations", s.evaluations},
-              {"failed_evaluations", s.failed_evaluations}, {"random_state", s.random_state},
-              {"hypervolume", s.hypervolume}, {"x", s.x}, {"f", s.f}};
+  return Json{{"generation", s.generation},
+              {"evaluations", s.evaluations},
+              {"failed_evaluations", s.failed_evaluations},
+              {"random_state", s.random_state},
+              {"hypervolume", s.hypervolume},
+              {"x", s.x},
+              {"f", s.f}};
 }
 
 ParetoState StateFromJson(const Json& j) {

@@ -3,10 +3,9 @@
 // study that wrote it, the checkpoint to resume — all checked before any result is written.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,38 +22,39 @@ using Json = nlohmann::ordered_json;
 struct OptOptions {
   std::vector<std::string> models;
   std::string scenario = "all";
-  std::string out;                   // "": results/<model>
+  std::string out;  // "": results/<model>
   std::optional<std::uint64_t> seed;
   std::optional<int> population, generations;
-  int threads = 0;                   // resolved: all cores if not given
+  int threads = 0;  // resolved: all cores if not given
   bool no_refine = false;
   bool quiet = false;
   bool resume = false;
   bool force = false;
-  double time_rpm = 1200;            // Figure 6
+  double time_rpm = 1200;  // Figure 6
 };
 
 // One model × scenario study as planned before anything runs.
 struct PlannedStudy {
-  std::size_t model = 0;             // index into OptOptions::models
-  std::string scenario;              // "": the model has none
-  std::string dir;                   // its results folder
+  std::size_t model = 0;  // index into OptOptions::models
+  std::string scenario;   // "": the model has none
+  std::string dir;        // its results folder
   ParetoOptions options;
   bool refine = true;
-  Json fingerprint;                  // what must match to reuse a checkpoint or a results folder
+  Json fingerprint;  // what must match to reuse a checkpoint or a results folder
   std::optional<ParetoState> resume;
   std::shared_ptr<const Model> baseline;  // drawn beside the best design (study.report.baseline)
 };
 
 struct Plan {
-  std::vector<PlannedStudy> studies;  // scenario by scenario, the models in command-line order
-  std::vector<app::FolderLock> locks; // held until the run ends
+  std::vector<PlannedStudy> studies;   // scenario by scenario, the models in command-line order
+  std::vector<app::FolderLock> locks;  // held until the run ends
 };
 
 // Plans every study of `models` for the scenarios asked for. Throws ModelError (exit status
 // 2) for an unknown scenario or objective, invalid options, a folder another run holds, a
 // folder of another study (without --force) or a checkpoint that does not match (--resume).
-Plan PlanStudies(const OptOptions& options, const std::vector<std::shared_ptr<const Model>>& models);
+Plan PlanStudies(const OptOptions& options,
+                 const std::vector<std::shared_ptr<const Model>>& models);
 
 // The comparison folder of one scenario when several models run.
 std::string ComparisonDir(const OptOptions& options, const std::string& scenario);

@@ -26,7 +26,8 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   r.design_names = model->design_space().names;
   for (const auto& obj : model->objectives()) r.objective_names.push_back(obj.name);
   const auto& study = model->spec().study;
-  for (const auto& name : study.pareto.objectives) r.search_objectives.push_back(model->FindObjective(name));
+  for (const auto& name : study.pareto.objectives)
+    r.search_objectives.push_back(model->FindObjective(name));
 
   const Evaluator evaluator(model, r.parameters, model->protocol(), model->speeds());
   const EvaluatorProblem problem(evaluator, r.search_objectives);
@@ -47,8 +48,9 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   hooks.stop = [&stop] { return stop.load(); };
   hooks.resume = plan.resume ? &*plan.resume : nullptr;
   hooks.checkpoint = [&](const ParetoState& state) {
-    app::WriteFileAtomic(plan.dir + "/checkpoint.json",
-                         Json{{"fingerprint", plan.fingerprint}, {"state", StateToJson(state)}}.dump() + "\n");
+    app::WriteFileAtomic(
+        plan.dir + "/checkpoint.json",
+        Json{{"fingerprint", plan.fingerprint}, {"state", StateToJson(state)}}.dump() + "\n");
   };
   if (plan.resume && !o.quiet)
     std::cerr << label << ": resuming after generation " << plan.resume->generation << "\n";
@@ -73,7 +75,8 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
               << r.search.front.size() << " points, hypervolume " << std::setprecision(7)
               << r.hypervolume_search << " → " << r.hypervolume_refined << " (+"
               << std::setprecision(3) << 100 * (r.hypervolume_refined / r.hypervolume_search - 1)
-              << "%), " << r.refine_s << " s\n" << std::setprecision(6);
+              << "%), " << r.refine_s << " s\n"
+              << std::setprecision(6);
 
   // Every objective of the model at each front point, for the table and for re-evaluation.
   std::vector<double> designs;

@@ -20,15 +20,15 @@ struct StudyResult {
   std::shared_ptr<const Model> model;
   std::string model_path;
   const PlannedStudy* plan = nullptr;
-  std::string scenario;                         // as labelled in titles and summaries
-  std::vector<double> parameters;               // the scenario's parameter vector
+  std::string scenario;            // as labelled in titles and summaries
+  std::vector<double> parameters;  // the scenario's parameter vector
   std::vector<std::string> design_names, objective_names;
-  std::vector<int> search_objectives;           // indices into objective_names
-  std::vector<ParetoPoint> front;               // with every objective of the model in f
-  int best_f1 = 0;                              // front index of the lowest first search objective
-  ParetoResult search;                          // its front before refinement
+  std::vector<int> search_objectives;  // indices into objective_names
+  std::vector<ParetoPoint> front;      // with every objective of the model in f
+  int best_f1 = 0;                     // front index of the lowest first search objective
+  ParetoResult search;                 // its front before refinement
   RefineResult refinement;
-  bool refined = false;                         // the refinement ran
+  bool refined = false;  // the refinement ran
   double hypervolume_search = 0, hypervolume_refined = 0;
   double search_s = 0, refine_s = 0;
   std::chrono::steady_clock::time_point start;

@@ -66,8 +66,10 @@ bool NoViolation(const std::optional<Violation>& violation, const std::string& o
   return !violation;
 }
 
-ModelError ViolationError(const Violation& violation, const SourceMark& mark, const std::string& key) {
-  return ModelError(mark, key, "must satisfy " + violation.constraint + ", found " + violation.value);
+ModelError ViolationError(const Violation& violation, const SourceMark& mark,
+                          const std::string& key) {
+  return ModelError(mark, key,
+                    "must satisfy " + violation.constraint + ", found " + violation.value);
 }
 
 }  // namespace torsion

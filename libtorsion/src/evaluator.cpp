@@ -24,9 +24,12 @@ Evaluator::Evaluator(std::shared_ptr<const Model> model, std::vector<double> par
       protocol_(protocol),
       speeds_(speeds.Speeds()),
       options_(options) {
-  if (const auto violation = speeds.Check()) throw std::invalid_argument(violation->Message("SpeedGrid"));
-  if (const auto violation = protocol.Check()) throw std::invalid_argument(violation->Message("Protocol"));
-  if (const auto violation = options.Check()) throw std::invalid_argument(violation->Message("SolverOptions"));
+  if (const auto violation = speeds.Check())
+    throw std::invalid_argument(violation->Message("SpeedGrid"));
+  if (const auto violation = protocol.Check())
+    throw std::invalid_argument(violation->Message("Protocol"));
+  if (const auto violation = options.Check())
+    throw std::invalid_argument(violation->Message("SolverOptions"));
   const int n = static_cast<int>(speeds_.size());
   trapezoid_weights_.assign(n, 0.0);
   for (int i = 0; i + 1 < n; ++i) {

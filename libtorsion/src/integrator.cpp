@@ -67,8 +67,8 @@ void IntegratorSolver::Compute(double speed_rpm, SignalStats* stats) {
   ForcedSystem system = MakeSystem(*net_, a_, speed_rpm);
   system.rows = &rows_;
   system.static_output = &static_output_;
-  auto stepper = odeint::make_controlled(tolerance_ * 1e-6, tolerance_,
-                                         odeint::runge_kutta_dopri5<State>());
+  auto stepper =
+      odeint::make_controlled(tolerance_ * 1e-6, tolerance_, odeint::runge_kutta_dopri5<State>());
   State s(n + 2 * no, 0.0);
   steps_ = 0;
   auto count = [this](const State&, double) { ++steps_; };

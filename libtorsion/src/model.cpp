@@ -4,7 +4,6 @@
 #include <numeric>
 #include <sstream>
 
-
 namespace torsion {
 namespace {
 
@@ -93,7 +92,7 @@ void Model::CheckPhysical(const std::vector<double>& params) const {
 }
 
 ValueRef Model::ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
-                        const std::string& used_as) {
+                             const std::string& used_as) {
   ValueRef ref;
   if (value.parameter.empty()) {
     ref.constant = value.number;
@@ -138,7 +137,8 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
 // Design parameters first, then fixed ones; one namespace.
 void Model::CompileParameters() {
   auto add = [&](const std::string& name, double value, const SourceMark& mark) {
-    if (FindParameter(name) >= 0) throw ModelError(mark, name, "parameter '" + name + "' is defined twice");
+    if (FindParameter(name) >= 0)
+      throw ModelError(mark, name, "parameter '" + name + "' is defined twice");
     parameter_names_.push_back(name);
     parameter_marks_.push_back(mark);
     nominal_.push_back(value);
@@ -189,7 +189,8 @@ void Model::CompileCouplings() {
     if (c.from == c.to)
       throw ModelError(c.from_mark, path + ".between", "a coupling needs two different nodes");
     if (k.from < 0 && k.to < 0)
-      throw ModelError(c.from_mark, path + ".between", "a coupling between two shafts has no effect");
+      throw ModelError(c.from_mark, path + ".between",
+                       "a coupling between two shafts has no effect");
     k.stiffness = ResolveValue(c.stiffness, false, true, "stiffness of coupling '" + c.name + "'");
     k.damping = ResolveValue(c.damping, false, true, "damping of coupling '" + c.name + "'");
     couplings_.push_back(k);
@@ -201,8 +202,9 @@ void Model::CompileTorques() {
     const std::string path = "torques." + t.name;
     const int dof = NodeDof(t.node, t.node_mark, path + ".on");
     if (dof < 0)
-      throw ModelError(t.node_mark, path + ".on",
-                       "a torque on shaft '" + t.node + "' has no effect: the shaft's motion is prescribed");
+      throw ModelError(
+          t.node_mark, path + ".on",
+          "a torque on shaft '" + t.node + "' has no effect: the shaft's motion is prescribed");
     mean_torques_.emplace_back(dof, ResolveValue(t.mean, false, false, ""));
     for (const auto& h : t.harmonics)
       harmonics_.push_back(Harmonic{dof, h.order, ResolveValue(h.amplitude, false, false, ""),
@@ -217,8 +219,9 @@ void Model::CheckScenarios() const {
       const std::string path = "scenarios." + sc.name + "." + v.name;
       const int index = FindParameter(v.name);
       if (index < 0)
-        throw ModelError(v.mark, path,
-                         "unknown parameter '" + v.name + "'" + DidYouMean(v.name, parameter_names_));
+        throw ModelError(
+            v.mark, path,
+            "unknown parameter '" + v.name + "'" + DidYouMean(v.name, parameter_names_));
       if (index < design_.size())
         throw ModelError(v.mark, path,
                          "'" + v.name + "' is a design parameter; scenarios set fixed parameters");
@@ -295,15 +298,17 @@ void Model::CheckValues() {
     for (const auto& v : sc.values)
       CheckValue(FindParameter(v.name), v.value, v.mark, "scenarios." + sc.name + "." + v.name);
   auto where = [&](const DesignParameterSpec& d) {
-    return file + ":" + std::to_string(d.mark.line) + ":" + std::to_string(d.mark.column) + ": design." + d.name;
+    return file + ":" + std::to_string(d.mark.line) + ":" + std::to_string(d.mark.column) +
+           ": design." + d.name;
   };
   for (int i = 0; i < design_.size(); ++i) {
     const auto& d = spec_.design[i];
     CheckValue(i, d.lower, d.mark, "design." + d.name + ".bounds");
     CheckValue(i, d.upper, d.mark, "design." + d.name + ".bounds");
     if (d.nominal < d.lower || d.nominal > d.upper)
-      warnings_.push_back(where(d) + ": nominal " + Number(d.nominal) + " lies outside the bounds [" +
-                          Number(d.lower) + ", " + Number(d.upper) + "]");
+      warnings_.push_back(where(d) + ": nominal " + Number(d.nominal) +
+                          " lies outside the bounds [" + Number(d.lower) + ", " + Number(d.upper) +
+                          "]");
   }
   for (int i = 0; i < design_.size(); ++i) {
     bool used = false;

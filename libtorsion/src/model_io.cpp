@@ -218,7 +218,8 @@ void ReadBlock(const Context& ctx, const YAML::Node& node, const std::string& pa
   for (const auto& field : schema) keys.push_back(field.key);
   const MapReader r(ctx, node, path, keys);
   for (const auto& field : schema) {
-    if (field.required || r.Has(field.key)) field.read(ctx, r.Required(field.key), r.PathOf(field.key), out);
+    if (field.required || r.Has(field.key))
+      field.read(ctx, r.Required(field.key), r.PathOf(field.key), out);
   }
   if (finish) finish(ctx, node, path, out);
 }
@@ -233,12 +234,13 @@ void FailIf(const Context& ctx, const YAML::Node& block, const std::string& path
 }
 
 // A list of names.
-std::vector<std::string> ReadNames(const Context& ctx, const YAML::Node& list, const std::string& path,
-                                   std::size_t min_size, std::vector<SourceMark>* marks = nullptr) {
+std::vector<std::string> ReadNames(const Context& ctx, const YAML::Node& list,
+                                   const std::string& path, std::size_t min_size,
+                                   std::vector<SourceMark>* marks = nullptr) {
   if (!list.IsSequence() || list.size() < min_size)
     ctx.Fail(list, path,
-             "expected a list of " + std::string(min_size > 1 ? "at least two " : "") + "names, found " +
-                 Describe(list));
+             "expected a list of " + std::string(min_size > 1 ? "at least two " : "") +
+                 "names, found " + Describe(list));
   std::vector<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     names.push_back(ReadName(ctx, list[i], path));
@@ -271,7 +273,8 @@ const std::vector<Field<NodeSpec>> kNodeSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, NodeSpec& n) {
        n.is_shaft = true;
        if (ReadString(ctx, v, path) != "engine")
-         ctx.Fail(v, path, "the only prescribed motion is 'engine' (turns at the engine's mean speed)");
+         ctx.Fail(v, path,
+                  "the only prescribed motion is 'engine' (turns at the engine's mean speed)");
      }},
 };
 void FinishNode(const Context& ctx, const YAML::Node& block, const std::string& path, NodeSpec&) {
@@ -415,27 +418,24 @@ void FinishObjective(const Context& ctx, const YAML::Node& block, const std::str
 
 const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = {
     {"method", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
-       s.method = ReadName(ctx, v, path);
-     }},
+     [](const Context& ctx, const YAML::Node& v, const std::string& path,
+        StudySpec::Sensitivity& s) { s.method = ReadName(ctx, v, path); }},
     {"distribution", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
+     [](const Context& ctx, const YAML::Node& v, const std::string& path,
+        StudySpec::Sensitivity& s) {
        const auto d = Parse<SensitivityOptions::Distribution>(ReadString(ctx, v, path));
        if (!d) ctx.Fail(v, path, "expected " + NameList<SensitivityOptions::Distribution>());
        s.options.distribution = *d;
      }},
     {"cov", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
-       s.options.cov = ReadNumber(ctx, v, path);
-     }},
+     [](const Context& ctx, const YAML::Node& v, const std::string& path,
+        StudySpec::Sensitivity& s) { s.options.cov = ReadNumber(ctx, v, path); }},
     {"points", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
-       s.options.points = ReadInt(ctx, v, path);
-     }},
+     [](const Context& ctx, const YAML::Node& v, const std::string& path,
+        StudySpec::Sensitivity& s) { s.options.points = ReadInt(ctx, v, path); }},
     {"samples", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Sensitivity& s) {
-       s.options.samples = ReadInt(ctx, v, path);
-     }},
+     [](const Context& ctx, const YAML::Node& v, const std::string& path,
+        StudySpec::Sensitivity& s) { s.options.samples = ReadInt(ctx, v, path); }},
 };
 void FinishSensitivity(const Context& ctx, const YAML::Node& block, const std::string& path,
                        StudySpec::Sensitivity& s) {
@@ -475,7 +475,8 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
        if (!v.IsSequence() || v.size() < 2)
          ctx.Fail(v, path, "expected a list of numbers, one per objective");
-       for (std::size_t i = 0; i < v.size(); ++i) p.options.reference.push_back(ReadNumber(ctx, v[i], path));
+       for (std::size_t i = 0; i < v.size(); ++i)
+         p.options.reference.push_back(ReadNumber(ctx, v[i], path));
      }},
 };
 void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string& path,
@@ -497,7 +498,8 @@ const std::vector<Field<StudySpec::Refine>> kRefineSchema = {
 
 bool IsColour(const std::string& text) {
   if (text.size() == 7 && text[0] == '#')
-    return std::all_of(text.begin() + 1, text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+    return std::all_of(text.begin() + 1, text.end(),
+                       [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
   return IsIdentifier(text);
 }
 
@@ -506,7 +508,8 @@ const std::vector<Field<StudySpec::Report>> kReportSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Report& r) {
        r.colour = ReadString(ctx, v, path);
        if (!IsColour(r.colour))
-         ctx.Fail(v, path, "expected a colour, '#rrggbb' or a name such as black, found " + Describe(v));
+         ctx.Fail(v, path,
+                  "expected a colour, '#rrggbb' or a name such as black, found " + Describe(v));
      }},
     {"baseline", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Report& r) {
@@ -540,22 +543,24 @@ template <typename T>
 void ReadNamedEntries(const Context& ctx, const YAML::Node& node, const std::string& path,
                       const std::vector<Field<T>>& schema, std::vector<T>& out,
                       Finish<T> finish = nullptr) {
-  ForEachNamed(ctx, node, path, [&](const std::string& name, const YAML::Node& key,
-                                    const YAML::Node& entry, const std::string& entry_path) {
-    T item;
-    item.name = name;
-    item.mark = ctx.MarkOf(key);
-    ReadBlock(ctx, entry, entry_path, schema, item, finish);
-    out.push_back(std::move(item));
-  });
+  ForEachNamed(ctx, node, path,
+               [&](const std::string& name, const YAML::Node& key, const YAML::Node& entry,
+                   const std::string& entry_path) {
+                 T item;
+                 item.name = name;
+                 item.mark = ctx.MarkOf(key);
+                 ReadBlock(ctx, entry, entry_path, schema, item, finish);
+                 out.push_back(std::move(item));
+               });
 }
 
 void ReadParameters(const Context& ctx, const YAML::Node& node, const std::string& section,
                     std::vector<ParameterSpec>& out) {
-  ForEachNamed(ctx, node, section, [&](const std::string& name, const YAML::Node& key,
-                                       const YAML::Node& entry, const std::string& path) {
-    out.push_back(ParameterSpec{name, ReadNumber(ctx, entry, path), ctx.MarkOf(key)});
-  });
+  ForEachNamed(ctx, node, section,
+               [&](const std::string& name, const YAML::Node& key, const YAML::Node& entry,
+                   const std::string& path) {
+                 out.push_back(ParameterSpec{name, ReadNumber(ctx, entry, path), ctx.MarkOf(key)});
+               });
 }
 
 const std::vector<Field<ModelSpec>> kModelSchema = {
@@ -594,12 +599,13 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
      }},
     {"scenarios", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       ForEachNamed(ctx, v, path, [&](const std::string& name, const YAML::Node& key,
-                                      const YAML::Node& entry, const std::string& entry_path) {
-         ScenarioSpec s{name, {}, ctx.MarkOf(key)};
-         ReadParameters(ctx, entry, entry_path, s.values);
-         m.scenarios.push_back(s);
-       });
+       ForEachNamed(ctx, v, path,
+                    [&](const std::string& name, const YAML::Node& key, const YAML::Node& entry,
+                        const std::string& entry_path) {
+                      ScenarioSpec s{name, {}, ctx.MarkOf(key)};
+                      ReadParameters(ctx, entry, entry_path, s.values);
+                      m.scenarios.push_back(s);
+                    });
      }},
     {"speeds", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {

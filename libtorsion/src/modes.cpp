@@ -63,7 +63,8 @@ std::vector<Mode> ComputeModes(const LinearNetwork& net) {
     }
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
     if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) > std::get<0>(b);
-    return std::make_pair(std::get<1>(a), std::get<2>(a)) < std::make_pair(std::get<1>(b), std::get<2>(b));
+    return std::make_pair(std::get<1>(a), std::get<2>(a)) <
+           std::make_pair(std::get<1>(b), std::get<2>(b));
   });
   std::vector<int> pair_of(n, -1);
   std::vector<bool> pair_taken(p, false);
@@ -82,7 +83,8 @@ std::vector<Mode> ComputeModes(const LinearNetwork& net) {
     } else {
       // Overdamped: two real roots with λ1·λ2 = ω_n², λ1 + λ2 = −2ζω_n (modal estimate of the sum).
       mode.overdamped = true;
-      mode.damping_ratio = omega[i] > 0 ? phi.col(i).dot(net.C * phi.col(i)) / (2.0 * omega[i]) : 0.0;
+      mode.damping_ratio =
+          omega[i] > 0 ? phi.col(i).dot(net.C * phi.col(i)) / (2.0 * omega[i]) : 0.0;
     }
   }
   return modes;

@@ -26,8 +26,10 @@ std::vector<std::vector<int>> NonDominatedSort(const std::vector<double>& f, int
   std::vector<std::vector<int>> fronts(1);
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      if (Dominates(row(i), row(j), m)) dominated[i].push_back(j), ++count[j];
-      else if (Dominates(row(j), row(i), m)) dominated[j].push_back(i), ++count[i];
+      if (Dominates(row(i), row(j), m))
+        dominated[i].push_back(j), ++count[j];
+      else if (Dominates(row(j), row(i), m))
+        dominated[j].push_back(i), ++count[i];
     }
   }
   for (int i = 0; i < n; ++i)
@@ -106,7 +108,8 @@ std::vector<ParetoPoint> FinishedFront(const std::vector<ParetoPoint>& points) {
   return front;
 }
 
-double FrontHypervolume(const std::vector<ParetoPoint>& front, const std::vector<double>& reference) {
+double FrontHypervolume(const std::vector<ParetoPoint>& front,
+                        const std::vector<double>& reference) {
   if (reference.size() != 2) return 0.0;
   std::vector<double> f;
   for (const auto& p : front) f.insert(f.end(), p.f.begin(), p.f.begin() + 2);

@@ -37,8 +37,8 @@ std::string RefineResult::BriefReport() const {
 
 std::string SensitivityResult::BriefReport() const {
   std::ostringstream out;
-  out << parameters.size() << " parameters, " << objectives.size() << " objectives, "
-      << evaluations << " evaluations (" << failed_evaluations << " failed), " << seconds << " s";
+  out << parameters.size() << " parameters, " << objectives.size() << " objectives, " << evaluations
+      << " evaluations (" << failed_evaluations << " failed), " << seconds << " s";
   return out.str();
 }
 

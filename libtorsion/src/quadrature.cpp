@@ -27,7 +27,8 @@ QuadratureRule GolubWelsch(const Eigen::VectorXd& off_diagonal, int n) {
 
 QuadratureRule GaussHermite(int n) {
   Eigen::VectorXd b(std::max(n - 1, 1));
-  for (int k = 1; k < n; ++k) b(k - 1) = std::sqrt(static_cast<double>(k));  // He_{k+1} = x He_k − k He_{k−1}
+  for (int k = 1; k < n; ++k)
+    b(k - 1) = std::sqrt(static_cast<double>(k));  // He_{k+1} = x He_k − k He_{k−1}
   return GolubWelsch(b, n);
 }
 

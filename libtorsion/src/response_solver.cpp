@@ -9,7 +9,8 @@ namespace torsion {
 
 void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<double>& speeds_rpm,
                          SignalStats* stats) {
-  for (std::size_t i = 0; i < speeds_rpm.size(); ++i) solver.Compute(speeds_rpm[i], stats + i * outputs);
+  for (std::size_t i = 0; i < speeds_rpm.size(); ++i)
+    solver.Compute(speeds_rpm[i], stats + i * outputs);
 }
 
 std::optional<Violation> SolverOptions::Check() const {
@@ -28,8 +29,7 @@ std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
     case TransientMethod::kIntegrator:
       return std::make_unique<IntegratorSolver>(protocol.start_s, protocol.duration_s,
                                                 options.integrator_tolerance);
-    case TransientMethod::kExact:
-      break;
+    case TransientMethod::kExact: break;
   }
   return std::make_unique<ExactTransientSolver>(protocol.start_s, protocol.duration_s);
 }

@@ -14,7 +14,8 @@ std::vector<double> SpeedGrid::Speeds() const {
 std::optional<Violation> SpeedGrid::Check() const {
   if (!(from_rpm > 0)) return Violation{"from", "from > 0 rpm", ShortestText(from_rpm)};
   if (!(to_rpm > from_rpm))
-    return Violation{"to", "to > from (objectives integrate over the speed range)", ShortestText(to_rpm)};
+    return Violation{"to", "to > from (objectives integrate over the speed range)",
+                     ShortestText(to_rpm)};
   if (to_rpm > 1e5) return Violation{"to", "to <= 1e5 rpm", ShortestText(to_rpm)};
   if (points < 2 || points > 100000)
     return Violation{"points",

@@ -17,9 +17,10 @@ void SteadyStateSolver::Compute(double speed_rpm, SignalStats* stats) {
   const double omega = AngularSpeed(speed_rpm);
   for (std::size_t h = 0; h < net.harmonics.size(); ++h) {
     const double big_omega = net.harmonics[h].order * omega;
-    const Eigen::MatrixXcd z = net.K.cast<std::complex<double>>() -
-                               big_omega * big_omega * net.M.cast<std::complex<double>>() +
-                               std::complex<double>(0, big_omega) * net.C.cast<std::complex<double>>();
+    const Eigen::MatrixXcd z =
+        net.K.cast<std::complex<double>>() -
+        big_omega * big_omega * net.M.cast<std::complex<double>>() +
+        std::complex<double>(0, big_omega) * net.C.cast<std::complex<double>>();
     const Eigen::VectorXcd x = z.partialPivLu().solve(net.harmonics[h].torque);
     for (std::size_t o = 0; o < net.outputs.size(); ++o)
       amplitudes_(o, h) = net.outputs[o].angle.cast<std::complex<double>>().dot(x) +

@@ -17,7 +17,8 @@ std::optional<Violation> ParetoOptions::Check() const {
   if (generations < 0 || generations > 1000000)
     return Violated("generations", "0 <= generations <= 1000000", generations);
   if (static_cast<double>(population) * (generations + 1.0) > 1e9)
-    return Violated("generations", "population * (generations + 1) <= 1e9 evaluations", generations);
+    return Violated("generations", "population * (generations + 1) <= 1e9 evaluations",
+                    generations);
   if (!(pareto_fraction > 0 && pareto_fraction <= 1))
     return Violated("pareto_fraction", "0 < pareto_fraction <= 1", pareto_fraction);
   if (elite_count < 0 || elite_count > population)
@@ -25,7 +26,8 @@ std::optional<Violation> ParetoOptions::Check() const {
   if (seed > kMaxSeed) return Violated("seed", "seed <= 2147483647", static_cast<double>(seed));
   if (threads < 1) return Violated("threads", "threads >= 1", threads);
   if (!(crossover_probability >= 0 && crossover_probability <= 1))
-    return Violated("crossover_probability", "0 <= crossover_probability <= 1", crossover_probability);
+    return Violated("crossover_probability", "0 <= crossover_probability <= 1",
+                    crossover_probability);
   if (!(crossover_eta > 0)) return Violated("crossover_eta", "crossover_eta > 0", crossover_eta);
   if (!(mutation_eta > 0)) return Violated("mutation_eta", "mutation_eta > 0", mutation_eta);
   if (mutation_probability > 1)
@@ -38,8 +40,7 @@ std::optional<Violation> RefineOptions::Check() const {
   if (!(function_tolerance > 0))
     return Violated("function_tolerance", "function_tolerance > 0", function_tolerance);
   if (threads < 1) return Violated("threads", "threads >= 1", threads);
-  if (objective == constraint)
-    return Violated("constraint", "constraint != objective", constraint);
+  if (objective == constraint) return Violated("constraint", "constraint != objective", constraint);
   return std::nullopt;
 }
 

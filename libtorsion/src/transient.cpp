@@ -41,16 +41,16 @@ struct ExactTransientSolver::Impl {
   std::unique_ptr<VanLoanSolver> fallback_;
 
   int reps_ = 0, outputs_ = 0, harmonics_ = 0;
-  std::vector<Complex> lambda_;       // representative eigenvalues (Im ≥ 0)
-  std::vector<double> weight_;        // 2 for a conjugate pair, 1 for a real eigenvalue
-  std::vector<Complex> exp_t0_, exp_d_;  // e^{λ t0}, e^{λ D}
-  std::vector<Complex> mean_integral_;   // ∫ e^{λt} over the window
-  std::vector<Complex> beta0_over_lambda_;  // (w_k·b0)/λ_k
+  std::vector<Complex> lambda_;                  // representative eigenvalues (Im ≥ 0)
+  std::vector<double> weight_;                   // 2 for a conjugate pair, 1 for a real eigenvalue
+  std::vector<Complex> exp_t0_, exp_d_;          // e^{λ t0}, e^{λ D}
+  std::vector<Complex> mean_integral_;           // ∫ e^{λt} over the window
+  std::vector<Complex> beta0_over_lambda_;       // (w_k·b0)/λ_k
   std::vector<Complex> beta_plus_, beta_minus_;  // [h][k]: w_k·b_h, w_k·conj(b_h)
-  std::vector<Complex> gamma_;        // [o][k]: c_o·v_k
-  std::vector<Complex> p_plus_, p_minus_;  // [o][h][k]: γ_ok·β±_hk
-  std::vector<double> order_;         // harmonic orders
-  std::vector<double> phi_;           // [2R×2R] real Gram matrix of the homogeneous part
+  std::vector<Complex> gamma_;                   // [o][k]: c_o·v_k
+  std::vector<Complex> p_plus_, p_minus_;        // [o][h][k]: γ_ok·β±_hk
+  std::vector<double> order_;                    // harmonic orders
+  std::vector<double> phi_;  // [2R×2R] real Gram matrix of the homogeneous part
   std::vector<double> static_output_;
   // Per-speed scratch (sized in Prepare, so Compute() never allocates).
   std::vector<Complex> d_plus_, d_minus_, e_plus_, e_minus_, c_, u_, y_;
@@ -84,7 +84,9 @@ ExactTransientSolver::~ExactTransientSolver() = default;
 
 bool ExactTransientSolver::Prepare(const LinearNetwork& net) { return impl_->Prepare(net); }
 
-void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) { impl_->Compute(speed_rpm, stats); }
+void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
+  impl_->Compute(speed_rpm, stats);
+}
 
 void ExactTransientSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
   Impl& m = *impl_;
@@ -197,10 +199,10 @@ bool ExactTransientSolver::Impl::Prepare(const LinearNetwork& net) {
       const Complex gp = WindowIntegral(lambda_[k] + lambda_[l], t0_, duration_);
       const Complex gm = WindowIntegral(lambda_[k] + std::conj(lambda_[l]), t0_, duration_);
       const double f = 0.5 * weight_[k] * weight_[l];
-      phi_[k * m + l] = f * (gp.real() + gm.real());                  // a_k a_l
-      phi_[(r + k) * m + (r + l)] = f * (gm.real() - gp.real());      // b_k b_l
-      phi_[k * m + (r + l)] = f * (gm.imag() - gp.imag());            // a_k b_l
-      phi_[(r + k) * m + l] = f * (-gp.imag() - gm.imag());           // b_k a_l
+      phi_[k * m + l] = f * (gp.real() + gm.real());              // a_k a_l
+      phi_[(r + k) * m + (r + l)] = f * (gm.real() - gp.real());  // b_k b_l
+      phi_[k * m + (r + l)] = f * (gm.imag() - gp.imag());        // a_k b_l
+      phi_[(r + k) * m + l] = f * (-gp.imag() - gm.imag());       // b_k a_l
     }
   }
   // Symmetrize: only ξᵀΦξ matters.
@@ -222,7 +224,7 @@ bool ExactTransientSolver::Impl::Prepare(const LinearNetwork& net) {
 }
 
 void ExactTransientSolver::Impl::FillSpeedFactors(double speed_rpm, int harmonics,
-                                            SpeedFactors& f) const {
+                                                  SpeedFactors& f) const {
   const double omega = AngularSpeed(speed_rpm);
   f.rot_t0.resize(harmonics);
   f.rot_d.resize(harmonics);
@@ -288,7 +290,8 @@ void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
   const int ns = static_cast<int>(speeds_.size()), r = reps_, nh = harmonics_, no = outputs_;
   const std::size_t rs = static_cast<std::size_t>(r) * ns, hrs = static_cast<std::size_t>(nh) * rs;
   for (auto* v : {&c_re_, &c_im_, &u_re_, &u_im_}) v->resize(rs);
-  for (auto* v : {&dp_re_, &dp_im_, &dm_re_, &dm_im_, &ep_re_, &ep_im_, &em_re_, &em_im_}) v->resize(hrs);
+  for (auto* v : {&dp_re_, &dp_im_, &dm_re_, &dm_im_, &ep_re_, &ep_im_, &em_re_, &em_im_})
+    v->resize(hrs);
   for (auto* v : {&y_re_, &y_im_}) v->resize(static_cast<std::size_t>(nh) * ns);
   integral_.resize(ns);
   integral_sq_.resize(ns);
@@ -299,7 +302,8 @@ void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
   for (int i = 0; i < r; ++i) {
     double* __restrict cr = &c_re_[i * ns];
     double* __restrict ci = &c_im_[i * ns];
-    for (int s = 0; s < ns; ++s) cr[s] = beta0_over_lambda_[i].real(), ci[s] = beta0_over_lambda_[i].imag();
+    for (int s = 0; s < ns; ++s)
+      cr[s] = beta0_over_lambda_[i].real(), ci[s] = beta0_over_lambda_[i].imag();
   }
   for (int h = 0; h < nh; ++h) {
     const double* __restrict omega = &g.omega[h * ns];
@@ -329,8 +333,10 @@ void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
         const double n1 = 1.0 / (a * a + b1 * b1), n2 = 1.0 / (a * a + b2 * b2);
         dpr[s] = a * n1, dpi[s] = -b1 * n1;
         dmr[s] = a * n2, dmi[s] = -b2 * n2;
-        cr[s] -= 0.5 * (bp.real() * dpr[s] - bp.imag() * dpi[s] + bm.real() * dmr[s] - bm.imag() * dmi[s]);
-        ci[s] -= 0.5 * (bp.real() * dpi[s] + bp.imag() * dpr[s] + bm.real() * dmi[s] + bm.imag() * dmr[s]);
+        cr[s] -= 0.5 * (bp.real() * dpr[s] - bp.imag() * dpi[s] + bm.real() * dmr[s] -
+                        bm.imag() * dmi[s]);
+        ci[s] -= 0.5 * (bp.real() * dpi[s] + bp.imag() * dpr[s] + bm.real() * dmi[s] +
+                        bm.imag() * dmr[s]);
         // e⁺ = −e^{λt0}e^{iΩt0}(e^{λD}e^{iΩD} − 1)·d⁻;  e⁻ the same with −Ω and d⁺.
         const double s0r = at_zero ? 1.0 : x0r * t0r[s] - x0i * t0i[s];
         const double s0i = at_zero ? 0.0 : x0r * t0i[s] + x0i * t0r[s];
@@ -366,7 +372,8 @@ void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
     for (int s = 0; s < ns; ++s) in[s] = 0.0, sq[s] = 0.0;
     for (int i = 0; i < r; ++i) {
       const double gr = gamma_[o * r + i].real(), gi = gamma_[o * r + i].imag();
-      const double mr = weight_[i] * mean_integral_[i].real(), mi = weight_[i] * mean_integral_[i].imag();
+      const double mr = weight_[i] * mean_integral_[i].real(),
+                   mi = weight_[i] * mean_integral_[i].imag();
       const double* __restrict cr = &c_re_[i * ns];
       const double* __restrict ci = &c_im_[i * ns];
       double* __restrict ur = &u_re_[i * ns];
@@ -401,8 +408,10 @@ void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
         const double* __restrict dmi = &dm_im_[j];
         for (int s = 0; s < ns; ++s) {
           // y += P⁺d⁺ + conj(P⁻d⁻)
-          yr[s] += pp.real() * dpr[s] - pp.imag() * dpi[s] + pm.real() * dmr[s] - pm.imag() * dmi[s];
-          yi[s] += pp.real() * dpi[s] + pp.imag() * dpr[s] - pm.real() * dmi[s] - pm.imag() * dmr[s];
+          yr[s] +=
+              pp.real() * dpr[s] - pp.imag() * dpi[s] + pm.real() * dmr[s] - pm.imag() * dmi[s];
+          yi[s] +=
+              pp.real() * dpi[s] + pp.imag() * dpr[s] - pm.real() * dmi[s] - pm.imag() * dmr[s];
         }
       }
       const double* __restrict hr = &g.harmonic_re[h * ns];
@@ -438,8 +447,10 @@ void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
         const double* __restrict di = &g.difference_im[j];
         for (int s = 0; s < ns; ++s) {
           // ½Re[Y_h Y_k Σ + Y_h Ȳ_k Δ]
-          const double pr = ahr[s] * akr[s] - ahi[s] * aki[s], pi = ahr[s] * aki[s] + ahi[s] * akr[s];
-          const double qr = ahr[s] * akr[s] + ahi[s] * aki[s], qi = ahi[s] * akr[s] - ahr[s] * aki[s];
+          const double pr = ahr[s] * akr[s] - ahi[s] * aki[s],
+                       pi = ahr[s] * aki[s] + ahi[s] * akr[s];
+          const double qr = ahr[s] * akr[s] + ahi[s] * aki[s],
+                       qi = ahi[s] * akr[s] - ahr[s] * aki[s];
           sq[s] += 0.5 * (pr * sr[s] - pi * si[s] + qr * dr[s] - qi * di[s]);
         }
       }
@@ -452,7 +463,7 @@ void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
 }
 
 void ExactTransientSolver::Impl::ComputeWith(double speed_rpm, const SpeedFactors& f,
-                                       SignalStats* stats) {
+                                             SignalStats* stats) {
   const int r = reps_, nh = harmonics_, m = 2 * r;
   const double omega = AngularSpeed(speed_rpm);
   const double d2 = duration_ * duration_;
@@ -520,7 +531,8 @@ void ExactTransientSolver::Impl::ComputeWith(double speed_rpm, const SpeedFactor
         integral_sq += weight_[i] * (u_[i] * (y * e_plus_[j] + std::conj(y) * e_minus_[j])).real();
       }
     }
-    // Harmonic × harmonic: ∫Re(Y_h e^{iΩ_h t})Re(Y_g e^{iΩ_g t}) = ½Re[Y_hY_g E(i(Ω_h+Ω_g)) + Y_hȲ_g E(i(Ω_h−Ω_g))].
+    // Harmonic × harmonic: ∫Re(Y_h e^{iΩ_h t})Re(Y_g e^{iΩ_g t}) = ½Re[Y_hY_g E(i(Ω_h+Ω_g)) +
+    // Y_hȲ_g E(i(Ω_h−Ω_g))].
     for (int h = 0; h < nh; ++h)
       for (int g = 0; g < nh; ++g)
         integral_sq += 0.5 * (y_[h] * y_[g] * f.sum[h * nh + g] +

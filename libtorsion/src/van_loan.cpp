@@ -79,7 +79,8 @@ void VanLoanSolver::Compute(double speed_rpm, SignalStats* stats) {
   square_block.topRightCorner(size, size) = sum_outer;
   square_block.bottomRightCorner(size, size) = a.transpose();
   const Eigen::MatrixXd e = (square_block * delta).exp();
-  const Eigen::MatrixXd gram = e.bottomRightCorner(size, size).transpose() * e.topRightCorner(size, size);
+  const Eigen::MatrixXd gram =
+      e.bottomRightCorner(size, size).transpose() * e.topRightCorner(size, size);
 
   for (int o = 0; o < rows_.rows(); ++o) {
     // z = y − y_static keeps the large static offset out of the variance.

@@ -55,9 +55,9 @@ struct Residuals {
 };
 
 // Refines one point; returns it unchanged if nothing better is found.
-ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point, const std::vector<double>& a,
-                      const RefineOptions& options, Problem::Workspace* workspace,
-                      std::atomic<long>* evaluations) {
+ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
+                      const std::vector<double>& a, const RefineOptions& options,
+                      Problem::Workspace* workspace, std::atomic<long>* evaluations) {
   const int d = problem.dimension();
   const std::vector<double> lo = problem.lower(), hi = problem.upper();
   Elimination elimination;
@@ -76,10 +76,16 @@ ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point, const st
   for (int i = 0; i < d; ++i)
     if (i != elimination.eliminated) z.push_back(std::clamp(point.x[i], lo[i], hi[i]));
   const int terms = problem.term_count(options.objective);
-  auto* functor = new Residuals{&problem, workspace, &elimination, options.objective, terms,
-                                lo[elimination.eliminated], hi[elimination.eliminated],
-                                100.0 * std::sqrt(2.0 * std::max(point.f[options.objective], 1e-300)),
-                                evaluations};
+  auto* functor =
+      new Residuals{&problem,
+                    workspace,
+                    &elimination,
+                    options.objective,
+                    terms,
+                    lo[elimination.eliminated],
+                    hi[elimination.eliminated],
+                    100.0 * std::sqrt(2.0 * std::max(point.f[options.objective], 1e-300)),
+                    evaluations};
   auto* cost = new ceres::DynamicNumericDiffCostFunction<Residuals, ceres::CENTRAL>(
       functor, ceres::TAKE_OWNERSHIP);
   cost->AddParameterBlock(static_cast<int>(z.size()));
@@ -109,14 +115,16 @@ ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point, const st
   elimination.Expand(z.data(), candidate.x.data());
   double& xe = candidate.x[elimination.eliminated];
   const double range = hi[elimination.eliminated] - lo[elimination.eliminated];
-  if (xe < lo[elimination.eliminated] - 1e-9 * range || xe > hi[elimination.eliminated] + 1e-9 * range)
+  if (xe < lo[elimination.eliminated] - 1e-9 * range ||
+      xe > hi[elimination.eliminated] + 1e-9 * range)
     return point;
   xe = std::clamp(xe, lo[elimination.eliminated], hi[elimination.eliminated]);
   candidate.f.resize(problem.objective_count());
   ++*evaluations;
   if (!problem.Evaluate(candidate.x.data(), candidate.f.data(), workspace)) return point;
   // Rounding in x_e may lift the linear constraint by an ulp; step x_e down until it does not.
-  for (int tries = 0; candidate.f[options.constraint] > point.f[options.constraint] && tries < 8; ++tries) {
+  for (int tries = 0; candidate.f[options.constraint] > point.f[options.constraint] && tries < 8;
+       ++tries) {
     xe = std::nextafter(xe, a[elimination.eliminated] > 0 ? -INFINITY : INFINITY);
     ++*evaluations;
     if (!problem.Evaluate(candidate.x.data(), candidate.f.data(), workspace)) return point;
@@ -139,7 +147,8 @@ RefineResult CeresRefiner::Refine(const Problem& problem, const std::vector<Pare
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const auto a = problem.LinearCoefficients(options.constraint);
   if (!a)
-    throw std::invalid_argument("Ceres refinement needs a constraint objective linear in the design");
+    throw std::invalid_argument(
+        "Ceres refinement needs a constraint objective linear in the design");
   const auto start = std::chrono::steady_clock::now();
   std::vector<ParetoPoint> refined(front.size());
   std::atomic<long> evaluations{0};

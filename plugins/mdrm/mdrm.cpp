@@ -58,8 +58,9 @@ SensitivityResult Mdrm::Analyze(const Problem& problem, const SensitivityOptions
     std::vector<double> ratio(k);  // α²/β
     bool degenerate = !(std::abs(at_cut) > 1e-300) || !std::isfinite(at_cut);
     if (degenerate)
-      result.warnings.push_back(result.objectives[o] + ": F(cut point) = " + std::to_string(at_cut) +
-                                ", the M-DRM product is degenerate there; choose another cut point");
+      result.warnings.push_back(
+          result.objectives[o] + ": F(cut point) = " + std::to_string(at_cut) +
+          ", the M-DRM product is degenerate there; choose another cut point");
     double product_ratio = 1.0, product_inverse = 1.0;
     for (int i = 0; i < k && !degenerate; ++i) {
       double alpha = 0, beta = 0, scale = 0;
@@ -71,8 +72,8 @@ SensitivityResult Mdrm::Analyze(const Problem& problem, const SensitivityOptions
       }
       if (!(std::abs(alpha) > 1e-12 * scale) || !(beta > 0)) {
         degenerate = true;
-        result.warnings.push_back(result.objectives[o] + ": the mean along " + result.parameters[i] +
-                                  " is ≈ 0 (α = " + std::to_string(alpha) +
+        result.warnings.push_back(result.objectives[o] + ": the mean along " +
+                                  result.parameters[i] + " is ≈ 0 (α = " + std::to_string(alpha) +
                                   "), the M-DRM ratios are undefined; choose another cut point");
         break;
       }

@@ -17,7 +17,8 @@ namespace torsion {
 
 class Mdrm final : public SensitivityMethod {
  public:
-  SensitivityResult Analyze(const Problem& problem, const SensitivityOptions& options) const override;
+  SensitivityResult Analyze(const Problem& problem,
+                            const SensitivityOptions& options) const override;
 };
 
 void RegisterMdrm(PluginRegistry& registry);

@@ -166,12 +166,19 @@ long EvaluateRows(const Problem& problem, Population& p, int begin, int end, int
 class Run {
  public:
   Run(const Problem& problem, const ParetoOptions& options, const ParetoHooks& hooks)
-      : problem_(problem), options_(options), hooks_(hooks), n_(options.population),
-        d_(problem.dimension()), m_(problem.objective_count()), lo_(problem.lower()),
+      : problem_(problem),
+        options_(options),
+        hooks_(hooks),
+        n_(options.population),
+        d_(problem.dimension()),
+        m_(problem.objective_count()),
+        lo_(problem.lower()),
         hi_(problem.upper()),
         mutation_(options.mutation_probability < 0 ? 1.0 / d_ : options.mutation_probability),
-        first_front_limit_(std::max(1, static_cast<int>(std::floor(options.pareto_fraction * n_ + 1e-9)))),
-        rng_(options.seed), start_(std::chrono::steady_clock::now()) {
+        first_front_limit_(
+            std::max(1, static_cast<int>(std::floor(options.pareto_fraction * n_ + 1e-9)))),
+        rng_(options.seed),
+        start_(std::chrono::steady_clock::now()) {
     // Combined parent + offspring storage: rows [0, n) parents, [n, 2n) offspring.
     pool_.size = 2 * n_, pool_.d = d_, pool_.m = m_;
     pool_.x.resize(static_cast<std::size_t>(2 * n_) * d_);
@@ -183,7 +190,8 @@ class Run {
   int Start() {
     for (int i = 0; i < n_; ++i)
       for (int j = 0; j < d_; ++j) pool_.X(i)[j] = lo_[j] + rng_.Uniform() * (hi_[j] - lo_[j]);
-    result_.evaluations += EvaluateRows(problem_, pool_, 0, n_, options_.threads, &result_.failed_evaluations);
+    result_.evaluations +=
+        EvaluateRows(problem_, pool_, 0, n_, options_.threads, &result_.failed_evaluations);
     Report(0, RankParents());
     return 1;
   }
@@ -193,7 +201,8 @@ class Run {
     if (state.x.size() != static_cast<std::size_t>(n_) * d_ ||
         state.f.size() != static_cast<std::size_t>(n_) * m_ || state.generation < 0 ||
         state.generation > options_.generations)
-      throw std::invalid_argument("the checkpoint does not fit these options (population, dimension, generations)");
+      throw std::invalid_argument(
+          "the checkpoint does not fit these options (population, dimension, generations)");
     std::copy(state.x.begin(), state.x.end(), pool_.x.begin());
     std::copy(state.f.begin(), state.f.end(), pool_.f.begin());
     rng_.Restore(state.random_state);
@@ -207,7 +216,8 @@ class Run {
 
   void Generation(int generation) {
     Breed();
-    result_.evaluations += EvaluateRows(problem_, pool_, n_, 2 * n_, options_.threads, &result_.failed_evaluations);
+    result_.evaluations +=
+        EvaluateRows(problem_, pool_, n_, 2 * n_, options_.threads, &result_.failed_evaluations);
     Survive();
     Report(generation, RankParents());
   }
@@ -245,14 +255,16 @@ class Run {
     const int pairs = 2 * n_;
     for (int i = n_, c = 0; i < 2 * n_; i += 2, c = (c + 4) % pairs) {
       const int a = Tournament(parents_, contestants[c], contestants[(c + 1) % pairs], rng_);
-      const int b = Tournament(parents_, contestants[(c + 2) % pairs], contestants[(c + 3) % pairs], rng_);
+      const int b =
+          Tournament(parents_, contestants[(c + 2) % pairs], contestants[(c + 3) % pairs], rng_);
       Sbx(parents_.X(a), parents_.X(b), pool_.X(i), pool_.X(i + 1), lo_, hi_, options_, rng_);
       for (int child : {i, i + 1}) {
         Mutate(pool_.X(child), lo_, hi_, mutation_, options_.mutation_eta, rng_);
         // A copy of a parent or of an earlier child is a wasted evaluation and a loss of
         // diversity: mutate it again (a few times at most).
         for (int tries = 0; tries < 5 && IsCopy(pool_, child); ++tries)
-          Mutate(pool_.X(child), lo_, hi_, std::max(mutation_, 1.0 / d_), options_.mutation_eta, rng_);
+          Mutate(pool_.X(child), lo_, hi_, std::max(mutation_, 1.0 / d_), options_.mutation_eta,
+                 rng_);
       }
     }
   }
@@ -294,7 +306,8 @@ class Run {
     r.evaluations = result_.evaluations;
     if (m_ == 2) {
       std::vector<ParetoPoint> front;
-      for (int i : first) front.push_back(ParetoPoint{{}, {parents_.F(i)[0], parents_.F(i)[1]}, false});
+      for (int i : first)
+        front.push_back(ParetoPoint{{}, {parents_.F(i)[0], parents_.F(i)[1]}, false});
       r.hypervolume = FrontHypervolume(front, options_.reference);
     }
     r.best_first = std::numeric_limits<double>::infinity();
@@ -321,8 +334,8 @@ class Run {
   const ParetoHooks& hooks_;
   const int n_, d_, m_;
   const std::vector<double> lo_, hi_;
-  const double mutation_;         // per-variable mutation probability
-  const int first_front_limit_;   // pareto_fraction × population
+  const double mutation_;        // per-variable mutation probability
+  const int first_front_limit_;  // pareto_fraction × population
   Random rng_;
   const std::chrono::steady_clock::time_point start_;
   Population pool_;     // parents and offspring

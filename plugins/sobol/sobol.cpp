@@ -67,7 +67,8 @@ SensitivityResult SobolIndices::Analyze(const Problem& problem,
   const boost::math::normal standard;
   auto transform = [&](int i, double u) {
     u = std::clamp(u, 1e-12, 1.0 - 1e-12);
-    if (normal) return nominal[i] + options.cov * std::abs(nominal[i]) * boost::math::quantile(standard, u);
+    if (normal)
+      return nominal[i] + options.cov * std::abs(nominal[i]) * boost::math::quantile(standard, u);
     return lo[i] + u * (hi[i] - lo[i]);
   };
   std::vector<double> a(static_cast<std::size_t>(n) * k), b(static_cast<std::size_t>(n) * k);

@@ -14,7 +14,8 @@ namespace torsion {
 
 class SobolIndices final : public SensitivityMethod {
  public:
-  SensitivityResult Analyze(const Problem& problem, const SensitivityOptions& options) const override;
+  SensitivityResult Analyze(const Problem& problem,
+                            const SensitivityOptions& options) const override;
 };
 
 void RegisterSobol(PluginRegistry& registry);

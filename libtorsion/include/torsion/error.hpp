@@ -51,7 +51,8 @@ bool NoViolation(const std::optional<Violation>& violation, const std::string& o
 
 // A violation in a ModelError: at `mark` (the key's place in a model file, or none for a
 // command-line value) under `key` (its key path, or its flag).
-ModelError ViolationError(const Violation& violation, const SourceMark& mark, const std::string& key);
+ModelError ViolationError(const Violation& violation, const SourceMark& mark,
+                          const std::string& key);
 
 // The shortest text that reads back to the same double ("0.1", "1e+15", "inf").
 std::string ShortestText(double value);

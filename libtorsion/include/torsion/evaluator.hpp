@@ -1,7 +1,8 @@
 // Evaluator: design vector(s) → objective vector(s) for one model, scenario and protocol.
-// Plugins see it through EvaluatorProblem (evaluator_problem.hpp), as a Problem. Thread-safe: the model is shared read-only, each thread has its own Workspace; a batch is
-// split over threads by index, and each design is computed by the same code whatever the
-// thread count, so results are bit-identical for any number of threads.
+// Plugins see it through EvaluatorProblem (evaluator_problem.hpp), as a Problem. Thread-safe: the
+// model is shared read-only, each thread has its own Workspace; a batch is split over threads by
+// index, and each design is computed by the same code whatever the thread count, so results are
+// bit-identical for any number of threads.
 #pragma once
 
 #include <memory>
@@ -26,8 +27,8 @@ class Evaluator {
   // `parameters` is a full parameter vector of the model (nominal + scenario + --set);
   // evaluating a design replaces its first design_space().size() entries. Throws
   // std::invalid_argument if the speeds, protocol or options violate their Check().
-  Evaluator(std::shared_ptr<const Model> model, std::vector<double> parameters,
-            Protocol protocol, SpeedGrid speeds, SolverOptions options = {});
+  Evaluator(std::shared_ptr<const Model> model, std::vector<double> parameters, Protocol protocol,
+            SpeedGrid speeds, SolverOptions options = {});
 
   const Model& model() const { return *model_; }
   const DesignSpace& design_space() const { return model_->design_space(); }
@@ -45,7 +46,7 @@ class Evaluator {
   struct Workspace {
     std::vector<double> params;
     std::unique_ptr<ResponseSolver> solver;
-    std::vector<SignalStats> grid;   // [speed][output]
+    std::vector<SignalStats> grid;  // [speed][output]
   };
   std::unique_ptr<Workspace> MakeWorkspace() const;
 
@@ -80,8 +81,8 @@ class Evaluator {
   std::vector<double> speeds_;
   std::vector<double> trapezoid_weights_;  // ∫ f dn ≈ Σ w_i f(n_i)
   SolverOptions options_;
-  std::vector<int> signals_;               // distinct signals the objectives need
-  std::vector<int> objective_output_;      // objective → output index (-1: sum objective)
+  std::vector<int> signals_;           // distinct signals the objectives need
+  std::vector<int> objective_output_;  // objective → output index (-1: sum objective)
 };
 
 }  // namespace torsion

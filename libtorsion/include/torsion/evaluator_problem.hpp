@@ -26,7 +26,9 @@ class EvaluatorProblem final : public Problem {
   std::vector<double> nominal() const override {
     return centre_.empty() ? evaluator_.design_space().nominal : centre_;
   }
-  std::vector<std::string> variable_names() const override { return evaluator_.design_space().names; }
+  std::vector<std::string> variable_names() const override {
+    return evaluator_.design_space().names;
+  }
   std::vector<std::string> objective_names() const override;
   std::unique_ptr<Workspace> MakeWorkspace() const override;
   bool Evaluate(const double* x, double* f, Workspace* workspace) const override;

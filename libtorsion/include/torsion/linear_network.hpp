@@ -3,10 +3,9 @@
 // ground there):  M θ̈ + C θ̇ + K θ = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6).
 #pragma once
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Dense>
 #include <complex>
 #include <string>
 #include <vector>
@@ -25,7 +24,7 @@ struct LinearNetwork {
     Eigen::RowVectorXd speed;
   };
 
-  Eigen::MatrixXd M, C, K;     // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
+  Eigen::MatrixXd M, C, K;  // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
   Eigen::VectorXd mean_torque;  // n [N·m]
   std::vector<Harmonic> harmonics;
   std::vector<Output> outputs;
@@ -60,6 +59,8 @@ inline SignalStats StatsFromMoments(double static_value, double mean, double mea
 }
 
 // ω [rad/s] of an engine speed n [rpm].
-inline double AngularSpeed(double speed_rpm) { return speed_rpm * (2.0 * 3.14159265358979323846 / 60.0); }
+inline double AngularSpeed(double speed_rpm) {
+  return speed_rpm * (2.0 * 3.14159265358979323846 / 60.0);
+}
 
 }  // namespace torsion

@@ -32,8 +32,8 @@ class Model {
   struct Objective {
     std::string name;
     ObjectiveSpec::Kind kind;
-    int signal = -1;               // kStdIntegral: index into signal_names()
-    std::vector<int> sum_params;   // kSum
+    int signal = -1;              // kStdIntegral: index into signal_names()
+    std::vector<int> sum_params;  // kSum
     ValueRef divide_by;
   };
 

@@ -19,7 +19,7 @@ struct ValueSpec {
   double number = 0.0;
   std::string parameter;  // empty: the value is `number`
   SourceMark mark;
-  std::string key_path;   // e.g. "couplings.ps.stiffness"
+  std::string key_path;  // e.g. "couplings.ps.stiffness"
 
   static ValueSpec Number(double value) { return ValueSpec{value, "", {}, ""}; }
   static ValueSpec Parameter(std::string name) { return ValueSpec{0.0, std::move(name), {}, ""}; }
@@ -88,9 +88,9 @@ struct ObjectiveSpec {
   enum class Kind { kStdIntegral, kSum };
   std::string name;
   Kind kind = Kind::kStdIntegral;
-  std::string signal;                // kStdIntegral: "<coupling>.torque", "<node>.angle|speed"
+  std::string signal;  // kStdIntegral: "<coupling>.torque", "<node>.angle|speed"
   SourceMark signal_mark;
-  std::vector<std::string> sum_of;   // kSum: parameter names
+  std::vector<std::string> sum_of;  // kSum: parameter names
   std::vector<SourceMark> sum_marks;
   ValueSpec divide_by = ValueSpec::Number(1.0);
   SourceMark mark;
@@ -115,9 +115,9 @@ struct StudySpec {
   } refine;
   // How torsion-opt draws this model beside others (data of the comparison, not of the program).
   struct Report {
-    std::string colour;       // gnuplot colour of its curves, "#rrggbb" or a name; "": the palette
-    std::string baseline;     // model file (relative to this one) whose nominal design the sweep
-                              // and time plots show beside the best design; "": this model's own
+    std::string colour;    // gnuplot colour of its curves, "#rrggbb" or a name; "": the palette
+    std::string baseline;  // model file (relative to this one) whose nominal design the sweep
+                           // and time plots show beside the best design; "": this model's own
     SourceMark baseline_mark;
   } report;
   SourceMark mark;

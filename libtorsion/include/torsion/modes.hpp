@@ -13,9 +13,9 @@ namespace torsion {
 struct Mode {
   double frequency_hz = 0.0;         // undamped natural frequency
   double damped_frequency_hz = 0.0;  // Im λ / 2π; 0 if the mode is overdamped
-  double damping_ratio = 0.0;        // −Re λ/|λ|; overdamped: the modal estimate φᵀCφ/(2ω_n)
+  double damping_ratio = 0.0;  // −Re λ/|λ|; overdamped: the modal estimate φᵀCφ/(2ω_n)
   bool overdamped = false;
-  Eigen::VectorXd shape;             // undamped shape, largest component +1
+  Eigen::VectorXd shape;  // undamped shape, largest component +1
 };
 
 // Modes sorted by undamped frequency.

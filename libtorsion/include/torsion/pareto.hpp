@@ -35,6 +35,7 @@ std::vector<ParetoPoint> FinishedFront(const std::vector<ParetoPoint>& points);
 
 // Exact 2-D hypervolume of the first two objectives of a front w.r.t. `reference`; 0 unless
 // the reference has two values.
-double FrontHypervolume(const std::vector<ParetoPoint>& front, const std::vector<double>& reference);
+double FrontHypervolume(const std::vector<ParetoPoint>& front,
+                        const std::vector<double>& reference);
 
 }  // namespace torsion

@@ -39,19 +39,19 @@ struct ParetoState {
 
 // Optional hooks of a search: progress, checkpoints, interruption, resumption.
 struct ParetoHooks {
-  ParetoProgress progress;                                // after every generation
-  std::function<void(const ParetoState&)> checkpoint;     // after every generation
-  std::function<bool()> stop;                             // polled after every generation
-  const ParetoState* resume = nullptr;                    // continue from this state
+  ParetoProgress progress;                             // after every generation
+  std::function<void(const ParetoState&)> checkpoint;  // after every generation
+  std::function<bool()> stop;                          // polled after every generation
+  const ParetoState* resume = nullptr;                 // continue from this state
 };
 
 struct ParetoResult {
-  std::vector<ParetoPoint> front;          // non-dominated, sorted by the first objective
-  std::vector<double> hypervolume;         // per generation (index 0: initial population)
+  std::vector<ParetoPoint> front;   // non-dominated, sorted by the first objective
+  std::vector<double> hypervolume;  // per generation (index 0: initial population)
   long evaluations = 0;
-  long failed_evaluations = 0;             // designs that could not be evaluated
+  long failed_evaluations = 0;  // designs that could not be evaluated
   double seconds = 0;
-  bool interrupted = false;                // stopped by ParetoHooks::stop before the end
+  bool interrupted = false;  // stopped by ParetoHooks::stop before the end
   int generations_done = 0;
   std::string BriefReport() const;
 };

@@ -32,8 +32,8 @@ void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<
 
 // How transient statistics are computed. All three agree on linear networks (tests).
 enum class TransientMethod {
-  kExact,       // modal closed form (transient.hpp), Van Loan where eigenvectors are ill-conditioned
-  kVanLoan,     // matrix exponentials (van_loan.hpp): exact, slower, no eigenvectors needed
+  kExact,    // modal closed form (transient.hpp), Van Loan where eigenvectors are ill-conditioned
+  kVanLoan,  // matrix exponentials (van_loan.hpp): exact, slower, no eigenvectors needed
   kIntegrator,  // adaptive Dormand–Prince time stepping (integrator.hpp)
 };
 

@@ -13,7 +13,7 @@ struct SpeedGrid {
   double to_rpm = 2000.0;   // from_rpm < to_rpm <= 1e5
   // >= 2: objectives integrate std over the speed range (trapezoid rule), which one speed, or
   // a range of zero width, does not have. One speed is `torsion-sim --time`.
-  int points = 141;         // 2 … 100 000
+  int points = 141;  // 2 … 100 000
 
   std::vector<double> Speeds() const;
   std::optional<Violation> Check() const;

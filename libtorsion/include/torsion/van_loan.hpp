@@ -23,11 +23,11 @@ class VanLoanSolver final : public ResponseSolver {
  private:
   double t0_, duration_;
   const LinearNetwork* net_ = nullptr;
-  Eigen::MatrixXd a_;            // state matrix
-  Eigen::VectorXd b0_;           // mean forcing, state form
-  Eigen::MatrixXd rows_;         // output rows over x, one per output
+  Eigen::MatrixXd a_;     // state matrix
+  Eigen::VectorXd b0_;    // mean forcing, state form
+  Eigen::MatrixXd rows_;  // output rows over x, one per output
   Eigen::VectorXd static_output_;
-  double decay_ = 0.0;           // fastest decay rate max|Re λ| [1/s]
+  double decay_ = 0.0;  // fastest decay rate max|Re λ| [1/s]
 };
 
 }  // namespace torsion
