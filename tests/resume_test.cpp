@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "run_command.hpp"
+#include "temp_dir.hpp"
 
 extern char** environ;
 
@@ -78,12 +79,8 @@ bool WaitForGeneration(const fs::path& checkpoint, int generation, pid_t pid) {
 
 class Resume : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("torsion_resume_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  torsion::testing::TempDir tmp_{"torsion_resume"};
+  const fs::path dir_ = tmp_.path;
 };
 
 TEST_F(Resume, SigkillThenResumeGivesTheSameFront) {

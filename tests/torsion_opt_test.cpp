@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -33,17 +34,13 @@ std::vector<std::string> Split(const std::string& line) {
 
 class TorsionOpt : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("torsion_opt_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  torsion::testing::TempDir tmp_{"torsion_opt"};
+  const fs::path dir_ = tmp_.path;
   std::string Opt(const std::string& model, const std::string& out, const std::string& extra) {
     return std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR + "/" + model +
            ".yaml --scenario high" + " --population 20 --generations 6 --quiet --out " + out + " " +
            extra;
   }
-  fs::path dir_;
 };
 
 TEST_F(TorsionOpt, ParetoPointsAreReproducedByTorsionSim) {

@@ -133,12 +133,10 @@ TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
   const CommandResult tolerance = Sim(Model("DMF") + " --tolerance 1e-6");
   EXPECT_EQ(tolerance.status, 2);
   EXPECT_THAT(tolerance.err, HasSubstr("--tolerance"));
-  EXPECT_EQ(Sim(Model("DMF") + " --modes --speeds 600:2000:5").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --modes --solver vanloan").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --time 1200 --solver exact").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --time 1200 --speeds 600:2000:5").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --end 1").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --json --sweep").status, 2);
+  for (const char* args :
+       {" --modes --speeds 600:2000:5", " --modes --solver vanloan", " --time 1200 --solver exact",
+        " --time 1200 --speeds 600:2000:5", " --end 1", " --json --sweep"})
+    EXPECT_EQ(Sim(Model("DMF") + args).status, 2) << args;
 }
 
 TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
@@ -152,18 +150,14 @@ TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, HasSubstr(file.string() + ":4:"));
   fs::remove(file);
-  EXPECT_EQ(Sim(Model("DMF") + " --set J_q=1").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --set J_p=-1").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --set J_p=abc").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --scenario nope").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --speeds 2000:600:3").status, 2);
-  // Issue 13, bug 3: one speed, or a range of zero width, has no integral over speeds.
+  // Bad values; one speed, or a range of zero width, has no integral over speeds (bug 3).
+  for (const char* args :
+       {" --set J_q=1", " --set J_p=-1", " --set J_p=abc", " --scenario nope",
+        " --speeds 2000:600:3", " --speeds 1200:1200:5", " --duration 0", " --bogus-option"})
+    EXPECT_EQ(Sim(Model("DMF") + args).status, 2) << args;
   const CommandResult one_point = Sim(Model("DMF") + " --speeds 600:2000:1");
   EXPECT_EQ(one_point.status, 2);
   EXPECT_THAT(one_point.err, HasSubstr("--speeds: must satisfy 2 <= points"));
-  EXPECT_EQ(Sim(Model("DMF") + " --speeds 1200:1200:5").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --duration 0").status, 2);
-  EXPECT_EQ(Sim(Model("DMF") + " --bogus-option").status, 2);
   EXPECT_EQ(Sim("/nonexistent.yaml").status, 2);
 }
 

@@ -1,6 +1,7 @@
 #include "study_outputs.hpp"
 
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app_support.hpp"
@@ -42,95 +43,115 @@ void WriteFrontPlot(const StudyResult& r) {
   app::RenderPlot(r.plan->dir, "front", plot.str());
 }
 
-// std of the first search objective's signal (T_g) against speed, best design and baseline,
-// over 50–2000 rpm (Figure 4; Figure 5 zooms to the model's grid), and its time history from
-// rest at `time_rpm` (Figure 6).
-void WriteSweepAndTime(StudyResult& r, double time_rpm) {
-  const Model& model = *r.model;
-  const auto& objective = model.objectives()[r.search_objectives[0]];
-  if (objective.kind != ObjectiveSpec::Kind::kStdIntegral) return;
-  const std::string& dir = r.plan->dir;
-  const std::string signal = model.signal_names()[objective.signal];
-  const Model& baseline = *r.plan->baseline;
-  const int baseline_signal = baseline.FindSignal(signal);
-  const std::vector<double> base_params =
-      baseline_signal >= 0 ? baseline.ScenarioParameters(r.plan->scenario) : std::vector<double>{};
-  const SpeedGrid wide{50, 2000, 391};
-  auto sweep = [&](const Model& m, const std::vector<double>& params,
-                   const std::vector<double>& design, int s) {
-    const Evaluator e(std::shared_ptr<const Model>(&m, [](const Model*) {}), params, m.protocol(),
-                      wide);
-    return e.Sweep(design.data(), {s})[0];
-  };
-  const auto best = sweep(model, r.parameters, r.front[r.best_f1].x, objective.signal);
-  std::vector<SignalStats> base;
-  if (baseline_signal >= 0)
-    base = sweep(baseline, base_params, baseline.design_space().nominal, baseline_signal);
+// One curve of Figures 4–6: a signal of a model at one full parameter vector.
+struct Curve {
+  const Model* model;
+  std::vector<double> parameters;
+  int signal;
+
+  std::vector<double> StdOverSpeed(const SpeedGrid& grid) const {
+    const Evaluator e(std::shared_ptr<const Model>(model, [](const Model*) {}), parameters,
+                      model->protocol(), grid);
+    const auto sweep = e.Sweep(parameters.data(), {signal});
+    std::vector<double> std;
+    for (const auto& stats : sweep[0]) std.push_back(stats.std);
+    return std;
+  }
+  std::vector<double> History(double rpm, double end_s) const {
+    return SimulateTimeHistory(model->Assemble(parameters.data(), {signal}), rpm, end_s, kTimeStep)
+        .outputs[0];
+  }
+};
+
+// x, best[, baseline] per row.
+std::string CurvesCsv(const std::string& header, const std::vector<double>& x,
+                      const std::vector<double>& best, const std::vector<double>& baseline) {
   std::ostringstream csv;
-  csv << "speed_rpm,best_std" << (base.empty() ? "" : ",baseline_std") << "\n";
-  const auto speeds = wide.Speeds();
-  for (std::size_t i = 0; i < speeds.size(); ++i) {
-    csv << FormatNumber(speeds[i]) << "," << FormatNumber(best[i].std);
-    if (!base.empty()) csv << "," << FormatNumber(base[i].std);
+  csv << header << "\n";
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    csv << FormatNumber(x[i]) << "," << FormatNumber(best[i]);
+    if (!baseline.empty()) csv << "," << FormatNumber(baseline[i]);
     csv << "\n";
   }
-  app::WriteFileAtomic(dir + "/sweep.csv", csv.str());
-  const std::string base_title = baseline.name() + " nominal";
+  return csv.str();
+}
+
+// Figures 4–5: std of the signal against speed, 50–2000 rpm (log scale) and the model's range.
+void WriteSweepFiles(const StudyResult& r, const std::string& signal) {
+  const std::string& dir = r.plan->dir;
+  const bool base = !r.baseline_sweep.empty();
+  app::WriteFileAtomic(dir + "/sweep.csv",
+                       CurvesCsv(base ? "speed_rpm,best_std,baseline_std" : "speed_rpm,best_std",
+                                 r.sweep_speeds, r.best_sweep, r.baseline_sweep));
   for (const auto& [name, range] : std::vector<std::pair<std::string, std::string>>{
            {"sweep", "[50:2000]"}, {"sweep_zoom", "[600:2000]"}}) {
     std::ostringstream plot;
-    plot << "set title '" << model.name() << ", scenario " << r.scenario << ": std of " << signal
+    plot << "set title '" << r.model->name() << ", scenario " << r.scenario << ": std of " << signal
          << " (Figure " << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
          << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\n"
          << "set xrange " << range << "\n"
          << (name == "sweep" ? "set logscale y\n" : "")
          << "plot 'sweep.csv' using 1:2 skip 1 with lines lw 2 lc rgb '#d62728' title '"
-         << model.name() << " best F1' noenhanced";
-    if (!base.empty())
+         << r.model->name() << " best F1' noenhanced";
+    if (base)
       plot << ", 'sweep.csv' using 1:3 skip 1 with lines lw 2 dt 2 lc rgb 'black' title '"
-           << base_title << "' noenhanced";
+           << r.baseline_name << "' noenhanced";
     plot << "\n";
     app::RenderPlot(dir, name, plot.str());
   }
+}
 
-  const double end = model.protocol().start_s + model.protocol().duration_s;
-  auto history = [&](const Model& m, const std::vector<double>& params,
-                     const std::vector<double>& design, int s) {
-    std::vector<double> p = params;
-    std::copy(design.begin(), design.end(), p.begin());
-    return SimulateTimeHistory(m.Assemble(p.data(), {s}), time_rpm, std::min(end, 2.0), kTimeStep)
-        .outputs[0];
-  };
-  const auto best_t = history(model, r.parameters, r.front[r.best_f1].x, objective.signal);
-  std::vector<double> base_t;
-  if (baseline_signal >= 0)
-    base_t = history(baseline, base_params, baseline.design_space().nominal, baseline_signal);
-  std::ostringstream tcsv;
-  tcsv << "time_s,best" << (base_t.empty() ? "" : ",baseline") << "\n";
-  for (std::size_t i = 0; i < best_t.size(); ++i) {
-    tcsv << FormatNumber(i * kTimeStep) << "," << FormatNumber(best_t[i]);
-    if (!base_t.empty()) tcsv << "," << FormatNumber(base_t[i]);
-    tcsv << "\n";
-  }
-  app::WriteFileAtomic(dir + "/time.csv", tcsv.str());
-  r.sweep_speeds = speeds;
-  r.baseline_name = base_title;
-  for (const auto& v : best) r.best_sweep.push_back(v.std);
-  for (const auto& v : base) r.baseline_sweep.push_back(v.std);
-  r.best_time = best_t;
-  r.baseline_time = base_t;
+// Figure 6: the signal against time from rest at one speed.
+void WriteTimeFiles(const StudyResult& r, const std::string& signal, double time_rpm) {
+  const std::string& dir = r.plan->dir;
+  const bool base = !r.baseline_time.empty();
+  std::vector<double> time(r.best_time.size());
+  for (std::size_t i = 0; i < time.size(); ++i) time[i] = i * kTimeStep;
+  app::WriteFileAtomic(dir + "/time.csv", CurvesCsv(base ? "time_s,best,baseline" : "time_s,best",
+                                                    time, r.best_time, r.baseline_time));
   std::ostringstream plot;
-  plot << "set title '" << model.name() << ", scenario " << r.scenario << ": " << signal << " at "
-       << time_rpm << " rpm from rest (Figure 6)' noenhanced\n"
+  plot << "set title '" << r.model->name() << ", scenario " << r.scenario << ": " << signal
+       << " at " << time_rpm << " rpm from rest (Figure 6)' noenhanced\n"
        << "set xlabel 'time [s]'\nset ylabel 'torque [N·m]'\n";
-  if (!base_t.empty())
+  if (base)
     plot << "plot 'time.csv' using 1:3 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '"
-         << base_title
+         << r.baseline_name
          << "' noenhanced, 'time.csv' using 1:2 skip 1 with lines lw 1.5 lc rgb '#d62728' title '"
-         << model.name() << " best F1' noenhanced\n";
+         << r.model->name() << " best F1' noenhanced\n";
   else
     plot << "plot 'time.csv' using 1:2 skip 1 with lines lw 1.5 title 'best F1'\n";
   app::RenderPlot(dir, "time", plot.str());
+}
+
+// Figures 4–6 of the first search objective's signal (T_g): the best-F1 design against the
+// nominal design of the baseline model, kept in `r` for the comparison.
+void WriteSweepAndTime(StudyResult& r, double time_rpm) {
+  const Model& model = *r.model;
+  const auto& objective = model.objectives()[r.search_objectives[0]];
+  if (objective.kind != ObjectiveSpec::Kind::kStdIntegral) return;
+  const std::string signal = model.signal_names()[objective.signal];
+  std::vector<double> best_parameters = r.parameters;
+  const auto& best_design = r.front[r.best_f1].x;
+  std::copy(best_design.begin(), best_design.end(), best_parameters.begin());
+  const Curve best{&model, best_parameters, objective.signal};
+  const Model& baseline = *r.plan->baseline;
+  const int baseline_signal = baseline.FindSignal(signal);
+  std::optional<Curve> base;
+  if (baseline_signal >= 0)
+    base = Curve{&baseline, baseline.ScenarioParameters(r.plan->scenario), baseline_signal};
+
+  const SpeedGrid wide{50, 2000, 391};
+  const double end = std::min(model.protocol().start_s + model.protocol().duration_s, 2.0);
+  r.sweep_speeds = wide.Speeds();
+  r.best_sweep = best.StdOverSpeed(wide);
+  r.best_time = best.History(time_rpm, end);
+  if (base) {
+    r.baseline_sweep = base->StdOverSpeed(wide);
+    r.baseline_time = base->History(time_rpm, end);
+  }
+  r.baseline_name = baseline.name() + " nominal";
+  WriteSweepFiles(r, signal);
+  WriteTimeFiles(r, signal, time_rpm);
 }
 
 // The lowest value of each objective on the front: its design and all its objectives.
@@ -165,19 +186,14 @@ void WriteSummary(const StudyResult& r) {
   s["window_s"] = {model.protocol().start_s,
                    model.protocol().start_s + model.protocol().duration_s};
   s["speeds"] = {model.speeds().from_rpm, model.speeds().to_rpm, model.speeds().points};
-  s["settings"] = {{"method", study.pareto.method},
-                   {"objectives", study.pareto.objectives},
-                   {"population", options.population},
-                   {"generations", options.generations},
-                   {"pareto_fraction", options.pareto_fraction},
-                   {"elite_count", options.elite_count},
-                   {"seed", options.seed},
-                   {"threads", options.threads},
-                   {"crossover_probability", options.crossover_probability},
-                   {"crossover_eta", options.crossover_eta},
-                   {"mutation_eta", options.mutation_eta},
-                   {"refine", plan.refine ? study.refine.method : "none"},
-                   {"hypervolume_reference", options.reference}};
+  s["settings"] = {{"method", study.pareto.method}, {"objectives", study.pareto.objectives}};
+  s["settings"].update(SearchSettingsJson(options));
+  s["settings"].update(Json{{"threads", options.threads},
+                            {"crossover_probability", options.crossover_probability},
+                            {"crossover_eta", options.crossover_eta},
+                            {"mutation_eta", options.mutation_eta},
+                            {"refine", plan.refine ? study.refine.method : "none"},
+                            {"hypervolume_reference", options.reference}});
   const double total_s = r.Seconds();
   s["timings_s"] = {{"search", r.search_s}, {"refine", r.refine_s}, {"total", total_s}};
   s["evaluations"] = {

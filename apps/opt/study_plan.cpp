@@ -152,16 +152,12 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
       const ParetoOptions& options = plan.options;
       plan.fingerprint = Json{{"model", model.name()},
                               {"model_file_hash", FileHash(o.models[k])},
-                              {"scenario", scenario},
-                              {"population", options.population},
-                              {"generations", options.generations},
-                              {"pareto_fraction", options.pareto_fraction},
-                              {"elite_count", options.elite_count},
-                              {"seed", options.seed},
-                              {"reference", options.reference},
-                              {"refine", plan.refine},
-                              {"method", study.method},
-                              {"objectives", study.objectives}};
+                              {"scenario", scenario}};
+      plan.fingerprint.update(SearchSettingsJson(options));
+      plan.fingerprint.update(Json{{"reference", options.reference},
+                                   {"refine", plan.refine},
+                                   {"method", study.method},
+                                   {"objectives", study.objectives}});
       // The lock first: a concurrent run's files are not read as if they were finished.
       result.locks.emplace_back(plan.dir);
       GuardFolder(o, plan);
@@ -170,6 +166,14 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
     if (several) result.locks.emplace_back(ComparisonDir(o, scenario));
   }
   return result;
+}
+
+Json SearchSettingsJson(const ParetoOptions& options) {
+  return Json{{"population", options.population},
+              {"generations", options.generations},
+              {"pareto_fraction", options.pareto_fraction},
+              {"elite_count", options.elite_count},
+              {"seed", options.seed}};
 }
 
 Json StateToJson(const ParetoState& s) {

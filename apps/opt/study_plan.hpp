@@ -59,6 +59,10 @@ Plan PlanStudies(const OptOptions& options,
 // The comparison folder of one scenario when several models run.
 std::string ComparisonDir(const OptOptions& options, const std::string& scenario);
 
+// The search settings as the fingerprint and summary.json record them: population,
+// generations, pareto_fraction, elite_count, seed.
+Json SearchSettingsJson(const ParetoOptions& options);
+
 // A search state in a checkpoint file, and back.
 Json StateToJson(const ParetoState& state);
 ParetoState StateFromJson(const Json& json);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <set>
@@ -203,8 +204,27 @@ template <typename T>
 struct Field {
   const char* key;
   bool required;
-  void (*read)(const Context& ctx, const YAML::Node& value, const std::string& path, T& out);
+  std::function<void(const Context& ctx, const YAML::Node& value, const std::string& path, T& out)>
+      read;
 };
+
+template <typename V>
+using Reader = V (*)(const Context& ctx, const YAML::Node& value, const std::string& path);
+
+// A key read by `reader` straight into a member of the block's struct, or into a member of one
+// of its members (study.pareto.population → StudySpec::Pareto::options.population).
+template <typename T, typename V>
+Field<T> Member(const char* key, bool required, Reader<V> reader, V T::*member) {
+  return {key, required,
+          [reader, member](const Context& ctx, const YAML::Node& v, const std::string& path,
+                           T& out) { out.*member = reader(ctx, v, path); }};
+}
+template <typename T, typename O, typename V>
+Field<T> Member(const char* key, bool required, Reader<V> reader, O T::*outer, V O::*inner) {
+  return {key, required,
+          [reader, outer, inner](const Context& ctx, const YAML::Node& v, const std::string& path,
+                                 T& out) { (out.*outer).*inner = reader(ctx, v, path); }};
+}
 
 // Cross-key rules and the struct's own Check(), after every key is read.
 template <typename T>
@@ -222,6 +242,43 @@ void ReadBlock(const Context& ctx, const YAML::Node& node, const std::string& pa
       field.read(ctx, r.Required(field.key), r.PathOf(field.key), out);
   }
   if (finish) finish(ctx, node, path, out);
+}
+
+// A mapping of named entries (nodes, couplings, ...), each read by `schema`, in file order.
+template <typename T>
+void ReadNamedEntries(const Context& ctx, const YAML::Node& node, const std::string& path,
+                      const std::vector<Field<T>>& schema, std::vector<T>& out,
+                      Finish<T> finish = nullptr) {
+  ForEachNamed(ctx, node, path,
+               [&](const std::string& name, const YAML::Node& key, const YAML::Node& entry,
+                   const std::string& entry_path) {
+                 T item;
+                 item.name = name;
+                 item.mark = ctx.MarkOf(key);
+                 ReadBlock(ctx, entry, entry_path, schema, item, finish);
+                 out.push_back(std::move(item));
+               });
+}
+
+// A key whose value is a block of its own, read by `schema` into a member.
+template <typename T, typename B>
+Field<T> Block(const char* key, bool required, const std::vector<Field<B>>& schema, B T::*member,
+               Finish<B> finish = nullptr) {
+  return {
+      key, required,
+      [&schema, member, finish](const Context& ctx, const YAML::Node& v, const std::string& path,
+                                T& out) { ReadBlock(ctx, v, path, schema, out.*member, finish); }};
+}
+
+// A key whose value is a mapping of named entries, each read by `schema`.
+template <typename T, typename E>
+Field<T> Entries(const char* key, bool required, const std::vector<Field<E>>& schema,
+                 std::vector<E> T::*member, Finish<E> finish = nullptr) {
+  return {key, required,
+          [&schema, member, finish](const Context& ctx, const YAML::Node& v,
+                                    const std::string& path, T& out) {
+            ReadNamedEntries(ctx, v, path, schema, out.*member, finish);
+          }};
 }
 
 // A violated constraint of an options struct, reported at its key (or at the block when the
@@ -250,10 +307,7 @@ std::vector<std::string> ReadNames(const Context& ctx, const YAML::Node& list,
 }
 
 const std::vector<Field<DesignParameterSpec>> kDesignSchema = {
-    {"nominal", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, DesignParameterSpec& d) {
-       d.nominal = ReadNumber(ctx, v, path);
-     }},
+    Member("nominal", true, ReadNumber, &DesignParameterSpec::nominal),
     {"bounds", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, DesignParameterSpec& d) {
        if (!v.IsSequence() || v.size() != 2)
@@ -265,10 +319,7 @@ const std::vector<Field<DesignParameterSpec>> kDesignSchema = {
 };
 
 const std::vector<Field<NodeSpec>> kNodeSchema = {
-    {"inertia", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, NodeSpec& n) {
-       n.inertia = ReadValue(ctx, v, path);
-     }},
+    Member("inertia", false, ReadValue, &NodeSpec::inertia),
     {"shaft", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, NodeSpec& n) {
        n.is_shaft = true;
@@ -292,14 +343,8 @@ const std::vector<Field<CouplingSpec>> kCouplingSchema = {
        c.from_mark = ctx.MarkOf(v[0]);
        c.to_mark = ctx.MarkOf(v[1]);
      }},
-    {"stiffness", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
-       c.stiffness = ReadValue(ctx, v, path);
-     }},
-    {"damping", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
-       c.damping = ReadValue(ctx, v, path);
-     }},
+    Member("stiffness", true, ReadValue, &CouplingSpec::stiffness),
+    Member("damping", true, ReadValue, &CouplingSpec::damping),
 };
 
 const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
@@ -308,14 +353,8 @@ const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
        h.order = ReadNumber(ctx, v, path);
        if (!(h.order > 0)) ctx.Fail(v, path, "must be positive");
      }},
-    {"amplitude", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, HarmonicSpec& h) {
-       h.amplitude = ReadValue(ctx, v, path);
-     }},
-    {"phase", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, HarmonicSpec& h) {
-       h.phase = ReadValue(ctx, v, path);
-     }},
+    Member("amplitude", true, ReadValue, &HarmonicSpec::amplitude),
+    Member("phase", false, ReadValue, &HarmonicSpec::phase),
 };
 
 const std::vector<Field<TorqueSpec>> kTorqueSchema = {
@@ -324,10 +363,7 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
        t.node = ReadName(ctx, v, path);
        t.node_mark = ctx.MarkOf(v);
      }},
-    {"mean", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
-       t.mean = ReadValue(ctx, v, path);
-     }},
+    Member("mean", false, ReadValue, &TorqueSpec::mean),
     {"harmonics", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
        if (!v.IsSequence()) ctx.Fail(v, path, "expected a list, found " + Describe(v));
@@ -341,18 +377,9 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
 };
 
 const std::vector<Field<SpeedGrid>> kSpeedsSchema = {
-    {"from", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, SpeedGrid& g) {
-       g.from_rpm = ReadNumber(ctx, v, path);
-     }},
-    {"to", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, SpeedGrid& g) {
-       g.to_rpm = ReadNumber(ctx, v, path);
-     }},
-    {"points", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, SpeedGrid& g) {
-       g.points = ReadInt(ctx, v, path);
-     }},
+    Member("from", true, ReadNumber, &SpeedGrid::from_rpm),
+    Member("to", true, ReadNumber, &SpeedGrid::to_rpm),
+    Member("points", true, ReadInt, &SpeedGrid::points),
 };
 void FinishSpeeds(const Context& ctx, const YAML::Node& block, const std::string& path,
                   SpeedGrid& grid) {
@@ -367,14 +394,8 @@ const std::vector<Field<Protocol>> kProtocolSchema = {
          ctx.Fail(v, path, "expected " + NameList<Protocol::Kind>() + ", found " + Describe(v));
        p.kind = *kind;
      }},
-    {"start", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, Protocol& p) {
-       p.start_s = ReadNumber(ctx, v, path);
-     }},
-    {"duration", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, Protocol& p) {
-       p.duration_s = ReadNumber(ctx, v, path);
-     }},
+    Member("start", false, ReadNumber, &Protocol::start_s),
+    Member("duration", false, ReadNumber, &Protocol::duration_s),
 };
 void FinishProtocol(const Context& ctx, const YAML::Node& block, const std::string& path,
                     Protocol& p) {
@@ -402,10 +423,7 @@ const std::vector<Field<ObjectiveSpec>> kObjectiveSchema = {
        o.kind = ObjectiveSpec::Kind::kSum;
        o.sum_of = ReadNames(ctx, v, path, 1, &o.sum_marks);
      }},
-    {"divide_by", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec& o) {
-       o.divide_by = ReadValue(ctx, v, path);
-     }},
+    Member("divide_by", false, ReadValue, &ObjectiveSpec::divide_by),
 };
 void FinishObjective(const Context& ctx, const YAML::Node& block, const std::string& path,
                      ObjectiveSpec&) {
@@ -417,9 +435,7 @@ void FinishObjective(const Context& ctx, const YAML::Node& block, const std::str
 }
 
 const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = {
-    {"method", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path,
-        StudySpec::Sensitivity& s) { s.method = ReadName(ctx, v, path); }},
+    Member("method", false, ReadName, &StudySpec::Sensitivity::method),
     {"distribution", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path,
         StudySpec::Sensitivity& s) {
@@ -427,15 +443,10 @@ const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = {
        if (!d) ctx.Fail(v, path, "expected " + NameList<SensitivityOptions::Distribution>());
        s.options.distribution = *d;
      }},
-    {"cov", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path,
-        StudySpec::Sensitivity& s) { s.options.cov = ReadNumber(ctx, v, path); }},
-    {"points", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path,
-        StudySpec::Sensitivity& s) { s.options.points = ReadInt(ctx, v, path); }},
-    {"samples", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path,
-        StudySpec::Sensitivity& s) { s.options.samples = ReadInt(ctx, v, path); }},
+    Member("cov", false, ReadNumber, &StudySpec::Sensitivity::options, &SensitivityOptions::cov),
+    Member("points", false, ReadInt, &StudySpec::Sensitivity::options, &SensitivityOptions::points),
+    Member("samples", false, ReadInt, &StudySpec::Sensitivity::options,
+           &SensitivityOptions::samples),
 };
 void FinishSensitivity(const Context& ctx, const YAML::Node& block, const std::string& path,
                        StudySpec::Sensitivity& s) {
@@ -443,34 +454,17 @@ void FinishSensitivity(const Context& ctx, const YAML::Node& block, const std::s
 }
 
 const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
-    {"method", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.method = ReadName(ctx, v, path);
-     }},
+    Member("method", false, ReadName, &StudySpec::Pareto::method),
     {"objectives", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
        p.objectives = ReadNames(ctx, v, path, 2);
      }},
-    {"population", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.options.population = ReadInt(ctx, v, path);
-     }},
-    {"generations", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.options.generations = ReadInt(ctx, v, path);
-     }},
-    {"pareto_fraction", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.options.pareto_fraction = ReadNumber(ctx, v, path);
-     }},
-    {"elite_count", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.options.elite_count = ReadInt(ctx, v, path);
-     }},
-    {"seed", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.options.seed = ReadSeed(ctx, v, path);
-     }},
+    Member("population", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::population),
+    Member("generations", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::generations),
+    Member("pareto_fraction", false, ReadNumber, &StudySpec::Pareto::options,
+           &ParetoOptions::pareto_fraction),
+    Member("elite_count", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::elite_count),
+    Member("seed", false, ReadSeed, &StudySpec::Pareto::options, &ParetoOptions::seed),
     {"reference", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
        if (!v.IsSequence() || v.size() < 2)
@@ -486,14 +480,8 @@ void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string
 }
 
 const std::vector<Field<StudySpec::Refine>> kRefineSchema = {
-    {"method", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Refine& r) {
-       r.method = ReadName(ctx, v, path);
-     }},
-    {"enabled", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Refine& r) {
-       r.enabled = ReadBool(ctx, v, path);
-     }},
+    Member("method", false, ReadName, &StudySpec::Refine::method),
+    Member("enabled", false, ReadBool, &StudySpec::Refine::enabled),
 };
 
 bool IsColour(const std::string& text) {
@@ -520,39 +508,11 @@ const std::vector<Field<StudySpec::Report>> kReportSchema = {
 };
 
 const std::vector<Field<StudySpec>> kStudySchema = {
-    {"sensitivity", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
-       ReadBlock(ctx, v, path, kSensitivitySchema, s.sensitivity, &FinishSensitivity);
-     }},
-    {"pareto", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
-       ReadBlock(ctx, v, path, kParetoSchema, s.pareto, &FinishPareto);
-     }},
-    {"refine", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
-       ReadBlock(ctx, v, path, kRefineSchema, s.refine);
-     }},
-    {"report", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec& s) {
-       ReadBlock(ctx, v, path, kReportSchema, s.report);
-     }},
+    Block("sensitivity", false, kSensitivitySchema, &StudySpec::sensitivity, &FinishSensitivity),
+    Block("pareto", false, kParetoSchema, &StudySpec::pareto, &FinishPareto),
+    Block("refine", false, kRefineSchema, &StudySpec::refine),
+    Block("report", false, kReportSchema, &StudySpec::report),
 };
-
-// A mapping of named entries (nodes, couplings, ...), each read by `schema`, in file order.
-template <typename T>
-void ReadNamedEntries(const Context& ctx, const YAML::Node& node, const std::string& path,
-                      const std::vector<Field<T>>& schema, std::vector<T>& out,
-                      Finish<T> finish = nullptr) {
-  ForEachNamed(ctx, node, path,
-               [&](const std::string& name, const YAML::Node& key, const YAML::Node& entry,
-                   const std::string& entry_path) {
-                 T item;
-                 item.name = name;
-                 item.mark = ctx.MarkOf(key);
-                 ReadBlock(ctx, entry, entry_path, schema, item, finish);
-                 out.push_back(std::move(item));
-               });
-}
 
 void ReadParameters(const Context& ctx, const YAML::Node& node, const std::string& section,
                     std::vector<ParameterSpec>& out) {
@@ -569,34 +529,16 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
        m.format = ReadInt(ctx, v, path);
        if (m.format != 1) ctx.Fail(v, path, "the only format is 1, found " + Describe(v));
      }},
-    {"name", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       m.name = ReadName(ctx, v, path);
-     }},
-    {"description", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       m.description = ReadString(ctx, v, path);
-     }},
+    Member("name", true, ReadName, &ModelSpec::name),
+    Member("description", false, ReadString, &ModelSpec::description),
     {"parameters", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        ReadParameters(ctx, v, path, m.parameters);
      }},
-    {"nodes", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       ReadNamedEntries(ctx, v, path, kNodeSchema, m.nodes, &FinishNode);
-     }},
-    {"couplings", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       ReadNamedEntries(ctx, v, path, kCouplingSchema, m.couplings);
-     }},
-    {"torques", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       ReadNamedEntries(ctx, v, path, kTorqueSchema, m.torques);
-     }},
-    {"design", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       ReadNamedEntries(ctx, v, path, kDesignSchema, m.design);
-     }},
+    Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode),
+    Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings),
+    Entries("torques", true, kTorqueSchema, &ModelSpec::torques),
+    Entries("design", false, kDesignSchema, &ModelSpec::design),
     {"scenarios", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        ForEachNamed(ctx, v, path,
@@ -617,10 +559,7 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
        m.protocol_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kProtocolSchema, m.protocol, &FinishProtocol);
      }},
-    {"objectives", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
-       ReadNamedEntries(ctx, v, path, kObjectiveSchema, m.objectives, &FinishObjective);
-     }},
+    Entries("objectives", true, kObjectiveSchema, &ModelSpec::objectives, &FinishObjective),
     {"study", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.study.mark = ctx.MarkOf(v);
