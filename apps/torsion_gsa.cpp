@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   SensitivityOptions o;  // --bootstrap and --seed default to these; the rest to the model's
   bool json = false;
   cli.add_option("--method", method, "mdrm | sobol (default: the model's study.sensitivity.method)")
-      ->check(CLI::IsMember({"mdrm", "sobol"}));
+      ->check(CLI::IsMember(Plugins().SensitivityNames()));
   cli.add_option("--distribution", distribution, "normal (nominal, cov) | uniform (bounds)")
       ->check(CLI::IsMember(Names<SensitivityOptions::Distribution>()));
   cli.add_option("--cov", cov, "Coefficient of variation of normal inputs");

@@ -43,11 +43,13 @@ void Evaluate(benchmark::State& state, const std::string& model_name, TransientM
 }
 
 void BM_Exact_psptsTMF(benchmark::State& state) {
-  Evaluate(state, "psptsTMF", TransientMethod::kExact, 0);
+  Evaluate(state, "psptsTMF", TransientMethod::kExact, 1e-8);
 }
-void BM_Exact_DMF(benchmark::State& state) { Evaluate(state, "DMF", TransientMethod::kExact, 0); }
+void BM_Exact_DMF(benchmark::State& state) {
+  Evaluate(state, "DMF", TransientMethod::kExact, 1e-8);
+}
 void BM_VanLoan_psptsTMF(benchmark::State& state) {
-  Evaluate(state, "psptsTMF", TransientMethod::kVanLoan, 0);
+  Evaluate(state, "psptsTMF", TransientMethod::kVanLoan, 1e-8);
 }
 void BM_Integrator1e8_psptsTMF(benchmark::State& state) {
   Evaluate(state, "psptsTMF", TransientMethod::kIntegrator, 1e-8);

@@ -73,4 +73,10 @@ std::unique_ptr<SensitivityMethod> PluginRegistry::MakeSensitivity(const std::st
   return Make(sensitivity_, "sensitivity method", name);
 }
 
+std::vector<std::string> PluginRegistry::SensitivityNames() const {
+  std::vector<std::string> names;
+  for (const auto& entry : sensitivity_) names.push_back(entry.first);
+  return names;
+}
+
 }  // namespace torsion

@@ -14,7 +14,9 @@ void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<
 }
 
 std::optional<Violation> SolverOptions::Check() const {
-  if (!(integrator_tolerance >= 1e-14 && integrator_tolerance <= 1e-2))
+  // The tolerance is the integrator's; the other methods do not read it.
+  if (method == TransientMethod::kIntegrator &&
+      !(integrator_tolerance >= 1e-14 && integrator_tolerance <= 1e-2))
     return Violation{"integrator_tolerance", "1e-14 <= tolerance <= 1e-2",
                      ShortestText(integrator_tolerance)};
   return std::nullopt;

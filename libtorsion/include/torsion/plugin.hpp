@@ -120,6 +120,7 @@ class PluginRegistry {
   std::unique_ptr<ParetoSearch> MakeParetoSearch(const std::string& name) const;
   std::unique_ptr<LocalRefiner> MakeRefiner(const std::string& name) const;
   std::unique_ptr<SensitivityMethod> MakeSensitivity(const std::string& name) const;
+  std::vector<std::string> SensitivityNames() const;  // for command-line checks and messages
 
  private:
   std::map<std::string, ParetoFactory> pareto_;
