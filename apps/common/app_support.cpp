@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "torsion/enum_names.hpp"
@@ -169,18 +170,16 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
 }
 
 bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body) {
-  const std::string script = "# Rendered by libtorsion; edit and run `gnuplot " + name +
-                             ".gp` to restyle.\n"
-                             "set terminal pngcairo size 1100,680 enhanced font 'Sans,12'\n"
-                             "if (!exists('outfile')) outfile = '" +
-                             name +
-                             ".png'\n"
-                             "set output outfile\n"
-                             "set datafile separator ','\n"
-                             "set grid\n"
-                             "set key outside right top\n" +
-                             body;
-  WriteFileAtomic((fs::path(dir) / (name + ".gp")).string(), script);
+  std::ostringstream script;
+  script << "# Rendered by libtorsion; edit and run `gnuplot " << name << ".gp` to restyle.\n"
+         << "set terminal pngcairo size 1100,680 enhanced font 'Sans,12'\n"
+         << "if (!exists('outfile')) outfile = '" << name << ".png'\n"
+         << "set output outfile\n"
+         << "set datafile separator ','\n"
+         << "set grid\n"
+         << "set key outside right top\n"
+         << body;
+  WriteFileAtomic((fs::path(dir) / (name + ".gp")).string(), script.str());
   const std::string part = name + ".png.part";
   const std::string command = "cd '" + dir + "' && gnuplot -e \"outfile='" + part + "'\" '" + name +
                               ".gp' > /dev/null 2>&1";
