@@ -1,5 +1,6 @@
-# Shared by the command-line programs: argument helpers, atomic result files, gnuplot.
-add_library(torsion_app STATIC common/app_support.cpp common/folder_lock.cpp)
+# Shared by the command-line programs: argument helpers, policies, the folder lock, atomic
+# result files, gnuplot plots drawn in the background.
+add_library(torsion_app STATIC common/app_support.cpp common/folder_lock.cpp common/plots.cpp)
 target_include_directories(torsion_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(torsion_app PUBLIC torsion::torsion CLI11::CLI11 nlohmann_json::nlohmann_json)
 

@@ -25,15 +25,18 @@ namespace fs = std::filesystem;
 
 using torsion::testing::ReadFile;
 
+// A checkpoint after every generation unless `checkpoint_every` [s] says otherwise.
 std::vector<std::string> OptArgs(const fs::path& out, const std::vector<std::string>& extra,
-                                 const std::string& generations = "250") {
+                                 const std::string& generations = "250",
+                                 const std::string& checkpoint_every = "0") {
   std::vector<std::string> args = {
-      TORSION_OPT,     std::string(TORSION_MODELS_DIR) + "/psptsTMF.yaml",
-      "--scenario",    "high",
-      "--population",  "60",
-      "--generations", generations,
-      "--seed",        "3",
-      "--quiet",       "--out",
+      TORSION_OPT,      std::string(TORSION_MODELS_DIR) + "/psptsTMF.yaml",
+      "--scenario",     "high",
+      "--population",   "60",
+      "--generations",  generations,
+      "--seed",         "3",
+      "--quiet",        "--checkpoint-every",
+      checkpoint_every, "--out",
       out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
@@ -122,6 +125,32 @@ TEST_F(Resume, ChangedSettingsAreRefusedAndForeignFoldersKept) {
   EXPECT_EQ(ReadFile(dir_ / "high/pareto.csv"), before);
   EXPECT_EQ(RunToEnd(OptArgs(dir_, {"--no-refine", "--force"}, "4")), 0);
   EXPECT_NE(ReadFile(dir_ / "high/pareto.csv"), before);
+}
+
+// With checkpoints at most every 1000 s only the first, the last and the one at the stop are
+// written; a stopped run still resumes to the same front.
+TEST_F(Resume, ThrottledCheckpointsStillResumeExactly) {
+#ifdef TORSION_SANITIZED
+  const std::string generations =
+      "200";  // sanitized code is ~30× slower: still running at the stop
+#else
+  const std::string generations = "1500";
+#endif
+  ASSERT_EQ(RunToEnd(OptArgs(dir_ / "whole", {"--no-refine"}, generations)), 0);
+  const auto whole = nlohmann::json::parse(ReadFile(dir_ / "whole/high/checkpoint.json"));
+  EXPECT_EQ(whole["state"]["generation"].get<int>(), std::stoi(generations));  // always the last
+  const pid_t pid = Spawn(OptArgs(dir_ / "stopped", {"--no-refine"}, generations, "1000"));
+  ASSERT_TRUE(WaitForGeneration(dir_ / "stopped/high/checkpoint.json", 0, pid));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  kill(pid, SIGINT);
+  ASSERT_EQ(Wait(pid), 130);
+  const auto summary = nlohmann::json::parse(ReadFile(dir_ / "stopped/high/summary.json"));
+  const auto stopped = nlohmann::json::parse(ReadFile(dir_ / "stopped/high/checkpoint.json"));
+  EXPECT_GT(stopped["state"]["generation"].get<int>(), 0);  // written at the stop
+  EXPECT_EQ(stopped["state"]["generation"], summary["generations_done"]);
+  ASSERT_EQ(RunToEnd(OptArgs(dir_ / "stopped", {"--no-refine", "--resume"}, generations, "1000")),
+            0);
+  EXPECT_EQ(ReadFile(dir_ / "stopped/high/pareto.csv"), ReadFile(dir_ / "whole/high/pareto.csv"));
 }
 
 // Issue 13, bug 6: a second run into a folder that a running one holds is refused before it

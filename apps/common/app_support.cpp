@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "plots.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
 #include "torsion/model_io.hpp"
@@ -137,15 +138,18 @@ int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body)
     app.exit(e);
     return 2;
   }
+  int status = 1;
   try {
-    return body();
+    status = body();
   } catch (const ModelError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    status = 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    status = 1;
   }
+  WaitForPlots();  // the plots queued so far are drawn before the program ends
+  return status;
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
@@ -167,31 +171,6 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
     throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   }
   fs::rename(temp, target);
-}
-
-bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body) {
-  std::ostringstream script;
-  script << "# Rendered by libtorsion; edit and run `gnuplot " << name << ".gp` to restyle.\n"
-         << "set terminal pngcairo size 1100,680 enhanced font 'Sans,12'\n"
-         << "if (!exists('outfile')) outfile = '" << name << ".png'\n"
-         << "set output outfile\n"
-         << "set datafile separator ','\n"
-         << "set grid\n"
-         << "set key outside right top\n"
-         << body;
-  WriteFileAtomic((fs::path(dir) / (name + ".gp")).string(), script.str());
-  const std::string part = name + ".png.part";
-  const std::string command = "cd '" + dir + "' && gnuplot -e \"outfile='" + part + "'\" '" + name +
-                              ".gp' > /dev/null 2>&1";
-  if (std::system(command.c_str()) != 0) {
-    std::cerr << "warning: could not render " << name << ".png in " << dir
-              << " (is gnuplot installed?); the data files are written\n";
-    std::error_code ignored;
-    fs::remove(fs::path(dir) / part, ignored);
-    return false;
-  }
-  fs::rename(fs::path(dir) / part, fs::path(dir) / (name + ".png"));
-  return true;
 }
 
 std::string FormatNumber(double value) {

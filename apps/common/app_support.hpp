@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "plots.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/model.hpp"
 
@@ -69,17 +70,12 @@ void RefuseOptions(const CLI::App& app, const std::string& action,
                    const std::vector<std::string>& flags);
 
 // Runs `body` and maps errors to exit statuses: ModelError and bad options → 2 (message on
-// stderr), anything else → 1. Prints model warnings to stderr once.
+// stderr), anything else → 1; then waits for the plots queued by RenderPlot.
 int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 // Writes `content` to `path` through a temporary file and a rename, so that a reader (or a
 // crash) never sees a half-written file. Creates parent folders.
 void WriteFileAtomic(const std::string& path, const std::string& content);
-
-// Writes DIR/NAME.gp (a PNG terminal, the output NAME.png, then `body`) and renders it with
-// gnuplot in DIR, atomically. The script stays so users can restyle and re-run it. Returns
-// false (with a warning) if gnuplot is missing or fails; the data files are written anyway.
-bool RenderPlot(const std::string& dir, const std::string& name, const std::string& body);
 
 // A number for CSV/JSON/plots: shortest text that reads back to the same double.
 std::string FormatNumber(double value);

@@ -31,6 +31,8 @@ struct OptOptions {
   bool resume = false;
   bool force = false;
   double time_rpm = 1200;  // Figure 6
+  double checkpoint_every_s =
+      1;  // at most one checkpoint per this many seconds (0: every generation)
 };
 
 // One model × scenario study as planned before anything runs.

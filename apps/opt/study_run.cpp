@@ -2,6 +2,7 @@
 
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "app_support.hpp"
 #include "register_plugins.hpp"
@@ -47,10 +48,23 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   };
   hooks.stop = [&stop] { return stop.load(); };
   hooks.resume = plan.resume ? &*plan.resume : nullptr;
+  // A checkpoint costs a JSON document and an fsync: write one at most every
+  // --checkpoint-every seconds, and always for the last generation and when stopped. A resumed
+  // run repeats the generations after the checkpoint and ends bit-identical all the same.
+  using Clock = std::chrono::steady_clock;
+  std::optional<Clock::time_point> last_write;
+  int last_generation = -1;
   hooks.checkpoint = [&](const ParetoState& state) {
+    const auto now = Clock::now();
+    const bool due = !last_write ||
+                     now - *last_write >= std::chrono::duration<double>(o.checkpoint_every_s) ||
+                     state.generation == options.generations || stop.load();
+    if (!due || state.generation == last_generation) return;
     app::WriteFileAtomic(
         plan.dir + "/checkpoint.json",
         Json{{"fingerprint", plan.fingerprint}, {"state", StateToJson(state)}}.dump() + "\n");
+    last_write = now;
+    last_generation = state.generation;
   };
   if (plan.resume && !o.quiet)
     std::cerr << label << ": resuming after generation " << plan.resume->generation << "\n";

@@ -223,6 +223,7 @@ class Run {
   }
 
   ParetoResult Finish(bool interrupted) {
+    if (interrupted && hooks_.checkpoint) hooks_.checkpoint(State(result_.generations_done));
     std::vector<ParetoPoint> points;
     for (int i = 0; i < n_; ++i)
       points.push_back(ParetoPoint{std::vector<double>(parents_.X(i), parents_.X(i) + d_),
@@ -316,17 +317,20 @@ class Run {
     result_.hypervolume.push_back(r.hypervolume);
     result_.generations_done = generation;
     if (hooks_.progress) hooks_.progress(r);
-    if (hooks_.checkpoint) {
-      ParetoState state;
-      state.generation = generation;
-      state.x = parents_.x;
-      state.f = parents_.f;
-      state.random_state = rng_.State();
-      state.hypervolume = result_.hypervolume;
-      state.evaluations = result_.evaluations;
-      state.failed_evaluations = result_.failed_evaluations;
-      hooks_.checkpoint(state);
-    }
+    if (hooks_.checkpoint) hooks_.checkpoint(State(generation));
+  }
+
+  // Everything needed to continue after `generation`, the last one completed.
+  ParetoState State(int generation) const {
+    ParetoState state;
+    state.generation = generation;
+    state.x = parents_.x;
+    state.f = parents_.f;
+    state.random_state = rng_.State();
+    state.hypervolume = result_.hypervolume;
+    state.evaluations = result_.evaluations;
+    state.failed_evaluations = result_.failed_evaluations;
+    return state;
   }
 
   const Problem& problem_;

@@ -39,10 +39,12 @@ struct ParetoState {
 
 // Optional hooks of a search: progress, checkpoints, interruption, resumption.
 struct ParetoHooks {
-  ParetoProgress progress;                             // after every generation
-  std::function<void(const ParetoState&)> checkpoint;  // after every generation
-  std::function<bool()> stop;                          // polled after every generation
-  const ParetoState* resume = nullptr;                 // continue from this state
+  ParetoProgress progress;  // after every generation
+  // After every generation, and once more with the last state when stopped by `stop` (the
+  // hook may skip a state it has already written).
+  std::function<void(const ParetoState&)> checkpoint;
+  std::function<bool()> stop;           // polled after every generation
+  const ParetoState* resume = nullptr;  // continue from this state
 };
 
 struct ParetoResult {
