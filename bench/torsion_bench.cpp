@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "torsion/evaluator.hpp"
@@ -103,8 +104,47 @@ void BM_StateEigen_Chain(benchmark::State& state) {
   }
 }
 
+// A model file of a chain of n inertias (engine torque on the first, the last held to the
+// shaft), to see how one evaluation grows with the model (the O(n³) eigen step).
+std::string ChainYaml(int n) {
+  std::ostringstream yaml;
+  yaml << "format: 1\nname: chain\nnodes:\n";
+  for (int i = 0; i < n; ++i) yaml << "  n" << i << ": {inertia: 0.05}\n";
+  yaml << "  v: {shaft: engine}\ncouplings:\n";
+  for (int i = 0; i + 1 < n; ++i)
+    yaml << "  c" << i << ": {between: [n" << i << ", n" << i + 1
+         << "], stiffness: 1.2e6, damping: 12}\n";
+  yaml << "  g: {between: [n" << n - 1 << ", v], stiffness: 1.2e6, damping: 12}\n"
+       << "torques: {e: {on: n0, mean: 300, harmonics: [{order: 3, amplitude: 500}]}}\n"
+       << "speeds: {from: 600, to: 2000, points: 141}\nprotocol: {kind: transient, duration: 9.3}\n"
+       << "objectives: {F: {std_of: g.torque, over: speeds}}\n";
+  return yaml.str();
+}
+
+// One evaluation (std of the ground torque at 141 speeds, exact) of a chain of range(0) inertias.
+void BM_Exact_Chain(benchmark::State& state) {
+  const auto model =
+      Model::Compile(ParseModelSpec(ChainYaml(static_cast<int>(state.range(0))), "chain"));
+  const Evaluator evaluator(model, model->NominalParameters(), model->protocol(), model->speeds());
+  const std::vector<double> design;  // no design parameters
+  std::vector<double> objectives(1);
+  auto workspace = evaluator.MakeWorkspace();
+  for (auto _ : state) {
+    evaluator.Evaluate(design.data(), objectives.data(), *workspace);
+    benchmark::DoNotOptimize(objectives.data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_Exact_Chain)
+    ->Arg(3)
+    ->Arg(10)
+    ->Arg(30)
+    ->Arg(100)
+    ->Arg(300)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Exact_Chain)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Modes_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StateEigen_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact_psptsTMF)->Unit(benchmark::kMicrosecond);
