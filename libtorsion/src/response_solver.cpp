@@ -22,6 +22,10 @@ std::optional<Violation> SolverOptions::Check() const {
   return std::nullopt;
 }
 
+bool SolverOptions::IsValid(std::string* error) const {
+  return NoViolation(Check(), "SolverOptions", error);
+}
+
 std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
                                                    const SolverOptions& options) {
   if (protocol.kind == Protocol::Kind::kSteady) return std::make_unique<SteadyStateSolver>();

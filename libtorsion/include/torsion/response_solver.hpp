@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "torsion/linear_network.hpp"
@@ -42,6 +43,7 @@ struct SolverOptions {
   double integrator_tolerance = 1e-8;  // relative, 1e-14 … 1e-2; absolute is scaled from it
 
   std::optional<Violation> Check() const;
+  bool IsValid(std::string* error) const;  // false with Check()'s message
 };
 
 // The solver of a protocol: steady state, or transient statistics over the protocol's window.
