@@ -35,6 +35,7 @@ if(TORSION_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -45,6 +46,21 @@ find_package(CLI11 CONFIG REQUIRED)
 add_subdirectory(libtorsion)
 add_subdirectory(plugins)
 add_subdirectory(apps)
+
+# The installed package: `cmake --install build --prefix DIR`, then find_package(torsion) gives
+# torsion::torsion, torsion::core, torsion::plugins (and one target per plugin).
+include(CMakePackageConfigHelpers)
+set(TORSION_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/torsion)
+install(EXPORT torsionTargets NAMESPACE torsion:: DESTINATION ${TORSION_CMAKE_DIR})
+configure_package_config_file(cmake/torsionConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/torsionConfig.cmake
+                              INSTALL_DESTINATION ${TORSION_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/torsionConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/torsionConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/torsionConfigVersion.cmake
+        DESTINATION ${TORSION_CMAKE_DIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/torsion/models)
 
 if(TORSION_BUILD_TESTS)
   enable_testing()

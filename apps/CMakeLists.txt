@@ -16,3 +16,5 @@ target_link_libraries(torsion-opt PRIVATE torsion_app torsion::plugins)
 
 add_executable(torsion-gsa torsion_gsa.cpp)
 target_link_libraries(torsion-gsa PRIVATE torsion_app torsion::plugins)
+
+install(TARGETS torsion-sim torsion-opt torsion-gsa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,7 +11,9 @@ add_library(torsion_core
 )
 add_library(torsion::core ALIAS torsion_core)
 target_include_directories(torsion_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(torsion_core PROPERTIES EXPORT_NAME core)
 target_compile_features(torsion_core PUBLIC cxx_std_17)
 target_link_libraries(torsion_core PUBLIC Threads::Threads PRIVATE Eigen3::Eigen)
 
@@ -39,3 +41,7 @@ target_link_libraries(torsion
 # loop of the exact solver works on finite numbers only.
 set_source_files_properties(src/transient.cpp PROPERTIES COMPILE_OPTIONS
                             "$<$<CXX_COMPILER_ID:GNU>:-fcx-fortran-rules>")
+
+install(TARGETS torsion_core torsion EXPORT torsionTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/torsion DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -39,3 +39,11 @@ add_dependencies(sensitivity_psptstmf_test torsion-gsa)
 torsion_add_test(resume_test nlohmann_json::nlohmann_json)
 add_dependencies(resume_test torsion-opt)
 torsion_add_test(fuzz_regressions_test)
+
+# The installed CMake package, used by an out-of-tree project (examples/consumer). Not under
+# sanitizers: the consumer is built with plain flags.
+if(NOT TORSION_SANITIZE AND NOT TORSION_FUZZ)
+  add_test(NAME InstalledPackage.ConsumerBuildsAndAgreesWithTorsionSim
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(InstalledPackage.ConsumerBuildsAndAgreesWithTorsionSim PROPERTIES TIMEOUT 600)
+endif()
