@@ -9,6 +9,7 @@
 #include "app_support.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/integrator.hpp"
+#include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
 
 namespace {
@@ -201,10 +202,12 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const
 int main(int argc, char** argv) {
   CLI::App cli{"torsion-sim: evaluate one design of a torsional network model"};
   app::ModelOptions options;
-  options.AddTo(cli);
+  options.AddTo(cli, /*model_required=*/false);  // --schema needs none
   bool json = false, modes = false, sweep = false;
   double time_rpm = 0, time_end = 0, time_step = 1e-3;
   std::string out;
+  bool schema = false;
+  cli.add_flag("--schema", schema, "Print the JSON Schema of the model format and exit");
   cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
   auto* modes_flag =
       cli.add_flag("--modes", modes, "Natural frequencies, damping ratios, mode shapes");
@@ -221,6 +224,12 @@ int main(int argc, char** argv) {
   modes_flag->excludes(sweep_flag)->excludes(time_option);
   sweep_flag->excludes(time_option);
   return app::Main(cli, argc, argv, [&]() {
+    if (schema) {
+      std::cout << ModelSchemaJson();
+      return 0;
+    }
+    if (options.model_path.empty())
+      throw ModelError(SourceMark{}, "MODEL", "a model file is required (or --schema)");
     // An option that would not act on the chosen action is refused, not ignored.
     if (modes) {
       app::RefuseOptions(cli, "--modes",

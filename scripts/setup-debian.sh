@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libceres-dev
           libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libboost-dev
-          nlohmann-json3-dev gnuplot-nox fonts-dejavu-core python3)
+          nlohmann-json3-dev gnuplot-nox fonts-dejavu-core python3
+          python3-yaml python3-jsonschema)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -47,3 +47,10 @@ if(NOT TORSION_SANITIZE AND NOT TORSION_FUZZ)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(InstalledPackage.ConsumerBuildsAndAgreesWithTorsionSim PROPERTIES TIMEOUT 600)
 endif()
+
+# The JSON Schema of the model format: current copy in docs/, shipped models valid, malformed
+# ones refused at their key (python3-jsonschema, python3-yaml from Debian).
+add_test(NAME ModelSchema.ShippedModelsValidMalformedRefused
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/model_schema_test.py
+                 $<TARGET_FILE:torsion-sim> ${PROJECT_SOURCE_DIR}/models
+                 ${PROJECT_SOURCE_DIR}/docs/model.schema.json)

@@ -35,8 +35,8 @@ double ParseDouble(const std::string& text, const std::string& what) {
 
 }  // namespace
 
-void ModelOptions::AddTo(CLI::App& app) {
-  app.add_option("MODEL", model_path, "Model file (YAML)")->required();
+void ModelOptions::AddTo(CLI::App& app, bool model_required) {
+  app.add_option("MODEL", model_path, "Model file (YAML)")->required(model_required);
   app.add_option("--scenario", scenario, "Scenario of the model (default: its first)");
   app.add_option("--set", sets, "Override a parameter: NAME=VALUE (repeatable)");
   app.add_option("--protocol", protocol, "transient | steady (default: the model's)")

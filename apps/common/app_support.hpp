@@ -28,7 +28,9 @@ struct ModelOptions {
   std::string solver = "exact";      // exact | vanloan | integrator
   double tolerance = SolverOptions().integrator_tolerance;  // integrator relative tolerance
 
-  void AddTo(CLI::App& app);
+  // MODEL is required unless `model_required` is false (a program with an action that needs no
+  // model then checks it itself).
+  void AddTo(CLI::App& app, bool model_required = true);
 };
 
 // A loaded model with everything the options say applied.

@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "torsion/enum_names.hpp"
 
@@ -206,10 +207,62 @@ struct Field {
   bool required;
   std::function<void(const Context& ctx, const YAML::Node& value, const std::string& path, T& out)>
       read;
+  std::string json;  // the JSON Schema of the value, for editors (ModelSchemaJson)
 };
 
 template <typename V>
 using Reader = V (*)(const Context& ctx, const YAML::Node& value, const std::string& path);
+
+// JSON Schema fragments. The schema helps editors complete keys and flag typos; the loader,
+// which also checks what a schema cannot say (cross-key rules, names that must exist), decides.
+const std::string kNameJson = R"({"type":"string","pattern":"^[A-Za-z_][A-Za-z0-9_]*$"})";
+const std::string kNumberJson = R"({"type":"number"})";
+const std::string kValueJson = R"({"anyOf":[{"type":"number"},)" + kNameJson + "]}";
+
+std::string ArrayJson(const std::string& items, int min_items, int max_items = -1) {
+  return R"({"type":"array","items":)" + items + R"(,"minItems":)" + std::to_string(min_items) +
+         (max_items >= 0 ? R"(,"maxItems":)" + std::to_string(max_items) : "") + "}";
+}
+
+// A mapping of named entries, each `values`.
+std::string MapJson(const std::string& values) {
+  return R"({"type":"object","propertyNames":{"pattern":"^[A-Za-z_][A-Za-z0-9_]*$"},)"
+         R"("additionalProperties":)" +
+         values + "}";
+}
+
+template <typename Enum>
+std::string EnumJson() {
+  std::string list;
+  for (const auto& name : Names<Enum>()) list += (list.empty() ? "\"" : ",\"") + name + "\"";
+  return R"({"enum":[)" + list + "]}";
+}
+
+// A block: its keys, the required ones, and no other key.
+template <typename T>
+std::string ObjectJson(const std::vector<Field<T>>& schema) {
+  std::string properties, required;
+  for (const auto& field : schema) {
+    properties += (properties.empty() ? "\"" : ",\"") + std::string(field.key) + "\":" + field.json;
+    if (field.required)
+      required += (required.empty() ? "\"" : ",\"") + std::string(field.key) + "\"";
+  }
+  return R"({"type":"object","properties":{)" + properties + R"(},"required":[)" + required +
+         R"(],"additionalProperties":false})";
+}
+
+// What each reader takes.
+template <typename V>
+std::string ReaderJson(Reader<V> reader) {
+  if constexpr (std::is_same_v<V, double>) return kNumberJson;
+  if constexpr (std::is_same_v<V, int>) return R"({"type":"integer"})";
+  if constexpr (std::is_same_v<V, std::uint64_t>) return R"({"type":"integer","minimum":0})";
+  if constexpr (std::is_same_v<V, bool>) return R"({"type":"boolean"})";
+  if constexpr (std::is_same_v<V, ValueSpec>) return kValueJson;
+  if constexpr (std::is_same_v<V, std::string>)
+    return reader == static_cast<Reader<std::string>>(&ReadName) ? kNameJson
+                                                                 : R"({"type":"string"})";
+}
 
 // A key read by `reader` straight into a member of the block's struct, or into a member of one
 // of its members (study.pareto.population → StudySpec::Pareto::options.population).
@@ -217,13 +270,15 @@ template <typename T, typename V>
 Field<T> Member(const char* key, bool required, Reader<V> reader, V T::*member) {
   return {key, required,
           [reader, member](const Context& ctx, const YAML::Node& v, const std::string& path,
-                           T& out) { out.*member = reader(ctx, v, path); }};
+                           T& out) { out.*member = reader(ctx, v, path); },
+          ReaderJson(reader)};
 }
 template <typename T, typename O, typename V>
 Field<T> Member(const char* key, bool required, Reader<V> reader, O T::*outer, V O::*inner) {
   return {key, required,
           [reader, outer, inner](const Context& ctx, const YAML::Node& v, const std::string& path,
-                                 T& out) { (out.*outer).*inner = reader(ctx, v, path); }};
+                                 T& out) { (out.*outer).*inner = reader(ctx, v, path); },
+          ReaderJson(reader)};
 }
 
 // Cross-key rules and the struct's own Check(), after every key is read.
@@ -267,7 +322,8 @@ Field<T> Block(const char* key, bool required, const std::vector<Field<B>>& sche
   return {
       key, required,
       [&schema, member, finish](const Context& ctx, const YAML::Node& v, const std::string& path,
-                                T& out) { ReadBlock(ctx, v, path, schema, out.*member, finish); }};
+                                T& out) { ReadBlock(ctx, v, path, schema, out.*member, finish); },
+      ObjectJson(schema)};
 }
 
 // A key whose value is a mapping of named entries, each read by `schema`.
@@ -278,7 +334,8 @@ Field<T> Entries(const char* key, bool required, const std::vector<Field<E>>& sc
           [&schema, member, finish](const Context& ctx, const YAML::Node& v,
                                     const std::string& path, T& out) {
             ReadNamedEntries(ctx, v, path, schema, out.*member, finish);
-          }};
+          },
+          MapJson(ObjectJson(schema))};
 }
 
 // A violated constraint of an options struct, reported at its key (or at the block when the
@@ -315,7 +372,8 @@ const std::vector<Field<DesignParameterSpec>> kDesignSchema = {
        d.lower = ReadNumber(ctx, v[0], path);
        d.upper = ReadNumber(ctx, v[1], path);
        if (d.lower > d.upper) ctx.Fail(v, path, "lower bound exceeds upper bound");
-     }},
+     },
+     ArrayJson(kNumberJson, 2, 2)},
 };
 
 const std::vector<Field<NodeSpec>> kNodeSchema = {
@@ -326,7 +384,8 @@ const std::vector<Field<NodeSpec>> kNodeSchema = {
        if (ReadString(ctx, v, path) != "engine")
          ctx.Fail(v, path,
                   "the only prescribed motion is 'engine' (turns at the engine's mean speed)");
-     }},
+     },
+     R"({"enum":["engine"]})"},
 };
 void FinishNode(const Context& ctx, const YAML::Node& block, const std::string& path, NodeSpec&) {
   if (static_cast<bool>(block["inertia"]) == static_cast<bool>(block["shaft"]))
@@ -342,7 +401,8 @@ const std::vector<Field<CouplingSpec>> kCouplingSchema = {
        c.to = ReadName(ctx, v[1], path);
        c.from_mark = ctx.MarkOf(v[0]);
        c.to_mark = ctx.MarkOf(v[1]);
-     }},
+     },
+     ArrayJson(kNameJson, 2, 2)},
     Member("stiffness", true, ReadValue, &CouplingSpec::stiffness),
     Member("damping", true, ReadValue, &CouplingSpec::damping),
 };
@@ -352,7 +412,8 @@ const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, HarmonicSpec& h) {
        h.order = ReadNumber(ctx, v, path);
        if (!(h.order > 0)) ctx.Fail(v, path, "must be positive");
-     }},
+     },
+     R"({"type":"number","exclusiveMinimum":0})"},
     Member("amplitude", true, ReadValue, &HarmonicSpec::amplitude),
     Member("phase", false, ReadValue, &HarmonicSpec::phase),
 };
@@ -362,7 +423,8 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
        t.node = ReadName(ctx, v, path);
        t.node_mark = ctx.MarkOf(v);
-     }},
+     },
+     kNameJson},
     Member("mean", false, ReadValue, &TorqueSpec::mean),
     {"harmonics", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
@@ -373,7 +435,8 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
          ReadBlock(ctx, v[i], path + "[" + std::to_string(i) + "]", kHarmonicSchema, h);
          t.harmonics.push_back(h);
        }
-     }},
+     },
+     ArrayJson(ObjectJson(kHarmonicSchema), 0)},
 };
 
 const std::vector<Field<SpeedGrid>> kSpeedsSchema = {
@@ -393,7 +456,8 @@ const std::vector<Field<Protocol>> kProtocolSchema = {
        if (!kind)
          ctx.Fail(v, path, "expected " + NameList<Protocol::Kind>() + ", found " + Describe(v));
        p.kind = *kind;
-     }},
+     },
+     EnumJson<Protocol::Kind>()},
     Member("start", false, ReadNumber, &Protocol::start_s),
     Member("duration", false, ReadNumber, &Protocol::duration_s),
 };
@@ -412,17 +476,20 @@ const std::vector<Field<ObjectiveSpec>> kObjectiveSchema = {
        o.kind = ObjectiveSpec::Kind::kStdIntegral;
        o.signal = ReadString(ctx, v, path);
        o.signal_mark = ctx.MarkOf(v);
-     }},
+     },
+     R"({"type":"string"})"},
     {"over", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec&) {
        if (ReadString(ctx, v, path) != "speeds")
          ctx.Fail(v, path, "the only integration domain is 'speeds'");
-     }},
+     },
+     R"({"enum":["speeds"]})"},
     {"sum_of", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec& o) {
        o.kind = ObjectiveSpec::Kind::kSum;
        o.sum_of = ReadNames(ctx, v, path, 1, &o.sum_marks);
-     }},
+     },
+     ArrayJson(kNameJson, 1)},
     Member("divide_by", false, ReadValue, &ObjectiveSpec::divide_by),
 };
 void FinishObjective(const Context& ctx, const YAML::Node& block, const std::string& path,
@@ -442,7 +509,8 @@ const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = {
        const auto d = Parse<SensitivityOptions::Distribution>(ReadString(ctx, v, path));
        if (!d) ctx.Fail(v, path, "expected " + NameList<SensitivityOptions::Distribution>());
        s.options.distribution = *d;
-     }},
+     },
+     EnumJson<SensitivityOptions::Distribution>()},
     Member("cov", false, ReadNumber, &StudySpec::Sensitivity::options, &SensitivityOptions::cov),
     Member("points", false, ReadInt, &StudySpec::Sensitivity::options, &SensitivityOptions::points),
     Member("samples", false, ReadInt, &StudySpec::Sensitivity::options,
@@ -458,7 +526,8 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
     {"objectives", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
        p.objectives = ReadNames(ctx, v, path, 2);
-     }},
+     },
+     ArrayJson(kNameJson, 2)},
     Member("population", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::population),
     Member("generations", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::generations),
     Member("pareto_fraction", false, ReadNumber, &StudySpec::Pareto::options,
@@ -471,7 +540,8 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
          ctx.Fail(v, path, "expected a list of numbers, one per objective");
        for (std::size_t i = 0; i < v.size(); ++i)
          p.options.reference.push_back(ReadNumber(ctx, v[i], path));
-     }},
+     },
+     ArrayJson(kNumberJson, 2)},
 };
 void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string& path,
                   StudySpec::Pareto& p) {
@@ -498,13 +568,15 @@ const std::vector<Field<StudySpec::Report>> kReportSchema = {
        if (!IsColour(r.colour))
          ctx.Fail(v, path,
                   "expected a colour, '#rrggbb' or a name such as black, found " + Describe(v));
-     }},
+     },
+     R"({"type":"string","pattern":"^(#[0-9A-Fa-f]{6}|[A-Za-z_][A-Za-z0-9_]*)$"})"},
     {"baseline", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Report& r) {
        r.baseline = ReadString(ctx, v, path);
        r.baseline_mark = ctx.MarkOf(v);
        if (r.baseline.empty()) ctx.Fail(v, path, "expected a model file name");
-     }},
+     },
+     R"({"type":"string","minLength":1})"},
 };
 
 const std::vector<Field<StudySpec>> kStudySchema = {
@@ -528,13 +600,15 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.format = ReadInt(ctx, v, path);
        if (m.format != 1) ctx.Fail(v, path, "the only format is 1, found " + Describe(v));
-     }},
+     },
+     R"({"const":1})"},
     Member("name", true, ReadName, &ModelSpec::name),
     Member("description", false, ReadString, &ModelSpec::description),
     {"parameters", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        ReadParameters(ctx, v, path, m.parameters);
-     }},
+     },
+     MapJson(kNumberJson)},
     Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode),
     Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings),
     Entries("torques", true, kTorqueSchema, &ModelSpec::torques),
@@ -548,23 +622,27 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
                       ReadParameters(ctx, entry, entry_path, s.values);
                       m.scenarios.push_back(s);
                     });
-     }},
+     },
+     MapJson(MapJson(kNumberJson))},
     {"speeds", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.speeds_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kSpeedsSchema, m.speeds, &FinishSpeeds);
-     }},
+     },
+     ObjectJson(kSpeedsSchema)},
     {"protocol", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.protocol_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kProtocolSchema, m.protocol, &FinishProtocol);
-     }},
+     },
+     ObjectJson(kProtocolSchema)},
     Entries("objectives", true, kObjectiveSchema, &ModelSpec::objectives, &FinishObjective),
     {"study", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.study.mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kStudySchema, m.study);
-     }},
+     },
+     ObjectJson(kStudySchema)},
 };
 
 }  // namespace
@@ -603,6 +681,13 @@ ModelSpec LoadModelSpec(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) throw ModelError(SourceMark{path, 0, 0}, "", "cannot read the file");
   return ParseModelSpec(text.str(), path);
+}
+
+std::string ModelSchemaJson() {
+  // The model block's schema with the draft and a title in front.
+  return R"({"$schema":"https://json-schema.org/draft/2020-12/schema",)"
+         R"("title":"libtorsion model file, format 1",)" +
+         ObjectJson(kModelSchema).substr(1) + "\n";
 }
 
 std::shared_ptr<const Model> LoadModel(const std::string& path) {

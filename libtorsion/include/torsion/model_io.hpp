@@ -21,6 +21,11 @@ ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name);
 // of the first problem found.
 std::shared_ptr<const Model> LoadModel(const std::string& path);
 
+// A JSON Schema (draft 2020-12) of the model format, made from the loader's own key tables, for
+// editors with a YAML language server (`torsion-sim --schema`, docs/model.schema.json). The
+// loader checks more than a schema can say (names that must exist, one of two keys, limits).
+std::string ModelSchemaJson();
+
 // Largest model file we read; anything bigger is refused before parsing.
 inline constexpr std::size_t kMaxModelFileBytes = 1 << 20;
 
