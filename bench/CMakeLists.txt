@@ -1,3 +1,7 @@
 add_executable(torsion_bench torsion_bench.cpp)
 target_link_libraries(torsion_bench PRIVATE torsion::torsion benchmark::benchmark)
 target_compile_definitions(torsion_bench PRIVATE TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# A plain loop of evaluations, to count instructions under callgrind (see the file).
+add_executable(evaluate_loop evaluate_loop.cpp)
+target_link_libraries(evaluate_loop PRIVATE torsion::torsion)
