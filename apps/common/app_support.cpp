@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -174,10 +173,9 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
 }
 
 std::string FormatNumber(double value) {
-  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  // One spelling of NaN, whatever its sign bit; finite values and ±inf as ShortestText.
+  if (std::isnan(value)) return "nan";
+  return ShortestText(value);
 }
 
 }  // namespace torsion::app

@@ -4,7 +4,6 @@
 // its own folder under plugins/ and registers itself in one explicit Register function.
 #pragma once
 
-#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
