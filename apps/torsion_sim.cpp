@@ -11,6 +11,7 @@
 #include "torsion/integrator.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
+#include "torsion/nonlinear_integrator.hpp"
 
 namespace {
 
@@ -67,7 +68,7 @@ int Evaluate(const app::Setup& setup, bool json) {
 }
 
 int Modes(const app::Setup& setup, bool json) {
-  const LinearNetwork net = setup.model->Assemble(setup.parameters.data(), {});
+  const Network net = setup.model->Assemble(setup.parameters.data(), {});
   const auto modes = ComputeModes(net);
   const auto& dofs = setup.model->dof_names();
   if (json) {
@@ -164,11 +165,23 @@ int Sweep(const app::Setup& setup, const std::string& out) {
   return 0;
 }
 
+// The time history of a network: integrated with events when it has coupling laws.
+TimeHistory Integrate(const Network& net, double rpm, double end_s, double step_s,
+                      double tolerance) {
+  if (net.IsLinear()) return SimulateTimeHistory(net, rpm, end_s, step_s, tolerance);
+  NonlinearHistory nonlinear = SimulateNonlinear(net, rpm, end_s, step_s, tolerance);
+  if (!nonlinear.ok)
+    throw std::runtime_error(
+        "the integration failed at t = " +
+        FormatNumber(nonlinear.time_s.empty() ? 0.0 : nonlinear.time_s.back()) +
+        " s (step size collapse or more than 2e6 events)");
+  return TimeHistory{std::move(nonlinear.time_s), std::move(nonlinear.outputs)};
+}
+
 int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const std::string& out) {
   const std::vector<int> signals = CouplingSignals(*setup.model);
-  const LinearNetwork net = setup.model->Assemble(setup.parameters.data(), signals);
-  const TimeHistory history =
-      SimulateTimeHistory(net, rpm, end_s, step_s, setup.solver.integrator_tolerance);
+  const Network net = setup.model->Assemble(setup.parameters.data(), signals);
+  const TimeHistory history = Integrate(net, rpm, end_s, step_s, setup.solver.integrator_tolerance);
   std::ostringstream csv;
   csv << "time_s";
   for (const auto& o : net.outputs) csv << "," << o.name;
@@ -239,20 +252,25 @@ int main(int argc, char** argv) {
       app::RefuseOptions(cli, "--sweep", {"--json", "--end", "--step"});
     } else if (time_rpm > 0) {
       app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
-      if (options.solver != "integrator" && cli.count("--solver"))
+      if (options.solver != "integrator" && options.solver != "auto")
         throw ModelError(SourceMark{}, "--solver",
                          "a time history is always integrated: --time "
-                         "takes only --solver integrator");
+                         "takes only --solver integrator (or auto)");
     } else {
       app::RefuseOptions(cli, "an evaluation (no --modes, --sweep or --time)",
                          {"--end", "--step", "--out"});
     }
-    if (!time_rpm && options.solver != "integrator" && cli.count("--tolerance"))
-      throw ModelError(SourceMark{}, "--tolerance",
-                       "is the integrator's tolerance: it acts only with --solver integrator");
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
     if (time_rpm > 0 && !cli.count("--tolerance")) options.tolerance = 1e-9;
     const app::Setup setup = app::LoadSetup(options);
+    const bool integrates =
+        time_rpm > 0 || options.solver == "integrator" ||
+        (options.solver == "auto" && setup.model->physics() != NetworkPhysics::kLinear &&
+         setup.protocol.kind == Protocol::Kind::kTransient);
+    if (cli.count("--tolerance") && (modes || !integrates))
+      throw ModelError(SourceMark{}, "--tolerance",
+                       "is the integrator's tolerance: it acts only when the model is integrated "
+                       "(--solver integrator, or auto on a model with coupling laws)");
     app::PrintWarnings(*setup.model);
     if (modes) return Modes(setup, json);
     if (sweep) return Sweep(setup, out);

@@ -75,8 +75,8 @@ void BM_Batch_psptsTMF(benchmark::State& state) {
 }
 
 // A chain of n equal inertias, lightly damped, the last held to the shaft.
-LinearNetwork Chain(int n) {
-  LinearNetwork net;
+Network Chain(int n) {
+  Network net;
   net.M = 0.05 * Eigen::MatrixXd::Identity(n, n);
   net.K = Eigen::MatrixXd::Zero(n, n);
   const double k = 1.2e6;  // N·m/rad
@@ -93,11 +93,11 @@ LinearNetwork Chain(int n) {
 // --modes on a chain of state.range(0) inertias, against the state-space eigen-decomposition it
 // starts from: the pairing of damped eigenvalues with modes must cost less than that.
 void BM_Modes_Chain(benchmark::State& state) {
-  const LinearNetwork net = Chain(static_cast<int>(state.range(0)));
+  const Network net = Chain(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(ComputeModes(net));
 }
 void BM_StateEigen_Chain(benchmark::State& state) {
-  const LinearNetwork net = Chain(static_cast<int>(state.range(0)));
+  const Network net = Chain(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     Eigen::EigenSolver<Eigen::MatrixXd> solver(net.StateMatrix());
     benchmark::DoNotOptimize(solver.eigenvectors());

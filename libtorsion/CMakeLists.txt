@@ -23,20 +23,24 @@ add_library(torsion
   src/model.cpp
   src/protocol.cpp
   src/speed_grid.cpp
-  src/linear_network.cpp
+  src/network.cpp
+  src/coupling_law.cpp
   src/modes.cpp
   src/steady_state.cpp
   src/transient.cpp
   src/van_loan.cpp
   src/response_solver.cpp
   src/integrator.cpp
+  src/hybrid_system.cpp
+  src/nonlinear_integrator.cpp
   src/evaluator.cpp
   src/evaluator_problem.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
 target_link_libraries(torsion
   PUBLIC torsion::core Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp Boost::headers)
+  PRIVATE yaml-cpp Boost::headers SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 # Complex products and quotients without the C99 NaN/inf recovery (__muldc3 calls): the hot
 # loop of the exact solver works on finite numbers only.
 set_source_files_properties(src/transient.cpp PROPERTIES COMPILE_OPTIONS

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libceres-dev
           libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libboost-dev
-          nlohmann-json3-dev gnuplot-nox fonts-dejavu-core python3
+          nlohmann-json3-dev libsundials-dev gnuplot-nox fonts-dejavu-core python3
           python3-yaml python3-jsonschema)
 missing=()
 for p in "${packages[@]}"; do

@@ -59,7 +59,7 @@ TEST(Integrator, FullSpeedGridOfTheReferenceDesign) {
 TEST(Integrator, TimeHistoryStartsFromRestAndSettlesOnTheMeanTorque) {
   const auto model = testing::ModelFromText(testing::OneDofYaml(0.5, 2e4, 40, 100, 0));
   const auto params = model->NominalParameters();
-  const LinearNetwork net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+  const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
   const TimeHistory history = SimulateTimeHistory(net, 1200, 3.0, 1e-3);
   ASSERT_EQ(history.time_s.size(), 3001u);
   EXPECT_EQ(history.outputs[0].front(), 0.0);

@@ -27,7 +27,7 @@ TEST(Model, ShippedModelsHaveThePapersParameters) {
 TEST(Model, AssemblesTheTmfMatricesOfEquations1And2) {
   const auto model = testing::ShippedModel("psptsTMF");
   const auto params = model->NominalParameters();
-  const LinearNetwork net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+  const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
   // dofs p, s, t; k_ps = 12732, k_pt = k_ts = 2000, k_v = 1e5.
   EXPECT_DOUBLE_EQ(net.K(0, 0), 12732 + 2000);
   EXPECT_DOUBLE_EQ(net.K(1, 1), 12732 + 2000 + 1e5);

@@ -15,7 +15,7 @@ TEST(SteadyState, OneDofAmplitude) {
   const double j = 0.5, k = 2.0e4, c = 10.0, mean = 100, a = 50, rpm = 1200;
   const auto model = testing::ModelFromText(testing::OneDofYaml(j, k, c, mean, a));
   const auto params = model->NominalParameters();
-  const LinearNetwork net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+  const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
   SteadyStateSolver solver;
   ASSERT_TRUE(solver.Prepare(net));
   SignalStats stats;
@@ -33,7 +33,7 @@ TEST(SteadyState, EnginePowerEqualsPowerDissipatedInTheDampers) {
   const auto params = model->ScenarioParameters("high");
   const std::vector<int> speeds = {model->FindSignal("p.speed"), model->FindSignal("s.speed"),
                                    model->FindSignal("t.speed")};
-  const LinearNetwork net = model->Assemble(params.data(), speeds);
+  const Network net = model->Assemble(params.data(), speeds);
   SteadyStateSolver solver;
   ASSERT_TRUE(solver.Prepare(net));
   std::vector<SignalStats> stats(3);

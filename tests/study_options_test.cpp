@@ -44,6 +44,7 @@ TEST(StudyOptions, AViolationNamesTheFieldAndTheConstraint) {
 
   SolverOptions solver;
   solver.integrator_tolerance = 1.0;
+  solver.method = TransientMethod::kExact;
   EXPECT_FALSE(solver.Check());  // the exact solver does not read it
   solver.method = TransientMethod::kIntegrator;
   EXPECT_FALSE(solver.IsValid(&error));

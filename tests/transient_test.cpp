@@ -63,7 +63,7 @@ TEST(ExactTransient, OneDofMatchesAnalyticResponse) {
   const double j = 0.5, k = 2.0e4, c = 10.0, mean = 100, a = 50;
   const auto model = testing::ModelFromText(testing::OneDofYaml(j, k, c, mean, a));
   const auto params = model->NominalParameters();
-  const LinearNetwork net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+  const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
   ExactTransientSolver solver(0.0, 2.0);
   ASSERT_TRUE(solver.Prepare(net));
   EXPECT_FALSE(solver.used_fallback());
@@ -83,7 +83,7 @@ TEST(ExactTransient, LateWindowEqualsPeriodicSteadyState) {
   std::vector<int> signals;
   for (const char* s : {"g.torque", "ps.torque", "pt.torque", "ts.torque"})
     signals.push_back(model->FindSignal(s));
-  const LinearNetwork net = model->Assemble(params.data(), signals);
+  const Network net = model->Assemble(params.data(), signals);
   ExactTransientSolver late(200.0, 10.0);
   SteadyStateSolver steady;
   ASSERT_TRUE(late.Prepare(net));
@@ -106,7 +106,7 @@ void ExpectExactMatchesVanLoan(const std::shared_ptr<const Model>& model,
   std::vector<int> signals;
   for (const auto& c : model->spec().couplings)
     signals.push_back(model->FindSignal(c.name + ".torque"));
-  const LinearNetwork net = model->Assemble(params.data(), signals);
+  const Network net = model->Assemble(params.data(), signals);
   ExactTransientSolver exact(0.0, 9.3);
   VanLoanSolver van_loan(0.0, 9.3);
   ASSERT_TRUE(exact.Prepare(net));
@@ -197,7 +197,7 @@ TEST(ExactTransient, VectorizedGridEqualsSpeedBySpeed) {
       if (std::string(d.model) != "psptsTMF") continue;
       auto params = model->ScenarioParameters(d.scenario);
       std::copy(d.design.begin(), d.design.end(), params.begin());
-      const LinearNetwork net = model->Assemble(params.data(), signals);
+      const Network net = model->Assemble(params.data(), signals);
       ExactTransientSolver solver(t0, 9.3);
       ASSERT_TRUE(solver.Prepare(net));
       ASSERT_FALSE(solver.used_fallback());  // the vectorized path, not Van Loan's

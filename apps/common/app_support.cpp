@@ -42,7 +42,9 @@ void ModelOptions::AddTo(CLI::App& app, bool model_required) {
       ->check(CLI::IsMember(Names<Protocol::Kind>()));
   app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)");
   app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
-  app.add_option("--solver", solver, "Transient solver: exact | vanloan | integrator")
+  app.add_option("--solver", solver,
+                 "Transient solver: auto (exact for linear models, the integrator for models "
+                 "with coupling laws) | exact | vanloan | integrator")
       ->check(CLI::IsMember(Names<TransientMethod>()));
   app.add_option("--tolerance", tolerance, "Integrator relative tolerance");
 }
@@ -68,6 +70,11 @@ Setup LoadSetup(const ModelOptions& options) {
       throw ModelError(SourceMark{}, "--set", "expected NAME=VALUE, found '" + set + "'");
     const std::string name = set.substr(0, eq);
     setup.model->Override(setup.parameters, name, ParseDouble(set.substr(eq + 1), "--set " + name));
+  }
+  if (!options.sets.empty()) {
+    const ValueSpec* where = nullptr;
+    const std::string problem = setup.model->LawViolation(setup.parameters.data(), &where);
+    if (!problem.empty()) throw ModelError(SourceMark{}, "--set", problem);
   }
   setup.protocol = setup.model->protocol();
   if (!options.protocol.empty()) {
@@ -98,6 +105,11 @@ Setup LoadSetup(const ModelOptions& options) {
   setup.solver.method = *Parse<TransientMethod>(options.solver);
   setup.solver.integrator_tolerance = options.tolerance;
   FailIf(setup.solver.Check(), {{"integrator_tolerance", "--tolerance"}});
+  const std::string mismatch = SolverMismatch(setup.protocol, setup.solver, setup.model->physics());
+  if (!mismatch.empty())
+    throw ModelError(SourceMark{},
+                     setup.protocol.kind == Protocol::Kind::kSteady ? "--protocol" : "--solver",
+                     mismatch);
   return setup;
 }
 

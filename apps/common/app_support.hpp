@@ -25,7 +25,7 @@ struct ModelOptions {
   std::string protocol;              // "" = the model's protocol
   std::optional<double> duration_s;  // none = the model's duration
   std::string speeds;                // FROM:TO:POINTS, "" = the model's grid
-  std::string solver = "exact";      // exact | vanloan | integrator
+  std::string solver = "auto";       // auto | exact | vanloan | integrator
   double tolerance = SolverOptions().integrator_tolerance;  // integrator relative tolerance
 
   // MODEL is required unless `model_required` is false (a program with an action that needs no

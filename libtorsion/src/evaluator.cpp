@@ -30,6 +30,9 @@ Evaluator::Evaluator(std::shared_ptr<const Model> model, std::vector<double> par
     throw std::invalid_argument(violation->Message("Protocol"));
   if (const auto violation = options.Check())
     throw std::invalid_argument(violation->Message("SolverOptions"));
+  if (const std::string mismatch = SolverMismatch(protocol, options, model_->physics());
+      !mismatch.empty())
+    throw std::invalid_argument(mismatch);
   const int n = static_cast<int>(speeds_.size());
   trapezoid_weights_.assign(n, 0.0);
   for (int i = 0; i + 1 < n; ++i) {
@@ -63,12 +66,13 @@ std::vector<double> Evaluator::ParametersOf(const double* design) const {
 std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
   auto ws = std::make_unique<Workspace>();
   ws->params = parameters_;
-  ws->solver = MakeResponseSolver(protocol_, options_);
+  ws->solver = MakeResponseSolver(protocol_, options_, model_->physics());
   return ws;
 }
 
 bool Evaluator::SolveGrid(const double* params, Workspace& ws) const {
-  const LinearNetwork net = model_->Assemble(params, signals_);
+  if (!model_->LawViolation(params).empty()) return false;  // e.g. breaks out of order
+  const Network net = model_->Assemble(params, signals_);
   if (!ws.solver->Prepare(net)) return false;
   const std::size_t no = signals_.size();
   ws.grid.resize(speeds_.size() * no);
@@ -171,8 +175,8 @@ std::vector<EvalStatus> Evaluator::EvaluateBatch(const std::vector<double>& desi
 std::vector<std::vector<SignalStats>> Evaluator::Sweep(const double* design,
                                                        const std::vector<int>& signals) const {
   const std::vector<double> params = ParametersOf(design);
-  const LinearNetwork net = model_->Assemble(params.data(), signals);
-  auto solver = MakeResponseSolver(protocol_, options_);
+  const Network net = model_->Assemble(params.data(), signals);
+  auto solver = MakeResponseSolver(protocol_, options_, model_->physics());
   std::vector<std::vector<SignalStats>> result(signals.size(),
                                                std::vector<SignalStats>(speeds_.size()));
   std::vector<SignalStats> stats(signals.size());

@@ -39,7 +39,7 @@ struct ForcedSystem {
   }
 };
 
-ForcedSystem MakeSystem(const LinearNetwork& net, const Eigen::MatrixXd& a, double speed_rpm) {
+ForcedSystem MakeSystem(const Network& net, const Eigen::MatrixXd& a, double speed_rpm) {
   ForcedSystem system;
   system.a = &a;
   system.b0 = net.StateInput(net.mean_torque.cast<std::complex<double>>()).real();
@@ -52,7 +52,7 @@ ForcedSystem MakeSystem(const LinearNetwork& net, const Eigen::MatrixXd& a, doub
 
 }  // namespace
 
-bool IntegratorSolver::Prepare(const LinearNetwork& net) {
+bool IntegratorSolver::Prepare(const Network& net) {
   net_ = &net;
   a_ = net.StateMatrix();
   if (!a_.allFinite()) return false;
@@ -87,8 +87,8 @@ void IntegratorSolver::Compute(double speed_rpm, SignalStats* stats) {
   }
 }
 
-TimeHistory SimulateTimeHistory(const LinearNetwork& net, double speed_rpm, double end_s,
-                                double step_s, double tolerance) {
+TimeHistory SimulateTimeHistory(const Network& net, double speed_rpm, double end_s, double step_s,
+                                double tolerance) {
   const Eigen::MatrixXd a = net.StateMatrix();
   const ForcedSystem system = MakeSystem(net, a, speed_rpm);
   const int n = net.states();

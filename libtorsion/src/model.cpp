@@ -4,6 +4,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "torsion/response_solver.hpp"
+
 namespace torsion {
 namespace {
 
@@ -14,7 +16,35 @@ std::string Number(double value) {
   return out.str();
 }
 
+std::vector<double> Values(const std::vector<ValueRef>& refs, const double* params) {
+  std::vector<double> values;
+  for (const auto& r : refs) values.push_back(r.Get(params));
+  return values;
+}
+
 }  // namespace
+
+CouplingLaw Model::MakeLaw(const Coupling& c, const double* params) {
+  CouplingLaw law;
+  law.from = c.from;
+  law.to = c.to;
+  SpringStages drive{Values(c.breaks, params), Values(c.stages, params)};
+  if (c.stages.empty()) drive.stiffness = {c.stiffness.Get(params)};
+  SpringStages coast = drive;
+  if (!c.coast_stages.empty())
+    coast = {Values(c.coast_breaks, params), Values(c.coast_stages, params)};
+  law.elastic = ElasticLaw::Make(drive, coast, c.damping.Get(params), c.backlash.Get(params));
+  Friction& f = law.friction;
+  f.law = c.friction;
+  f.coulomb = c.coulomb.Get(params);
+  f.static_torque = c.static_torque.Get(params);
+  f.speed = c.speed.Get(params);
+  f.sigma0 = c.sigma0.Get(params);
+  f.sigma1 = c.sigma1.Get(params);
+  f.sigma2 = c.sigma2.Get(params);
+  f.stribeck_speed = c.stribeck_speed.Get(params);
+  return law;
+}
 
 int Model::FindParameter(const std::string& name) const {
   for (int i = 0; i < parameter_count(); ++i)
@@ -89,6 +119,39 @@ void Model::Override(std::vector<double>& params, const std::string& name, doubl
 void Model::CheckPhysical(const std::vector<double>& params) const {
   for (int i = 0; i < parameter_count(); ++i)
     CheckValue(i, params[i], parameter_marks_[i], parameter_names_[i]);
+  const ValueSpec* where = nullptr;
+  const std::string problem = LawViolation(params.data(), &where);
+  if (!problem.empty()) throw ModelError(where->mark, where->key_path, problem);
+}
+
+std::string Model::LawViolation(const double* params, const ValueSpec** where) const {
+  for (std::size_t i = 0; i < couplings_.size(); ++i) {
+    const Coupling& c = couplings_[i];
+    const CouplingSpec& spec = spec_.couplings[i];
+    if (!c.has_law) continue;
+    auto increasing = [&](const std::vector<ValueRef>& breaks, const StagesSpec& stages) {
+      for (std::size_t b = 1; b < breaks.size(); ++b) {
+        const double lower = breaks[b - 1].Get(params), upper = breaks[b].Get(params);
+        if (!(upper > lower)) {
+          if (where) *where = &stages.breaks[b];
+          return "the breaks of a spring must increase: " + Number(upper) + " follows " +
+                 Number(lower);
+        }
+      }
+      return std::string();
+    };
+    std::string problem = increasing(c.breaks, spec.spring);
+    if (problem.empty()) problem = increasing(c.coast_breaks, spec.coast);
+    if (!problem.empty()) return problem;
+    if ((c.friction == FrictionLaw::kLuGre ||
+         (c.friction == FrictionLaw::kCoulomb && spec.friction.has_static)) &&
+        c.static_torque.Get(params) < c.coulomb.Get(params)) {
+      if (where) *where = &spec.friction.static_torque;
+      return "the static friction torque " + Number(c.static_torque.Get(params)) +
+             " is below the sliding one " + Number(c.coulomb.Get(params));
+    }
+  }
+  return "";
 }
 
 ValueRef Model::ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
@@ -191,10 +254,49 @@ void Model::CompileCouplings() {
     if (k.from < 0 && k.to < 0)
       throw ModelError(c.from_mark, path + ".between",
                        "a coupling between two shafts has no effect");
-    k.stiffness = ResolveValue(c.stiffness, false, true, "stiffness of coupling '" + c.name + "'");
+    if (!c.staged)
+      k.stiffness =
+          ResolveValue(c.stiffness, false, true, "stiffness of coupling '" + c.name + "'");
     k.damping = ResolveValue(c.damping, false, true, "damping of coupling '" + c.name + "'");
+    if (c.HasLaw()) CompileLaw(c, k);
     couplings_.push_back(k);
   }
+}
+
+void Model::CompileLaw(const CouplingSpec& c, Coupling& k) {
+  const std::string of = " of coupling '" + c.name + "'";
+  auto resolve = [&](const std::vector<ValueSpec>& values, bool positive, const std::string& what) {
+    std::vector<ValueRef> refs;
+    for (const auto& v : values) refs.push_back(ResolveValue(v, positive, !positive, what + of));
+    return refs;
+  };
+  k.has_law = true;
+  if (c.staged) {
+    k.breaks = resolve(c.spring.breaks, true, "spring break");
+    k.stages = resolve(c.spring.stiffness, false, "stage stiffness");
+  }
+  if (c.has_coast) {
+    k.coast_breaks = resolve(c.coast.breaks, true, "coast spring break");
+    k.coast_stages = resolve(c.coast.stiffness, false, "coast stage stiffness");
+  }
+  k.backlash = ResolveValue(c.backlash, false, true, "backlash" + of);
+  physics_ = std::max(physics_, NetworkPhysics::kPiecewiseLinear);
+  const FrictionSpec& f = c.friction;
+  k.friction = f.law;
+  if (f.law == FrictionLaw::kNone) return;
+  k.coulomb = ResolveValue(f.coulomb, false, true, "friction torque" + of);
+  k.static_torque = f.law == FrictionLaw::kLuGre || f.has_static
+                        ? ResolveValue(f.static_torque, false, true, "static friction torque" + of)
+                        : k.coulomb;
+  if (f.law == FrictionLaw::kTanh) k.speed = ResolveValue(f.speed, true, false, "tanh speed" + of);
+  if (f.law == FrictionLaw::kLuGre) {
+    k.sigma0 = ResolveValue(f.sigma0, true, false, "bristle stiffness sigma0" + of);
+    k.sigma1 = ResolveValue(f.sigma1, false, true, "bristle damping sigma1" + of);
+    k.sigma2 = ResolveValue(f.sigma2, false, true, "viscous friction sigma2" + of);
+    k.stribeck_speed = ResolveValue(f.stribeck_speed, true, false, "Stribeck speed" + of);
+  }
+  if (f.law == FrictionLaw::kTanh || f.law == FrictionLaw::kLuGre)
+    physics_ = NetworkPhysics::kSmooth;
 }
 
 void Model::CompileTorques() {
@@ -283,6 +385,9 @@ void Model::CheckStudy() const {
     if (FindObjective(name) < 0)
       throw ModelError(spec_.study.mark, "study.pareto.objectives",
                        "unknown objective '" + name + "'" + DidYouMean(name, names));
+  if (physics_ != NetworkPhysics::kLinear && spec_.protocol.kind == Protocol::Kind::kSteady)
+    throw ModelError(spec_.protocol_mark, "protocol.kind",
+                     SolverMismatch(spec_.protocol, SolverOptions{}, physics_));
   if (!pareto.options.reference.empty() &&
       pareto.options.reference.size() != pareto.objectives.size())
     throw ModelError(spec_.study.mark, "study.pareto.reference",
@@ -294,9 +399,11 @@ void Model::CheckStudy() const {
 void Model::CheckValues() {
   const std::string& file = spec_.file;
   CheckPhysical(nominal_);
-  for (const auto& sc : spec_.scenarios)
+  for (const auto& sc : spec_.scenarios) {
     for (const auto& v : sc.values)
       CheckValue(FindParameter(v.name), v.value, v.mark, "scenarios." + sc.name + "." + v.name);
+    CheckPhysical(ScenarioParameters(sc.name));
+  }
   auto where = [&](const DesignParameterSpec& d) {
     return file + ":" + std::to_string(d.mark.line) + ":" + std::to_string(d.mark.column) +
            ": design." + d.name;
@@ -341,16 +448,16 @@ void Model::CheckGrounded() const {
                      "the network is not grounded: no coupling path from node(s) " + loose +
                          " to a shaft, so the stiffness matrix is singular");
   // Numerical check at the nominal design (a zero stiffness can still cut the path).
-  const LinearNetwork net = Assemble(nominal_.data(), {});
-  if (net.K.llt().info() != Eigen::Success)
+  const Network net = Assemble(nominal_.data(), {});
+  if (net.ReferenceStiffness().llt().info() != Eigen::Success)
     throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
                      "the stiffness matrix is singular at the nominal design: some inertia is "
                      "held to a shaft only by couplings of zero stiffness");
 }
 
-LinearNetwork Model::Assemble(const double* params, const std::vector<int>& signals) const {
+Network Model::Assemble(const double* params, const std::vector<int>& signals) const {
   const int n = static_cast<int>(dof_names_.size());
-  LinearNetwork net;
+  Network net;
   net.M = Eigen::MatrixXd::Zero(n, n);
   net.C = Eigen::MatrixXd::Zero(n, n);
   net.K = Eigen::MatrixXd::Zero(n, n);
@@ -360,9 +467,16 @@ LinearNetwork Model::Assemble(const double* params, const std::vector<int>& sign
     if (b >= 0) m(b, b) += value;
     if (a >= 0 && b >= 0) m(a, b) -= value, m(b, a) -= value;
   };
-  for (const auto& c : couplings_) {
-    stamp(net.K, c.from, c.to, c.stiffness.Get(params));
-    stamp(net.C, c.from, c.to, c.damping.Get(params));
+  std::vector<int> law_of(couplings_.size(), -1);
+  for (std::size_t i = 0; i < couplings_.size(); ++i) {
+    const Coupling& c = couplings_[i];
+    if (!c.has_law) {
+      stamp(net.K, c.from, c.to, c.stiffness.Get(params));
+      stamp(net.C, c.from, c.to, c.damping.Get(params));
+      continue;
+    }
+    law_of[i] = static_cast<int>(net.laws.size());
+    net.laws.push_back(MakeLaw(c, params));
   }
   net.mean_torque = Eigen::VectorXd::Zero(n);
   for (const auto& [dof, value] : mean_torques_) net.mean_torque(dof) += value.Get(params);
@@ -373,16 +487,18 @@ LinearNetwork Model::Assemble(const double* params, const std::vector<int>& sign
     auto it = net.harmonics.begin();
     while (it != net.harmonics.end() && it->order != h.order) ++it;
     if (it == net.harmonics.end()) {
-      net.harmonics.push_back(LinearNetwork::Harmonic{h.order, Eigen::VectorXcd::Zero(n)});
+      net.harmonics.push_back(Network::Harmonic{h.order, Eigen::VectorXcd::Zero(n)});
       it = net.harmonics.end() - 1;
     }
     it->torque(h.dof) += amplitude;
   }
   for (int signal : signals) {
-    LinearNetwork::Output out{signal_names_[signal], Eigen::RowVectorXd::Zero(n),
-                              Eigen::RowVectorXd::Zero(n)};
+    Network::Output out{signal_names_[signal], Eigen::RowVectorXd::Zero(n),
+                        Eigen::RowVectorXd::Zero(n)};
     const Signal& s = signals_[signal];
-    if (s.kind == Signal::Kind::kCouplingTorque) {
+    if (s.kind == Signal::Kind::kCouplingTorque && law_of[s.index] >= 0) {
+      out.law = law_of[s.index];
+    } else if (s.kind == Signal::Kind::kCouplingTorque) {
       const Coupling& c = couplings_[s.index];
       const double k = c.stiffness.Get(params), d = c.damping.Get(params);
       if (c.from >= 0) out.angle(c.from) += k, out.speed(c.from) += d;

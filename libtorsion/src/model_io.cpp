@@ -51,6 +51,119 @@ void FinishNode(const Context& ctx, const YAML::Node& block, const std::string& 
     ctx.Fail(block, path, "give exactly one of 'inertia' (a wheel) or 'shaft' (prescribed speed)");
 }
 
+// A list of numbers or parameter names, each with its own location.
+std::vector<ValueSpec> ReadValues(const Context& ctx, const YAML::Node& v,
+                                  const std::string& path) {
+  if (!v.IsSequence() || v.size() == 0)
+    ctx.Fail(v, path, "expected a list of numbers or parameter names, found " + Describe(v));
+  std::vector<ValueSpec> values;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    values.push_back(ReadValue(ctx, v[i], path + "[" + std::to_string(i) + "]"));
+  return values;
+}
+const std::string kValuesJson = ArrayJson(kValueJson, 1);
+
+const std::vector<Field<StagesSpec>> kStagesSchema = {
+    {"breaks", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StagesSpec& s) {
+       s.breaks = ReadValues(ctx, v, path);
+     },
+     kValuesJson},
+    {"stiffness", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, StagesSpec& s) {
+       s.stiffness = ReadValues(ctx, v, path);
+     },
+     kValuesJson},
+};
+void FinishStages(const Context& ctx, const YAML::Node& block, const std::string& path,
+                  StagesSpec& s) {
+  if (s.stiffness.size() != s.breaks.size() + 1)
+    ctx.Fail(block["stiffness"], Join(path, "stiffness"),
+             "expected " + std::to_string(s.breaks.size() + 1) +
+                 " stiffnesses (one more than breaks), found " +
+                 std::to_string(s.stiffness.size()));
+}
+
+// `spring:` takes the drive side's stages and, optionally, `coast:` with stages of its own.
+const std::vector<Field<CouplingSpec>> kSpringSchema = {
+    {"breaks", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       c.spring.breaks = ReadValues(ctx, v, path);
+     },
+     kValuesJson},
+    {"stiffness", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       c.spring.stiffness = ReadValues(ctx, v, path);
+     },
+     kValuesJson},
+    {"coast", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       c.has_coast = true;
+       c.coast.mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kStagesSchema, c.coast, FinishStages);
+     },
+     ObjectJson(kStagesSchema)},
+};
+void FinishSpring(const Context& ctx, const YAML::Node& block, const std::string& path,
+                  CouplingSpec& c) {
+  c.staged = true;
+  c.spring.mark = ctx.MarkOf(block);
+  FinishStages(ctx, block, path, c.spring);
+}
+
+// One table per friction law: `law` and the law's own parameters.
+Field<FrictionSpec> FrictionValue(const char* key, bool required, ValueSpec FrictionSpec::*member) {
+  return Member(key, required, ReadValue, member);
+}
+const Field<FrictionSpec> kLawField = {
+    "law", true, [](const Context&, const YAML::Node&, const std::string&, FrictionSpec&) {},
+    ""};  // read before the table is chosen
+const std::vector<Field<FrictionSpec>> kCoulombSchema = {
+    kLawField, FrictionValue("torque", true, &FrictionSpec::coulomb),
+    FrictionValue("static", false, &FrictionSpec::static_torque)};
+const std::vector<Field<FrictionSpec>> kTanhSchema = {
+    kLawField, FrictionValue("torque", true, &FrictionSpec::coulomb),
+    FrictionValue("speed", true, &FrictionSpec::speed)};
+const std::vector<Field<FrictionSpec>> kLuGreSchema = {
+    kLawField,
+    FrictionValue("sigma0", true, &FrictionSpec::sigma0),
+    FrictionValue("sigma1", true, &FrictionSpec::sigma1),
+    FrictionValue("sigma2", true, &FrictionSpec::sigma2),
+    FrictionValue("coulomb", true, &FrictionSpec::coulomb),
+    FrictionValue("static", true, &FrictionSpec::static_torque),
+    FrictionValue("stribeck_speed", true, &FrictionSpec::stribeck_speed)};
+
+const std::vector<Field<FrictionSpec>>& FrictionSchema(FrictionLaw law) {
+  switch (law) {
+    case FrictionLaw::kTanh: return kTanhSchema;
+    case FrictionLaw::kLuGre: return kLuGreSchema;
+    default: return kCoulombSchema;
+  }
+}
+
+// The schema of one law's block: `law` fixed to its name.
+std::string FrictionJson(FrictionLaw law) {
+  auto schema = FrictionSchema(law);
+  schema[0].json = std::string(R"({"const":")") + ToString(law) + R"("})";
+  return ObjectJson(schema);
+}
+
+void ReadFriction(const Context& ctx, const YAML::Node& v, const std::string& path,
+                  CouplingSpec& c) {
+  if (!v.IsMap()) ctx.Fail(v, path, "expected a mapping with 'law', found " + Describe(v));
+  const YAML::Node law_node = v["law"];
+  if (!law_node) ctx.Fail(v, path, "missing key 'law' (" + NameList<FrictionLaw>() + ")");
+  const auto law = Parse<FrictionLaw>(ReadString(ctx, law_node, Join(path, "law")));
+  if (!law)
+    ctx.Fail(law_node, Join(path, "law"),
+             "expected " + NameList<FrictionLaw>() + ", found " + Describe(law_node));
+  FrictionSpec& f = c.friction;
+  f.law = *law;
+  f.mark = ctx.MarkOf(v);
+  ReadBlock(ctx, v, path, FrictionSchema(*law), f);
+  f.has_static = static_cast<bool>(v["static"]);
+}
+
 const std::vector<Field<CouplingSpec>> kCouplingSchema = {
     {"between", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
@@ -62,9 +175,32 @@ const std::vector<Field<CouplingSpec>> kCouplingSchema = {
        c.to_mark = ctx.MarkOf(v[1]);
      },
      ArrayJson(kNameJson, 2, 2)},
-    Member("stiffness", true, ReadValue, &CouplingSpec::stiffness),
+    Member("stiffness", false, ReadValue, &CouplingSpec::stiffness),
+    {"spring", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       ReadBlock(ctx, v, path, kSpringSchema, c, FinishSpring);
+     },
+     ObjectJson(kSpringSchema)},
     Member("damping", true, ReadValue, &CouplingSpec::damping),
+    {"backlash", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       c.has_backlash = true;
+       c.backlash = ReadValue(ctx, v, path);
+     },
+     kValueJson},
+    {"friction", false, ReadFriction,
+     R"({"oneOf":[)" + FrictionJson(FrictionLaw::kCoulomb) + "," +
+         FrictionJson(FrictionLaw::kTanh) + "," + FrictionJson(FrictionLaw::kLuGre) + "]}"},
 };
+void FinishCoupling(const Context& ctx, const YAML::Node& block, const std::string& path,
+                    CouplingSpec&) {
+  if (block["stiffness"] && block["spring"])
+    ctx.Fail(block["spring"], Join(path, "spring"),
+             "give either 'stiffness' (a linear spring) or 'spring' (stages), not both");
+  if (!block["stiffness"] && !block["spring"])
+    ctx.Fail(block, path,
+             "missing key 'stiffness' (a linear spring; 'spring' gives one with stages)");
+}
 
 const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
     {"order", true,
@@ -269,7 +405,7 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
      },
      MapJson(kNumberJson)},
     Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode),
-    Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings),
+    Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings, FinishCoupling),
     Entries("torques", true, kTorqueSchema, &ModelSpec::torques),
     Entries("design", false, kDesignSchema, &ModelSpec::design),
     {"scenarios", false,

@@ -21,7 +21,7 @@ double PairScore(double mac, double omega, double magnitude) {
 
 }  // namespace
 
-std::vector<Mode> ComputeModes(const LinearNetwork& net) {
+std::vector<Mode> ComputeModes(const Network& net) {
   const int n = net.dofs();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(net.K, net.M);
   Eigen::EigenSolver<Eigen::MatrixXd> damped(net.StateMatrix());

@@ -1,6 +1,10 @@
 #include "torsion/response_solver.hpp"
 
+#include <stdexcept>
+
+#include "torsion/enum_names.hpp"
 #include "torsion/integrator.hpp"
+#include "torsion/nonlinear_integrator.hpp"
 #include "torsion/steady_state.hpp"
 #include "torsion/transient.hpp"
 #include "torsion/van_loan.hpp"
@@ -14,8 +18,8 @@ void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<
 }
 
 std::optional<Violation> SolverOptions::Check() const {
-  // The tolerance is the integrator's; the other methods do not read it.
-  if (method == TransientMethod::kIntegrator &&
+  // The tolerance is the integrator's (auto's, for models with coupling laws).
+  if ((method == TransientMethod::kIntegrator || method == TransientMethod::kAuto) &&
       !(integrator_tolerance >= 1e-14 && integrator_tolerance <= 1e-2))
     return Violation{"integrator_tolerance", "1e-14 <= tolerance <= 1e-2",
                      ShortestText(integrator_tolerance)};
@@ -26,15 +30,35 @@ bool SolverOptions::IsValid(std::string* error) const {
   return NoViolation(Check(), "SolverOptions", error);
 }
 
+std::string SolverMismatch(const Protocol& protocol, const SolverOptions& options,
+                           NetworkPhysics physics) {
+  if (physics == NetworkPhysics::kLinear) return "";
+  if (protocol.kind == Protocol::Kind::kSteady)
+    return "the steady protocol needs a linear model (the periodic steady state of a network "
+           "with stages, backlash or friction is not computed yet): use a transient protocol";
+  if (options.method == TransientMethod::kExact || options.method == TransientMethod::kVanLoan)
+    return std::string("the ") + ToString(options.method) +
+           " solver needs a linear model; this one has coupling laws (stages, backlash or "
+           "friction): use the solver 'auto' or 'integrator'";
+  return "";
+}
+
 std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
-                                                   const SolverOptions& options) {
+                                                   const SolverOptions& options,
+                                                   NetworkPhysics physics) {
+  if (const std::string mismatch = SolverMismatch(protocol, options, physics); !mismatch.empty())
+    throw std::invalid_argument(mismatch);
   if (protocol.kind == Protocol::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
+  if (physics != NetworkPhysics::kLinear)
+    return std::make_unique<NonlinearIntegratorSolver>(protocol.start_s, protocol.duration_s,
+                                                       options.integrator_tolerance);
   switch (options.method) {
     case TransientMethod::kVanLoan:
       return std::make_unique<VanLoanSolver>(protocol.start_s, protocol.duration_s);
     case TransientMethod::kIntegrator:
       return std::make_unique<IntegratorSolver>(protocol.start_s, protocol.duration_s,
                                                 options.integrator_tolerance);
+    case TransientMethod::kAuto:
     case TransientMethod::kExact: break;
   }
   return std::make_unique<ExactTransientSolver>(protocol.start_s, protocol.duration_s);

@@ -4,7 +4,7 @@
 
 namespace torsion {
 
-bool SteadyStateSolver::Prepare(const LinearNetwork& net) {
+bool SteadyStateSolver::Prepare(const Network& net) {
   net_ = &net;
   static_outputs_ = net.StaticOutputs();
   if (!static_outputs_.allFinite()) return false;
@@ -13,7 +13,7 @@ bool SteadyStateSolver::Prepare(const LinearNetwork& net) {
 }
 
 void SteadyStateSolver::Compute(double speed_rpm, SignalStats* stats) {
-  const LinearNetwork& net = *net_;
+  const Network& net = *net_;
   const double omega = AngularSpeed(speed_rpm);
   for (std::size_t h = 0; h < net.harmonics.size(); ++h) {
     const double big_omega = net.harmonics[h].order * omega;

@@ -30,7 +30,7 @@ Complex WindowIntegral(Complex s, double t0, double duration) {
 // design, the tables of the speed grid and the scratch of the per-speed sums.
 struct ExactTransientSolver::Impl {
   Impl(double start_s, double duration_s) : t0_(start_s), duration_(duration_s) {}
-  bool Prepare(const LinearNetwork& net);
+  bool Prepare(const Network& net);
   void Compute(double speed_rpm, SignalStats* stats);
   void ComputeGrid(SignalStats* stats);  // at speeds_
 
@@ -82,7 +82,7 @@ ExactTransientSolver::ExactTransientSolver(double start_s, double duration_s)
 
 ExactTransientSolver::~ExactTransientSolver() = default;
 
-bool ExactTransientSolver::Prepare(const LinearNetwork& net) { return impl_->Prepare(net); }
+bool ExactTransientSolver::Prepare(const Network& net) { return impl_->Prepare(net); }
 
 void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
   impl_->Compute(speed_rpm, stats);
@@ -100,7 +100,7 @@ void ExactTransientSolver::ComputeGrid(const std::vector<double>& speeds_rpm, Si
 
 bool ExactTransientSolver::used_fallback() const { return impl_->use_fallback_; }
 
-bool ExactTransientSolver::Impl::Prepare(const LinearNetwork& net) {
+bool ExactTransientSolver::Impl::Prepare(const Network& net) {
   const int n_states = net.states();
   const Eigen::MatrixXd a = net.StateMatrix();
   if (!a.allFinite()) return false;

@@ -6,7 +6,7 @@
 
 namespace torsion {
 
-bool VanLoanSolver::Prepare(const LinearNetwork& net) {
+bool VanLoanSolver::Prepare(const Network& net) {
   net_ = &net;
   a_ = net.StateMatrix();
   if (!a_.allFinite()) return false;
@@ -19,7 +19,7 @@ bool VanLoanSolver::Prepare(const LinearNetwork& net) {
 }
 
 void VanLoanSolver::Compute(double speed_rpm, SignalStats* stats) {
-  const LinearNetwork& net = *net_;
+  const Network& net = *net_;
   const int n = net.states();
   const int nh = static_cast<int>(net.harmonics.size());
   const int size = n + 1 + 2 * nh;  // s = [x; 1; cos Ω_h t; sin Ω_h t ...]

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "torsion/coupling_law.hpp"
 #include "torsion/protocol.hpp"
 #include "torsion/response_solver.hpp"
 #include "torsion/study_options.hpp"
@@ -24,9 +25,17 @@ struct EnumNames<Protocol::Kind> {
 template <>
 struct EnumNames<TransientMethod> {
   static constexpr std::pair<TransientMethod, const char*> kTable[] = {
+      {TransientMethod::kAuto, "auto"},
       {TransientMethod::kExact, "exact"},
       {TransientMethod::kVanLoan, "vanloan"},
       {TransientMethod::kIntegrator, "integrator"}};
+};
+template <>
+struct EnumNames<FrictionLaw> {
+  static constexpr std::pair<FrictionLaw, const char*> kTable[] = {
+      {FrictionLaw::kCoulomb, "coulomb"},
+      {FrictionLaw::kTanh, "tanh"},
+      {FrictionLaw::kLuGre, "lugre"}};
 };
 template <>
 struct EnumNames<SensitivityOptions::Distribution> {

@@ -14,7 +14,7 @@ class IntegratorSolver final : public ResponseSolver {
  public:
   IntegratorSolver(double start_s, double duration_s, double tolerance)
       : t0_(start_s), duration_(duration_s), tolerance_(tolerance) {}
-  bool Prepare(const LinearNetwork& net) override;
+  bool Prepare(const Network& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override {
     ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
@@ -23,7 +23,7 @@ class IntegratorSolver final : public ResponseSolver {
 
  private:
   double t0_, duration_, tolerance_;
-  const LinearNetwork* net_ = nullptr;
+  const Network* net_ = nullptr;
   Eigen::MatrixXd a_;
   Eigen::MatrixXd rows_;
   Eigen::VectorXd static_output_;
@@ -36,7 +36,7 @@ struct TimeHistory {
 };
 
 // Outputs sampled every `step_s` over [0, end_s], from zero relative state.
-TimeHistory SimulateTimeHistory(const LinearNetwork& net, double speed_rpm, double end_s,
-                                double step_s, double tolerance = 1e-9);
+TimeHistory SimulateTimeHistory(const Network& net, double speed_rpm, double end_s, double step_s,
+                                double tolerance = 1e-9);
 
 }  // namespace torsion

@@ -1,6 +1,6 @@
 // Model: a ModelSpec compiled and checked — names resolved to indices, topology verified
 // (every inertia grounded through couplings), physical constraints recorded per parameter.
-// Immutable and shared by threads; Assemble() turns a parameter vector into a LinearNetwork.
+// Immutable and shared by threads; Assemble() turns a parameter vector into a Network.
 #pragma once
 
 #include <map>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "torsion/linear_network.hpp"
 #include "torsion/model_spec.hpp"
+#include "torsion/network.hpp"
 
 namespace torsion {
 
@@ -59,8 +59,15 @@ class Model {
   std::vector<double> ScenarioParameters(const std::string& scenario) const;
   // A --set NAME=VALUE; throws ModelError (unknown name, physically impossible value).
   void Override(std::vector<double>& params, const std::string& name, double value) const;
-  // Throws ModelError if some element gets an impossible value (non-positive inertia, ...).
+  // Throws ModelError if some element gets an impossible value (non-positive inertia, breaks
+  // of a spring out of order, a static friction torque below the sliding one, ...).
   void CheckPhysical(const std::vector<double>& params) const;
+  // What CheckPhysical says across values (breaks in order, T_s ≥ T_c), without throwing: an
+  // optimizer's design may violate it, and is then infeasible. "" if none.
+  std::string LawViolation(const double* params, const ValueSpec** where = nullptr) const;
+
+  // What the couplings need of a solver (the same for every design).
+  NetworkPhysics physics() const { return physics_; }
 
   // Signals: "<coupling>.torque" for every coupling, "<node>.angle|speed" for every inertia.
   const std::vector<std::string>& signal_names() const { return signal_names_; }
@@ -71,7 +78,7 @@ class Model {
   const std::vector<std::string>& dof_names() const { return dof_names_; }
 
   // The linear network of one parameter vector, with the given signals as outputs.
-  LinearNetwork Assemble(const double* params, const std::vector<int>& signals) const;
+  Network Assemble(const double* params, const std::vector<int>& signals) const;
 
  private:
   // What a parameter may be, from where it is used ("inertia of node 'p'" must be > 0).
@@ -83,6 +90,12 @@ class Model {
   struct Coupling {
     int from = -1, to = -1;  // dof indices; -1: ground (a shaft)
     ValueRef stiffness, damping;
+    // A coupling law (CouplingSpec::HasLaw): stages (`stiffness` is then unused), gap, friction.
+    bool has_law = false;
+    std::vector<ValueRef> breaks, stages, coast_breaks, coast_stages;  // coast empty: as drive
+    ValueRef backlash;
+    FrictionLaw friction = FrictionLaw::kNone;
+    ValueRef coulomb, static_torque, speed, sigma0, sigma1, sigma2, stribeck_speed;
   };
   struct Harmonic {
     int dof;
@@ -99,6 +112,8 @@ class Model {
   void CompileParameters();
   void CompileNodes();
   void CompileCouplings();
+  void CompileLaw(const CouplingSpec& spec, Coupling& coupling);
+  static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
   void CompileTorques();
   void CheckScenarios() const;
   void CompileSignals();
@@ -123,6 +138,7 @@ class Model {
   std::vector<std::string> dof_names_;
   std::vector<ValueRef> inertia_;
   std::vector<Coupling> couplings_;
+  NetworkPhysics physics_ = NetworkPhysics::kLinear;
   std::vector<std::pair<int, ValueRef>> mean_torques_;
   std::vector<Harmonic> harmonics_;
   std::vector<std::string> signal_names_;

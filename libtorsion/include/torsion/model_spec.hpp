@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "torsion/coupling_law.hpp"
 #include "torsion/error.hpp"
 #include "torsion/protocol.hpp"
 #include "torsion/speed_grid.hpp"
@@ -50,15 +51,44 @@ struct NodeSpec {
   SourceMark mark;
 };
 
-// Linear spring–damper between two nodes: torque from `from` to `to`,
-// T = k·(θ_from − θ_to) + c·(θ̇_from − θ̇_to) [N·m] (paper eq. 2 and 6).
+// A spring characteristic with stages (`spring:` of a coupling, or its `coast:` side).
+struct StagesSpec {
+  std::vector<ValueSpec> breaks;     // x_1 < x_2 < … [rad], positive
+  std::vector<ValueSpec> stiffness;  // one more than breaks [N·m/rad]
+  SourceMark mark;
+};
+
+// `friction:` of a coupling; the values a law does not take stay unset.
+struct FrictionSpec {
+  FrictionLaw law = FrictionLaw::kNone;
+  ValueSpec coulomb;        // T_c: `torque` (coulomb, tanh) or `coulomb` (lugre) [N·m]
+  ValueSpec static_torque;  // T_s: `static` (coulomb: defaults to T_c; lugre) [N·m]
+  bool has_static = false;
+  ValueSpec speed;                                   // tanh ε [rad/s]
+  ValueSpec sigma0, sigma1, sigma2, stribeck_speed;  // lugre
+  SourceMark mark;
+};
+
+// A coupling between two nodes: torque from `from` to `to`. Linear, T = k·x + c·ẋ with
+// x = θ_from − θ_to (paper eq. 2 and 6), unless it has stages, a backlash gap or friction
+// (coupling_law.hpp).
 struct CouplingSpec {
   std::string name;
   std::string from, to;
   SourceMark from_mark, to_mark;
-  ValueSpec stiffness;  // N·m/rad
-  ValueSpec damping;    // N·m·s/rad
+  ValueSpec stiffness;  // N·m/rad (when not staged)
+  bool staged = false;  // `spring:` instead of `stiffness:`
+  StagesSpec spring;    // drive side (x > 0), and coast side unless `coast` is given
+  bool has_coast = false;
+  StagesSpec coast;
+  ValueSpec damping;  // N·m·s/rad
+  bool has_backlash = false;
+  ValueSpec backlash = ValueSpec::Number(0.0);  // total gap [rad]
+  FrictionSpec friction;
   SourceMark mark;
+
+  // Anything beyond a linear spring–damper (even with values that make it linear).
+  bool HasLaw() const { return staged || has_backlash || friction.law != FrictionLaw::kNone; }
 };
 
 // amplitude·sin(order·ω·t + phase), ω the engine's mean speed [rad/s] (paper eq. 5).

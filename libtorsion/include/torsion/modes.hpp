@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "torsion/linear_network.hpp"
+#include "torsion/network.hpp"
 
 namespace torsion {
 
@@ -19,6 +19,6 @@ struct Mode {
 };
 
 // Modes sorted by undamped frequency.
-std::vector<Mode> ComputeModes(const LinearNetwork& net);
+std::vector<Mode> ComputeModes(const Network& net);
 
 }  // namespace torsion

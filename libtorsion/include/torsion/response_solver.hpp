@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "torsion/linear_network.hpp"
+#include "torsion/network.hpp"
 #include "torsion/protocol.hpp"
 
 namespace torsion {
@@ -19,7 +19,7 @@ class ResponseSolver {
  public:
   virtual ~ResponseSolver() = default;
   // false: the design cannot be solved (non-finite matrices, failed decomposition).
-  virtual bool Prepare(const LinearNetwork& net) = 0;
+  virtual bool Prepare(const Network& net) = 0;
   // stats[o] for every output o of the prepared network at one speed.
   virtual void Compute(double speed_rpm, SignalStats* stats) = 0;
   // stats[i * outputs + o] at every speed i of the grid. An evaluator gives the same grid for
@@ -31,23 +31,31 @@ class ResponseSolver {
 void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<double>& speeds_rpm,
                          SignalStats* stats);
 
-// How transient statistics are computed. All three agree on linear networks (tests).
+// How transient statistics are computed. All agree on linear networks (tests).
 enum class TransientMethod {
+  kAuto,     // exact for linear networks, the integrator for networks with coupling laws
   kExact,    // modal closed form (transient.hpp), Van Loan where eigenvectors are ill-conditioned
   kVanLoan,  // matrix exponentials (van_loan.hpp): exact, slower, no eigenvectors needed
-  kIntegrator,  // adaptive Dormand–Prince time stepping (integrator.hpp)
+  kIntegrator,  // time stepping with error control: Dormand–Prince for linear networks
+                // (integrator.hpp), CVODES with events for coupling laws (nonlinear_integrator.hpp)
 };
 
 struct SolverOptions {
-  TransientMethod method = TransientMethod::kExact;
+  TransientMethod method = TransientMethod::kAuto;
   double integrator_tolerance = 1e-8;  // relative, 1e-14 … 1e-2; absolute is scaled from it
 
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;  // false with Check()'s message
 };
 
+// Why no solver of `options` fits a network of this physics under `protocol`; "" if one does.
+std::string SolverMismatch(const Protocol& protocol, const SolverOptions& options,
+                           NetworkPhysics physics);
+
 // The solver of a protocol: steady state, or transient statistics over the protocol's window.
-std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
-                                                   const SolverOptions& options = {});
+// Throws std::invalid_argument with SolverMismatch's message if none fits.
+std::unique_ptr<ResponseSolver> MakeResponseSolver(
+    const Protocol& protocol, const SolverOptions& options = {},
+    NetworkPhysics physics = NetworkPhysics::kLinear);
 
 }  // namespace torsion

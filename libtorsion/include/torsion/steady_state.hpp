@@ -9,7 +9,7 @@ namespace torsion {
 
 class SteadyStateSolver final : public ResponseSolver {
  public:
-  bool Prepare(const LinearNetwork& net) override;
+  bool Prepare(const Network& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override {
     ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
@@ -18,7 +18,7 @@ class SteadyStateSolver final : public ResponseSolver {
   std::complex<double> amplitude(int o, int h) const { return amplitudes_(o, h); }
 
  private:
-  const LinearNetwork* net_ = nullptr;
+  const Network* net_ = nullptr;
   Eigen::VectorXd static_outputs_;
   Eigen::MatrixXcd amplitudes_;
 };

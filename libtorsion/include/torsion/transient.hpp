@@ -28,7 +28,7 @@ class ExactTransientSolver final : public ResponseSolver {
   ExactTransientSolver(double start_s, double duration_s);
   ~ExactTransientSolver() override;
 
-  bool Prepare(const LinearNetwork& net) override;
+  bool Prepare(const Network& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
   // All speeds at once, structure-of-arrays over the speeds so the compiler vectorizes it.
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;

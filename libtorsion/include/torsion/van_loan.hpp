@@ -14,7 +14,7 @@ namespace torsion {
 class VanLoanSolver final : public ResponseSolver {
  public:
   VanLoanSolver(double start_s, double duration_s) : t0_(start_s), duration_(duration_s) {}
-  bool Prepare(const LinearNetwork& net) override;
+  bool Prepare(const Network& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override {
     ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
@@ -22,7 +22,7 @@ class VanLoanSolver final : public ResponseSolver {
 
  private:
   double t0_, duration_;
-  const LinearNetwork* net_ = nullptr;
+  const Network* net_ = nullptr;
   Eigen::MatrixXd a_;     // state matrix
   Eigen::VectorXd b0_;    // mean forcing, state form
   Eigen::MatrixXd rows_;  // output rows over x, one per output

@@ -1,6 +1,8 @@
-// LinearNetwork: one design of a model, assembled into matrices. Coordinates are the angles of
-// the inertia nodes relative to a frame turning at the engine's mean speed ω (shaft nodes are
-// ground there):  M θ̈ + C θ̇ + K θ = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6).
+// Network: one design of a model, assembled. Coordinates are the angles of the inertia nodes
+// relative to a frame turning at the engine's mean speed ω (shaft nodes are ground there):
+//   M θ̈ + C θ̇ + K θ + Σ_l g_l T_l = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6),
+// K and C from the linear couplings, T_l the torque of each coupling law (stages, backlash,
+// friction), g_l = e_from − e_to. Solvers of linear networks take only networks without laws.
 #pragma once
 
 #include <Eigen/Dense>
@@ -10,24 +12,39 @@
 #include <string>
 #include <vector>
 
+#include "torsion/coupling_law.hpp"
+
 namespace torsion {
 
-struct LinearNetwork {
+// What the couplings of a network need of a solver.
+enum class NetworkPhysics {
+  kLinear,           // no coupling law: the exact, Van Loan and steady-state solvers
+  kPiecewiseLinear,  // stages, backlash, Coulomb friction: linear between events
+  kSmooth,           // tanh or LuGre friction: only an integrator
+};
+
+struct Network {
   struct Harmonic {
     double order = 0.0;       // multiple of the engine's mean speed
     Eigen::VectorXcd torque;  // complex amplitude per inertia node [N·m]
   };
-  // An output signal y = angle·θ + speed·θ̇ (a coupling torque, an angle, a speed).
+  // An output signal y = angle·θ + speed·θ̇ (a coupling torque, an angle, a speed), plus the
+  // torque of law `law` when it is one (angle and speed are then zero).
   struct Output {
     std::string name;
     Eigen::RowVectorXd angle;
     Eigen::RowVectorXd speed;
+    int law = -1;
   };
 
   Eigen::MatrixXd M, C, K;  // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
   Eigen::VectorXd mean_torque;  // n [N·m]
   std::vector<Harmonic> harmonics;
   std::vector<Output> outputs;
+  std::vector<CouplingLaw> laws;
+
+  bool IsLinear() const { return laws.empty(); }
+  NetworkPhysics Physics() const;
 
   int dofs() const { return static_cast<int>(M.rows()); }
   int states() const { return 2 * dofs(); }
@@ -40,6 +57,10 @@ struct LinearNetwork {
   Eigen::RowVectorXd OutputRow(int output) const;
   // Static response to the mean torque: θ_s = K⁻¹ f_mean.
   Eigen::VectorXd StaticAngles() const;
+  // K with every law's spring at its first non-zero slope on the drive side from x = 0: the
+  // stiffness near the static state, for the grounding check and the reference point of the
+  // statistics of nonlinear networks.
+  Eigen::MatrixXd ReferenceStiffness() const;
   // Every output row over x (outputs × states), and every output at the static response.
   Eigen::MatrixXd OutputRows() const;
   Eigen::VectorXd StaticOutputs() const;

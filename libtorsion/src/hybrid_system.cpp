@@ -1,0 +1,322 @@
+#include "hybrid_system.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace torsion::internal {
+namespace {
+
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+bool IsCoulomb(const CouplingLaw& law) { return law.friction.law == FrictionLaw::kCoulomb; }
+
+double Sign(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
+
+}  // namespace
+
+HybridSystem::HybridSystem(const Network& net) : net_(net), n_(net.dofs()) {
+  m_inv_ = net.M.inverse();
+  const int laws = static_cast<int>(net.laws.size());
+  lugre_state_.assign(laws, -1);
+  for (int l = 0; l < laws; ++l)
+    if (net.laws[l].friction.law == FrictionLaw::kLuGre) lugre_state_[l] = 2 * n_ + lugre_count_++;
+  region_.assign(laws, 0);
+  slip_.assign(laws, 0);
+  SetStuck({});
+  // The reference state: static under the mean torque at the first slopes.
+  const Eigen::VectorXd theta = net.ReferenceStiffness().ldlt().solve(net.mean_torque);
+  std::vector<double> y(size(), 0.0);
+  for (int i = 0; i < n_; ++i) y[i] = theta(i);
+  reference_.resize(outputs());
+  for (int o = 0; o < outputs(); ++o) {
+    const auto& out = net.outputs[o];
+    reference_(o) = out.angle.dot(theta);
+    if (out.law >= 0) reference_(o) = net.laws[out.law].elastic.Torque(Twist(out.law, y.data()), 0.0);
+  }
+}
+
+double HybridSystem::MaxStep(double speed_rpm) const {
+  // The stiffest network: every law at its steepest stage.
+  Eigen::MatrixXd k = net_.K;
+  for (const auto& law : net_.laws) {
+    const double s = *std::max_element(law.elastic.slope.begin(), law.elastic.slope.end());
+    if (law.from >= 0) k(law.from, law.from) += s;
+    if (law.to >= 0) k(law.to, law.to) += s;
+    if (law.from >= 0 && law.to >= 0) k(law.from, law.to) -= s, k(law.to, law.from) -= s;
+  }
+  const Eigen::VectorXd scale = net_.M.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd scaled = scale.asDiagonal() * k * scale.asDiagonal();
+  const double omega_max =
+      std::sqrt(std::max(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled, Eigen::EigenvaluesOnly)
+                             .eigenvalues()
+                             .maxCoeff(),
+                         0.0));
+  double period = omega_max > 0 ? kTwoPi / omega_max : 1.0;
+  for (const auto& h : net_.harmonics)
+    period = std::min(period, kTwoPi / (h.order * AngularSpeed(speed_rpm)));
+  return period / 8.0;
+}
+
+void HybridSystem::SetSpeed(double speed_rpm) {
+  big_omega_.clear();
+  for (const auto& h : net_.harmonics) big_omega_.push_back(h.order * AngularSpeed(speed_rpm));
+}
+
+double HybridSystem::Twist(int law, const double* theta) const {
+  const CouplingLaw& l = net_.laws[law];
+  return (l.from >= 0 ? theta[l.from] : 0.0) - (l.to >= 0 ? theta[l.to] : 0.0);
+}
+
+void HybridSystem::AddTorque(int law, double torque, Eigen::VectorXd& f) const {
+  const CouplingLaw& l = net_.laws[law];
+  if (l.from >= 0) f(l.from) -= torque;
+  if (l.to >= 0) f(l.to) += torque;
+}
+
+double HybridSystem::ElasticTorque(int law, const double* y) const {
+  return net_.laws[law].elastic.Torque(region_[law], Twist(law, y), Twist(law, y + n_));
+}
+
+double HybridSystem::SlidingFriction(int law, const double* y) const {
+  const Friction& f = net_.laws[law].friction;
+  const double v = Twist(law, y + n_);
+  switch (f.law) {
+    case FrictionLaw::kCoulomb: return slip_[law] * f.coulomb;
+    case FrictionLaw::kTanh: return f.TanhTorque(v);
+    case FrictionLaw::kLuGre: return f.LuGre(v, y[lugre_state_[law]]).torque;
+    case FrictionLaw::kNone: break;
+  }
+  return 0.0;
+}
+
+void HybridSystem::ComputeForces(double t, const double* y, Forces& forces) const {
+  Eigen::Map<const Eigen::VectorXd> theta(y, n_), rate(y + n_, n_);
+  forces.f = net_.mean_torque - net_.K * theta - net_.C * rate;
+  for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
+    const double c = std::cos(big_omega_[h] * t), s = std::sin(big_omega_[h] * t);
+    forces.f += net_.harmonics[h].torque.real() * c - net_.harmonics[h].torque.imag() * s;
+  }
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l)
+    AddTorque(l, ElasticTorque(l, y) + SlidingFriction(l, y), forces.f);
+  forces.acc.noalias() = acc_map_ * forces.f;
+  forces.lambda.noalias() = lambda_map_ * forces.f;
+}
+
+void HybridSystem::SetStuck(const std::vector<int>& stuck) {
+  stuck_ = stuck;
+  const int s = static_cast<int>(stuck.size());
+  if (s == 0) {
+    acc_map_ = m_inv_;
+    lambda_map_.resize(0, n_);
+    velocity_projection_ = Eigen::MatrixXd::Identity(n_, n_);
+    return;
+  }
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(s, n_);
+  for (int j = 0; j < s; ++j) {
+    const CouplingLaw& l = net_.laws[stuck[j]];
+    if (l.from >= 0) g(j, l.from) = 1.0;
+    if (l.to >= 0) g(j, l.to) = -1.0;
+  }
+  // λ = (G M⁻¹ Gᵀ)⁻¹ G M⁻¹ f keeps G θ̈ = 0; θ̈ = M⁻¹ (f − Gᵀ λ).
+  const Eigen::MatrixXd gm = g * m_inv_;
+  const Eigen::MatrixXd schur = gm * g.transpose();
+  lambda_map_ = schur.ldlt().solve(gm);
+  acc_map_ = m_inv_ - m_inv_ * g.transpose() * lambda_map_;
+  // The velocity nearest in kinetic energy with G θ̇ = 0.
+  velocity_projection_ = Eigen::MatrixXd::Identity(n_, n_) - m_inv_ * g.transpose() * schur.ldlt().solve(g);
+}
+
+void HybridSystem::ProjectVelocities(double* y) const {
+  Eigen::Map<Eigen::VectorXd> rate(y + n_, n_);
+  const Eigen::VectorXd projected = velocity_projection_ * rate;
+  rate = projected;
+}
+
+// Active set: stick every candidate, then free the one whose holding torque exceeds its static
+// limit most, until every stuck coupling holds. A freed coupling slides the way its holding
+// torque pushes.
+void HybridSystem::ResolveStuck(double t, double* y, std::vector<int> candidates) {
+  std::vector<double> original(y + n_, y + 2 * n_);
+  for (;;) {
+    SetStuck(candidates);
+    std::copy(original.begin(), original.end(), y + n_);
+    ProjectVelocities(y);
+    ComputeForces(t, y, scratch_);
+    int worst = -1;
+    double worst_excess = 0.0;
+    for (std::size_t j = 0; j < candidates.size(); ++j) {
+      const double limit = net_.laws[candidates[j]].friction.static_torque;
+      const double excess = std::abs(scratch_.lambda(j)) - limit;
+      if (excess > 1e-12 * std::max(limit, 1.0) && excess > worst_excess) {
+        worst = static_cast<int>(j);
+        worst_excess = excess;
+      }
+    }
+    if (worst < 0) break;
+    slip_[candidates[worst]] = Sign(scratch_.lambda(worst)) >= 0 ? 1 : -1;
+    candidates.erase(candidates.begin() + worst);
+  }
+  for (int l : candidates) slip_[l] = 0;
+}
+
+void HybridSystem::StartRegime(double t, double* y) {
+  std::vector<int> coulomb;
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
+    region_[l] = net_.laws[l].elastic.Region(Twist(l, y));
+    if (IsCoulomb(net_.laws[l])) coulomb.push_back(l);
+  }
+  ResolveStuck(t, y, coulomb);
+  // On an edge the twist leaves towards where it accelerates (its rate is zero at the start).
+  ComputeForces(t, y, scratch_);
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
+    const ElasticLaw& e = net_.laws[l].elastic;
+    const int r = region_[l];
+    const double v = Twist(l, y + n_), a = Twist(l, scratch_.acc.data());
+    if (r < static_cast<int>(e.edges.size()) && Twist(l, y) == e.edges[r] && (v > 0 || (v == 0 && a > 0)))
+      region_[l] = r + 1;
+  }
+}
+
+void HybridSystem::Rhs(double t, const double* y, double* dy) const {
+  ComputeForces(t, y, scratch_);
+  std::copy(y + n_, y + 2 * n_, dy);
+  std::copy(scratch_.acc.data(), scratch_.acc.data() + n_, dy + n_);
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l)
+    if (lugre_state_[l] >= 0)
+      dy[lugre_state_[l]] = net_.laws[l].friction.LuGre(Twist(l, y + n_), y[lugre_state_[l]]).z_rate;
+}
+
+void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd> jac) const {
+  // ∂f/∂θ, ∂f/∂θ̇ and ∂f/∂z, then θ̈ = acc_map_·f.
+  Eigen::MatrixXd df_dtheta = -net_.K, df_drate = -net_.C;
+  Eigen::MatrixXd df_dz = Eigen::MatrixXd::Zero(n_, lugre_count_);
+  jac.setZero();
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
+    const CouplingLaw& law = net_.laws[l];
+    double dt_dx = law.elastic.slope[region_[l]], dt_dv = law.elastic.damping[region_[l]];
+    const double v = Twist(l, y + n_);
+    if (law.friction.law == FrictionLaw::kTanh) dt_dv += law.friction.TanhSlope(v);
+    if (lugre_state_[l] >= 0) {
+      const int zi = lugre_state_[l];
+      const auto r = law.friction.LuGre(v, y[zi]);
+      dt_dv += law.friction.sigma1 * r.dz_rate_dv + law.friction.sigma2;
+      const double dt_dz = law.friction.sigma0 + law.friction.sigma1 * r.dz_rate_dz;
+      if (law.from >= 0) df_dz(law.from, zi - 2 * n_) -= dt_dz;
+      if (law.to >= 0) df_dz(law.to, zi - 2 * n_) += dt_dz;
+      // ż = ż(v, z)
+      if (law.from >= 0) jac(zi, n_ + law.from) = r.dz_rate_dv;
+      if (law.to >= 0) jac(zi, n_ + law.to) = -r.dz_rate_dv;
+      jac(zi, zi) = r.dz_rate_dz;
+    }
+    const int a = law.from, b = law.to;
+    for (auto* m : {&df_dtheta, &df_drate}) {
+      const double d = m == &df_dtheta ? dt_dx : dt_dv;
+      if (a >= 0) (*m)(a, a) -= d;
+      if (b >= 0) (*m)(b, b) -= d;
+      if (a >= 0 && b >= 0) (*m)(a, b) += d, (*m)(b, a) += d;
+    }
+  }
+  jac.block(0, n_, n_, n_).setIdentity();
+  jac.block(n_, 0, n_, n_) = acc_map_ * df_dtheta;
+  jac.block(n_, n_, n_, n_) = acc_map_ * df_drate;
+  if (lugre_count_ > 0) jac.block(n_, 2 * n_, n_, lugre_count_) = acc_map_ * df_dz;
+}
+
+void HybridSystem::Roots(double t, const double* y, double* g) const {
+  const int laws = static_cast<int>(net_.laws.size());
+  bool need_lambda = !stuck_.empty();
+  if (need_lambda) ComputeForces(t, y, scratch_);
+  for (int l = 0; l < laws; ++l) {
+    double* r = g + kRootsPerLaw * l;
+    const ElasticLaw& e = net_.laws[l].elastic;
+    const double x = Twist(l, y), v = Twist(l, y + n_);
+    r[0] = region_[l] > 0 ? x - e.edges[region_[l] - 1] : 1.0;
+    r[1] = region_[l] < static_cast<int>(e.edges.size()) ? x - e.edges[region_[l]] : 1.0;
+    r[2] = r[3] = 1.0;
+    const Friction& f = net_.laws[l].friction;
+    if (f.law == FrictionLaw::kLuGre || (f.law == FrictionLaw::kCoulomb && slip_[l] != 0)) r[2] = v;
+    if (f.law == FrictionLaw::kCoulomb && slip_[l] == 0) {
+      const int j = static_cast<int>(std::find(stuck_.begin(), stuck_.end(), l) - stuck_.begin());
+      r[2] = f.static_torque - scratch_.lambda(j);
+      r[3] = f.static_torque + scratch_.lambda(j);
+    }
+  }
+}
+
+void HybridSystem::Switch(double t, double* y, const int* found) {
+  std::vector<int> candidates;
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
+    const int* r = found + kRootsPerLaw * l;
+    if (r[0]) --region_[l];
+    if (r[1]) ++region_[l];
+    if (!IsCoulomb(net_.laws[l])) continue;
+    if (slip_[l] == 0 && (r[2] || r[3])) {
+      slip_[l] = r[2] ? 1 : -1;  // λ reached +T_s: the twist starts to grow
+    } else if (slip_[l] == 0 || r[2]) {
+      candidates.push_back(l);  // stuck, or its slip rate reached zero: may stick
+    }
+  }
+  ResolveStuck(t, y, candidates);
+}
+
+void HybridSystem::RootDirections(int* direction) const {
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
+    int* d = direction + kRootsPerLaw * l;
+    d[0] = -1;  // down through the lower edge
+    d[1] = +1;  // up through the upper edge
+    d[2] = d[3] = 0;
+    if (IsCoulomb(net_.laws[l]))  // slip rate back to zero; holding torque up to ±T_s
+      d[2] = d[3] = slip_[l] > 0 ? -1 : slip_[l] < 0 ? +1 : -1;
+  }
+}
+
+void HybridSystem::Outputs(double t, const double* y, double* out) const {
+  Eigen::Map<const Eigen::VectorXd> theta(y, n_), rate(y + n_, n_);
+  const bool need_lambda = !stuck_.empty();
+  if (need_lambda) ComputeForces(t, y, scratch_);
+  for (int o = 0; o < outputs(); ++o) {
+    const auto& output = net_.outputs[o];
+    if (output.law < 0) {
+      out[o] = output.angle.dot(theta) + output.speed.dot(rate);
+      continue;
+    }
+    const int l = output.law;
+    double torque = ElasticTorque(l, y) + SlidingFriction(l, y);
+    if (slip_[l] == 0 && IsCoulomb(net_.laws[l])) {
+      const int j = static_cast<int>(std::find(stuck_.begin(), stuck_.end(), l) - stuck_.begin());
+      torque += scratch_.lambda(j);
+    }
+    out[o] = torque;
+  }
+}
+
+void HybridSystem::PowerRates(double t, const double* y, double* input, double* absorbed,
+                              double* friction) const {
+  Eigen::Map<const Eigen::VectorXd> rate(y + n_, n_);
+  Eigen::VectorXd f = net_.mean_torque;
+  for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
+    const double c = std::cos(big_omega_[h] * t), s = std::sin(big_omega_[h] * t);
+    f += net_.harmonics[h].torque.real() * c - net_.harmonics[h].torque.imag() * s;
+  }
+  *input = f.dot(rate);
+  *absorbed = rate.dot(net_.C * rate);
+  *friction = 0.0;
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
+    const double v = Twist(l, y + n_);
+    const ElasticLaw& e = net_.laws[l].elastic;
+    *absorbed += e.damping[region_[l]] * v * v;
+    *friction += SlidingFriction(l, y) * v;  // a stuck coupling does no work: v = 0
+  }
+  *absorbed += *friction;
+}
+
+double HybridSystem::StoredEnergy(const double* y) const {
+  Eigen::Map<const Eigen::VectorXd> theta(y, n_), rate(y + n_, n_);
+  double energy = 0.5 * rate.dot(net_.M * rate) + 0.5 * theta.dot(net_.K * theta);
+  for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l)
+    energy += net_.laws[l].elastic.Energy(Twist(l, y));
+  return energy;
+}
+
+}  // namespace torsion::internal

@@ -1,0 +1,90 @@
+// HybridSystem (internal): a network with coupling laws as a switched smooth system. In a
+// regime — every law's elastic region and every Coulomb coupling's slip state fixed — the
+// motion obeys a smooth ODE ẏ = f(t, y), y = [θ; θ̇; z] (z: LuGre bristle states), with its
+// Jacobian; root functions mark where the regime ends, and Switch() moves to the next one.
+// Stuck Coulomb couplings are constraints (twist rate zero): the accelerations are
+// a = M⁻¹(f − Gᵀλ) with the friction torques λ solved so that G·a = 0.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "torsion/network.hpp"
+
+namespace torsion::internal {
+
+class HybridSystem {
+ public:
+  static constexpr int kRootsPerLaw = 4;
+
+  explicit HybridSystem(const Network& net);
+
+  int dofs() const { return n_; }
+  int size() const { return 2 * n_ + lugre_count_; }
+  int roots() const { return kRootsPerLaw * static_cast<int>(net_.laws.size()); }
+  int outputs() const { return static_cast<int>(net_.outputs.size()); }
+  // The largest step that cannot hide two crossings of a switching surface: an eighth of the
+  // shortest forcing period and of the shortest free period at the stiffest stages.
+  double MaxStep(double speed_rpm) const;
+
+  void SetSpeed(double speed_rpm);
+  // The regime of the state y at time t (the start): regions from the twists (on an edge, the
+  // side the twist accelerates to), and every Coulomb coupling stuck that can hold.
+  void StartRegime(double t, double* y);
+
+  void Rhs(double t, const double* y, double* dy) const;
+  void Jacobian(double t, const double* y, Eigen::Ref<Eigen::MatrixXd> jac) const;
+  void Roots(double t, const double* y, double* g) const;
+  // Moves to the regime after the events flagged in `found` (a root function's index, as
+  // CVODES reports them). May project y's velocities onto a new stick constraint.
+  void Switch(double t, double* y, const int* found);
+  // The direction in which each root function counts in the current regime (−1 falling, +1
+  // rising, 0 both): a slip rate that leaves zero the way it slides, or a crossing back that
+  // rounding makes at the start of a regime, is not an event.
+  void RootDirections(int* direction) const;
+
+  void Outputs(double t, const double* y, double* out) const;
+  // d/dt of the engine's work on the relative motion, and of the work dampers and friction
+  // absorb (including what LuGre bristles store); friction's share alone.
+  void PowerRates(double t, const double* y, double* input, double* absorbed,
+                  double* friction) const;
+  // Kinetic energy plus the energy in the springs.
+  double StoredEnergy(const double* y) const;
+  // Outputs at the reference state (static under the mean torque, with every law's spring at
+  // its first slope): subtracted before squaring, so variances keep their digits.
+  const Eigen::VectorXd& reference() const { return reference_; }
+
+ private:
+  // Everything a state gives in the current regime.
+  struct Forces {
+    Eigen::VectorXd f;       // all torques on the nodes except stuck couplings' friction
+    Eigen::VectorXd lambda;  // friction torques of the stuck couplings
+    Eigen::VectorXd acc;     // θ̈
+  };
+  double Twist(int law, const double* theta) const;
+  void AddTorque(int law, double torque, Eigen::VectorXd& f) const;
+  double ElasticTorque(int law, const double* y) const;
+  double SlidingFriction(int law, const double* y) const;  // 0 when stuck or frictionless
+  void ComputeForces(double t, const double* y, Forces& forces) const;
+  void SetStuck(const std::vector<int>& stuck);
+  void ResolveStuck(double t, double* y, std::vector<int> candidates);
+  void ProjectVelocities(double* y) const;
+
+  const Network& net_;
+  int n_;
+  Eigen::MatrixXd m_inv_;
+  std::vector<int> lugre_state_;  // law → index of its z in y, −1 if none
+  int lugre_count_ = 0;
+  std::vector<double> big_omega_;
+  Eigen::VectorXd reference_;
+  // The regime.
+  std::vector<int> region_;
+  std::vector<int> slip_;  // Coulomb: +1/−1 sliding, 0 stuck
+  std::vector<int> stuck_;
+  Eigen::MatrixXd acc_map_;     // θ̈ = acc_map_·f
+  Eigen::MatrixXd lambda_map_;  // λ = lambda_map_·f
+  Eigen::MatrixXd velocity_projection_;
+  mutable Forces scratch_;
+};
+
+}  // namespace torsion::internal
