@@ -33,6 +33,7 @@ add_library(torsion
   src/integrator.cpp
   src/hybrid_system.cpp
   src/nonlinear_integrator.cpp
+  src/event_driven.cpp
   src/evaluator.cpp
   src/evaluator_problem.cpp
 )

@@ -22,9 +22,12 @@ constexpr double kPi = 3.14159265358979323846;
 std::string OneDof(const std::string& coupling, double mean, double amplitude) {
   return "format: 1\nname: one\n"
          "nodes: {p: {inertia: 0.1}, v: {shaft: engine}}\n"
-         "couplings: {g: {between: [p, v], " + coupling + "}}\n"
-         "torques: {e: {on: p, mean: " + std::to_string(mean) +
-         ", harmonics: [{order: 3, amplitude: " + std::to_string(amplitude) + "}]}}\n"
+         "couplings: {g: {between: [p, v], " +
+         coupling +
+         "}}\n"
+         "torques: {e: {on: p, mean: " +
+         std::to_string(mean) + ", harmonics: [{order: 3, amplitude: " + std::to_string(amplitude) +
+         "}]}}\n"
          "speeds: {from: 600, to: 2000, points: 3}\n"
          "protocol: {kind: transient, duration: 1.0}\n"
          "objectives: {F: {std_of: g.torque, over: speeds}}\n";
@@ -51,15 +54,15 @@ double CoulombStepResponse(double t, double j, double k, double f, double fricti
 }
 
 TEST(NonlinearIntegrator, CoulombStickSlipMatchesTheClosedForm) {
-  const auto model = ModelFromText(OneDof(
-      "stiffness: 1000, damping: 0, friction: {law: coulomb, torque: 1}", 10.0, 0.0));
+  const auto model = ModelFromText(
+      OneDof("stiffness: 1000, damping: 0, friction: {law: coulomb, torque: 1}", 10.0, 0.0));
   const Network net = Assemble(*model, {"p.angle", "g.torque"});
   const NonlinearHistory h = SimulateNonlinear(net, 1000, 0.3, 1e-3, 1e-12);
   ASSERT_TRUE(h.ok);
   double worst = 0.0;
   for (std::size_t i = 0; i < h.time_s.size(); ++i)
-    worst = std::max(worst, std::abs(h.outputs[0][i] -
-                                     CoulombStepResponse(h.time_s[i], 0.1, 1000, 10.0, 1.0)));
+    worst = std::max(
+        worst, std::abs(h.outputs[0][i] - CoulombStepResponse(h.time_s[i], 0.1, 1000, 10.0, 1.0)));
   EXPECT_LT(worst, 1e-9) << "rad, against amplitudes of 0.009 rad";
   EXPECT_EQ(h.events, 5) << "four reversals and the final stick";
   EXPECT_NEAR(h.outputs[0].back(), 0.01, 1e-11);
@@ -84,17 +87,20 @@ double WorstImbalance(const NonlinearHistory& h) {
 // A DMF with a two-stage arc spring, Coulomb hysteresis between the wheels and a gap at the
 // transmission input: every kind of event.
 std::string NonlinearDmf(const std::string& friction = "{law: coulomb, torque: 20, static: 25}") {
-  std::string text = "format: 1\nname: dmf_nl\n"
-                     "nodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: engine}}\n"
-                     "couplings:\n"
-                     "  ps: {between: [p, s], spring: {breaks: [0.02], stiffness: [12732, 40000]},"
-                     " damping: 30, friction: " + friction + "}\n"
-                     "  g: {between: [s, v], stiffness: 1e5, damping: 0.1, backlash: 0.002}\n"
-                     "torques: {e: {on: p, mean: 300, harmonics: [{order: 3, amplitude: 500}]}}\n"
-                     "speeds: {from: 600, to: 2000, points: 3}\n"
-                     "protocol: {kind: transient, duration: 1.0}\n"
-                     "objectives: {F1: {std_of: g.torque, over: speeds}, "
-                     "F3: {std_of: ps.torque, over: speeds}}\n";
+  std::string text =
+      "format: 1\nname: dmf_nl\n"
+      "nodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: engine}}\n"
+      "couplings:\n"
+      "  ps: {between: [p, s], spring: {breaks: [0.02], stiffness: [12732, 40000]},"
+      " damping: 30, friction: " +
+      friction +
+      "}\n"
+      "  g: {between: [s, v], stiffness: 1e5, damping: 0.1, backlash: 0.002}\n"
+      "torques: {e: {on: p, mean: 300, harmonics: [{order: 3, amplitude: 500}]}}\n"
+      "speeds: {from: 600, to: 2000, points: 3}\n"
+      "protocol: {kind: transient, duration: 1.0}\n"
+      "objectives: {F1: {std_of: g.torque, over: speeds}, "
+      "F3: {std_of: ps.torque, over: speeds}}\n";
   return text;
 }
 
@@ -127,6 +133,7 @@ TEST(NonlinearIntegrator, LawsThatAreLinearGiveTheLinearResult) {
   ASSERT_EQ(nonlinear->physics(), NetworkPhysics::kPiecewiseLinear);
   const SpeedGrid grid{600, 2000, 5};
   SolverOptions integrator;
+  integrator.method = TransientMethod::kIntegrator;
   integrator.integrator_tolerance = 1e-10;
   const Evaluator exact(linear, linear->ScenarioParameters("low"), linear->protocol(), grid);
   const Evaluator integrated(nonlinear, nonlinear->ScenarioParameters("low"), nonlinear->protocol(),
@@ -138,24 +145,26 @@ TEST(NonlinearIntegrator, LawsThatAreLinearGiveTheLinearResult) {
   for (std::size_t m = 0; m < a.size(); ++m) {
     std::cout << "[ linear limit ] " << exact.objective_names()[m] << ": exact " << a[m]
               << ", laws integrated " << b[m] << " (rel " << std::abs(b[m] / a[m] - 1) << ")\n";
-    EXPECT_NEAR(b[m], a[m], 5e-8 * std::abs(a[m]));
+    EXPECT_NEAR(b[m], a[m], 1e-8 * std::abs(a[m]));
   }
 }
 
 TEST(NonlinearIntegrator, TanhApproachesCoulombAsItsSpeedShrinks) {
   double previous = 1e9;
   for (double eps : {1e-1, 1e-2, 1e-3, 1e-4}) {
-    const auto model = ModelFromText(OneDof(
-        "stiffness: 1000, damping: 0, friction: {law: tanh, torque: 1, speed: " +
-            std::to_string(eps) + "}",
-        10.0, 0.0));
-    const NonlinearHistory h = SimulateNonlinear(Assemble(*model, {"p.angle"}), 1000, 0.2, 1e-3, 1e-9);
+    const auto model = ModelFromText(
+        OneDof("stiffness: 1000, damping: 0, friction: {law: tanh, torque: 1, speed: " +
+                   std::to_string(eps) + "}",
+               10.0, 0.0));
+    const NonlinearHistory h =
+        SimulateNonlinear(Assemble(*model, {"p.angle"}), 1000, 0.2, 1e-3, 1e-9);
     ASSERT_TRUE(h.ok);
     double worst = 0.0;
     for (std::size_t i = 0; i < h.time_s.size(); ++i)
       worst = std::max(worst, std::abs(h.outputs[0][i] -
                                        CoulombStepResponse(h.time_s[i], 0.1, 1000, 10.0, 1.0)));
-    std::cout << "[ tanh ] eps = " << eps << " rad/s: worst |x − x_coulomb| = " << worst << " rad\n";
+    std::cout << "[ tanh ] eps = " << eps << " rad/s: worst |x − x_coulomb| = " << worst
+              << " rad\n";
     EXPECT_LT(worst, previous);
     previous = worst;
   }
@@ -164,19 +173,20 @@ TEST(NonlinearIntegrator, TanhApproachesCoulombAsItsSpeedShrinks) {
 
 std::string LuGre(double coulomb) {
   return "stiffness: 1000, damping: 0.5, friction: {law: lugre, sigma0: 1e5, sigma1: 50, "
-         "sigma2: 0.2, coulomb: " + std::to_string(coulomb) + ", static: " +
-         std::to_string(1.5 * coulomb) + ", stribeck_speed: 0.01}";
+         "sigma2: 0.2, coulomb: " +
+         std::to_string(coulomb) + ", static: " + std::to_string(1.5 * coulomb) +
+         ", stribeck_speed: 0.01}";
 }
 
 TEST(NonlinearIntegrator, LuGreIsPassiveAndConservesEnergy) {
   const auto model = ModelFromText(OneDof(LuGre(5.0), 10.0, 40.0));
-  const NonlinearHistory h = SimulateNonlinear(Assemble(*model, {"g.torque"}), 900, 0.5, 1e-4, 1e-10);
+  const NonlinearHistory h =
+      SimulateNonlinear(Assemble(*model, {"g.torque"}), 900, 0.5, 1e-4, 1e-10);
   ASSERT_TRUE(h.ok);
   double least = 1e9;
   for (const auto& e : h.energy) least = std::min(least, e.friction_work);
-  std::cout << "[ lugre ] least friction work along the trajectory " << least
-            << " J, final " << h.energy.back().friction_work << " J, worst imbalance "
-            << WorstImbalance(h) << "\n";
+  std::cout << "[ lugre ] least friction work along the trajectory " << least << " J, final "
+            << h.energy.back().friction_work << " J, worst imbalance " << WorstImbalance(h) << "\n";
   EXPECT_GE(least, -1e-12);
   EXPECT_GT(h.energy.back().friction_work, 0.0);
   EXPECT_LT(WorstImbalance(h), 1e-8);
@@ -206,8 +216,10 @@ TEST(NonlinearIntegrator, ResultsConvergeAsTheToleranceTightens) {
   const double tolerances[3] = {1e-8, 1e-10, 1e-11};
   for (int i = 0; i < 3; ++i) {
     SolverOptions options;
+    options.method = TransientMethod::kIntegrator;
     options.integrator_tolerance = tolerances[i];
-    const Evaluator e(model, model->NominalParameters(), model->protocol(), model->speeds(), options);
+    const Evaluator e(model, model->NominalParameters(), model->protocol(), model->speeds(),
+                      options);
     f[i].resize(e.objective_count());
     ASSERT_EQ(e.Evaluate(nullptr, f[i].data()), EvalStatus::kOk);
   }

@@ -81,7 +81,8 @@ double ElasticLaw::Energy(double x) const {
 Friction::LuGreRates Friction::LuGre(double v, double z) const {
   const double e = std::exp(-(v / stribeck_speed) * (v / stribeck_speed));
   const double g = coulomb + (static_torque - coulomb) * e;
-  const double dg_dv = (static_torque - coulomb) * e * (-2.0 * v / (stribeck_speed * stribeck_speed));
+  const double dg_dv =
+      (static_torque - coulomb) * e * (-2.0 * v / (stribeck_speed * stribeck_speed));
   const double abs_v = std::abs(v), sgn_v = v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
   LuGreRates r;
   r.z_rate = v - sigma0 * abs_v * z / g;

@@ -32,7 +32,8 @@ HybridSystem::HybridSystem(const Network& net) : net_(net), n_(net.dofs()) {
   for (int o = 0; o < outputs(); ++o) {
     const auto& out = net.outputs[o];
     reference_(o) = out.angle.dot(theta);
-    if (out.law >= 0) reference_(o) = net.laws[out.law].elastic.Torque(Twist(out.law, y.data()), 0.0);
+    if (out.law >= 0)
+      reference_(o) = net.laws[out.law].elastic.Torque(Twist(out.law, y.data()), 0.0);
   }
 }
 
@@ -47,11 +48,11 @@ double HybridSystem::MaxStep(double speed_rpm) const {
   }
   const Eigen::VectorXd scale = net_.M.diagonal().cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd scaled = scale.asDiagonal() * k * scale.asDiagonal();
-  const double omega_max =
-      std::sqrt(std::max(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled, Eigen::EigenvaluesOnly)
-                             .eigenvalues()
-                             .maxCoeff(),
-                         0.0));
+  const double omega_max = std::sqrt(
+      std::max(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled, Eigen::EigenvaluesOnly)
+                   .eigenvalues()
+                   .maxCoeff(),
+               0.0));
   double period = omega_max > 0 ? kTwoPi / omega_max : 1.0;
   for (const auto& h : net_.harmonics)
     period = std::min(period, kTwoPi / (h.order * AngularSpeed(speed_rpm)));
@@ -124,7 +125,8 @@ void HybridSystem::SetStuck(const std::vector<int>& stuck) {
   lambda_map_ = schur.ldlt().solve(gm);
   acc_map_ = m_inv_ - m_inv_ * g.transpose() * lambda_map_;
   // The velocity nearest in kinetic energy with G θ̇ = 0.
-  velocity_projection_ = Eigen::MatrixXd::Identity(n_, n_) - m_inv_ * g.transpose() * schur.ldlt().solve(g);
+  velocity_projection_ =
+      Eigen::MatrixXd::Identity(n_, n_) - m_inv_ * g.transpose() * schur.ldlt().solve(g);
 }
 
 void HybridSystem::ProjectVelocities(double* y) const {
@@ -135,13 +137,18 @@ void HybridSystem::ProjectVelocities(double* y) const {
 
 // Active set: stick every candidate, then free the one whose holding torque exceeds its static
 // limit most, until every stuck coupling holds. A freed coupling slides the way its holding
-// torque pushes.
-void HybridSystem::ResolveStuck(double t, double* y, std::vector<int> candidates) {
-  std::vector<double> original(y + n_, y + 2 * n_);
+// torque pushes. Every coupling whose slip rate is at zero here (the candidates, and those
+// `released` from stick) leaves with a slip rate of exactly zero: rounding in where the event
+// was found must not start a slide the wrong way.
+void HybridSystem::ResolveStuck(double t, double* y, std::vector<int> candidates,
+                                const std::vector<int>& released) {
+  std::vector<int> at_zero = candidates;
+  at_zero.insert(at_zero.end(), released.begin(), released.end());
+  SetStuck(at_zero);
+  ProjectVelocities(y);
+  for (int l : candidates) slip_[l] = 0;  // a candidate's friction is its holding torque
   for (;;) {
     SetStuck(candidates);
-    std::copy(original.begin(), original.end(), y + n_);
-    ProjectVelocities(y);
     ComputeForces(t, y, scratch_);
     int worst = -1;
     double worst_excess = 0.0;
@@ -157,7 +164,6 @@ void HybridSystem::ResolveStuck(double t, double* y, std::vector<int> candidates
     slip_[candidates[worst]] = Sign(scratch_.lambda(worst)) >= 0 ? 1 : -1;
     candidates.erase(candidates.begin() + worst);
   }
-  for (int l : candidates) slip_[l] = 0;
 }
 
 void HybridSystem::StartRegime(double t, double* y) {
@@ -166,14 +172,15 @@ void HybridSystem::StartRegime(double t, double* y) {
     region_[l] = net_.laws[l].elastic.Region(Twist(l, y));
     if (IsCoulomb(net_.laws[l])) coulomb.push_back(l);
   }
-  ResolveStuck(t, y, coulomb);
+  ResolveStuck(t, y, coulomb, {});
   // On an edge the twist leaves towards where it accelerates (its rate is zero at the start).
   ComputeForces(t, y, scratch_);
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
     const ElasticLaw& e = net_.laws[l].elastic;
     const int r = region_[l];
     const double v = Twist(l, y + n_), a = Twist(l, scratch_.acc.data());
-    if (r < static_cast<int>(e.edges.size()) && Twist(l, y) == e.edges[r] && (v > 0 || (v == 0 && a > 0)))
+    if (r < static_cast<int>(e.edges.size()) && Twist(l, y) == e.edges[r] &&
+        (v > 0 || (v == 0 && a > 0)))
       region_[l] = r + 1;
   }
 }
@@ -184,7 +191,8 @@ void HybridSystem::Rhs(double t, const double* y, double* dy) const {
   std::copy(scratch_.acc.data(), scratch_.acc.data() + n_, dy + n_);
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l)
     if (lugre_state_[l] >= 0)
-      dy[lugre_state_[l]] = net_.laws[l].friction.LuGre(Twist(l, y + n_), y[lugre_state_[l]]).z_rate;
+      dy[lugre_state_[l]] =
+          net_.laws[l].friction.LuGre(Twist(l, y + n_), y[lugre_state_[l]]).z_rate;
 }
 
 void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd> jac) const {
@@ -245,7 +253,7 @@ void HybridSystem::Roots(double t, const double* y, double* g) const {
 }
 
 void HybridSystem::Switch(double t, double* y, const int* found) {
-  std::vector<int> candidates;
+  std::vector<int> candidates, released;
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
     const int* r = found + kRootsPerLaw * l;
     if (r[0]) --region_[l];
@@ -253,11 +261,12 @@ void HybridSystem::Switch(double t, double* y, const int* found) {
     if (!IsCoulomb(net_.laws[l])) continue;
     if (slip_[l] == 0 && (r[2] || r[3])) {
       slip_[l] = r[2] ? 1 : -1;  // λ reached +T_s: the twist starts to grow
+      released.push_back(l);
     } else if (slip_[l] == 0 || r[2]) {
       candidates.push_back(l);  // stuck, or its slip rate reached zero: may stick
     }
   }
-  ResolveStuck(t, y, candidates);
+  ResolveStuck(t, y, candidates, released);
 }
 
 void HybridSystem::RootDirections(int* direction) const {
@@ -289,6 +298,98 @@ void HybridSystem::Outputs(double t, const double* y, double* out) const {
     }
     out[o] = torque;
   }
+}
+
+HybridSystem::AffineRegime HybridSystem::Affine() const {
+  const int size = augmented_size(), one = 2 * n_;
+  const int laws = static_cast<int>(net_.laws.size());
+  auto g_row = [&](int l) {
+    Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(n_);
+    if (net_.laws[l].from >= 0) g(net_.laws[l].from) = 1.0;
+    if (net_.laws[l].to >= 0) g(net_.laws[l].to) = -1.0;
+    return g;
+  };
+  // f = forces·ζ: every torque on the nodes but the stuck couplings' friction.
+  Eigen::MatrixXd forces = Eigen::MatrixXd::Zero(n_, size);
+  forces.leftCols(n_) = -net_.K;
+  forces.middleCols(n_, n_) = -net_.C;
+  forces.col(one) = net_.mean_torque;
+  for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
+    forces.col(one + 1 + 2 * h) = net_.harmonics[h].torque.real();
+    forces.col(one + 2 + 2 * h) = -net_.harmonics[h].torque.imag();
+  }
+  // The torque of law l as a row over ζ, friction of a stuck coupling left out.
+  auto law_row = [&](int l) {
+    const ElasticLaw& e = net_.laws[l].elastic;
+    const Eigen::RowVectorXd g = g_row(l);
+    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(size);
+    row.head(n_) = e.slope[region_[l]] * g;
+    row.segment(n_, n_) = e.damping[region_[l]] * g;
+    row(one) = e.offset[region_[l]] +
+               (IsCoulomb(net_.laws[l]) ? slip_[l] * net_.laws[l].friction.coulomb : 0.0);
+    return row;
+  };
+  for (int l = 0; l < laws; ++l) forces -= g_row(l).transpose() * law_row(l);
+  const Eigen::MatrixXd lambda = lambda_map_ * forces;
+
+  AffineRegime r;
+  r.a = Eigen::MatrixXd::Zero(size, size);
+  r.a.block(0, n_, n_, n_).setIdentity();
+  r.a.middleRows(n_, n_) = acc_map_ * forces;
+  for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
+    const int c = one + 1 + 2 * static_cast<int>(h), s = c + 1;
+    r.a(c, s) = -big_omega_[h];  // d/dt cos Ωt = −Ω sin Ωt
+    r.a(s, c) = big_omega_[h];
+  }
+  r.roots = Eigen::MatrixXd::Zero(roots(), size);
+  for (int l = 0; l < laws; ++l) {
+    const ElasticLaw& e = net_.laws[l].elastic;
+    auto row = [&](int k) { return r.roots.row(kRootsPerLaw * l + k); };
+    for (int k = 0; k < kRootsPerLaw; ++k) row(k)(one) = 1.0;  // inactive: constant 1
+    if (region_[l] > 0) {
+      row(0).head(n_) = g_row(l);
+      row(0)(one) = -e.edges[region_[l] - 1];
+    }
+    if (region_[l] < static_cast<int>(e.edges.size())) {
+      row(1).head(n_) = g_row(l);
+      row(1)(one) = -e.edges[region_[l]];
+    }
+    if (!IsCoulomb(net_.laws[l])) continue;
+    if (slip_[l] != 0) {
+      row(2).setZero();
+      row(2).segment(n_, n_) = g_row(l);
+    } else {
+      const int j = static_cast<int>(std::find(stuck_.begin(), stuck_.end(), l) - stuck_.begin());
+      const double limit = net_.laws[l].friction.static_torque;
+      row(2) = -lambda.row(j);
+      row(2)(one) += limit;
+      row(3) = lambda.row(j);
+      row(3)(one) += limit;
+    }
+  }
+  r.outputs = Eigen::MatrixXd::Zero(outputs(), size);
+  for (int o = 0; o < outputs(); ++o) {
+    const auto& out = net_.outputs[o];
+    if (out.law < 0) {
+      r.outputs.row(o).head(n_) = out.angle;
+      r.outputs.row(o).segment(n_, n_) = out.speed;
+    } else {
+      r.outputs.row(o) = law_row(out.law);
+      if (slip_[out.law] == 0 && IsCoulomb(net_.laws[out.law])) {
+        const int j =
+            static_cast<int>(std::find(stuck_.begin(), stuck_.end(), out.law) - stuck_.begin());
+        r.outputs.row(o) += lambda.row(j);
+      }
+    }
+    r.outputs(o, one) -= reference_(o);
+  }
+  return r;
+}
+
+std::vector<int> HybridSystem::RegimeKey() const {
+  std::vector<int> key = region_;
+  key.insert(key.end(), slip_.begin(), slip_.end());
+  return key;
 }
 
 void HybridSystem::PowerRates(double t, const double* y, double* input, double* absorbed,

@@ -44,6 +44,17 @@ class HybridSystem {
   void RootDirections(int* direction) const;
 
   void Outputs(double t, const double* y, double* out) const;
+
+  // The current regime of a network with piecewise-linear laws only (stages, gaps, Coulomb)
+  // as one autonomous linear system: ζ̇ = a·ζ with ζ = [θ; θ̇; 1; cos Ω_h t; sin Ω_h t; …],
+  // root functions roots·ζ (those of Roots()) and outputs − reference = outputs·ζ.
+  struct AffineRegime {
+    Eigen::MatrixXd a, roots, outputs;
+  };
+  AffineRegime Affine() const;
+  int augmented_size() const { return 2 * n_ + 1 + 2 * static_cast<int>(net_.harmonics.size()); }
+  // Identifies the regime: every law's region and slip state.
+  std::vector<int> RegimeKey() const;
   // d/dt of the engine's work on the relative motion, and of the work dampers and friction
   // absorb (including what LuGre bristles store); friction's share alone.
   void PowerRates(double t, const double* y, double* input, double* absorbed,
@@ -67,7 +78,8 @@ class HybridSystem {
   double SlidingFriction(int law, const double* y) const;  // 0 when stuck or frictionless
   void ComputeForces(double t, const double* y, Forces& forces) const;
   void SetStuck(const std::vector<int>& stuck);
-  void ResolveStuck(double t, double* y, std::vector<int> candidates);
+  void ResolveStuck(double t, double* y, std::vector<int> candidates,
+                    const std::vector<int>& released);
   void ProjectVelocities(double* y) const;
 
   const Network& net_;

@@ -182,7 +182,8 @@ void NonlinearIntegratorSolver::Compute(double speed_rpm, SignalStats* stats) {
   system.SetSpeed(speed_rpm);
   Integration run(system, tolerance_, system.MaxStep(speed_rpm));
   const int no = system.outputs();
-  const bool ok = run.Start() && (start_ == 0.0 || (run.AdvanceTo(start_) && run.ResetQuadratures())) &&
+  const bool ok = run.Start() &&
+                  (start_ == 0.0 || (run.AdvanceTo(start_) && run.ResetQuadratures())) &&
                   run.AdvanceTo(start_ + duration_);
   steps_ = run.steps();
   events_ = run.events();

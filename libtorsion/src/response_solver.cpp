@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "torsion/enum_names.hpp"
+#include "torsion/event_driven.hpp"
 #include "torsion/integrator.hpp"
 #include "torsion/nonlinear_integrator.hpp"
 #include "torsion/steady_state.hpp"
@@ -18,7 +19,7 @@ void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<
 }
 
 std::optional<Violation> SolverOptions::Check() const {
-  // The tolerance is the integrator's (auto's, for models with coupling laws).
+  // The tolerance is the integrator's (auto's, for models with tanh or LuGre friction).
   if ((method == TransientMethod::kIntegrator || method == TransientMethod::kAuto) &&
       !(integrator_tolerance >= 1e-14 && integrator_tolerance <= 1e-2))
     return Violation{"integrator_tolerance", "1e-14 <= tolerance <= 1e-2",
@@ -36,10 +37,12 @@ std::string SolverMismatch(const Protocol& protocol, const SolverOptions& option
   if (protocol.kind == Protocol::Kind::kSteady)
     return "the steady protocol needs a linear model (the periodic steady state of a network "
            "with stages, backlash or friction is not computed yet): use a transient protocol";
-  if (options.method == TransientMethod::kExact || options.method == TransientMethod::kVanLoan)
-    return std::string("the ") + ToString(options.method) +
-           " solver needs a linear model; this one has coupling laws (stages, backlash or "
-           "friction): use the solver 'auto' or 'integrator'";
+  if (options.method == TransientMethod::kVanLoan)
+    return "the vanloan solver needs a linear model; this one has coupling laws (stages, "
+           "backlash or friction): use the solver 'auto', 'exact' or 'integrator'";
+  if (options.method == TransientMethod::kExact && physics == NetworkPhysics::kSmooth)
+    return "no exact solver for tanh or LuGre friction (not piecewise linear): use the solver "
+           "'auto' or 'integrator'";
   return "";
 }
 
@@ -49,9 +52,13 @@ std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
   if (const std::string mismatch = SolverMismatch(protocol, options, physics); !mismatch.empty())
     throw std::invalid_argument(mismatch);
   if (protocol.kind == Protocol::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
-  if (physics != NetworkPhysics::kLinear)
+  const bool integrate =
+      options.method == TransientMethod::kIntegrator || physics == NetworkPhysics::kSmooth;
+  if (physics != NetworkPhysics::kLinear && integrate)
     return std::make_unique<NonlinearIntegratorSolver>(protocol.start_s, protocol.duration_s,
                                                        options.integrator_tolerance);
+  if (physics == NetworkPhysics::kPiecewiseLinear)
+    return std::make_unique<EventDrivenSolver>(protocol.start_s, protocol.duration_s);
   switch (options.method) {
     case TransientMethod::kVanLoan:
       return std::make_unique<VanLoanSolver>(protocol.start_s, protocol.duration_s);

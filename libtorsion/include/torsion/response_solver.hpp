@@ -33,9 +33,10 @@ void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<
 
 // How transient statistics are computed. All agree on linear networks (tests).
 enum class TransientMethod {
-  kAuto,     // exact for linear networks, the integrator for networks with coupling laws
-  kExact,    // modal closed form (transient.hpp), Van Loan where eigenvectors are ill-conditioned
-  kVanLoan,  // matrix exponentials (van_loan.hpp): exact, slower, no eigenvectors needed
+  kAuto,        // exact where the physics allows it, else the integrator
+  kExact,       // linear: modal closed form (transient.hpp), Van Loan where eigenvectors are
+                // ill-conditioned; piecewise-linear laws: event-driven (event_driven.hpp)
+  kVanLoan,     // matrix exponentials (van_loan.hpp): exact, slower, no eigenvectors needed
   kIntegrator,  // time stepping with error control: Dormand–Prince for linear networks
                 // (integrator.hpp), CVODES with events for coupling laws (nonlinear_integrator.hpp)
 };

@@ -1,0 +1,37 @@
+// The event-driven exact solver for networks with piecewise-linear laws (stages, backlash,
+// Coulomb friction). Between events every regime is a linear time-invariant system under the
+// same constant and harmonic forcing; with the forcing as states (1, cos Ω_h t, sin Ω_h t) it is
+// autonomous, ζ̇ = Ā_r ζ, so the state follows exactly from matrix exponentials and the window
+// integrals of every output and its square from Van Loan's block exponentials (van_loan.hpp).
+// Events — a twist crossing a break or a gap edge, a slip rate reaching zero, a stuck
+// coupling's torque reaching ±T_s — are located on the exact solution to machine precision:
+// each step is at most an eighth of the shortest forcing and free period, and a crossing and
+// back within a step is caught from the cubic through the values and slopes at its ends.
+// No time stepping error: it agrees with the linear exact solver on laws that are linear in
+// fact, and with the event-locating integrator to the integrator's tolerance.
+#pragma once
+
+#include <vector>
+
+#include "torsion/response_solver.hpp"
+
+namespace torsion {
+
+class EventDrivenSolver final : public ResponseSolver {
+ public:
+  EventDrivenSolver(double start_s, double duration_s) : start_(start_s), duration_(duration_s) {}
+  // false for a network with tanh or LuGre friction (not piecewise linear).
+  bool Prepare(const Network& net) override;
+  // stats are NaN if the events do not end (more than 10⁶ at one speed).
+  void Compute(double speed_rpm, SignalStats* stats) override;
+  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
+  long events() const { return events_; }    // of the last Compute()
+  long regimes() const { return regimes_; }  // distinct regimes met in the last Compute()
+
+ private:
+  double start_, duration_;
+  const Network* net_ = nullptr;
+  long events_ = 0, regimes_ = 0;
+};
+
+}  // namespace torsion

@@ -1,0 +1,138 @@
+// The event-driven exact solver against the linear exact solver (laws that are linear in fact)
+// and against the event-locating integrator at a tight tolerance (stages, a rattling gap,
+// Coulomb stick–slip), at every speed of a 29-speed grid.
+#include "torsion/event_driven.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "test_models.hpp"
+#include "torsion/nonlinear_integrator.hpp"
+#include "torsion/transient.hpp"
+
+namespace torsion {
+namespace {
+
+using testing::ModelFromText;
+using testing::PublishedDesigns;
+using testing::ShippedModel;
+
+// Every coupling of a shipped model as a law that is linear in fact: three equal stages and a
+// backlash of 0; with `friction`, the first coupling also gets Coulomb friction of 0 N·m.
+ModelSpec LinearInFact(const ModelSpec& linear, bool friction) {
+  ModelSpec spec = linear;
+  for (auto& c : spec.couplings) {
+    c.staged = true;
+    c.spring.breaks = {ValueSpec::Number(0.01), ValueSpec::Number(0.05)};
+    c.spring.stiffness = {c.stiffness, c.stiffness, c.stiffness};
+    c.has_backlash = true;
+  }
+  if (friction) {
+    spec.couplings[0].friction.law = FrictionLaw::kCoulomb;
+    spec.couplings[0].friction.coulomb = ValueSpec::Number(0.0);
+  }
+  return spec;
+}
+
+double WorstRelative(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(a[i] - b[i]) / std::max(std::abs(b[i]), 1e-300));
+  return worst;
+}
+
+TEST(EventDriven, LawsThatAreLinearGiveThePublishedDesignsExactly) {
+  for (bool friction : {false, true}) {
+    double worst = 0.0;
+    for (const auto& d : PublishedDesigns()) {
+      const auto linear = ShippedModel(d.model);
+      const auto laws = Model::Compile(LinearInFact(linear->spec(), friction));
+      ASSERT_EQ(laws->physics(), NetworkPhysics::kPiecewiseLinear);
+      // Zero friction stops at every reversal of the slip rate: a coarser grid keeps it short.
+      const SpeedGrid grid = friction ? SpeedGrid{600, 2000, 8} : linear->speeds();
+      const Evaluator exact(linear, linear->ScenarioParameters(d.scenario), linear->protocol(),
+                            grid);
+      const Evaluator events(laws, laws->ScenarioParameters(d.scenario), laws->protocol(), grid);
+      std::vector<double> a(exact.objective_count()), b(a.size());
+      ASSERT_EQ(exact.Evaluate(d.design.data(), a.data()), EvalStatus::kOk);
+      ASSERT_EQ(events.Evaluate(d.design.data(), b.data()), EvalStatus::kOk);
+      worst = std::max(worst, WorstRelative(b, a));
+    }
+    std::cout << "[ linear limit ] ten published designs, F1..F5"
+              << (friction ? " with zero Coulomb friction" : "") << ": worst rel. " << worst
+              << "\n";
+    EXPECT_LT(worst, 1e-10);
+  }
+}
+
+// The paper's DMF with a law on each coupling.
+std::string Dmf(const std::string& ps, const std::string& g, double mean) {
+  return "format: 1\nname: dmf\n"
+         "nodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: engine}}\n"
+         "couplings:\n  ps: {between: [p, s], damping: 30, " +
+         ps +
+         "}\n"
+         "  g: {between: [s, v], damping: 0.1, " +
+         g +
+         "}\n"
+         "torques: {e: {on: p, mean: " +
+         std::to_string(mean) +
+         ", harmonics: [{order: 3, amplitude: 500}]}}\n"
+         "speeds: {from: 600, to: 2000, points: 29}\n"
+         "protocol: {kind: transient, duration: 1.5}\n"
+         "objectives: {F1: {std_of: g.torque, over: speeds}}\n";
+}
+
+struct Case {
+  const char* name;
+  std::string yaml;
+};
+
+class AgainstIntegrator : public ::testing::TestWithParam<Case> {};
+
+TEST_P(AgainstIntegrator, EveryStdAtEverySpeed) {
+  const auto model = ModelFromText(GetParam().yaml);
+  const std::vector<int> signals = {model->FindSignal("ps.torque"), model->FindSignal("g.torque"),
+                                    model->FindSignal("s.speed")};
+  const Network net = model->Assemble(model->NominalParameters().data(), signals);
+  EventDrivenSolver events(0.0, model->protocol().duration_s);
+  NonlinearIntegratorSolver integrator(0.0, model->protocol().duration_s, 1e-12);
+  ASSERT_TRUE(events.Prepare(net));
+  ASSERT_TRUE(integrator.Prepare(net));
+  double worst = 0.0;
+  long total_events = 0;
+  for (double rpm : model->speeds().Speeds()) {
+    SignalStats a[3], b[3];
+    events.Compute(rpm, a);
+    integrator.Compute(rpm, b);
+    total_events += events.events();
+    for (int o = 0; o < 3; ++o) {
+      const double rel = std::abs(a[o].std - b[o].std) / b[o].std;
+      worst = std::max(worst, rel);
+      EXPECT_LT(rel, 1e-8) << net.outputs[o].name << " at " << rpm << " rpm: " << a[o].std << " vs "
+                           << b[o].std;
+    }
+  }
+  std::cout << "[ " << GetParam().name << " ] " << total_events
+            << " events over 29 speeds; worst rel. difference of std " << worst << "\n";
+  EXPECT_GT(total_events, 29) << "the case must switch regimes";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, AgainstIntegrator,
+    ::testing::Values(
+        Case{"two_stage_spring",
+             Dmf("spring: {breaks: [0.02], stiffness: [12732, 40000]}", "stiffness: 1e5", 300)},
+        // A third of the paper's mean torque: the gap in the ground link rattles in the start
+        // transient. (At 30 N·m it rattles on; the impacts then make the motion so sensitive
+        // that the integrator at 1e-10 and at 1e-12 differ by 1e-3.)
+        Case{"rattling_backlash", Dmf("stiffness: 12732", "stiffness: 1e5, backlash: 0.01", 100)},
+        Case{"coulomb_stick_slip",
+             Dmf("stiffness: 12732, friction: {law: coulomb, torque: 20, static: 25}",
+                 "stiffness: 1e5", 300)}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace torsion
