@@ -1,8 +1,10 @@
 #include "torsion/event_driven.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
-#include <unsupported/Eigen/MatrixFunctions>
+#include <type_traits>
 
 #include "hybrid_system.hpp"
 
@@ -14,37 +16,34 @@ using Eigen::VectorXd;
 using internal::HybridSystem;
 
 constexpr long kMaxEvents = 1'000'000;
+// A step h is cut into 2^kLevels units δ: event times and partial steps are whole numbers of
+// units (δ ≈ 1e-15 s for the usual steps of about a millisecond).
+constexpr int kLevels = 40;
+using Units = std::int64_t;
+constexpr Units kFullStep = Units{1} << kLevels;
 
-// A regime met at this speed: its linear system, the exponential of a full step, and the sums
-// over the full steps it took inside the window (their integrals are taken once, at the end).
+// A regime met at this speed: its linear system and, for every level j (a piece of 2^j units),
+// the propagator e^{a·2^j·δ} − I (kept apart from I, so that doubling keeps its digits), the
+// window integrals of the outputs over such a piece, and the sums over the pieces the regime
+// took inside the window (their integrals are applied once, at the end).
+template <int N>
 struct Regime {
-  HybridSystem::AffineRegime affine;
-  MatrixXd roots_rate;  // roots·a: the slopes of the root functions
-  MatrixXd step;        // e^{a·h}
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, N>;
+  Mat a;            // ζ̇ = a ζ
+  Rows roots;       // root functions = roots·ζ
+  Rows outputs;     // outputs − reference = outputs·ζ
+  Rows roots_rate;  // roots·a: the slopes of the root functions
   std::vector<int> directions;
-  std::vector<bool> active;  // root functions that are not constant
-  VectorXd sum;              // Σ ζ_j at the start of each full step in the window
-  MatrixXd sum_outer;        // Σ ζ_j ζ_jᵀ
-  long full_steps = 0;
+  std::vector<int> active;             // the root functions that are not constant
+  std::vector<Mat> e;                  // e[j] = e^{a·2^j·δ} − I
+  std::vector<Rows> mean;              // mean[j] = outputs·∫ e^{as} ds over a piece
+  std::vector<std::vector<Mat>> gram;  // gram[j][o] = ∫ e^{aᵀs} c_oᵀ c_o e^{as} ds
+  std::vector<Vec> sum;                // Σ ζ at the start of each piece of level j
+  std::vector<Mat> outer;              // Σ ζ ζᵀ
+  std::vector<bool> used;
 };
-
-// ∫₀^τ e^{aτ'} dτ' and, for P, ∫₀^τ e^{aτ'} P e^{aᵀτ'} dτ' (Van Loan).
-MatrixXd IntegralOfExp(const MatrixXd& a, double tau) {
-  const int n = static_cast<int>(a.rows());
-  MatrixXd block = MatrixXd::Zero(2 * n, 2 * n);
-  block.topLeftCorner(n, n) = a;
-  block.topRightCorner(n, n).setIdentity();
-  return (block * tau).exp().topRightCorner(n, n);
-}
-MatrixXd Gramian(const MatrixXd& a, const MatrixXd& p, double tau) {
-  const int n = static_cast<int>(a.rows());
-  MatrixXd block = MatrixXd::Zero(2 * n, 2 * n);
-  block.topLeftCorner(n, n) = -a;
-  block.topRightCorner(n, n) = p;
-  block.bottomRightCorner(n, n) = a.transpose();
-  const MatrixXd e = (block * tau).exp();
-  return e.bottomRightCorner(n, n).transpose() * e.topRightCorner(n, n);
-}
 
 // Does g cross zero the way `direction` counts (−1 falling, +1 rising, 0 either) from a to b?
 bool Crosses(double a, double b, int direction) {
@@ -52,13 +51,45 @@ bool Crosses(double a, double b, int direction) {
   return direction < 0 ? falling : direction > 0 ? rising : falling || rising;
 }
 
+// Where the cubic Hermite through (0, g0, d0) and (τ, g1, d1) has its first interior extremum.
+bool InteriorExtremum(double g0, double d0, double g1, double d1, double tau, double* s) {
+  // p(u) = g0 + d0 τ u + c2 u² + c3 u³ on u ∈ [0, 1]
+  const double c2 = 3 * (g1 - g0) - (2 * d0 + d1) * tau;
+  const double c3 = 2 * (g0 - g1) + (d0 + d1) * tau;
+  const double qa = 3 * c3, qb = 2 * c2, qc = d0 * tau;  // p'(u) = qa u² + qb u + qc
+  double best = -1.0;
+  auto consider = [&](double u) {
+    if (u > 0 && u < 1 && (best < 0 || u < best)) best = u;
+  };
+  if (std::abs(qa) < 1e-300) {
+    if (qb != 0) consider(-qc / qb);
+  } else {
+    const double disc = qb * qb - 4 * qa * qc;
+    if (disc >= 0) {
+      const double root = std::sqrt(disc);
+      consider((-qb - root) / (2 * qa));
+      consider((-qb + root) / (2 * qa));
+    }
+  }
+  if (best < 0) return false;
+  *s = best * tau;
+  return true;
+}
+
+// N: the size of ζ when known at compile time (fixed-size Eigen products), else Dynamic.
+template <int N>
 class Run {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  using R = Regime<N>;
+
  public:
   Run(const Network& net, double speed_rpm, double start, double duration)
       : system_(net), start_(start), end_(start + duration) {
     system_.SetSpeed(speed_rpm);
     for (const auto& h : net.harmonics) big_omega_.push_back(h.order * AngularSpeed(speed_rpm));
     h_ = system_.MaxStep(speed_rpm);
+    unit_ = h_ / static_cast<double>(kFullStep);
     const int no = system_.outputs();
     s1_ = VectorXd::Zero(no);
     s2_ = VectorXd::Zero(no);
@@ -66,40 +97,59 @@ class Run {
 
   bool Solve() {
     const int size = system_.augmented_size(), states = 2 * system_.dofs();
-    VectorXd zeta = VectorXd::Zero(size);
+    Vec zeta = Vec::Zero(size);
     std::vector<double> y(states, 0.0);
     system_.StartRegime(0.0, y.data());
     double t = 0.0;
     SetForcingStates(t, zeta);
-    Regime* regime = &Find();
+    R* regime = &Find();
     bool after_event = true;  // the start is like an event: functions may start at zero
-    while (t < end_) {
-      double tau = std::min(h_, end_ - t);
-      if (t < start_) tau = std::min(tau, start_ - t);
-      const bool full = tau == h_;
-      VectorXd next =
-          full ? VectorXd(regime->step * zeta) : VectorXd((regime->affine.a * tau).exp() * zeta);
-      double event = -1.0;
-      std::vector<int> found;
-      if (!FindEvent(*regime, zeta, next, tau, after_event, &event, &found)) {
+    bool known = false;       // g0_, d0_ hold the root functions and slopes at ζ
+    while (end_ - t > 0.5 * unit_) {
+      // The step: h, or what is left to the window's start or end, in whole units.
+      double limit = end_ - t;
+      if (t < start_ - 0.5 * unit_) limit = start_ - t;
+      const Units units = limit >= h_ ? kFullStep : std::max<Units>(1, std::llround(limit / unit_));
+      const bool inside = t >= start_ - 0.5 * unit_;
+      if (units == kFullStep) {
+        next_.noalias() = regime->e[kLevels] * zeta;
+        next_ += zeta;
+      } else {
+        next_ = At(*regime, zeta, units);
+      }
+      if (!known) {
+        g0_.noalias() = regime->roots * zeta;
+        d0_.noalias() = regime->roots_rate * zeta;
+      }
+      g1_.noalias() = regime->roots * next_;
+      d1_.noalias() = regime->roots_rate * next_;
+      Units event = 0;
+      if (!FindEvent(*regime, zeta, units, after_event, &event)) {
+        if (inside && units == kFullStep) {
+          regime->sum[kLevels] += zeta;
+          regime->outer[kLevels].noalias() += zeta * zeta.transpose();
+          regime->used[kLevels] = true;
+        } else if (inside) {
+          Walk(*regime, zeta, units, true);
+        }
+        zeta.swap(next_);
+        g0_.swap(g1_);
+        d0_.swap(d1_);
+        known = true;
+        t += units == kFullStep ? h_ : static_cast<double>(units) * unit_;
         after_event = false;
-        if (t >= start_) Accumulate(*regime, zeta, tau, full);
-        zeta = next;
-        t += tau;
-        if (t >= start_ && t - tau < start_) t = start_;  // exactly at the window start
         continue;
       }
       if (++events_ > kMaxEvents) return false;
-      const VectorXd at_event = (regime->affine.a * event).exp() * zeta;
-      if (t >= start_) Accumulate(*regime, zeta, event, false);
-      zeta = at_event;
-      t += event;
+      zeta = Walk(*regime, zeta, event, inside);
+      t += static_cast<double>(event) * unit_;
       std::copy(zeta.data(), zeta.data() + states, y.data());
-      system_.Switch(t, y.data(), found.data());
+      system_.Switch(t, y.data(), found_.data());
       std::copy(y.begin(), y.end(), zeta.data());
       SetForcingStates(t, zeta);
       regime = &Find();
       after_event = true;
+      known = false;
     }
     Finish();
     return true;
@@ -113,7 +163,7 @@ class Run {
 
  private:
   // The forcing states from t itself at every event, so they carry no rounding drift.
-  void SetForcingStates(double t, VectorXd& zeta) const {
+  void SetForcingStates(double t, Vec& zeta) const {
     const int one = 2 * system_.dofs();
     zeta(one) = 1.0;
     for (std::size_t h = 0; h < big_omega_.size(); ++h) {
@@ -122,148 +172,162 @@ class Run {
     }
   }
 
-  Regime& Find() {
+  R& Find() {
     auto [it, inserted] = cache_.try_emplace(system_.RegimeKey());
-    Regime& r = it->second;
+    R& r = it->second;
     if (!inserted) return r;
-    r.affine = system_.Affine();
-    r.roots_rate = r.affine.roots * r.affine.a;
-    r.step = (r.affine.a * h_).exp();
+    const HybridSystem::AffineRegime affine = system_.Affine();
+    r.a = affine.a;
+    r.roots = affine.roots;
+    r.outputs = affine.outputs;
+    const Mat& a = r.a;
+    r.roots_rate = r.roots * a;
     r.directions.resize(system_.roots());
     system_.RootDirections(r.directions.data());
     const int one = 2 * system_.dofs();
     for (int k = 0; k < system_.roots(); ++k) {
-      Eigen::RowVectorXd row = r.affine.roots.row(k);
+      Eigen::RowVectorXd row = r.roots.row(k);
       row(one) = 0.0;
-      r.active.push_back(row.cwiseAbs().maxCoeff() > 0.0);
+      if (row.cwiseAbs().maxCoeff() > 0.0) r.active.push_back(k);
     }
-    const int size = system_.augmented_size();
-    r.sum = VectorXd::Zero(size);
-    r.sum_outer = MatrixXd::Zero(size, size);
+    // Level 0 by its Taylor series (‖a‖δ ≈ 1e-10: three terms are exact to rounding), then
+    // doubling: e(2s) = 2e + e², ∫₀^{2s} = ∫₀^s (2I + e), G(2s) = G + (I + e)ᵀ G (I + e).
+    const int size = system_.augmented_size(), no = system_.outputs();
+    const double d = unit_;
+    const Mat id = Mat::Identity(size, size);
+    const Mat a2 = a * a;
+    r.e.assign(kLevels + 1, Mat::Zero(size, size));
+    r.mean.assign(kLevels + 1, typename R::Rows());
+    r.gram.assign(kLevels + 1, std::vector<Mat>(no, Mat::Zero(size, size)));
+    r.e[0] = a * d + a2 * (d * d / 2) + a2 * a * (d * d * d / 6);
+    r.mean[0] = r.outputs * (id * d + a * (d * d / 2) + a2 * (d * d * d / 6));
+    for (int o = 0; o < no; ++o) {
+      const Mat q = r.outputs.row(o).transpose() * r.outputs.row(o);
+      r.gram[0][o] = q * d + (a.transpose() * q + q * a) * (d * d / 2);
+    }
+    for (int j = 1; j <= kLevels; ++j) {
+      const Mat& e = r.e[j - 1];
+      r.e[j] = 2 * e + e * e;
+      r.mean[j] = r.mean[j - 1] * (2 * id + e);
+      const Mat phi = id + e;
+      for (int o = 0; o < no; ++o)
+        r.gram[j][o] = r.gram[j - 1][o] + phi.transpose() * r.gram[j - 1][o] * phi;
+    }
+    r.sum.assign(kLevels + 1, Vec::Zero(size));
+    r.outer.assign(kLevels + 1, Mat::Zero(size, size));
+    r.used.assign(kLevels + 1, false);
     return r;
   }
 
-  // The earliest root in (0, tau] of the root functions along ζ(s) = e^{a s} ζ0, and which
+  // ζ after `units` from ζ0, piece by piece (largest first); with `accumulate`, each piece's
+  // start state goes into the regime's sums.
+  Vec Walk(R& r, const Vec& z0, Units units, bool accumulate) {
+    Vec z = z0;
+    for (int j = kLevels; j >= 0; --j) {
+      if (!((units >> j) & 1)) continue;
+      if (accumulate) {
+        r.sum[j] += z;
+        r.outer[j].noalias() += z * z.transpose();
+        r.used[j] = true;
+      }
+      Advance(r, j, z);
+    }
+    return z;
+  }
+  Vec At(const R& r, const Vec& z0, Units units) {
+    return Walk(const_cast<R&>(r), z0, units, false);
+  }
+  // z ← e^{a·2^j·δ} z.
+  void Advance(const R& r, int j, Vec& z) {
+    piece_.noalias() = r.e[j] * z;
+    z += piece_;
+  }
+
+  // The earliest root within the step of the root functions along ζ(s), in units, and which
   // functions have it. False if none crosses in the step.
-  bool FindEvent(const Regime& r, const VectorXd& z0, const VectorXd& z1, double tau,
-                 bool after_event, double* event, std::vector<int>* found) const {
-    const VectorXd g0 = r.affine.roots * z0, g1 = r.affine.roots * z1;
-    const VectorXd d0 = r.roots_rate * z0, d1 = r.roots_rate * z1;
+  bool FindEvent(const R& r, const Vec& z0, Units units, bool after_event, Units* event) {
+    const VectorXd &g0 = g0_, &g1 = g1_, &d0 = d0_, &d1 = d1_;
+    const double tau = static_cast<double>(units) * unit_;
     const int roots = system_.roots();
-    std::vector<double> when(roots, -1.0);
-    double earliest = tau * 2;
-    for (int k = 0; k < roots; ++k) {
-      if (!r.active[k]) continue;
-      // Brackets: [0, τ], or around the extremum of the cubic through the end values and slopes.
+    bool any = false;
+    Units earliest = units + 1;
+    for (int k : r.active) {
       // Right after an event, a function at zero to rounding (the one of that event) starts at
       // zero: only a crossing after it has left zero counts.
       const double start =
           after_event && std::abs(g0(k)) <= 1e-12 * (std::abs(g1(k)) + std::abs(d0(k)) * tau)
               ? 0.0
               : g0(k);
-      double lo = 0.0, hi = tau, glo = start, ghi = g1(k);
+      // Brackets: the step, or one side of the extremum of the cubic through the end values
+      // and slopes (a crossing and back within the step).
+      Units lo = 0, hi = units;
+      double glo = start, ghi = g1(k);
       bool bracket = Crosses(glo, ghi, r.directions[k]);
-      if (!bracket) {
-        double s_m = 0.0;
-        if (InteriorExtremum(start, d0(k), g1(k), d1(k), tau, &s_m)) {
-          const double gm = r.affine.roots.row(k).dot((r.affine.a * s_m).exp() * z0);
-          if (Crosses(glo, gm, r.directions[k])) {
-            hi = s_m, ghi = gm, bracket = true;
-          } else if (Crosses(gm, ghi, r.directions[k])) {
-            lo = s_m, glo = gm, bracket = true;
-          }
+      double s_m = 0.0;
+      if (!bracket && InteriorExtremum(start, d0(k), g1(k), d1(k), tau, &s_m)) {
+        const Units m = std::clamp<Units>(std::llround(s_m / unit_), 1, units - 1);
+        const double gm = r.roots.row(k).dot(At(r, z0, m));
+        if (Crosses(glo, gm, r.directions[k])) {
+          hi = m, ghi = gm, bracket = true;
+        } else if (Crosses(gm, ghi, r.directions[k])) {
+          lo = m, glo = gm, bracket = true;
         }
       }
       if (!bracket || lo >= earliest) continue;
-      when[k] = Root(r, k, z0, lo, hi, glo, ghi);
-      earliest = std::min(earliest, when[k]);
+      if (!any) when_.assign(roots, -1);
+      any = true;
+      when_[k] = Root(r, k, z0, lo, hi, glo);
+      earliest = std::min(earliest, when_[k]);
     }
-    if (earliest > tau) return false;
+    if (!any || earliest > units) return false;
     *event = earliest;
-    found->assign(roots, 0);
-    const double close = 1e-12 * std::max(earliest, 1e-6);
+    found_.assign(roots, 0);
     for (int k = 0; k < roots; ++k)
-      if (when[k] >= 0 && when[k] <= earliest + close) (*found)[k] = g0(k) > 0 ? -1 : 1;
+      if (when_[k] >= 0 && when_[k] <= earliest + 1) found_[k] = g0(k) > 0 ? -1 : 1;
     return true;
   }
 
-  // Where the cubic Hermite through (0, g0, d0) and (τ, g1, d1) has an extremum inside.
-  static bool InteriorExtremum(double g0, double d0, double g1, double d1, double tau, double* s) {
-    // p(u) = g0 + d0 τ u + c2 u² + c3 u³ on u ∈ [0, 1]
-    const double c2 = 3 * (g1 - g0) - (2 * d0 + d1) * tau;
-    const double c3 = 2 * (g0 - g1) + (d0 + d1) * tau;
-    const double qa = 3 * c3, qb = 2 * c2, qc = d0 * tau;  // p'(u) = qa u² + qb u + qc
-    double best = -1.0;
-    auto consider = [&](double u) {
-      if (u > 0 && u < 1 && (best < 0 || u < best)) best = u;
-    };
-    if (std::abs(qa) < 1e-300) {
-      if (qb != 0) consider(-qc / qb);
-    } else {
-      const double disc = qb * qb - 4 * qa * qc;
-      if (disc >= 0) {
-        const double root = std::sqrt(disc);
-        consider((-qb - root) / (2 * qa));
-        consider((-qb + root) / (2 * qa));
+  // The first unit past the root of function k in (lo, hi] (a bracket: g(lo) before, g(hi)
+  // past the crossing), by dyadic descent from lo: one piece of 2^j units after the other,
+  // taken while the function is still before the crossing — one matrix–vector product each.
+  Units Root(const R& r, int k, const Vec& z0, Units lo, Units hi, double glo) {
+    Vec z = lo == 0 ? z0 : At(r, z0, lo);
+    for (int j = kLevels; j >= 0; --j) {
+      const Units next = lo + (Units{1} << j);
+      if (next >= hi) continue;
+      trial_ = z;
+      Advance(r, j, trial_);
+      const double g = r.roots.row(k).dot(trial_);
+      if ((g > 0) == (glo > 0) && g != 0) {
+        lo = next;
+        z.swap(trial_);
       }
     }
-    if (best < 0) return false;
-    *s = best * tau;
-    return true;
-  }
-
-  // The root of root function k in [lo, hi] (a bracket) on the exact solution: Newton steps
-  // kept inside the bracket, bisection when they leave it.
-  double Root(const Regime& r, int k, const VectorXd& z0, double lo, double hi, double glo,
-              double ghi) const {
-    const double scale = std::abs(glo) + std::abs(ghi);
-    double s = lo + (hi - lo) * glo / (glo - ghi);
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      const VectorXd z = (r.affine.a * s).exp() * z0;
-      const double g = r.affine.roots.row(k).dot(z), d = r.roots_rate.row(k).dot(z);
-      if (std::abs(g) <= 1e-15 * scale) return s;  // at the root to rounding
-      if ((g > 0) == (glo > 0)) {
-        lo = s;
-        glo = g;
-      } else {
-        hi = s;
-      }
-      if (hi - lo <= 4e-16 * std::max(hi, 1e-300)) break;
-      const double newton = s - g / d;
-      s = (d != 0 && newton > lo && newton < hi) ? newton : 0.5 * (lo + hi);
-    }
-    return hi;  // the side past the crossing: the event has happened there
-  }
-
-  void Accumulate(Regime& r, const VectorXd& zeta, double tau, bool full) {
-    if (tau <= 0) return;
-    if (full) {
-      r.sum += zeta;
-      r.sum_outer.noalias() += zeta * zeta.transpose();
-      ++r.full_steps;
-      return;
-    }
-    const MatrixXd& out = r.affine.outputs;
-    s1_ += out * (IntegralOfExp(r.affine.a, tau) * zeta);
-    const MatrixXd gram = Gramian(r.affine.a, zeta * zeta.transpose(), tau);
-    s2_ += (out * gram * out.transpose()).diagonal();
+    return lo + 1;
   }
 
   void Finish() {
+    const int no = system_.outputs();
     for (auto& [key, r] : cache_) {
-      if (r.full_steps == 0) continue;
-      const MatrixXd& out = r.affine.outputs;
-      s1_ += out * (IntegralOfExp(r.affine.a, h_) * r.sum);
-      s2_ += (out * Gramian(r.affine.a, r.sum_outer, h_) * out.transpose()).diagonal();
+      for (int j = 0; j <= kLevels; ++j) {
+        if (!r.used[j]) continue;
+        s1_ += r.mean[j] * r.sum[j];
+        for (int o = 0; o < no; ++o) s2_(o) += r.gram[j][o].cwiseProduct(r.outer[j]).sum();
+      }
     }
   }
 
   HybridSystem system_;
-  double start_, end_, h_;
+  double start_, end_, h_, unit_;
   std::vector<double> big_omega_;
-  std::map<std::vector<int>, Regime> cache_;
+  std::map<std::vector<int>, R> cache_;
   VectorXd s1_, s2_;
   long events_ = 0;
+  // Scratch of the step loop: the next state, root functions and slopes at both ends.
+  Vec next_, piece_, trial_;
+  VectorXd g0_, g1_, d0_, d1_;
+  std::vector<Units> when_;
+  std::vector<int> found_;
 };
 
 }  // namespace
@@ -274,16 +338,38 @@ bool EventDrivenSolver::Prepare(const Network& net) {
          net.C.allFinite();
 }
 
-void EventDrivenSolver::Compute(double speed_rpm, SignalStats* stats) {
-  Run run(*net_, speed_rpm, start_, duration_);
+namespace {
+
+template <int N>
+void Solve(const Network& net, double speed_rpm, double start, double duration, SignalStats* stats,
+           long* events, long* regimes) {
+  Run<N> run(net, speed_rpm, start, duration);
   const bool ok = run.Solve();
-  events_ = run.events();
-  regimes_ = run.regimes();
+  *events = run.events();
+  *regimes = run.regimes();
   const auto& reference = run.system().reference();
   for (int o = 0; o < run.system().outputs(); ++o)
-    stats[o] = ok ? StatsFromMoments(reference(o), run.sum()(o) / duration_,
-                                     run.sum_of_squares()(o) / duration_)
+    stats[o] = ok ? StatsFromMoments(reference(o), run.sum()(o) / duration,
+                                     run.sum_of_squares()(o) / duration)
                   : SignalStats{std::nan(""), std::nan("")};
+}
+
+}  // namespace
+
+void EventDrivenSolver::Compute(double speed_rpm, SignalStats* stats) {
+  // ζ = [θ; θ̇; 1; cos, sin per harmonic]: fixed sizes for the common small networks.
+  const int size = 2 * net_->dofs() + 1 + 2 * static_cast<int>(net_->harmonics.size());
+  const auto solve = [&](auto size_tag) {
+    Solve<decltype(size_tag)::value>(*net_, speed_rpm, start_, duration_, stats, &events_,
+                                     &regimes_);
+  };
+  switch (size) {
+    case 5: solve(std::integral_constant<int, 5>()); break;
+    case 7: solve(std::integral_constant<int, 7>()); break;
+    case 9: solve(std::integral_constant<int, 9>()); break;
+    case 11: solve(std::integral_constant<int, 11>()); break;
+    default: solve(std::integral_constant<int, Eigen::Dynamic>()); break;
+  }
 }
 
 void EventDrivenSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
