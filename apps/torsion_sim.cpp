@@ -68,8 +68,11 @@ int Evaluate(const app::Setup& setup, bool json) {
 }
 
 int Modes(const app::Setup& setup, bool json) {
-  const Network net = setup.model->Assemble(setup.parameters.data(), {});
+  // A model with coupling laws: the modes of its linearization about the static state.
+  const Network net = setup.model->Assemble(setup.parameters.data(), {}).Linearized();
   const auto modes = ComputeModes(net);
+  if (!json && setup.model->physics() != NetworkPhysics::kLinear)
+    std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
   const auto& dofs = setup.model->dof_names();
   if (json) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
@@ -178,35 +181,79 @@ TimeHistory Integrate(const Network& net, double rpm, double end_s, double step_
   return TimeHistory{std::move(nonlinear.time_s), std::move(nonlinear.outputs)};
 }
 
+// The hysteresis loops of a time history: torque against twist for every coupling with a law
+// (the picture engineers look at first), twist from the angles of its two nodes.
+void WriteLoops(const app::Setup& setup, const Network& net, const TimeHistory& history,
+                int angles_from, const std::string& dir, const std::string& base, double rpm) {
+  std::ostringstream csv, plot;
+  csv << "time_s";
+  std::vector<int> laws;
+  for (std::size_t o = 0; o < net.outputs.size(); ++o)
+    if (net.outputs[o].law >= 0) laws.push_back(static_cast<int>(o));
+  for (int o : laws) {
+    const std::string coupling = net.outputs[o].name.substr(0, net.outputs[o].name.find('.'));
+    csv << "," << coupling << ".twist_rad," << coupling << ".torque_Nm";
+  }
+  csv << "\n";
+  auto angle = [&](int dof, std::size_t i) {
+    return dof < 0 ? 0.0 : history.outputs[angles_from + dof][i];
+  };
+  for (std::size_t i = 0; i < history.time_s.size(); ++i) {
+    csv << FormatNumber(history.time_s[i]);
+    for (int o : laws) {
+      const CouplingLaw& law = net.laws[net.outputs[o].law];
+      csv << "," << FormatNumber(angle(law.from, i) - angle(law.to, i)) << ","
+          << FormatNumber(history.outputs[o][i]);
+    }
+    csv << "\n";
+  }
+  app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+  plot << "set title '" << setup.model->name() << ": torque against twist at " << rpm
+       << " rpm (scenario " << setup.scenario << ")' noenhanced\n"
+       << "set xlabel 'twist [rad]'\nset ylabel 'torque [N·m]'\nplot ";
+  for (std::size_t k = 0; k < laws.size(); ++k)
+    plot << (k ? ", " : "") << "'" << base << ".csv' using " << 2 + 2 * k << ":" << 3 + 2 * k
+         << " skip 1 with lines lw 1 title '" << net.outputs[laws[k]].name << "' noenhanced";
+  plot << "\n";
+  app::RenderPlot(dir, base, plot.str());
+  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
+}
+
 int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const std::string& out) {
-  const std::vector<int> signals = CouplingSignals(*setup.model);
-  const Network net = setup.model->Assemble(setup.parameters.data(), signals);
+  const Model& model = *setup.model;
+  std::vector<int> signals = CouplingSignals(model);
+  const int torques = static_cast<int>(signals.size());
+  const bool laws = model.physics() != NetworkPhysics::kLinear;
+  if (laws)  // the node angles too, for the twists of the loops
+    for (const auto& node : model.dof_names()) signals.push_back(model.FindSignal(node + ".angle"));
+  const Network net = model.Assemble(setup.parameters.data(), signals);
   const TimeHistory history = Integrate(net, rpm, end_s, step_s, setup.solver.integrator_tolerance);
   std::ostringstream csv;
   csv << "time_s";
-  for (const auto& o : net.outputs) csv << "," << o.name;
+  for (int o = 0; o < torques; ++o) csv << "," << net.outputs[o].name;
   csv << "\n";
   for (std::size_t i = 0; i < history.time_s.size(); ++i) {
     csv << FormatNumber(history.time_s[i]);
-    for (const auto& o : history.outputs) csv << "," << FormatNumber(o[i]);
+    for (int o = 0; o < torques; ++o) csv << "," << FormatNumber(history.outputs[o][i]);
     csv << "\n";
   }
   const std::string dir = OutDir(out, setup);
-  std::ostringstream base_name;
-  base_name << "time_" << rpm << "rpm_" << app::ScenarioLabel(setup.scenario);
-  const std::string base = base_name.str();
+  std::ostringstream suffix;
+  suffix << rpm << "rpm_" << app::ScenarioLabel(setup.scenario);
+  const std::string base = "time_" + suffix.str();
   app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
   // Like the paper's Figure 6: the coupling torques against time from zero relative state.
   std::ostringstream plot;
-  plot << "set title '" << setup.model->name() << ": torques at " << rpm << " rpm (scenario "
+  plot << "set title '" << model.name() << ": torques at " << rpm << " rpm (scenario "
        << setup.scenario << ")' noenhanced\n"
        << "set xlabel 'time [s]'\nset ylabel 'torque [N·m]'\nplot ";
-  for (std::size_t o = 0; o < net.outputs.size(); ++o)
+  for (int o = 0; o < torques; ++o)
     plot << (o ? ", " : "") << "'" << base << ".csv' using 1:" << o + 2
          << " skip 1 with lines lw 1.5 title '" << net.outputs[o].name << "' noenhanced";
   plot << "\n";
   app::RenderPlot(dir, base, plot.str());
   std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
+  if (laws) WriteLoops(setup, net, history, torques, dir, "hysteresis_" + suffix.str(), rpm);
   return 0;
 }
 

@@ -5,3 +5,8 @@ target_compile_definitions(torsion_bench PRIVATE TORSION_MODELS_DIR="${PROJECT_S
 # A plain loop of evaluations, to count instructions under callgrind (see the file).
 add_executable(evaluate_loop evaluate_loop.cpp)
 target_link_libraries(evaluate_loop PRIVATE torsion::torsion)
+
+# Coupling laws: the event-driven exact solver against the integrator (see the file).
+add_executable(nonlinear_bench nonlinear_bench.cpp)
+target_link_libraries(nonlinear_bench PRIVATE torsion::torsion benchmark::benchmark)
+target_compile_definitions(nonlinear_bench PRIVATE TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

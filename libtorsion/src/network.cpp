@@ -41,9 +41,7 @@ NetworkPhysics Network::Physics() const {
 Eigen::MatrixXd Network::ReferenceStiffness() const {
   Eigen::MatrixXd k = K;
   for (const auto& law : laws) {
-    const ElasticLaw& e = law.elastic;
-    double slope = 0.0;
-    for (int r = e.Region(0.0); r < e.regions() && slope == 0.0; ++r) slope = e.slope[r];
+    const double slope = law.elastic.FirstContact().first;
     const int a = law.from, b = law.to;
     if (a >= 0) k(a, a) += slope;
     if (b >= 0) k(b, b) += slope;
@@ -63,6 +61,28 @@ Eigen::VectorXd Network::StaticOutputs() const {
   Eigen::VectorXd values(outputs.size());
   for (std::size_t o = 0; o < outputs.size(); ++o) values(o) = outputs[o].angle.dot(theta);
   return values;
+}
+
+Network Network::Linearized() const {
+  Network linear = *this;
+  linear.K = ReferenceStiffness();
+  for (auto& output : linear.outputs) {
+    if (output.law < 0) continue;
+    const CouplingLaw& law = laws[output.law];
+    const auto [k, c] = law.elastic.FirstContact();
+    if (law.from >= 0) output.angle(law.from) += k, output.speed(law.from) += c;
+    if (law.to >= 0) output.angle(law.to) -= k, output.speed(law.to) -= c;
+    output.law = -1;
+  }
+  for (const auto& law : laws) {
+    const double c = law.elastic.FirstContact().second;
+    const int a = law.from, b = law.to;
+    if (a >= 0) linear.C(a, a) += c;
+    if (b >= 0) linear.C(b, b) += c;
+    if (a >= 0 && b >= 0) linear.C(a, b) -= c, linear.C(b, a) -= c;
+  }
+  linear.laws.clear();
+  return linear;
 }
 
 }  // namespace torsion

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace torsion {
@@ -35,6 +36,13 @@ struct ElasticLaw {
     return slope[region] * x + offset[region] + damping[region] * v;
   }
   double Torque(double x, double v) const { return Torque(Region(x), x, v); }
+  // Slope and damping of the first region from x = 0 towards the drive side whose slope is not
+  // zero: the spring in contact, first stage.
+  std::pair<double, double> FirstContact() const {
+    for (int r = Region(0.0); r < regions(); ++r)
+      if (slope[r] != 0.0) return {slope[r], damping[r]};
+    return {0.0, 0.0};
+  }
   // The energy in the spring at twist x: ∫₀ˣ (slope·u + offset) du.
   double Energy(double x) const;
 };

@@ -61,6 +61,10 @@ struct Network {
   // stiffness near the static state, for the grounding check and the reference point of the
   // statistics of nonlinear networks.
   Eigen::MatrixXd ReferenceStiffness() const;
+  // The linear network about the reference state: every law's spring at that first slope and
+  // its damper as in contact, friction left out (as if sliding, or as if absent). What modes
+  // of a network with laws mean: the small vibrations about its static state.
+  Network Linearized() const;
   // Every output row over x (outputs × states), and every output at the static response.
   Eigen::MatrixXd OutputRows() const;
   Eigen::VectorXd StaticOutputs() const;
