@@ -257,6 +257,57 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const
   return 0;
 }
 
+// The static characteristic of one coupling: its spring (stages, gap) against twist at rest,
+// and with friction the band ± the sliding friction torque a slow cycle runs around.
+int Law(const app::Setup& setup, const std::string& coupling, const std::string& out) {
+  const Model& model = *setup.model;
+  const int signal = model.FindSignal(coupling + ".torque");
+  if (signal < 0) {
+    std::vector<std::string> names;
+    for (const auto& c : model.spec().couplings) names.push_back(c.name);
+    throw ModelError(SourceMark{}, "--law",
+                     "no coupling '" + coupling + "'" + DidYouMean(coupling, names));
+  }
+  const Network net = model.Assemble(setup.parameters.data(), {signal});
+  CouplingLaw law;
+  if (net.outputs[0].law >= 0) {
+    law = net.laws[net.outputs[0].law];
+  } else {  // a linear coupling: its torque row is k on the twist
+    const auto& angle = net.outputs[0].angle;
+    const double k = std::max(angle.maxCoeff(), -angle.minCoeff());
+    law.elastic = ElasticLaw::Make(SpringStages{{}, {k}}, SpringStages{{}, {k}}, 0.0, 0.0);
+  }
+  double reach = 0.05;
+  for (double e : law.elastic.edges) reach = std::max(reach, 1.5 * std::abs(e));
+  const double friction = law.friction.law == FrictionLaw::kNone ? 0.0 : law.friction.coulomb;
+  std::ostringstream csv;
+  csv << "twist_rad,torque_Nm" << (friction > 0 ? ",sliding_up_Nm,sliding_down_Nm" : "") << "\n";
+  const int points = 801;
+  for (int i = 0; i < points; ++i) {
+    const double x = -reach + 2 * reach * i / (points - 1);
+    const double torque = law.elastic.Torque(x, 0.0);
+    csv << FormatNumber(x) << "," << FormatNumber(torque);
+    if (friction > 0)
+      csv << "," << FormatNumber(torque + friction) << "," << FormatNumber(torque - friction);
+    csv << "\n";
+  }
+  const std::string dir = OutDir(out, setup);
+  const std::string base = "law_" + coupling + "_" + app::ScenarioLabel(setup.scenario);
+  app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+  std::ostringstream plot;
+  plot << "set title '" << model.name() << ": coupling " << coupling
+       << ", torque against twist at rest' noenhanced\n"
+       << "set xlabel 'twist [rad]'\nset ylabel 'torque [N·m]'\nset grid\nplot '" << base
+       << ".csv' using 1:2 skip 1 with lines lw 2 title 'spring'";
+  if (friction > 0)
+    plot << ", '' using 1:3 skip 1 with lines dt 2 title 'sliding, twist growing', '' using 1:4 "
+            "skip 1 with lines dt 2 title 'sliding, twist shrinking'";
+  plot << "\n";
+  app::RenderPlot(dir, base, plot.str());
+  std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -281,8 +332,12 @@ int main(int argc, char** argv) {
   cli.add_option("--step", time_step, "With --time: sampling step [s]")
       ->check(CLI::Range(1e-7, 10.0));
   cli.add_option("--out", out, "Results folder (default: results/<model>)");
-  modes_flag->excludes(sweep_flag)->excludes(time_option);
-  sweep_flag->excludes(time_option);
+  std::string law;
+  auto* law_option = cli.add_option(
+      "--law", law, "The static characteristic of a coupling: torque against twist (CSV + plot)");
+  modes_flag->excludes(sweep_flag)->excludes(time_option)->excludes(law_option);
+  sweep_flag->excludes(time_option)->excludes(law_option);
+  time_option->excludes(law_option);
   return app::Main(cli, argc, argv, [&]() {
     if (schema) {
       std::cout << ModelSchemaJson();
@@ -297,6 +352,10 @@ int main(int argc, char** argv) {
                           "--end", "--step", "--out"});
     } else if (sweep) {
       app::RefuseOptions(cli, "--sweep", {"--json", "--end", "--step"});
+    } else if (!law.empty()) {
+      app::RefuseOptions(
+          cli, "--law",
+          {"--json", "--protocol", "--duration", "--speeds", "--solver", "--end", "--step"});
     } else if (time_rpm > 0) {
       app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
       if (options.solver != "integrator" && options.solver != "auto")
@@ -304,7 +363,7 @@ int main(int argc, char** argv) {
                          "a time history is always integrated: --time "
                          "takes only --solver integrator (or auto)");
     } else {
-      app::RefuseOptions(cli, "an evaluation (no --modes, --sweep or --time)",
+      app::RefuseOptions(cli, "an evaluation (no --modes, --sweep, --time or --law)",
                          {"--end", "--step", "--out"});
     }
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
@@ -312,15 +371,16 @@ int main(int argc, char** argv) {
     const app::Setup setup = app::LoadSetup(options);
     const bool integrates =
         time_rpm > 0 || options.solver == "integrator" ||
-        (options.solver == "auto" && setup.model->physics() != NetworkPhysics::kLinear &&
+        (options.solver == "auto" && setup.model->physics() == NetworkPhysics::kSmooth &&
          setup.protocol.kind == Protocol::Kind::kTransient);
-    if (cli.count("--tolerance") && (modes || !integrates))
+    if (cli.count("--tolerance") && (modes || !law.empty() || !integrates))
       throw ModelError(SourceMark{}, "--tolerance",
                        "is the integrator's tolerance: it acts only when the model is integrated "
-                       "(--solver integrator, or auto on a model with coupling laws)");
+                       "(--solver integrator, --time, or auto on tanh or LuGre friction)");
     app::PrintWarnings(*setup.model);
     if (modes) return Modes(setup, json);
     if (sweep) return Sweep(setup, out);
+    if (!law.empty()) return Law(setup, law, out);
     if (time_rpm > 0) {
       const double end =
           time_end > 0 ? time_end : setup.protocol.start_s + setup.protocol.duration_s;

@@ -139,6 +139,51 @@ TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
     EXPECT_EQ(Sim(Model("DMF") + args).status, 2) << args;
 }
 
+// Issue 8: the loops of a time history and the static characteristic of a coupling law.
+TEST(TorsionSim, CouplingLawsGetHysteresisLoopsAndTheirCharacteristic) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("torsion_sim_law_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ASSERT_EQ(Sim(Model("DMF_arc") + " --time 1200 --end 0.2 --out " + dir.string()).status, 0);
+  std::ifstream loops(dir / "hysteresis_1200rpm_low.csv");
+  std::string header;
+  std::getline(loops, header);
+  EXPECT_EQ(header, "time_s,ps.twist_rad,ps.torque_Nm,g.twist_rad,g.torque_Nm");
+  int rows = 0;
+  for (std::string line; std::getline(loops, line);) ++rows;
+  EXPECT_EQ(rows, 201);
+
+  const CommandResult law = Sim(Model("DMF_arc") + " --law ps --out " + dir.string());
+  ASSERT_EQ(law.status, 0) << law.err;
+  std::ifstream csv(dir / "law_ps_low.csv");
+  std::getline(csv, header);
+  EXPECT_EQ(header, "twist_rad,torque_Nm,sliding_up_Nm,sliding_down_Nm");
+  // The arc spring of DMF_arc: 12732 N·m/rad up to 0.12 rad, 38000 beyond; odd; friction 30.
+  std::vector<std::array<double, 4>> points;
+  for (std::string line; std::getline(csv, line);) {
+    std::array<double, 4> p{};
+    std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &p[0], &p[1], &p[2], &p[3]);
+    points.push_back(p);
+  }
+  ASSERT_GT(points.size(), 100u);
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const double x = 0.5 * (points[i][0] + points[i - 1][0]);
+    const double slope = (points[i][1] - points[i - 1][1]) / (points[i][0] - points[i - 1][0]);
+    if (std::abs(std::abs(x) - 0.12) > 1e-3) {
+      EXPECT_NEAR(slope, std::abs(x) < 0.12 ? 12732 : 38000, 1e-6 * 38000) << "at " << x;
+    }
+    EXPECT_NEAR(points[i][2] - points[i][1], 30.0, 1e-9);
+    EXPECT_NEAR(points[i][1], -points[points.size() - 1 - i][1], 1e-9);
+  }
+  EXPECT_EQ(Sim(Model("DMF_arc") + " --law pz").status, 2);
+  EXPECT_EQ(Sim(Model("DMF_arc") + " --law ps --json").status, 2);
+  EXPECT_EQ(Sim(Model("DMF_arc") + " --tolerance 1e-6").status, 2)
+      << "the event-driven solver has no tolerance";
+  EXPECT_EQ(Sim(Model("DMF_arc") + " --protocol steady").status, 2);
+  EXPECT_EQ(Sim(Model("DMF_arc") + " --solver vanloan").status, 2);
+  fs::remove_all(dir);
+}
+
 TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
   const fs::path file = fs::temp_directory_path() / ("bad_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(file)
