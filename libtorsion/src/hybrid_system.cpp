@@ -42,9 +42,7 @@ double HybridSystem::MaxStep(double speed_rpm) const {
   Eigen::MatrixXd k = net_.K;
   for (const auto& law : net_.laws) {
     const double s = *std::max_element(law.elastic.slope.begin(), law.elastic.slope.end());
-    if (law.from >= 0) k(law.from, law.from) += s;
-    if (law.to >= 0) k(law.to, law.to) += s;
-    if (law.from >= 0 && law.to >= 0) k(law.from, law.to) -= s, k(law.to, law.from) -= s;
+    StampCoupling(k, law.from, law.to, s);
   }
   const Eigen::VectorXd scale = net_.M.diagonal().cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd scaled = scale.asDiagonal() * k * scale.asDiagonal();
@@ -217,13 +215,8 @@ void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd>
       if (law.to >= 0) jac(zi, n_ + law.to) = -r.dz_rate_dv;
       jac(zi, zi) = r.dz_rate_dz;
     }
-    const int a = law.from, b = law.to;
-    for (auto* m : {&df_dtheta, &df_drate}) {
-      const double d = m == &df_dtheta ? dt_dx : dt_dv;
-      if (a >= 0) (*m)(a, a) -= d;
-      if (b >= 0) (*m)(b, b) -= d;
-      if (a >= 0 && b >= 0) (*m)(a, b) += d, (*m)(b, a) += d;
-    }
+    StampCoupling(df_dtheta, law.from, law.to, -dt_dx);
+    StampCoupling(df_drate, law.from, law.to, -dt_dv);
   }
   jac.block(0, n_, n_, n_).setIdentity();
   jac.block(n_, 0, n_, n_) = acc_map_ * df_dtheta;

@@ -462,17 +462,13 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
   net.C = Eigen::MatrixXd::Zero(n, n);
   net.K = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i) net.M(i, i) = inertia_[i].Get(params);
-  auto stamp = [](Eigen::MatrixXd& m, int a, int b, double value) {
-    if (a >= 0) m(a, a) += value;
-    if (b >= 0) m(b, b) += value;
-    if (a >= 0 && b >= 0) m(a, b) -= value, m(b, a) -= value;
-  };
+
   std::vector<int> law_of(couplings_.size(), -1);
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
     const Coupling& c = couplings_[i];
     if (!c.has_law) {
-      stamp(net.K, c.from, c.to, c.stiffness.Get(params));
-      stamp(net.C, c.from, c.to, c.damping.Get(params));
+      StampCoupling(net.K, c.from, c.to, c.stiffness.Get(params));
+      StampCoupling(net.C, c.from, c.to, c.damping.Get(params));
       continue;
     }
     law_of[i] = static_cast<int>(net.laws.size());

@@ -41,11 +41,7 @@ NetworkPhysics Network::Physics() const {
 Eigen::MatrixXd Network::ReferenceStiffness() const {
   Eigen::MatrixXd k = K;
   for (const auto& law : laws) {
-    const double slope = law.elastic.FirstContact().first;
-    const int a = law.from, b = law.to;
-    if (a >= 0) k(a, a) += slope;
-    if (b >= 0) k(b, b) += slope;
-    if (a >= 0 && b >= 0) k(a, b) -= slope, k(b, a) -= slope;
+    StampCoupling(k, law.from, law.to, law.elastic.FirstContact().first);
   }
   return k;
 }
@@ -75,11 +71,7 @@ Network Network::Linearized() const {
     output.law = -1;
   }
   for (const auto& law : laws) {
-    const double c = law.elastic.FirstContact().second;
-    const int a = law.from, b = law.to;
-    if (a >= 0) linear.C(a, a) += c;
-    if (b >= 0) linear.C(b, b) += c;
-    if (a >= 0 && b >= 0) linear.C(a, b) -= c, linear.C(b, a) -= c;
+    StampCoupling(linear.C, law.from, law.to, law.elastic.FirstContact().second);
   }
   linear.laws.clear();
   return linear;

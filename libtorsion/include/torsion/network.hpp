@@ -16,6 +16,13 @@
 
 namespace torsion {
 
+// Adds a coupling's stiffness or damping `value` between dofs a and b (−1: ground) to m.
+inline void StampCoupling(Eigen::MatrixXd& m, int a, int b, double value) {
+  if (a >= 0) m(a, a) += value;
+  if (b >= 0) m(b, b) += value;
+  if (a >= 0 && b >= 0) m(a, b) -= value, m(b, a) -= value;
+}
+
 // What the couplings of a network need of a solver.
 enum class NetworkPhysics {
   kLinear,           // no coupling law: the exact, Van Loan and steady-state solvers
