@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <iostream>
 
+#include "../libtorsion/src/hybrid_system.hpp"  // the regimes, internal
 #include "test_models.hpp"
 
 namespace torsion {
@@ -208,6 +210,30 @@ TEST(NonlinearIntegrator, LuGreAtStickIsItsLinearization) {
   std::cout << "[ lugre ] stuck response " << fa << ", linearization " << fb << " (rel "
             << std::abs(fa / fb - 1) << ")\n";
   EXPECT_NEAR(fa, fb, 1e-3 * fb);
+}
+
+// The Jacobian the integrator uses, at rest: LuGre's bristle state z follows the twist (ż = ẋ),
+// so the eigenvalues are those of the coupling with a spring σ0 and a damper σ1 + σ2 added,
+// and one zero (z − x stays constant).
+TEST(NonlinearIntegrator, LuGreStickLinearizationEigenvalues) {
+  const auto model = ModelFromText(OneDof(LuGre(50.0), 0.0, 0.0));
+  const Network net = Assemble(*model, {"g.torque"});
+  internal::HybridSystem system(net);
+  system.SetSpeed(1000);
+  std::vector<double> y(system.size(), 0.0);
+  system.StartRegime(0.0, y.data());
+  Eigen::MatrixXd jac(system.size(), system.size());
+  system.Jacobian(0.0, y.data(), jac);
+  Eigen::VectorXcd found = jac.eigenvalues();
+  // 0.1 λ² + (0.5 + 50 + 0.2) λ + (1000 + 1e5) = 0
+  const double j = 0.1, c = 50.7, k = 101000;
+  const std::complex<double> disc = std::sqrt(std::complex<double>(c * c - 4 * j * k));
+  std::vector<std::complex<double>> expected = {0.0, (-c + disc) / (2 * j), (-c - disc) / (2 * j)};
+  for (const auto& e : expected) {
+    double nearest = 1e300;
+    for (int i = 0; i < found.size(); ++i) nearest = std::min(nearest, std::abs(found(i) - e));
+    EXPECT_LT(nearest, 1e-9 * std::max(1.0, std::abs(e))) << "eigenvalue " << e;
+  }
 }
 
 TEST(NonlinearIntegrator, ResultsConvergeAsTheToleranceTightens) {
