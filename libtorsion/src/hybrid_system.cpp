@@ -11,8 +11,6 @@ constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
 bool IsCoulomb(const CouplingLaw& law) { return law.friction.law == FrictionLaw::kCoulomb; }
 
-double Sign(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
-
 }  // namespace
 
 HybridSystem::HybridSystem(const Network& net) : net_(net), n_(net.dofs()) {
@@ -159,7 +157,7 @@ void HybridSystem::ResolveStuck(double t, double* y, std::vector<int> candidates
       }
     }
     if (worst < 0) break;
-    slip_[candidates[worst]] = Sign(scratch_.lambda(worst)) >= 0 ? 1 : -1;
+    slip_[candidates[worst]] = scratch_.lambda(worst) >= 0 ? 1 : -1;
     candidates.erase(candidates.begin() + worst);
   }
 }
