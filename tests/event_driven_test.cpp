@@ -134,5 +134,27 @@ INSTANTIATE_TEST_SUITE_P(
                  "stiffness: 1e5", 300)}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// Determinism: a batch of random designs of DMF_arc (on 15 speeds) gives the same bits on one
+// thread and on two.
+TEST(EventDriven, BatchIsTheSameOnAnyThreadCount) {
+  ModelSpec spec = ShippedModel("DMF_arc")->spec();
+  spec.speeds.points = 15;
+  const auto model = Model::Compile(spec);
+  const Evaluator evaluator(model, model->ScenarioParameters("low"), model->protocol(),
+                            model->speeds());
+  const auto& space = evaluator.design_space();
+  std::vector<double> designs;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < space.size(); ++j)
+      designs.push_back(space.lower[j] +
+                        (space.upper[j] - space.lower[j]) * ((i * 7 + j * 3) % 10) / 9.0);
+  std::vector<double> one, two;
+  const auto s1 = evaluator.EvaluateBatch(designs, one, 1);
+  const auto s2 = evaluator.EvaluateBatch(designs, two, 2);
+  EXPECT_EQ(s1, s2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(one[i], two[i]) << i;
+}
+
 }  // namespace
 }  // namespace torsion
