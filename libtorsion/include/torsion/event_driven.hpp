@@ -1,12 +1,14 @@
 // The event-driven exact solver for networks with piecewise-linear laws (stages, backlash,
 // Coulomb friction). Between events every regime is a linear time-invariant system under the
 // same constant and harmonic forcing; with the forcing as states (1, cos Ω_h t, sin Ω_h t) it is
-// autonomous, ζ̇ = Ā_r ζ, so the state follows exactly from matrix exponentials and the window
-// integrals of every output and its square from Van Loan's block exponentials (van_loan.hpp).
-// Events — a twist crossing a break or a gap edge, a slip rate reaching zero, a stuck
-// coupling's torque reaching ±T_s — are located on the exact solution to machine precision:
-// each step is at most an eighth of the shortest forcing and free period, and a crossing and
-// back within a step is caught from the cubic through the values and slopes at its ends.
+// autonomous, ζ̇ = Ā_r ζ, so the state follows exactly from matrix exponentials, and the window
+// integrals of every output and its square are Van Loan's integrals of the same exponentials.
+// Both are built per regime for pieces of 2^j·δ (δ = step/2⁴⁰) by doubling from a Taylor
+// start. Events — a twist crossing a break or a gap edge, a slip rate reaching zero, a stuck
+// coupling's torque reaching ±T_s — are located on the exact solution to δ (≈ 1e-15 s) by
+// dyadic descent: each step is at most an eighth of the shortest forcing and free period, and
+// a crossing and back within a step is caught from the cubic through the values and slopes at
+// its ends.
 // No time stepping error: it agrees with the linear exact solver on laws that are linear in
 // fact, and with the event-locating integrator to the integrator's tolerance.
 #pragma once
