@@ -71,7 +71,8 @@ std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
 }
 
 bool Evaluator::SolveGrid(const double* params, Workspace& ws) const {
-  if (!model_->LawViolation(params).empty()) return false;  // e.g. breaks out of order
+  if (model_->physics() != NetworkPhysics::kLinear && !model_->LawViolation(params).empty())
+    return false;  // e.g. breaks out of order
   const Network net = model_->Assemble(params, signals_);
   if (!ws.solver->Prepare(net)) return false;
   const std::size_t no = signals_.size();
