@@ -115,7 +115,7 @@ class Run {
         next_.noalias() = regime->e[kLevels] * zeta;
         next_ += zeta;
       } else {
-        next_ = At(*regime, zeta, units);
+        next_ = Walk(*regime, zeta, units);
       }
       if (!known) {
         g0_.noalias() = regime->roots * zeta;
@@ -130,7 +130,7 @@ class Run {
           regime->outer[kLevels].noalias() += zeta * zeta.transpose();
           regime->used[kLevels] = true;
         } else if (inside) {
-          Walk(*regime, zeta, units, true);
+          Walk(*regime, zeta, units, regime);
         }
         zeta.swap(next_);
         g0_.swap(g1_);
@@ -141,7 +141,7 @@ class Run {
         continue;
       }
       if (++events_ > kMaxEvents) return false;
-      zeta = Walk(*regime, zeta, event, inside);
+      zeta = Walk(*regime, zeta, event, inside ? regime : nullptr);
       t += static_cast<double>(event) * unit_;
       std::copy(zeta.data(), zeta.data() + states, y.data());
       system_.Switch(t, y.data(), found_.data());
@@ -219,23 +219,20 @@ class Run {
     return r;
   }
 
-  // ζ after `units` from ζ0, piece by piece (largest first); with `accumulate`, each piece's
-  // start state goes into the regime's sums.
-  Vec Walk(R& r, const Vec& z0, Units units, bool accumulate) {
+  // ζ after `units` from ζ0, piece by piece (largest first); with `sums`, each piece's start
+  // state goes into that regime's sums (the window integrals are taken from them at the end).
+  Vec Walk(const R& r, const Vec& z0, Units units, R* sums = nullptr) {
     Vec z = z0;
     for (int j = kLevels; j >= 0; --j) {
       if (!((units >> j) & 1)) continue;
-      if (accumulate) {
-        r.sum[j] += z;
-        r.outer[j].noalias() += z * z.transpose();
-        r.used[j] = true;
+      if (sums) {
+        sums->sum[j] += z;
+        sums->outer[j].noalias() += z * z.transpose();
+        sums->used[j] = true;
       }
       Advance(r, j, z);
     }
     return z;
-  }
-  Vec At(const R& r, const Vec& z0, Units units) {
-    return Walk(const_cast<R&>(r), z0, units, false);
   }
   // z ← e^{a·2^j·δ} z.
   void Advance(const R& r, int j, Vec& z) {
@@ -266,7 +263,7 @@ class Run {
       double s_m = 0.0;
       if (!bracket && InteriorExtremum(start, d0(k), g1(k), d1(k), tau, &s_m)) {
         const Units m = std::clamp<Units>(std::llround(s_m / unit_), 1, units - 1);
-        const double gm = r.roots.row(k).dot(At(r, z0, m));
+        const double gm = r.roots.row(k).dot(Walk(r, z0, m));
         if (Crosses(glo, gm, r.directions[k])) {
           hi = m, ghi = gm, bracket = true;
         } else if (Crosses(gm, ghi, r.directions[k])) {
@@ -291,7 +288,7 @@ class Run {
   // past the crossing), by dyadic descent from lo: one piece of 2^j units after the other,
   // taken while the function is still before the crossing — one matrix–vector product each.
   Units Root(const R& r, int k, const Vec& z0, Units lo, Units hi, double glo) {
-    Vec z = lo == 0 ? z0 : At(r, z0, lo);
+    Vec z = lo == 0 ? z0 : Walk(r, z0, lo);
     for (int j = kLevels; j >= 0; --j) {
       const Units next = lo + (Units{1} << j);
       if (next >= hi) continue;

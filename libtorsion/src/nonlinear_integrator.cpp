@@ -6,7 +6,6 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "hybrid_system.hpp"
