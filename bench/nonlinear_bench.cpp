@@ -1,7 +1,8 @@
 // The nonlinear couplings' solvers, one run, ratios: the event-driven exact solver against the
 // event-locating integrator at a tolerance where the integrator agrees with it to ~1e-9
 // (1e-10), on a two-stage DMF and a DMF with a rattling backlash (15 speeds, the 9.3 s
-// window); the two-stage DMF and models/DMF_arc.yaml per evaluation at 141 speeds; a LuGre DMF
+// window); the closed-form finish against walking to the window's end; the two-stage DMF and
+// models/DMF_arc.yaml per evaluation at 141 speeds; a LuGre DMF
 // (integrator only). Read with
 //   nonlinear_bench --benchmark_filter=TwoStage
 #include <benchmark/benchmark.h>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "torsion/evaluator.hpp"
+#include "torsion/event_driven.hpp"
 #include "torsion/model_io.hpp"
 
 namespace {
@@ -84,6 +86,24 @@ void BM_EventDriven_DMFArc141(benchmark::State& s) {
   Evaluate(s, LoadModel(std::string(TORSION_MODELS_DIR) + "/DMF_arc.yaml"),
            TransientMethod::kExact);
 }
+// The closed-form finish against walking every step to the window's end, on the solver itself
+// (the backlash DMF, 15 speeds): what the finish saves once the rattling has settled.
+void Backlash15Solver(benchmark::State& state, bool finish) {
+  const auto model = FromText(Dmf("stiffness: 12732", "stiffness: 1e5, backlash: 0.01", 100, 15));
+  const Network net =
+      model->Assemble(model->NominalParameters().data(),
+                      {model->FindSignal("g.torque"), model->FindSignal("ps.torque")});
+  EventDrivenSolver solver(0.0, model->protocol().duration_s, finish);
+  solver.Prepare(net);
+  std::vector<SignalStats> stats(2 * 15);
+  for (auto _ : state) {
+    solver.ComputeGrid(model->speeds().Speeds(), stats.data());
+    benchmark::DoNotOptimize(stats.data());
+  }
+}
+void BM_EventDriven_Backlash15Finished(benchmark::State& s) { Backlash15Solver(s, true); }
+void BM_EventDriven_Backlash15Walked(benchmark::State& s) { Backlash15Solver(s, false); }
+
 void BM_Integrator_LuGre15(benchmark::State& s) {
   Evaluate(s, FromText(Dmf(kLuGre, "stiffness: 1e5", 300, 15)), TransientMethod::kIntegrator);
 }
@@ -96,6 +116,8 @@ BENCHMARK(BM_EventDriven_Backlash15)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Integrator_Backlash15)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_EventDriven_TwoStage141)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_EventDriven_DMFArc141)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_EventDriven_Backlash15Finished)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EventDriven_Backlash15Walked)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Integrator_LuGre15)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

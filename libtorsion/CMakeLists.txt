@@ -32,6 +32,7 @@ add_library(torsion
   src/response_solver.cpp
   src/integrator.cpp
   src/hybrid_system.cpp
+  src/regime_bound.cpp
   src/nonlinear_integrator.cpp
   src/event_driven.cpp
   src/evaluator.cpp

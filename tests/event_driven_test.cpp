@@ -134,6 +134,60 @@ INSTANTIATE_TEST_SUITE_P(
                  "stiffness: 1e5", 300)}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// The closed-form finish (regime_bound.hpp) against walking every step to the window's end:
+// the same statistics to rounding, and the finish taken where the motion settles in one regime.
+TEST(EventDriven, ClosedFormFinishIsTheWalkedWindow) {
+  struct Finish {
+    const char* name;
+    std::shared_ptr<const Model> model;
+    const char* scenario;
+  };
+  const std::vector<Finish> cases = {
+      {"two_stage_spring",
+       ModelFromText(
+           Dmf("spring: {breaks: [0.02], stiffness: [12732, 40000]}", "stiffness: 1e5", 300)),
+       ""},
+      {"rattling_backlash",
+       ModelFromText(Dmf("stiffness: 12732", "stiffness: 1e5, backlash: 0.01", 100)), ""},
+      // Friction that holds at the higher speeds: the stuck regime is finished.
+      {"coulomb_sticks",
+       ModelFromText(Dmf("stiffness: 12732, friction: {law: coulomb, torque: 80, static: 100}",
+                         "stiffness: 1e5", 300)),
+       ""}};
+  for (const auto& c : cases) {
+    const Model& model = *c.model;
+    const std::vector<int> signals = {model.FindSignal("ps.torque"), model.FindSignal("g.torque")};
+    const Network net = model.Assemble(model.ScenarioParameters(c.scenario).data(), signals);
+    const double duration = model.protocol().duration_s;
+    EventDrivenSolver finish(0.0, duration), walk(0.0, duration, false);
+    ASSERT_TRUE(finish.Prepare(net));
+    ASSERT_TRUE(walk.Prepare(net));
+    double worst = 0.0, latest = 0.0;
+    int settled = 0;
+    const std::vector<double> speeds = SpeedGrid{600, 2000, 29}.Speeds();
+    for (double rpm : speeds) {
+      SignalStats a[2], b[2];
+      finish.Compute(rpm, a);
+      walk.Compute(rpm, b);
+      EXPECT_EQ(walk.settled_at(), duration);
+      if (finish.settled_at() < duration) {
+        ++settled;
+        latest = std::max(latest, finish.settled_at());
+      }
+      for (int o = 0; o < 2; ++o)
+        for (double rel : {std::abs(a[o].std - b[o].std) / b[o].std,
+                           std::abs(a[o].mean - b[o].mean) / std::abs(b[o].mean)}) {
+          worst = std::max(worst, rel);
+          EXPECT_LT(rel, 1e-11) << c.name << " " << net.outputs[o].name << " at " << rpm;
+        }
+    }
+    std::cout << "[ " << c.name << " ] finished in closed form at " << settled << " of "
+              << speeds.size() << " speeds (latest from " << latest
+              << " s); worst rel. difference to walking " << worst << "\n";
+    EXPECT_GT(settled, 0) << c.name;
+  }
+}
+
 // Determinism: a batch of random designs of DMF_arc (on 15 speeds) gives the same bits on one
 // thread and on two.
 TEST(EventDriven, BatchIsTheSameOnAnyThreadCount) {

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <type_traits>
 
 #include "hybrid_system.hpp"
+#include "regime_bound.hpp"
 
 namespace torsion {
 namespace {
@@ -14,6 +16,7 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using internal::HybridSystem;
+using internal::RegimeBound;
 
 constexpr long kMaxEvents = 1'000'000;
 // A step h is cut into 2^kLevels units δ: event times and partial steps are whole numbers of
@@ -21,20 +24,26 @@ constexpr long kMaxEvents = 1'000'000;
 constexpr int kLevels = 40;
 using Units = std::int64_t;
 constexpr Units kFullStep = Units{1} << kLevels;
+// Levels above a step (pieces of 2^j steps) serve the closed-form finish of a window.
+constexpr int kMaxLevels = 62;
+// How many quiet steps (no event) between two attempts to prove that no event will come.
+constexpr int kStepsPerProof = 8;
 
 // A regime met at this speed: its linear system and, for every level j (a piece of 2^j units),
 // the propagator e^{a·2^j·δ} − I (kept apart from I, so that doubling keeps its digits), the
 // window integrals of the outputs over such a piece, and the sums over the pieces the regime
-// took inside the window (their integrals are applied once, at the end).
+// took inside the window (their integrals are applied once, at the end). Levels 0…kLevels
+// always, the higher ones when a finish needs them.
 template <int N>
 struct Regime {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, N>;
-  Mat a;            // ζ̇ = a ζ
-  Rows roots;       // root functions = roots·ζ
-  Rows outputs;     // outputs − reference = outputs·ζ
-  Rows roots_rate;  // roots·a: the slopes of the root functions
+  Mat a;                        // ζ̇ = a ζ
+  Rows roots;                   // root functions = roots·ζ
+  Rows outputs;                 // outputs − reference = outputs·ζ
+  Rows roots_rate;              // roots·a: the slopes of the root functions
+  Eigen::MatrixXd constraints;  // rows over [θ; θ̇] the regime keeps constant
   std::vector<int> directions;
   std::vector<int> active;             // the root functions that are not constant
   std::vector<Mat> e;                  // e[j] = e^{a·2^j·δ} − I
@@ -43,6 +52,7 @@ struct Regime {
   std::vector<Vec> sum;                // Σ ζ at the start of each piece of level j
   std::vector<Mat> outer;              // Σ ζ ζᵀ
   std::vector<bool> used;
+  std::unique_ptr<RegimeBound> bound;  // built at the first attempt to finish in this regime
 };
 
 // Does g cross zero the way `direction` counts (−1 falling, +1 rising, 0 either) from a to b?
@@ -84,8 +94,8 @@ class Run {
   using R = Regime<N>;
 
  public:
-  Run(const Network& net, double speed_rpm, double start, double duration)
-      : system_(net), start_(start), end_(start + duration) {
+  Run(const Network& net, double speed_rpm, double start, double duration, bool finish)
+      : system_(net), start_(start), end_(start + duration), finish_(finish), settled_at_(end_) {
     system_.SetSpeed(speed_rpm);
     for (const auto& h : net.harmonics) big_omega_.push_back(h.order * AngularSpeed(speed_rpm));
     h_ = system_.MaxStep(speed_rpm);
@@ -105,7 +115,13 @@ class Run {
     R* regime = &Find();
     bool after_event = true;  // the start is like an event: functions may start at zero
     bool known = false;       // g0_, d0_ hold the root functions and slopes at ζ
+    int quiet = 0;            // steps since the last event or attempt to finish
     while (end_ - t > 0.5 * unit_) {
+      if (finish_ && quiet++ % kStepsPerProof == 0 && NeverLeaves(*regime, zeta)) {
+        FinishInClosedForm(*regime, zeta, t);
+        settled_at_ = t;
+        break;
+      }
       // The step: h, or what is left to the window's start or end, in whole units.
       double limit = end_ - t;
       if (t < start_ - 0.5 * unit_) limit = start_ - t;
@@ -150,6 +166,7 @@ class Run {
       regime = &Find();
       after_event = true;
       known = false;
+      quiet = 0;
     }
     Finish();
     return true;
@@ -158,6 +175,7 @@ class Run {
   const VectorXd& sum() const { return s1_; }
   const VectorXd& sum_of_squares() const { return s2_; }
   long events() const { return events_; }
+  double settled_at() const { return settled_at_; }
   long regimes() const { return static_cast<long>(cache_.size()); }
   const HybridSystem& system() const { return system_; }
 
@@ -172,6 +190,47 @@ class Run {
     }
   }
 
+  bool NeverLeaves(R& r, const Vec& zeta) {
+    if (!r.bound) r.bound = std::make_unique<RegimeBound>(r.a, r.roots, r.constraints);
+    return r.bound->NeverLeaves(zeta, r.active);
+  }
+
+  // The rest of the window from ζ at t, in this regime, with no event: up to the window's
+  // start without sums, then to its end in pieces of up to 2^kMaxLevels units.
+  void FinishInClosedForm(R& r, Vec zeta, double t) {
+    if (t < start_ - 0.5 * unit_) {
+      const Units units = std::llround((start_ - t) / unit_);
+      AddLevels(r, units);
+      zeta = Walk(r, zeta, units);
+      t += static_cast<double>(units) * unit_;
+    }
+    const Units units = std::llround((end_ - t) / unit_);
+    AddLevels(r, units);
+    Walk(r, zeta, units, &r);
+  }
+
+  // Levels up to the highest piece of `units` (at most 2^kMaxLevels units).
+  void AddLevels(R& r, Units units) {
+    while (static_cast<int>(r.e.size()) <= kMaxLevels && (units >> r.e.size()) != 0) AddLevel(r);
+  }
+  // The next level from the last one by doubling: e(2s) = 2e + e², ∫₀^{2s} = ∫₀^s (2I + e),
+  // G(2s) = G + (I + e)ᵀ G (I + e).
+  void AddLevel(R& r) {
+    const int size = system_.augmented_size(), no = system_.outputs();
+    const Mat id = Mat::Identity(size, size);
+    const Mat e = r.e.back();
+    const Mat phi = id + e;
+    r.e.push_back(2 * e + e * e);
+    r.mean.push_back(r.mean.back() * (2 * id + e));
+    std::vector<Mat> gram(no);
+    for (int o = 0; o < no; ++o)
+      gram[o] = r.gram.back()[o] + phi.transpose() * r.gram.back()[o] * phi;
+    r.gram.push_back(std::move(gram));
+    r.sum.push_back(Vec::Zero(size));
+    r.outer.push_back(Mat::Zero(size, size));
+    r.used.push_back(false);
+  }
+
   R& Find() {
     auto [it, inserted] = cache_.try_emplace(system_.RegimeKey());
     R& r = it->second;
@@ -180,6 +239,7 @@ class Run {
     r.a = affine.a;
     r.roots = affine.roots;
     r.outputs = affine.outputs;
+    r.constraints = affine.constraints;
     const Mat& a = r.a;
     r.roots_rate = r.roots * a;
     r.directions.resize(system_.roots());
@@ -191,31 +251,22 @@ class Run {
       if (row.cwiseAbs().maxCoeff() > 0.0) r.active.push_back(k);
     }
     // Level 0 by its Taylor series (‖a‖δ ≈ 1e-10: three terms are exact to rounding), then
-    // doubling: e(2s) = 2e + e², ∫₀^{2s} = ∫₀^s (2I + e), G(2s) = G + (I + e)ᵀ G (I + e).
+    // the others by doubling.
     const int size = system_.augmented_size(), no = system_.outputs();
     const double d = unit_;
     const Mat id = Mat::Identity(size, size);
     const Mat a2 = a * a;
-    r.e.assign(kLevels + 1, Mat::Zero(size, size));
-    r.mean.assign(kLevels + 1, typename R::Rows());
-    r.gram.assign(kLevels + 1, std::vector<Mat>(no, Mat::Zero(size, size)));
-    r.e[0] = a * d + a2 * (d * d / 2) + a2 * a * (d * d * d / 6);
-    r.mean[0] = r.outputs * (id * d + a * (d * d / 2) + a2 * (d * d * d / 6));
+    r.e = {a * d + a2 * (d * d / 2) + a2 * a * (d * d * d / 6)};
+    r.mean = {r.outputs * (id * d + a * (d * d / 2) + a2 * (d * d * d / 6))};
+    r.gram.assign(1, std::vector<Mat>(no));
     for (int o = 0; o < no; ++o) {
       const Mat q = r.outputs.row(o).transpose() * r.outputs.row(o);
       r.gram[0][o] = q * d + (a.transpose() * q + q * a) * (d * d / 2);
     }
-    for (int j = 1; j <= kLevels; ++j) {
-      const Mat& e = r.e[j - 1];
-      r.e[j] = 2 * e + e * e;
-      r.mean[j] = r.mean[j - 1] * (2 * id + e);
-      const Mat phi = id + e;
-      for (int o = 0; o < no; ++o)
-        r.gram[j][o] = r.gram[j - 1][o] + phi.transpose() * r.gram[j - 1][o] * phi;
-    }
-    r.sum.assign(kLevels + 1, Vec::Zero(size));
-    r.outer.assign(kLevels + 1, Mat::Zero(size, size));
-    r.used.assign(kLevels + 1, false);
+    r.sum = {Vec::Zero(size)};
+    r.outer = {Mat::Zero(size, size)};
+    r.used = {false};
+    while (static_cast<int>(r.e.size()) <= kLevels) AddLevel(r);
     return r;
   }
 
@@ -223,7 +274,7 @@ class Run {
   // state goes into that regime's sums (the window integrals are taken from them at the end).
   Vec Walk(const R& r, const Vec& z0, Units units, R* sums = nullptr) {
     Vec z = z0;
-    for (int j = kLevels; j >= 0; --j) {
+    for (int j = static_cast<int>(r.e.size()) - 1; j >= 0; --j) {
       if (!((units >> j) & 1)) continue;
       if (sums) {
         sums->sum[j] += z;
@@ -306,7 +357,7 @@ class Run {
   void Finish() {
     const int no = system_.outputs();
     for (auto& [key, r] : cache_) {
-      for (int j = 0; j <= kLevels; ++j) {
+      for (std::size_t j = 0; j < r.e.size(); ++j) {
         if (!r.used[j]) continue;
         s1_ += r.mean[j] * r.sum[j];
         for (int o = 0; o < no; ++o) s2_(o) += r.gram[j][o].cwiseProduct(r.outer[j]).sum();
@@ -316,6 +367,8 @@ class Run {
 
   HybridSystem system_;
   double start_, end_, h_, unit_;
+  bool finish_;
+  double settled_at_;
   std::vector<double> big_omega_;
   std::map<std::vector<int>, R> cache_;
   VectorXd s1_, s2_;
@@ -337,18 +390,22 @@ bool EventDrivenSolver::Prepare(const Network& net) {
 
 namespace {
 
+struct RunCounts {
+  long events, regimes;
+  double settled_at;
+};
+
 template <int N>
-void Solve(const Network& net, double speed_rpm, double start, double duration, SignalStats* stats,
-           long* events, long* regimes) {
-  Run<N> run(net, speed_rpm, start, duration);
+RunCounts Solve(const Network& net, double speed_rpm, double start, double duration, bool finish,
+                SignalStats* stats) {
+  Run<N> run(net, speed_rpm, start, duration, finish);
   const bool ok = run.Solve();
-  *events = run.events();
-  *regimes = run.regimes();
   const auto& reference = run.system().reference();
   for (int o = 0; o < run.system().outputs(); ++o)
     stats[o] = ok ? StatsFromMoments(reference(o), run.sum()(o) / duration,
                                      run.sum_of_squares()(o) / duration)
                   : SignalStats{std::nan(""), std::nan("")};
+  return {run.events(), run.regimes(), run.settled_at()};
 }
 
 }  // namespace
@@ -357,8 +414,11 @@ void EventDrivenSolver::Compute(double speed_rpm, SignalStats* stats) {
   // ζ = [θ; θ̇; 1; cos, sin per harmonic]: fixed sizes for the common small networks.
   const int size = 2 * net_->dofs() + 1 + 2 * static_cast<int>(net_->harmonics.size());
   const auto solve = [&](auto size_tag) {
-    Solve<decltype(size_tag)::value>(*net_, speed_rpm, start_, duration_, stats, &events_,
-                                     &regimes_);
+    const RunCounts counts = Solve<decltype(size_tag)::value>(*net_, speed_rpm, start_, duration_,
+                                                              finish_in_closed_form_, stats);
+    events_ = counts.events;
+    regimes_ = counts.regimes;
+    settled_at_ = counts.settled_at;
   };
   switch (size) {
     case 5: solve(std::integral_constant<int, 5>()); break;

@@ -374,6 +374,11 @@ HybridSystem::AffineRegime HybridSystem::Affine() const {
     }
     r.outputs(o, one) -= reference_(o);
   }
+  r.constraints = Eigen::MatrixXd::Zero(2 * static_cast<int>(stuck_.size()), 2 * n_);
+  for (std::size_t j = 0; j < stuck_.size(); ++j) {
+    r.constraints.block(2 * j, 0, 1, n_) = g_row(stuck_[j]);
+    r.constraints.block(2 * j + 1, n_, 1, n_) = g_row(stuck_[j]);
+  }
   return r;
 }
 

@@ -48,8 +48,10 @@ class HybridSystem {
   // The current regime of a network with piecewise-linear laws only (stages, gaps, Coulomb)
   // as one autonomous linear system: ζ̇ = a·ζ with ζ = [θ; θ̇; 1; cos Ω_h t; sin Ω_h t; …],
   // root functions roots·ζ (those of Roots()) and outputs − reference = outputs·ζ.
+  // constraints·y is constant in the regime: the twist and the twist rate (zero) of every
+  // stuck coupling, as rows over y = [θ; θ̇].
   struct AffineRegime {
-    Eigen::MatrixXd a, roots, outputs;
+    Eigen::MatrixXd a, roots, outputs, constraints;
   };
   AffineRegime Affine() const;
   int augmented_size() const { return 2 * n_ + 1 + 2 * static_cast<int>(net_.harmonics.size()); }

@@ -8,7 +8,9 @@
 // coupling's torque reaching ±T_s — are located on the exact solution to δ (≈ 1e-15 s) by
 // dyadic descent: each step is at most an eighth of the shortest forcing and free period, and
 // a crossing and back within a step is caught from the cubic through the values and slopes at
-// its ends.
+// its ends. Once the motion provably stays in its regime for the rest of the window (a stable
+// regime whose decaying transient and periodic forced response together cannot reach any
+// switching surface: regime_bound.hpp), the window is finished in closed form.
 // No time stepping error: it agrees with the linear exact solver on laws that are linear in
 // fact, and with the event-locating integrator to the integrator's tolerance.
 #pragma once
@@ -21,7 +23,9 @@ namespace torsion {
 
 class EventDrivenSolver final : public ResponseSolver {
  public:
-  EventDrivenSolver(double start_s, double duration_s) : start_(start_s), duration_(duration_s) {}
+  // finish_in_closed_form: false walks every step to the window's end (to check the finish).
+  EventDrivenSolver(double start_s, double duration_s, bool finish_in_closed_form = true)
+      : start_(start_s), duration_(duration_s), finish_in_closed_form_(finish_in_closed_form) {}
   // false for a network with tanh or LuGre friction (not piecewise linear).
   bool Prepare(const Network& net) override;
   // stats are NaN if the events do not end (more than 10⁶ at one speed).
@@ -29,11 +33,15 @@ class EventDrivenSolver final : public ResponseSolver {
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
   long events() const { return events_; }    // of the last Compute()
   long regimes() const { return regimes_; }  // distinct regimes met in the last Compute()
+  // When the last Compute() was finished in closed form (the window's end if it was not).
+  double settled_at() const { return settled_at_; }
 
  private:
   double start_, duration_;
+  bool finish_in_closed_form_;
   const Network* net_ = nullptr;
   long events_ = 0, regimes_ = 0;
+  double settled_at_ = 0.0;
 };
 
 }  // namespace torsion
