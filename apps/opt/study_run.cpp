@@ -38,7 +38,8 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   ParetoHooks hooks;
   hooks.progress = [&](const GenerationReport& g) {
     if (o.quiet) return;
-    const double per_gen = g.generation > 0 ? g.seconds / g.generation : 0;
+    // The initial population (generation 0) costs as much as a generation.
+    const double per_gen = g.seconds / (g.generation + 1);
     std::cerr << "\r" << label << ": generation " << g.generation << "/" << options.generations
               << ", " << g.evaluations << " evaluations, hypervolume " << std::setprecision(5)
               << g.hypervolume << ", best " << r.objective_names[r.search_objectives[0]] << " "
