@@ -1,5 +1,6 @@
 // torsion-sim: evaluate one design of a model — objectives, modes, speed sweeps, time histories.
 // Command-line contract: README.md ("torsion-sim").
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -195,16 +196,21 @@ void WriteLoops(const app::Setup& setup, const Network& net, const TimeHistory& 
     csv << "," << coupling << ".twist_rad," << coupling << ".torque_Nm";
   }
   csv << "\n";
-  auto angle = [&](int dof, std::size_t i) {
-    return dof < 0 ? 0.0 : history.outputs[angles_from + dof][i];
+  // A node's angle in the history (0 for a shaft): the node angles follow the torques.
+  const auto& nodes = setup.model->dof_names();
+  auto angle = [&](const std::string& node, std::size_t i) {
+    const auto it = std::find(nodes.begin(), nodes.end(), node);
+    return it == nodes.end() ? 0.0 : history.outputs[angles_from + (it - nodes.begin())][i];
   };
+  std::vector<const CouplingSpec*> couplings;
+  for (int o : laws)
+    for (const auto& c : setup.model->spec().couplings)
+      if (c.name + ".torque" == net.outputs[o].name) couplings.push_back(&c);
   for (std::size_t i = 0; i < history.time_s.size(); ++i) {
     csv << FormatNumber(history.time_s[i]);
-    for (int o : laws) {
-      const CouplingLaw& law = net.laws[net.outputs[o].law];
-      csv << "," << FormatNumber(angle(law.from, i) - angle(law.to, i)) << ","
-          << FormatNumber(history.outputs[o][i]);
-    }
+    for (std::size_t k = 0; k < laws.size(); ++k)
+      csv << "," << FormatNumber(angle(couplings[k]->from, i) - angle(couplings[k]->to, i)) << ","
+          << FormatNumber(history.outputs[laws[k]][i]);
     csv << "\n";
   }
   app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());

@@ -40,7 +40,7 @@ double HybridSystem::MaxStep(double speed_rpm) const {
   Eigen::MatrixXd k = net_.K;
   for (const auto& law : net_.laws) {
     const double s = *std::max_element(law.elastic.slope.begin(), law.elastic.slope.end());
-    StampCoupling(k, law.from, law.to, s);
+    StampTwist(k, law.twist, s);
   }
   const Eigen::VectorXd scale = net_.M.diagonal().cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd scaled = scale.asDiagonal() * k * scale.asDiagonal();
@@ -61,14 +61,11 @@ void HybridSystem::SetSpeed(double speed_rpm) {
 }
 
 double HybridSystem::Twist(int law, const double* theta) const {
-  const CouplingLaw& l = net_.laws[law];
-  return (l.from >= 0 ? theta[l.from] : 0.0) - (l.to >= 0 ? theta[l.to] : 0.0);
+  return net_.laws[law].twist.dot(Eigen::Map<const Eigen::VectorXd>(theta, n_));
 }
 
 void HybridSystem::AddTorque(int law, double torque, Eigen::VectorXd& f) const {
-  const CouplingLaw& l = net_.laws[law];
-  if (l.from >= 0) f(l.from) -= torque;
-  if (l.to >= 0) f(l.to) += torque;
+  f -= torque * net_.laws[law].twist.transpose();
 }
 
 double HybridSystem::ElasticTorque(int law, const double* y) const {
@@ -110,11 +107,7 @@ void HybridSystem::SetStuck(const std::vector<int>& stuck) {
     return;
   }
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(s, n_);
-  for (int j = 0; j < s; ++j) {
-    const CouplingLaw& l = net_.laws[stuck[j]];
-    if (l.from >= 0) g(j, l.from) = 1.0;
-    if (l.to >= 0) g(j, l.to) = -1.0;
-  }
+  for (int j = 0; j < s; ++j) g.row(j) = net_.laws[stuck[j]].twist;
   // λ = (G M⁻¹ Gᵀ)⁻¹ G M⁻¹ f keeps G θ̈ = 0; θ̈ = M⁻¹ (f − Gᵀ λ).
   const Eigen::MatrixXd gm = g * m_inv_;
   const Eigen::MatrixXd schur = gm * g.transpose();
@@ -206,15 +199,13 @@ void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd>
       const auto r = law.friction.LuGre(v, y[zi]);
       dt_dv += law.friction.sigma1 * r.dz_rate_dv + law.friction.sigma2;
       const double dt_dz = law.friction.sigma0 + law.friction.sigma1 * r.dz_rate_dz;
-      if (law.from >= 0) df_dz(law.from, zi - 2 * n_) -= dt_dz;
-      if (law.to >= 0) df_dz(law.to, zi - 2 * n_) += dt_dz;
+      df_dz.col(zi - 2 * n_) -= dt_dz * law.twist.transpose();
       // ż = ż(v, z)
-      if (law.from >= 0) jac(zi, n_ + law.from) = r.dz_rate_dv;
-      if (law.to >= 0) jac(zi, n_ + law.to) = -r.dz_rate_dv;
+      jac.block(zi, n_, 1, n_) = r.dz_rate_dv * law.twist;
       jac(zi, zi) = r.dz_rate_dz;
     }
-    StampCoupling(df_dtheta, law.from, law.to, -dt_dx);
-    StampCoupling(df_drate, law.from, law.to, -dt_dv);
+    StampTwist(df_dtheta, law.twist, -dt_dx);
+    StampTwist(df_drate, law.twist, -dt_dv);
   }
   jac.block(0, n_, n_, n_).setIdentity();
   jac.block(n_, 0, n_, n_) = acc_map_ * df_dtheta;
@@ -294,12 +285,7 @@ void HybridSystem::Outputs(double t, const double* y, double* out) const {
 HybridSystem::AffineRegime HybridSystem::Affine() const {
   const int size = augmented_size(), one = 2 * n_;
   const int laws = static_cast<int>(net_.laws.size());
-  auto g_row = [&](int l) {
-    Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(n_);
-    if (net_.laws[l].from >= 0) g(net_.laws[l].from) = 1.0;
-    if (net_.laws[l].to >= 0) g(net_.laws[l].to) = -1.0;
-    return g;
-  };
+  auto g_row = [&](int l) -> const Eigen::RowVectorXd& { return net_.laws[l].twist; };
   // f = forces·ζ: every torque on the nodes but the stuck couplings' friction.
   Eigen::MatrixXd forces = Eigen::MatrixXd::Zero(n_, size);
   forces.leftCols(n_) = -net_.K;

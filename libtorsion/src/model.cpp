@@ -26,8 +26,6 @@ std::vector<double> Values(const std::vector<ValueRef>& refs, const double* para
 
 CouplingLaw Model::MakeLaw(const Coupling& c, const double* params) {
   CouplingLaw law;
-  law.from = c.from;
-  law.to = c.to;
   SpringStages drive{Values(c.breaks, params), Values(c.stages, params)};
   if (c.stages.empty()) drive.stiffness = {c.stiffness.Get(params)};
   SpringStages coast = drive;
@@ -122,6 +120,10 @@ void Model::CheckPhysical(const std::vector<double>& params) const {
   const ValueSpec* where = nullptr;
   const std::string problem = LawViolation(params.data(), &where);
   if (!problem.empty()) throw ModelError(where->mark, where->key_path, problem);
+  SourceMark mark;
+  std::string key_path;
+  const std::string conflict = SpeedConflict(params.data(), &mark, &key_path);
+  if (!conflict.empty()) throw ModelError(mark, key_path, conflict);
 }
 
 std::string Model::LawViolation(const double* params, const ValueSpec** where) const {
@@ -186,7 +188,9 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
   model->CompileParameters();
   model->CompileNodes();
   model->CompileCouplings();
+  model->CompileGears();
   model->CompileTorques();
+  model->CheckMassless();
   model->CheckScenarios();
   model->CompileSignals();
   model->CompileObjectives();
@@ -225,7 +229,13 @@ void Model::CompileNodes() {
     }
     node_dof_[n.name] = static_cast<int>(dof_names_.size());
     dof_names_.push_back(n.name);
-    inertia_.push_back(ResolveValue(n.inertia, true, false, "inertia of node '" + n.name + "'"));
+    // A literal 0 is a massless node; a parameter inertia must stay positive.
+    const bool massless = n.inertia.parameter.empty() && n.inertia.number == 0.0;
+    massless_.push_back(massless);
+    reduced_ = reduced_ || massless;
+    inertia_.push_back(
+        massless ? ValueRef{}
+                 : ResolveValue(n.inertia, true, false, "inertia of node '" + n.name + "'"));
   }
   if (dof_names_.empty())
     throw ModelError(SourceMark{spec_.file, 0, 0}, "nodes", "the model has no inertia node");
@@ -440,6 +450,10 @@ void Model::CheckGrounded() const {
     const int a = c.from < 0 ? n : c.from, b = c.to < 0 ? n : c.to;
     parent[find(a)] = find(b);
   }
+  for (const auto& g : gears_) {
+    const int a = g.from < 0 ? n : g.from, b = g.to < 0 ? n : g.to;
+    parent[find(a)] = find(b);
+  }
   std::string loose;
   for (int i = 0; i < n; ++i)
     if (find(i) != find(n)) loose += (loose.empty() ? "" : ", ") + dof_names_[i];
@@ -449,10 +463,11 @@ void Model::CheckGrounded() const {
                          " to a shaft, so the stiffness matrix is singular");
   // Numerical check at the nominal design (a zero stiffness can still cut the path).
   const Network net = Assemble(nominal_.data(), {});
-  if (net.ReferenceStiffness().llt().info() != Eigen::Success)
+  if (net.dofs() > 0 && !(net.ReferenceStiffness().allFinite() &&
+                          net.ReferenceStiffness().llt().info() == Eigen::Success))
     throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
-                     "the stiffness matrix is singular at the nominal design: some inertia is "
-                     "held to a shaft only by couplings of zero stiffness");
+                     "the stiffness matrix is singular at the nominal design: some inertia (or "
+                     "massless node) is held to a shaft only by couplings of zero stiffness");
 }
 
 Network Model::Assemble(const double* params, const std::vector<int>& signals) const {
@@ -473,6 +488,9 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
     }
     law_of[i] = static_cast<int>(net.laws.size());
     net.laws.push_back(MakeLaw(c, params));
+    net.laws.back().twist = Eigen::RowVectorXd::Zero(n);
+    if (c.from >= 0) net.laws.back().twist(c.from) = 1.0;
+    if (c.to >= 0) net.laws.back().twist(c.to) = -1.0;
   }
   net.mean_torque = Eigen::VectorXd::Zero(n);
   for (const auto& [dof, value] : mean_torques_) net.mean_torque(dof) += value.Get(params);
@@ -506,6 +524,7 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
     }
     net.outputs.push_back(std::move(out));
   }
+  if (reduced_) net.ChangeCoordinates(NodeMap(params, net.K));
   return net;
 }
 

@@ -164,17 +164,23 @@ void ReadFriction(const Context& ctx, const YAML::Node& v, const std::string& pa
   f.has_static = static_cast<bool>(v["static"]);
 }
 
+// `between: [a, b]` of a coupling or a gear.
+template <typename T>
+Field<T> Between() {
+  return {"between", true,
+          [](const Context& ctx, const YAML::Node& v, const std::string& path, T& c) {
+            if (!v.IsSequence() || v.size() != 2)
+              ctx.Fail(v, path, "expected [node, node], found " + Describe(v));
+            c.from = ReadName(ctx, v[0], path);
+            c.to = ReadName(ctx, v[1], path);
+            c.from_mark = ctx.MarkOf(v[0]);
+            c.to_mark = ctx.MarkOf(v[1]);
+          },
+          ArrayJson(kNameJson, 2, 2)};
+}
+
 const std::vector<Field<CouplingSpec>> kCouplingSchema = {
-    {"between", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
-       if (!v.IsSequence() || v.size() != 2)
-         ctx.Fail(v, path, "expected [node, node], found " + Describe(v));
-       c.from = ReadName(ctx, v[0], path);
-       c.to = ReadName(ctx, v[1], path);
-       c.from_mark = ctx.MarkOf(v[0]);
-       c.to_mark = ctx.MarkOf(v[1]);
-     },
-     ArrayJson(kNameJson, 2, 2)},
+    Between<CouplingSpec>(),
     Member("stiffness", false, ReadValue, &CouplingSpec::stiffness),
     {"spring", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
@@ -201,6 +207,11 @@ void FinishCoupling(const Context& ctx, const YAML::Node& block, const std::stri
     ctx.Fail(block, path,
              "missing key 'stiffness' (a linear spring; 'spring' gives one with stages)");
 }
+
+const std::vector<Field<GearSpec>> kGearSchema = {
+    Between<GearSpec>(),
+    Member("ratio", true, ReadValue, &GearSpec::ratio),
+};
 
 const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
     {"order", true,
@@ -406,6 +417,7 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
      MapJson(kNumberJson)},
     Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode),
     Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings, FinishCoupling),
+    Entries("gears", false, kGearSchema, &ModelSpec::gears),
     Entries("torques", true, kTorqueSchema, &ModelSpec::torques),
     Entries("design", false, kDesignSchema, &ModelSpec::design),
     {"scenarios", false,

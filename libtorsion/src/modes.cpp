@@ -47,9 +47,12 @@ std::vector<Mode> ComputeModes(const Network& net) {
   for (int i = 0; i < n; ++i) {
     omega[i] = std::sqrt(std::max(undamped.eigenvalues()(i), 0.0));
     modes[i].frequency_hz = omega[i] / kTwoPi;
+    // Per inertia node (through gears and condensed massless nodes), largest component +1.
+    const Eigen::VectorXd nodes = net.node_map.size() ? Eigen::VectorXd(net.node_map * phi.col(i))
+                                                      : Eigen::VectorXd(phi.col(i));
     Eigen::Index largest;
-    phi.col(i).cwiseAbs().maxCoeff(&largest);
-    modes[i].shape = phi.col(i) / phi(largest, i);
+    nodes.cwiseAbs().maxCoeff(&largest);
+    modes[i].shape = nodes / nodes(largest);
   }
 
   // Every oscillatory pair belongs to exactly one mode: assign all pairs at once, best score

@@ -38,10 +38,24 @@ NetworkPhysics Network::Physics() const {
   return physics;
 }
 
+void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
+  M = map.transpose() * M * map;
+  C = map.transpose() * C * map;
+  K = map.transpose() * K * map;
+  mean_torque = map.transpose() * mean_torque;
+  for (auto& h : harmonics) h.torque = map.transpose().cast<std::complex<double>>() * h.torque;
+  for (auto& o : outputs) {
+    o.angle = o.angle * map;
+    o.speed = o.speed * map;
+  }
+  for (auto& law : laws) law.twist = law.twist * map;
+  node_map = map;
+}
+
 Eigen::MatrixXd Network::ReferenceStiffness() const {
   Eigen::MatrixXd k = K;
   for (const auto& law : laws) {
-    StampCoupling(k, law.from, law.to, law.elastic.FirstContact().first);
+    StampTwist(k, law.twist, law.elastic.FirstContact().first);
   }
   return k;
 }
@@ -66,12 +80,12 @@ Network Network::Linearized() const {
     if (output.law < 0) continue;
     const CouplingLaw& law = laws[output.law];
     const auto [k, c] = law.elastic.FirstContact();
-    if (law.from >= 0) output.angle(law.from) += k, output.speed(law.from) += c;
-    if (law.to >= 0) output.angle(law.to) -= k, output.speed(law.to) -= c;
+    output.angle += k * law.twist;
+    output.speed += c * law.twist;
     output.law = -1;
   }
   for (const auto& law : laws) {
-    StampCoupling(linear.C, law.from, law.to, law.elastic.FirstContact().second);
+    StampTwist(linear.C, law.twist, law.elastic.FirstContact().second);
   }
   linear.laws.clear();
   return linear;

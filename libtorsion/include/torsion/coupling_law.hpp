@@ -1,8 +1,11 @@
 // CouplingLaw: the torque of a coupling that is not k·x + c·ẋ — a staged (piecewise-linear)
 // spring, a backlash gap, friction. x = θ_from − θ_to is the twist, v = ẋ its rate; the torque
-// acts from `from` to `to` (it tends to reduce x), as a linear coupling's does.
+// acts from `from` to `to` (it tends to reduce x), as a linear coupling's does. Over a
+// network's degrees of freedom q the twist is a row, x = twist·q (e_from − e_to, with gear
+// scales where nodes are tied by gears).
 #pragma once
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -76,7 +79,7 @@ struct Friction {
 };
 
 struct CouplingLaw {
-  int from = -1, to = -1;  // dof indices; −1: ground (a shaft)
+  Eigen::RowVectorXd twist;  // x = twist·q
   ElasticLaw elastic;
   Friction friction;
 

@@ -74,7 +74,7 @@ class Model {
   int FindSignal(const std::string& name) const;  // -1 if absent
   const std::vector<Objective>& objectives() const { return objectives_; }
   int FindObjective(const std::string& name) const;  // -1 if absent
-  // Names of the inertia nodes, in degree-of-freedom order.
+  // Names of the inertia nodes (massless ones included), in the order of Network::node_map.
   const std::vector<std::string>& dof_names() const { return dof_names_; }
 
   // The linear network of one parameter vector, with the given signals as outputs.
@@ -97,6 +97,21 @@ class Model {
     FrictionLaw friction = FrictionLaw::kNone;
     ValueRef coulomb, static_torque, speed, sigma0, sigma1, sigma2, stribeck_speed;
   };
+  struct Gear {
+    int from = -1, to = -1;  // node indices; −1: a shaft
+    ValueRef ratio;
+  };
+  // How the inertia nodes map to the network's degrees of freedom when there are gears or
+  // massless nodes (otherwise each node is one). Gears tie nodes into rigid clusters, one
+  // degree of freedom each (the angle of its first node, in that node's frame), none for a
+  // cluster tied to a shaft; a cluster of massless nodes only is condensed out statically.
+  struct Clusters {
+    std::vector<int> of_node;  // cluster of each node, −1: tied to a shaft
+    std::vector<int> root;     // first node of each cluster
+    std::vector<bool> massless;
+    // Gears in an order where one end's scale is known: (gear, true if `from` is that end).
+    std::vector<std::pair<int, bool>> order;
+  };
   struct Harmonic {
     int dof;
     double order;
@@ -113,6 +128,8 @@ class Model {
   void CompileNodes();
   void CompileCouplings();
   void CompileLaw(const CouplingSpec& spec, Coupling& coupling);
+  void CompileGears();
+  void CheckMassless() const;
   static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
   void CompileTorques();
   void CheckScenarios() const;
@@ -121,6 +138,11 @@ class Model {
   void CheckStudy() const;
   void CheckValues();
   void CheckGrounded() const;
+  // The mean-speed factor of every node (1 at the shafts, divided by each gear ratio on the
+  // way): a coupling joining nodes of different mean speeds would wind up. "" if none does.
+  std::string SpeedConflict(const double* params, SourceMark* mark, std::string* key_path) const;
+  // Node angles = map·q; empty when every inertia node is a degree of freedom.
+  Eigen::MatrixXd NodeMap(const double* params, const Eigen::MatrixXd& node_stiffness) const;
 
   // A value as a constant or a parameter index; records what the parameter must satisfy.
   ValueRef ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
@@ -138,6 +160,10 @@ class Model {
   std::vector<std::string> dof_names_;
   std::vector<ValueRef> inertia_;
   std::vector<Coupling> couplings_;
+  std::vector<Gear> gears_;
+  std::vector<bool> massless_;  // per node: `inertia: 0`
+  Clusters clusters_;
+  bool reduced_ = false;  // gears or massless nodes: NodeMap() is not the identity
   NetworkPhysics physics_ = NetworkPhysics::kLinear;
   std::vector<std::pair<int, ValueRef>> mean_torques_;
   std::vector<Harmonic> harmonics_;

@@ -47,7 +47,7 @@ struct DesignParameterSpec {
 struct NodeSpec {
   std::string name;
   bool is_shaft = false;
-  ValueSpec inertia;  // kg·m², inertia nodes only
+  ValueSpec inertia;  // kg·m², inertia nodes only; a literal 0: massless (condensed out)
   SourceMark mark;
 };
 
@@ -89,6 +89,16 @@ struct CouplingSpec {
 
   // Anything beyond a linear spring–damper (even with values that make it linear).
   bool HasLaw() const { return staged || has_backlash || friction.law != FrictionLaw::kNone; }
+};
+
+// A rigid gear stage (as Modelica's IdealGear): θ_from = ratio·θ_to and T_to = ratio·T_from;
+// `to` turns at the mean speed of `from` divided by the ratio.
+struct GearSpec {
+  std::string name;
+  std::string from, to;
+  SourceMark from_mark, to_mark;
+  ValueSpec ratio;  // a constant or a fixed parameter (scenarios select the gear)
+  SourceMark mark;
 };
 
 // amplitude·sin(order·ω·t + phase), ω the engine's mean speed [rad/s] (paper eq. 5).
@@ -161,6 +171,7 @@ struct ModelSpec {
   std::vector<ParameterSpec> parameters;
   std::vector<NodeSpec> nodes;
   std::vector<CouplingSpec> couplings;
+  std::vector<GearSpec> gears;
   std::vector<TorqueSpec> torques;
   std::vector<DesignParameterSpec> design;
   std::vector<ScenarioSpec> scenarios;

@@ -15,7 +15,7 @@ struct Mode {
   double damped_frequency_hz = 0.0;  // Im λ / 2π; 0 if the mode is overdamped
   double damping_ratio = 0.0;  // −Re λ/|λ|; overdamped: the modal estimate φᵀCφ/(2ω_n)
   bool overdamped = false;
-  Eigen::VectorXd shape;  // undamped shape, largest component +1
+  Eigen::VectorXd shape;  // undamped shape per inertia node (Network::node_map), largest +1
 };
 
 // Modes sorted by undamped frequency.

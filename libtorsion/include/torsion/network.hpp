@@ -1,5 +1,6 @@
-// Network: one design of a model, assembled. Coordinates are the angles of the inertia nodes
-// relative to a frame turning at the engine's mean speed ω (shaft nodes are ground there):
+// Network: one design of a model, assembled. Coordinates q are the angles of the inertia nodes,
+// each relative to a frame turning at its node's mean speed (shaft nodes are ground there;
+// nodes tied by rigid gears share one coordinate, massless nodes are condensed out):
 //   M θ̈ + C θ̇ + K θ + Σ_l g_l T_l = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6),
 // K and C from the linear couplings, T_l the torque of each coupling law (stages, backlash,
 // friction), g_l = e_from − e_to. Solvers of linear networks take only networks without laws.
@@ -21,6 +22,11 @@ inline void StampCoupling(Eigen::MatrixXd& m, int a, int b, double value) {
   if (a >= 0) m(a, a) += value;
   if (b >= 0) m(b, b) += value;
   if (a >= 0 && b >= 0) m(a, b) -= value, m(b, a) -= value;
+}
+
+// Adds value·gᵀg to m: the stiffness or damping `value` on the twist x = g·q.
+inline void StampTwist(Eigen::MatrixXd& m, const Eigen::RowVectorXd& g, double value) {
+  m.noalias() += value * g.transpose() * g;
 }
 
 // What the couplings of a network need of a solver.
@@ -49,11 +55,17 @@ struct Network {
   std::vector<Harmonic> harmonics;
   std::vector<Output> outputs;
   std::vector<CouplingLaw> laws;
+  // Angles of the inertia nodes = node_map·q, when gears tie nodes together or massless nodes
+  // are condensed out; empty when the degrees of freedom are the nodes themselves.
+  Eigen::MatrixXd node_map;
 
   bool IsLinear() const { return laws.empty(); }
   NetworkPhysics Physics() const;
 
   int dofs() const { return static_cast<int>(M.rows()); }
+  // From the current coordinates to q with θ = map·q (gears, static condensation): matrices
+  // mapᵀ·X·map, torques mapᵀ·f, output and twist rows ·map; node_map becomes map.
+  void ChangeCoordinates(const Eigen::MatrixXd& map);
   int states() const { return 2 * dofs(); }
 
   // First-order form ẋ = A x + B u with x = [θ; θ̇].

@@ -1,0 +1,202 @@
+// The Model passes for gears and massless nodes, and the map from the inertia nodes to the
+// network's degrees of freedom they lead to (Model::NodeMap).
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "torsion/model.hpp"
+
+namespace torsion {
+
+void Model::CompileGears() {
+  const int n = static_cast<int>(dof_names_.size());
+  // Union–find over the nodes and one ground vertex (n) for every shaft: a gear that joins
+  // two vertices already joined closes a rigid loop (or ties a shaft to a shaft).
+  std::vector<int> parent(n + 1);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& g : spec_.gears) {
+    const std::string path = "gears." + g.name;
+    if (node_dof_.count(g.name))
+      throw ModelError(g.mark, path, "a gear cannot share the name of node '" + g.name + "'");
+    Gear gear;
+    gear.from = NodeDof(g.from, g.from_mark, path + ".between");
+    gear.to = NodeDof(g.to, g.to_mark, path + ".between");
+    if (g.from == g.to)
+      throw ModelError(g.from_mark, path + ".between", "a gear needs two different nodes");
+    gear.ratio = ResolveValue(g.ratio, true, false, "ratio of gear '" + g.name + "'");
+    if (gear.ratio.parameter >= 0 && gear.ratio.parameter < design_.size())
+      throw ModelError(g.ratio.mark, path + ".ratio",
+                       "a gear ratio cannot be a design parameter (scenarios select the gear)");
+    const int a = gear.from < 0 ? n : gear.from, b = gear.to < 0 ? n : gear.to;
+    if (find(a) == find(b))
+      throw ModelError(g.mark, path,
+                       "gear '" + g.name +
+                           "' closes a loop of rigid gears (or ties a shaft to a shaft): "
+                           "such a loop locks; make one of its stages an elastic coupling");
+    parent[find(a)] = find(b);
+    gears_.push_back(gear);
+  }
+  reduced_ = reduced_ || !gears_.empty();
+  // Clusters: the nodes each gear set ties together; first node = the one of lowest index.
+  Clusters& c = clusters_;
+  c.of_node.assign(n, -1);
+  std::vector<int> cluster_of_set(n + 1, -1);
+  for (int i = 0; i < n; ++i) {
+    const int set = find(i);
+    if (set == find(n)) continue;  // tied to a shaft
+    if (cluster_of_set[set] < 0) {
+      cluster_of_set[set] = static_cast<int>(c.root.size());
+      c.root.push_back(i);
+    }
+    c.of_node[i] = cluster_of_set[set];
+  }
+  c.massless.assign(c.root.size(), true);
+  for (int i = 0; i < n; ++i)
+    if (c.of_node[i] >= 0 && !massless_[i]) c.massless[c.of_node[i]] = false;
+  // The gears in an order where one end's scale is known, spreading from every root.
+  std::vector<bool> known(n, false), done(gears_.size(), false);
+  for (int r : c.root) known[r] = true;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t k = 0; k < gears_.size(); ++k) {
+      const Gear& g = gears_[k];
+      if (done[k] || g.from < 0 || g.to < 0 || c.of_node[g.from] < 0) continue;
+      if (known[g.from] || known[g.to]) {
+        c.order.emplace_back(static_cast<int>(k), known[g.from]);
+        known[g.from] = known[g.to] = true;
+        done[k] = true;
+        progress = true;
+      }
+    }
+  }
+}
+
+// Static condensation keeps springs only: a massless cluster may carry no torque, no damper
+// and no coupling law (they would need a state of their own).
+void Model::CheckMassless() const {
+  auto massless = [&](int node) {
+    return node >= 0 && clusters_.of_node[node] >= 0 && clusters_.massless[clusters_.of_node[node]];
+  };
+  for (std::size_t i = 0; i < couplings_.size(); ++i) {
+    const Coupling& k = couplings_[i];
+    const CouplingSpec& c = spec_.couplings[i];
+    if (!massless(k.from) && !massless(k.to)) continue;
+    const std::string node = massless(k.from) ? c.from : c.to;
+    const std::string path = "couplings." + c.name;
+    if (k.has_law)
+      throw ModelError(c.mark, path,
+                       "a coupling law (stages, backlash, friction) at massless node '" + node +
+                           "': static condensation takes linear springs only; give the node an "
+                           "inertia");
+    if (!(c.damping.parameter.empty() && c.damping.number == 0.0))
+      throw ModelError(c.damping.mark, path + ".damping",
+                       "a damper at massless node '" + node +
+                           "' needs a state of its own: give the node an inertia, or damping 0");
+  }
+  for (const auto& t : spec_.torques)
+    if (massless(NodeDof(t.node, t.node_mark, "torques." + t.name + ".on")))
+      throw ModelError(t.node_mark, "torques." + t.name + ".on",
+                       "a torque on massless node '" + t.node +
+                           "': static condensation leaves it no motion of its own; give the node "
+                           "an inertia");
+}
+
+std::string Model::SpeedConflict(const double* params, SourceMark* mark,
+                                 std::string* key_path) const {
+  const int n = static_cast<int>(dof_names_.size());
+  // σ per node, spread from the shafts (σ = 1) and, where none is reached, from a first node.
+  std::vector<double> sigma(n, std::nan(""));
+  auto at = [&](int node) { return node < 0 ? 1.0 : sigma[node]; };
+  auto number = [](double v) {
+    std::ostringstream out;
+    out.precision(6);
+    out << v;
+    return out.str();
+  };
+  std::string conflict;
+  // σ_b = σ_a / factor along one coupling (factor 1) or gear; true if it set a new σ.
+  auto relate = [&](int a, int b, double factor, const std::string& what, const std::string& b_name,
+                    const SourceMark& at_mark, const std::string& path) {
+    const double sa = at(a), sb = at(b);
+    if (std::isnan(sa) && std::isnan(sb)) return false;
+    if (!std::isnan(sa) && !std::isnan(sb)) {
+      if (std::abs(sb - sa / factor) > 1e-12 * std::abs(sb) && conflict.empty()) {
+        conflict = what + " would make '" + b_name + "' turn at " + number(sa / factor) +
+                   " × the engine's mean speed, but another path turns it at " + number(sb) +
+                   " ×: a coupling between them would wind up without bound";
+        *mark = at_mark;
+        *key_path = path;
+      }
+      return false;
+    }
+    if (std::isnan(sb)) sigma[b] = sa / factor;
+    if (std::isnan(sa)) sigma[a] = sb * factor;
+    return true;
+  };
+  auto spread = [&] {
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (std::size_t i = 0; i < couplings_.size(); ++i) {
+        const CouplingSpec& c = spec_.couplings[i];
+        progress = relate(couplings_[i].from, couplings_[i].to, 1.0, "coupling '" + c.name + "'",
+                          c.to, c.mark, "couplings." + c.name) ||
+                   progress;
+      }
+      for (std::size_t i = 0; i < gears_.size(); ++i) {
+        const GearSpec& g = spec_.gears[i];
+        progress = relate(gears_[i].from, gears_[i].to, gears_[i].ratio.Get(params),
+                          "gear '" + g.name + "'", g.to, g.mark, "gears." + g.name) ||
+                   progress;
+      }
+    }
+  };
+  spread();
+  for (int i = 0; i < n; ++i)
+    if (std::isnan(sigma[i])) sigma[i] = 1.0, spread();
+  return conflict;
+}
+
+Eigen::MatrixXd Model::NodeMap(const double* params, const Eigen::MatrixXd& node_stiffness) const {
+  const int n = static_cast<int>(dof_names_.size());
+  const Clusters& c = clusters_;
+  const int clusters = static_cast<int>(c.root.size());
+  // Gears: θ_from = i·θ_to, so each node's angle is its scale times its cluster's coordinate.
+  std::vector<double> scale(n, 0.0);
+  for (int r : c.root) scale[r] = 1.0;
+  for (const auto& [k, from_known] : c.order) {
+    const Gear& g = gears_[k];
+    const double ratio = g.ratio.Get(params);
+    if (from_known)
+      scale[g.to] = scale[g.from] / ratio;
+    else
+      scale[g.from] = scale[g.to] * ratio;
+  }
+  Eigen::MatrixXd map = Eigen::MatrixXd::Zero(n, clusters);
+  for (int i = 0; i < n; ++i)
+    if (c.of_node[i] >= 0) map(i, c.of_node[i]) = scale[i];
+  // Massless clusters z: K_zz·q_z + K_zm·q_m = 0 (no inertia, damper or torque there).
+  std::vector<int> kept, condensed;
+  for (int k = 0; k < clusters; ++k) (c.massless[k] ? condensed : kept).push_back(k);
+  if (condensed.empty()) return map;
+  const Eigen::MatrixXd k = map.transpose() * node_stiffness * map;
+  const int z = static_cast<int>(condensed.size()), m = static_cast<int>(kept.size());
+  Eigen::MatrixXd kzz(z, z), kzm(z, m);
+  for (int i = 0; i < z; ++i) {
+    for (int j = 0; j < z; ++j) kzz(i, j) = k(condensed[i], condensed[j]);
+    for (int j = 0; j < m; ++j) kzm(i, j) = k(condensed[i], kept[j]);
+  }
+  const Eigen::LLT<Eigen::MatrixXd> llt(kzz);
+  const Eigen::MatrixXd follow = llt.info() == Eigen::Success
+                                     ? Eigen::MatrixXd(-llt.solve(kzm))
+                                     : Eigen::MatrixXd::Constant(z, m, std::nan(""));
+  Eigen::MatrixXd condense = Eigen::MatrixXd::Zero(clusters, m);
+  for (int j = 0; j < m; ++j) condense(kept[j], j) = 1.0;
+  for (int i = 0; i < z; ++i) condense.row(condensed[i]) = follow.row(i);
+  return map * condense;
+}
+
+}  // namespace torsion
