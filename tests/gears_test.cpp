@@ -1,0 +1,240 @@
+// Rigid gear stages and massless nodes against their hand reductions: a geared chain against
+// its reflected equivalent (inertias and stiffnesses divided by the squared ratio) in modes and
+// in forced responses, also with a backlash behind the gear (event-driven on both); two gear
+// stages against the closed form of the reduced 2-DOF system; a branched train; a spring, a
+// massless node and a spring against the series spring.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "test_models.hpp"
+#include "torsion/event_driven.hpp"
+#include "torsion/modes.hpp"
+#include "torsion/transient.hpp"
+
+namespace torsion {
+namespace {
+
+using testing::ModelFromText;
+
+std::string Model(const std::string& nodes, const std::string& couplings,
+                  const std::string& gears) {
+  return "format: 1\nname: geared\nnodes: {" + nodes + "}\ncouplings: {" + couplings + "}\n" +
+         (gears.empty() ? "" : "gears: {" + gears + "}\n") +
+         "torques: {e: {on: a, mean: 200, harmonics: [{order: 3, amplitude: 400}]}}\n"
+         "speeds: {from: 600, to: 2000, points: 15}\n"
+         "protocol: {kind: transient, duration: 2.0}\n"
+         "objectives: {F: {std_of: va.torque, over: speeds}}\n";
+}
+
+double Relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+std::vector<double> Frequencies(const Network& net) {
+  std::vector<double> f;
+  for (const auto& m : ComputeModes(net)) f.push_back(m.frequency_hz);
+  return f;
+}
+
+// Stats of the named signals of a model at its nominal values, at every speed of its grid.
+// With `events`, the event-driven solver, counting its events into *events.
+std::vector<SignalStats> Responses(const torsion::Model& model,
+                                   const std::vector<std::string>& names, long* events = nullptr) {
+  std::vector<int> signals;
+  for (const auto& n : names) signals.push_back(model.FindSignal(n));
+  const Network net = model.Assemble(model.NominalParameters().data(), signals);
+  const std::vector<double> speeds = model.speeds().Speeds();
+  std::vector<SignalStats> stats(names.size() * speeds.size());
+  if (events) {
+    EventDrivenSolver solver(0.0, model.protocol().duration_s);
+    EXPECT_TRUE(solver.Prepare(net));
+    *events = 0;
+    for (std::size_t s = 0; s < speeds.size(); ++s) {
+      solver.Compute(speeds[s], &stats[s * names.size()]);
+      *events += solver.events();
+    }
+  } else {
+    ExactTransientSolver solver(0.0, model.protocol().duration_s);
+    EXPECT_TRUE(solver.Prepare(net));
+    solver.ComputeGrid(speeds, stats.data());
+  }
+  return stats;
+}
+
+// a —k— b =gear i= c —k_cd— d, a held to the shaft v; the reflected chain refers c and d to b's
+// side: J_c/i², J_d/i², k_cd/i², c_cd/i²; its d' angle is i·θ_d and its cd torque T_cd/i.
+constexpr double kRatio = 3.0;
+const std::string kNodes =
+    "v: {shaft: engine}, a: {inertia: 2.0}, b: {inertia: 0.5}, c: {inertia: 0.1}, d: {inertia: 3}";
+const std::string kReflectedNodes =
+    "v: {shaft: engine}, a: {inertia: 2.0}, b: {inertia: 0.5111111111111111}, "
+    "d: {inertia: 0.3333333333333333}";
+
+TEST(Gears, ReflectedChainHasTheSameModesAndResponses) {
+  const auto geared = ModelFromText(Model(kNodes,
+                                          "va: {between: [v, a], stiffness: 1e4, damping: 5}, "
+                                          "ab: {between: [a, b], stiffness: 5000, damping: 3}, "
+                                          "cd: {between: [c, d], stiffness: 900, damping: 0.9}",
+                                          "i: {between: [b, c], ratio: 3}"));
+  const auto reflected = ModelFromText(Model(kReflectedNodes,
+                                             "va: {between: [v, a], stiffness: 1e4, damping: 5}, "
+                                             "ab: {between: [a, b], stiffness: 5000, damping: 3}, "
+                                             "cd: {between: [b, d], stiffness: 100, damping: 0.1}",
+                                             ""));
+  const auto f1 = Frequencies(geared->Assemble(geared->NominalParameters().data(), {}));
+  const auto f2 = Frequencies(reflected->Assemble(reflected->NominalParameters().data(), {}));
+  ASSERT_EQ(f1.size(), 3u);
+  ASSERT_EQ(f2.size(), 3u);
+  double worst = 0.0;
+  for (int k = 0; k < 3; ++k) worst = std::max(worst, Relative(f1[k], f2[k]));
+  std::cout << "[ reflected chain ] natural frequencies " << f1[0] << ", " << f1[1] << ", " << f1[2]
+            << " Hz; worst rel. difference " << worst << "\n";
+  EXPECT_LT(worst, 1e-10);
+
+  // Forced: the engine side alike, the far side scaled by the ratio.
+  const auto a = Responses(*geared, {"va.torque", "ab.torque", "cd.torque", "d.angle"});
+  const auto b = Responses(*reflected, {"va.torque", "ab.torque", "cd.torque", "d.angle"});
+  const double scale[] = {1.0, 1.0, kRatio, 1.0 / kRatio};
+  double worst_std = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double s = scale[i % 4];
+    worst_std =
+        std::max({worst_std, Relative(a[i].std, s * b[i].std), Relative(a[i].mean, s * b[i].mean)});
+  }
+  std::cout << "[ reflected chain ] mean and std of four signals at 15 speeds: worst rel. "
+            << worst_std << "\n";
+  EXPECT_LT(worst_std, 1e-10);
+}
+
+// A backlash behind the gear: gap b on c–d is the gap i·b on the reflected b–d'.
+TEST(Gears, BacklashBehindAGearIsTheReflectedBacklash) {
+  const auto geared =
+      ModelFromText(Model(kNodes,
+                          "va: {between: [v, a], stiffness: 1e4, damping: 5}, "
+                          "ab: {between: [a, b], stiffness: 5000, damping: 3}, "
+                          "cd: {between: [c, d], stiffness: 900, damping: 0.9, backlash: 0.02}",
+                          "i: {between: [b, c], ratio: 3}"));
+  const auto reflected =
+      ModelFromText(Model(kReflectedNodes,
+                          "va: {between: [v, a], stiffness: 1e4, damping: 5}, "
+                          "ab: {between: [a, b], stiffness: 5000, damping: 3}, "
+                          "cd: {between: [b, d], stiffness: 100, damping: 0.1, backlash: 0.06}",
+                          ""));
+  long events_a = 0, events_b = 0;
+  const auto a = Responses(*geared, {"va.torque", "cd.torque"}, &events_a);
+  const auto b = Responses(*reflected, {"va.torque", "cd.torque"}, &events_b);
+  EXPECT_GT(events_a, 15) << "the gap must open and close";
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double s = i % 2 ? kRatio : 1.0;
+    worst = std::max({worst, Relative(a[i].std, s * b[i].std)});
+  }
+  std::cout << "[ backlash behind a gear ] " << events_a << " and " << events_b
+            << " events; std of va and cd torque at 15 speeds: worst rel. " << worst << "\n";
+  EXPECT_LT(worst, 1e-9);
+}
+
+// v —k1— a =i1= b —k2— c =i2= d: two degrees of freedom, q1 = θ_a and q2 = θ_c (c's frame),
+// M = diag(J_a + J_b/i1², J_c + J_d/i2²), K = [[k1 + k2/i1², −k2/i1], [−k2/i1, k2]];
+// ω² from det(K − ω²M) = 0 in closed form.
+TEST(Gears, TwoStagesMatchTheirClosedForm) {
+  const double ja = 1.5, jb = 0.2, jc = 0.4, jd = 2.5, k1 = 8000, k2 = 3000, i1 = 2.5, i2 = 4.0;
+  const auto model = ModelFromText(
+      "format: 1\nname: two_stage\n"
+      "nodes: {v: {shaft: engine}, a: {inertia: 1.5}, b: {inertia: 0.2}, c: {inertia: 0.4}, "
+      "d: {inertia: 2.5}}\n"
+      "couplings: {va: {between: [v, a], stiffness: 8000, damping: 0}, "
+      "bc: {between: [b, c], stiffness: 3000, damping: 0}}\n"
+      "gears: {first: {between: [a, b], ratio: 2.5}, second: {between: [c, d], ratio: 4}}\n"
+      "torques: {e: {on: a, mean: 100}}\n"
+      "speeds: {from: 600, to: 2000, points: 3}\nprotocol: {kind: transient, duration: 1}\n"
+      "objectives: {F: {std_of: va.torque, over: speeds}}\n");
+  const double m1 = ja + jb / (i1 * i1), m2 = jc + jd / (i2 * i2);
+  const double k11 = k1 + k2 / (i1 * i1), k12 = -k2 / i1, k22 = k2;
+  // m1 m2 ω⁴ − (k11 m2 + k22 m1) ω² + (k11 k22 − k12²) = 0
+  const double p = k11 * m2 + k22 * m1, q = k11 * k22 - k12 * k12;
+  const double root = std::sqrt(p * p - 4 * m1 * m2 * q);
+  const double w_low = std::sqrt((p - root) / (2 * m1 * m2)),
+               w_high = std::sqrt((p + root) / (2 * m1 * m2));
+  const auto f = Frequencies(model->Assemble(model->NominalParameters().data(), {}));
+  ASSERT_EQ(f.size(), 2u);
+  const double two_pi = 2 * 3.14159265358979323846;
+  const double worst = std::max(Relative(f[0], w_low / two_pi), Relative(f[1], w_high / two_pi));
+  std::cout << "[ two gear stages ] " << f[0] << " and " << f[1]
+            << " Hz against the closed form: worst rel. " << worst << "\n";
+  EXPECT_LT(worst, 1e-12);
+  // The static twist of va carries the mean torque; bc carries it times i1 (torque balance).
+  const Network net =
+      model->Assemble(model->NominalParameters().data(),
+                      {model->FindSignal("va.torque"), model->FindSignal("bc.torque")});
+  const Eigen::VectorXd statics = net.StaticOutputs();
+  EXPECT_NEAR(statics(0), -100.0, 1e-9);
+  EXPECT_NEAR(statics(1), 0.0, 1e-9);  // nothing holds d: bc carries no static torque
+}
+
+// A branched train: a drives b (ratio 2) and c (ratio 5), each with its own elastic shaft to a
+// wheel; reflected to a: J_a + J_b/4 + J_c/25, the wheels J/i², the shafts k/i².
+TEST(Gears, BranchedTrainMatchesItsReflection) {
+  const auto branched = ModelFromText(
+      Model("v: {shaft: engine}, a: {inertia: 1.2}, b: {inertia: 0.4}, c: {inertia: 0.5}, "
+            "wb: {inertia: 2}, wc: {inertia: 5}",
+            "va: {between: [v, a], stiffness: 2e4, damping: 4}, "
+            "sb: {between: [b, wb], stiffness: 4000, damping: 2}, "
+            "sc: {between: [c, wc], stiffness: 7500, damping: 5}",
+            "gb: {between: [a, b], ratio: 2}, gc: {between: [a, c], ratio: 5}"));
+  const auto reflected = ModelFromText(
+      Model("v: {shaft: engine}, a: {inertia: 1.32}, wb: {inertia: 0.5}, wc: {inertia: 0.2}",
+            "va: {between: [v, a], stiffness: 2e4, damping: 4}, "
+            "sb: {between: [a, wb], stiffness: 1000, damping: 0.5}, "
+            "sc: {between: [a, wc], stiffness: 300, damping: 0.2}",
+            ""));
+  const auto f1 = Frequencies(branched->Assemble(branched->NominalParameters().data(), {}));
+  const auto f2 = Frequencies(reflected->Assemble(reflected->NominalParameters().data(), {}));
+  ASSERT_EQ(f1.size(), f2.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < f1.size(); ++k) worst = std::max(worst, Relative(f1[k], f2[k]));
+  const auto a = Responses(*branched, {"va.torque", "sb.torque", "sc.torque"});
+  const auto b = Responses(*reflected, {"va.torque", "sb.torque", "sc.torque"});
+  const double scale[] = {1.0, 2.0, 5.0};
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, Relative(a[i].std, scale[i % 3] * b[i].std));
+  std::cout << "[ branched train ] frequencies and std of three torques: worst rel. " << worst
+            << "\n";
+  EXPECT_LT(worst, 1e-10);
+}
+
+// v —k1— m (massless) —k2— p equals v —k1·k2/(k1 + k2)— p; the massless node sits where the
+// two springs carry the same torque.
+TEST(MasslessNodes, SpringMasslessSpringIsTheSeriesSpring) {
+  const double k1 = 6000, k2 = 2000, series = k1 * k2 / (k1 + k2);
+  auto yaml = [](const std::string& nodes, const std::string& couplings) {
+    return "format: 1\nname: series\nnodes: {" + nodes + "}\ncouplings: {" + couplings +
+           "}\ntorques: {e: {on: p, mean: 120, harmonics: [{order: 3, amplitude: 300}]}}\n"
+           "speeds: {from: 600, to: 2000, points: 15}\n"
+           "protocol: {kind: transient, duration: 2.0}\n"
+           "objectives: {F: {std_of: k2.torque, over: speeds}}\n";
+  };
+  const auto condensed =
+      ModelFromText(yaml("v: {shaft: engine}, m: {inertia: 0}, p: {inertia: 0.8}",
+                         "k1: {between: [v, m], stiffness: 6000, damping: 0}, "
+                         "k2: {between: [m, p], stiffness: 2000, damping: 0}, "
+                         "c: {between: [v, p], stiffness: 0, damping: 2}"));
+  const auto single = ModelFromText(yaml("v: {shaft: engine}, p: {inertia: 0.8}",
+                                         "k2: {between: [v, p], stiffness: 1500, damping: 0}, "
+                                         "c: {between: [v, p], stiffness: 0, damping: 2}"));
+  ASSERT_EQ(series, 1500.0);
+  const auto a = Responses(*condensed, {"k1.torque", "k2.torque", "p.angle", "m.angle"});
+  const auto b = Responses(*single, {"k2.torque", "k2.torque", "p.angle", "p.angle"});
+  const double scale[] = {1.0, 1.0, 1.0, k2 / (k1 + k2)};
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max({worst, Relative(a[i].std, scale[i % 4] * b[i].std),
+                      Relative(a[i].mean, scale[i % 4] * b[i].mean)});
+  std::cout << "[ massless node ] spring–massless–spring against the series spring, mean and "
+               "std at 15 speeds: worst rel. "
+            << worst << "\n";
+  EXPECT_LT(worst, 1e-13);
+}
+
+}  // namespace
+}  // namespace torsion
