@@ -71,7 +71,7 @@ int Evaluate(const app::Setup& setup, bool json) {
 int Modes(const app::Setup& setup, bool json) {
   // A model with coupling laws: the modes of its linearization about the static state.
   const Network net = setup.model->Assemble(setup.parameters.data(), {}).Linearized();
-  const auto modes = ComputeModes(net);
+  const auto modes = ComputeModes(net, setup.model->FindFreeParts(setup.parameters.data()).count);
   if (!json && setup.model->physics() != NetworkPhysics::kLinear)
     std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
   const auto& dofs = setup.model->dof_names();
@@ -83,6 +83,7 @@ int Modes(const app::Setup& setup, bool json) {
       mode["damped_frequency_hz"] = m.damped_frequency_hz;
       mode["damping_ratio"] = m.damping_ratio;
       mode["overdamped"] = m.overdamped;
+      mode["rigid_body"] = m.rigid_body;
       nlohmann::ordered_json shape;
       for (std::size_t i = 0; i < dofs.size(); ++i) shape[dofs[i]] = m.shape(i);
       mode["shape"] = shape;
@@ -105,11 +106,13 @@ int Modes(const app::Setup& setup, bool json) {
          << std::setprecision(4) << m.damping_ratio << "  ";
     for (std::size_t i = 0; i < dofs.size(); ++i) line << std::setw(8) << m.shape(i) << " ";
     if (m.overdamped) line << " (overdamped)";
+    if (m.rigid_body) line << " (rigid body)";
     std::cout << line.str() << "\n";
   }
   // Engine-order crossings: where order·speed meets a natural frequency.
   for (const auto& h : net.harmonics)
     for (std::size_t k = 0; k < modes.size(); ++k) {
+      if (modes[k].rigid_body) continue;
       std::ostringstream line;
       line << "order " << FormatNumber(h.order) << " meets mode " << k + 1 << " at " << std::fixed
            << std::setprecision(0) << modes[k].frequency_hz * 60.0 / h.order << " rpm";
@@ -385,6 +388,9 @@ int main(int argc, char** argv) {
                        "(--solver integrator, --time, or auto on tanh or LuGre friction)");
     app::PrintWarnings(*setup.model);
     if (modes) return Modes(setup, json);
+    if (const std::string problem = setup.model->ForcedAnalysisProblem(setup.parameters.data());
+        !problem.empty() && law.empty())
+      throw ModelError(SourceMark{setup.model->spec().file, 0, 0}, "couplings", problem);
     if (sweep) return Sweep(setup, out);
     if (!law.empty()) return Law(setup, law, out);
     if (time_rpm > 0) {

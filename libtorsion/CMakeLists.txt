@@ -21,7 +21,7 @@ target_link_libraries(torsion_core PUBLIC Threads::Threads PRIVATE Eigen3::Eigen
 add_library(torsion
   src/model_io.cpp
   src/model.cpp
-  src/model_reduction.cpp
+  src/model_structure.cpp
   src/protocol.cpp
   src/speed_grid.cpp
   src/network.cpp

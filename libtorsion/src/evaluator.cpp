@@ -33,6 +33,9 @@ Evaluator::Evaluator(std::shared_ptr<const Model> model, std::vector<double> par
   if (const std::string mismatch = SolverMismatch(protocol, options, model_->physics());
       !mismatch.empty())
     throw std::invalid_argument(mismatch);
+  if (const std::string problem = model_->ForcedAnalysisProblem(parameters_.data());
+      !problem.empty())
+    throw ModelError(SourceMark{model_->spec().file, 0, 0}, "couplings", problem);
   const int n = static_cast<int>(speeds_.size());
   trapezoid_weights_.assign(n, 0.0);
   for (int i = 0; i + 1 < n; ++i) {

@@ -436,40 +436,6 @@ void Model::CheckValues() {
   }
 }
 
-void Model::CheckGrounded() const {
-  // Structural check: every inertia must reach a shaft through couplings; otherwise the
-  // network can turn freely and K is singular whatever the stiffness values.
-  const int n = static_cast<int>(dof_names_.size());
-  std::vector<int> parent(n + 1);  // n is ground
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (const auto& c : couplings_) {
-    const int a = c.from < 0 ? n : c.from, b = c.to < 0 ? n : c.to;
-    parent[find(a)] = find(b);
-  }
-  for (const auto& g : gears_) {
-    const int a = g.from < 0 ? n : g.from, b = g.to < 0 ? n : g.to;
-    parent[find(a)] = find(b);
-  }
-  std::string loose;
-  for (int i = 0; i < n; ++i)
-    if (find(i) != find(n)) loose += (loose.empty() ? "" : ", ") + dof_names_[i];
-  if (!loose.empty())
-    throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
-                     "the network is not grounded: no coupling path from node(s) " + loose +
-                         " to a shaft, so the stiffness matrix is singular");
-  // Numerical check at the nominal design (a zero stiffness can still cut the path).
-  const Network net = Assemble(nominal_.data(), {});
-  if (net.dofs() > 0 && !(net.ReferenceStiffness().allFinite() &&
-                          net.ReferenceStiffness().llt().info() == Eigen::Success))
-    throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
-                     "the stiffness matrix is singular at the nominal design: some inertia (or "
-                     "massless node) is held to a shaft only by couplings of zero stiffness");
-}
-
 Network Model::Assemble(const double* params, const std::vector<int>& signals) const {
   const int n = static_cast<int>(dof_names_.size());
   Network net;

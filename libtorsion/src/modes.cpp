@@ -21,7 +21,7 @@ double PairScore(double mac, double omega, double magnitude) {
 
 }  // namespace
 
-std::vector<Mode> ComputeModes(const Network& net) {
+std::vector<Mode> ComputeModes(const Network& net, int rigid_modes) {
   const int n = net.dofs();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(net.K, net.M);
   Eigen::EigenSolver<Eigen::MatrixXd> damped(net.StateMatrix());
@@ -45,7 +45,7 @@ std::vector<Mode> ComputeModes(const Network& net) {
   std::vector<Mode> modes(n);
   std::vector<double> omega(n);
   for (int i = 0; i < n; ++i) {
-    omega[i] = std::sqrt(std::max(undamped.eigenvalues()(i), 0.0));
+    omega[i] = i < rigid_modes ? 0.0 : std::sqrt(std::max(undamped.eigenvalues()(i), 0.0));
     modes[i].frequency_hz = omega[i] / kTwoPi;
     // Per inertia node (through gears and condensed massless nodes), largest component +1.
     const Eigen::VectorXd nodes = net.node_map.size() ? Eigen::VectorXd(net.node_map * phi.col(i))
@@ -79,7 +79,10 @@ std::vector<Mode> ComputeModes(const Network& net) {
 
   for (int i = 0; i < n; ++i) {
     Mode& mode = modes[i];
-    if (pair_of[i] >= 0) {
+    if (i < rigid_modes) {
+      mode.rigid_body = true;
+      mode.frequency_hz = 0.0;
+    } else if (pair_of[i] >= 0) {
       const std::complex<double> l = lambda(oscillatory[pair_of[i]]);
       mode.damped_frequency_hz = l.imag() / kTwoPi;
       mode.damping_ratio = -l.real() / std::abs(l);

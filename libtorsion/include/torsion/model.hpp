@@ -77,6 +77,19 @@ class Model {
   // Names of the inertia nodes (massless ones included), in the order of Network::node_map.
   const std::vector<std::string>& dof_names() const { return dof_names_; }
 
+  // The parts of the network with no spring path to a shaft at these values (gears count as
+  // rigid): each turns freely, a rigid-body mode at 0 Hz. Held by dampers: every such node
+  // reaches a shaft through dampers (a propeller in water).
+  struct FreeParts {
+    int count = 0;
+    std::vector<std::string> nodes;
+    bool held_by_dampers = false;
+  };
+  FreeParts FindFreeParts(const double* params) const;
+  // Why forced responses (objectives, sweeps, time histories) cannot be computed for these
+  // values; "" if they can. Modes and Campbell diagrams need no grounding.
+  std::string ForcedAnalysisProblem(const double* params) const;
+
   // The linear network of one parameter vector, with the given signals as outputs.
   Network Assemble(const double* params, const std::vector<int>& signals) const;
 
@@ -137,7 +150,7 @@ class Model {
   void CompileObjectives();
   void CheckStudy() const;
   void CheckValues();
-  void CheckGrounded() const;
+  void CheckGrounded();
   // The mean-speed factor of every node (1 at the shafts, divided by each gear ratio on the
   // way): a coupling joining nodes of different mean speeds would wind up. "" if none does.
   std::string SpeedConflict(const double* params, SourceMark* mark, std::string* key_path) const;

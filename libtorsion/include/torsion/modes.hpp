@@ -15,10 +15,12 @@ struct Mode {
   double damped_frequency_hz = 0.0;  // Im λ / 2π; 0 if the mode is overdamped
   double damping_ratio = 0.0;  // −Re λ/|λ|; overdamped: the modal estimate φᵀCφ/(2ω_n)
   bool overdamped = false;
-  Eigen::VectorXd shape;  // undamped shape per inertia node (Network::node_map), largest +1
+  bool rigid_body = false;  // a free part turning as one: frequency exactly 0
+  Eigen::VectorXd shape;    // undamped shape per inertia node (Network::node_map), largest +1
 };
 
-// Modes sorted by undamped frequency.
-std::vector<Mode> ComputeModes(const Network& net);
+// Modes sorted by undamped frequency; the lowest `rigid_modes` are the rigid-body modes of the
+// network's free parts (Model::FindFreeParts), reported at exactly 0 Hz.
+std::vector<Mode> ComputeModes(const Network& net, int rigid_modes = 0);
 
 }  // namespace torsion

@@ -1,5 +1,6 @@
-// The Model passes for gears and massless nodes, and the map from the inertia nodes to the
-// network's degrees of freedom they lead to (Model::NodeMap).
+// How the nodes of a Model hang together: gear clusters, massless nodes, free parts, and the
+// map from the inertia nodes to the network's degrees of freedom (Model::NodeMap).
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -103,6 +104,77 @@ void Model::CheckMassless() const {
                        "a torque on massless node '" + t.node +
                            "': static condensation leaves it no motion of its own; give the node "
                            "an inertia");
+}
+
+Model::FreeParts Model::FindFreeParts(const double* params) const {
+  const int n = static_cast<int>(dof_names_.size());
+  // Union–find over the nodes and the ground (n), once along springs and gears, once along
+  // dampers too.
+  std::vector<int> spring(n + 1), any(n + 1);
+  std::iota(spring.begin(), spring.end(), 0);
+  std::iota(any.begin(), any.end(), 0);
+  auto find = [](std::vector<int>& parent, int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  auto join = [&](std::vector<int>& parent, int a, int b) {
+    parent[find(parent, a < 0 ? n : a)] = find(parent, b < 0 ? n : b);
+  };
+  for (const auto& c : couplings_) {
+    const double k =
+        c.has_law ? MakeLaw(c, params).elastic.FirstContact().first : c.stiffness.Get(params);
+    if (k > 0) join(spring, c.from, c.to);
+    if (k > 0 || c.damping.Get(params) > 0) join(any, c.from, c.to);
+  }
+  for (const auto& g : gears_) join(spring, g.from, g.to), join(any, g.from, g.to);
+  FreeParts free;
+  free.held_by_dampers = true;
+  std::vector<bool> counted(n + 1, false);
+  for (int i = 0; i < n; ++i) {
+    const int part = find(spring, i);
+    if (part == find(spring, n)) continue;
+    free.nodes.push_back(dof_names_[i]);
+    if (!counted[part]) counted[part] = true, ++free.count;
+    free.held_by_dampers = free.held_by_dampers && find(any, i) == find(any, n);
+  }
+  return free;
+}
+
+std::string Model::ForcedAnalysisProblem(const double* params) const {
+  const FreeParts free = FindFreeParts(params);
+  if (free.count == 0) return "";
+  std::string nodes;
+  for (const auto& name : free.nodes) nodes += (nodes.empty() ? "" : ", ") + name;
+  return "node(s) " + nodes + " have no spring path to a shaft (" +
+         (free.held_by_dampers ? "they are held only by dampers" : "they turn freely") +
+         "): modes and the Campbell diagram of such a network work, forced responses need a "
+         "spring to a shaft (free and damper-held forced responses are not solved yet)";
+}
+
+// Free parts are allowed (modes, Campbell diagrams); what is held must be well held.
+void Model::CheckGrounded() {
+  const FreeParts free = FindFreeParts(nominal_.data());
+  const Network net = Assemble(nominal_.data(), {});
+  if (!net.K.allFinite())
+    throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
+                     "a massless node is held by no spring at the nominal design: static "
+                     "condensation needs a spring at every massless node");
+  if (free.count > 0 || net.dofs() == 0) return;
+  // A tiny but positive ground stiffness: solvable, but badly conditioned.
+  const Eigen::VectorXd scale = net.M.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::VectorXd eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
+          scale.asDiagonal() * net.ReferenceStiffness() * scale.asDiagonal(),
+          Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  if (eig.minCoeff() < 1e-12 * eig.maxCoeff()) {
+    std::ostringstream out;
+    out.precision(3);
+    out << spec_.file << ": couplings: the network is nearly free at the nominal design: its "
+        << "lowest and highest stiffness eigenvalues differ by " << eig.maxCoeff() / eig.minCoeff()
+        << "×, so its static and slow responses lose most of their digits";
+    warnings_.push_back(out.str());
+  }
 }
 
 std::string Model::SpeedConflict(const double* params, SourceMark* mark,

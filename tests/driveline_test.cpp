@@ -2,7 +2,8 @@
 // its reflected equivalent (inertias and stiffnesses divided by the squared ratio) in modes and
 // in forced responses, also with a backlash behind the gear (event-driven on both); two gear
 // stages against the closed form of the reduced 2-DOF system; a branched train; a spring, a
-// massless node and a spring against the series spring.
+// massless node and a spring against the series spring; free networks: rigid-body modes at
+// exactly 0 Hz and the others as the two-mass formula, forced analyses refused clearly.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -234,6 +235,75 @@ TEST(MasslessNodes, SpringMasslessSpringIsTheSeriesSpring) {
                "std at 15 speeds: worst rel. "
             << worst << "\n";
   EXPECT_LT(worst, 1e-13);
+}
+
+// Free networks: J1 —k— J2 turns as a whole (0 Hz) and at ω² = k(J1 + J2)/(J1·J2); with a gear
+// J0 =i= J1 in front, J1's side carries J0·i² more.
+std::string FreeYaml(const std::string& nodes, const std::string& couplings,
+                     const std::string& gears) {
+  return "format: 1\nname: free\nnodes: {" + nodes + "}\ncouplings: {" + couplings + "}\n" +
+         (gears.empty() ? "" : "gears: {" + gears + "}\n") +
+         "torques: {e: {on: a, mean: 0, harmonics: [{order: 2, amplitude: 10}]}}\n"
+         "speeds: {from: 600, to: 2000, points: 3}\nprotocol: {kind: transient, duration: 1}\n"
+         "objectives: {F: {std_of: ab.torque, over: speeds}}\n";
+}
+
+TEST(FreeNetworks, RigidBodyModeIsExactlyZero) {
+  const double two_pi = 2 * 3.14159265358979323846;
+  struct Case {
+    std::string yaml;
+    double j1, j2, k;
+  };
+  const std::vector<Case> cases = {
+      {FreeYaml("a: {inertia: 1.5}, b: {inertia: 0.5}",
+                "ab: {between: [a, b], stiffness: 3000, damping: 1}", ""),
+       1.5, 0.5, 3000},
+      {FreeYaml("z: {inertia: 0.2}, a: {inertia: 1.5}, b: {inertia: 0.5}",
+                "ab: {between: [a, b], stiffness: 3000, damping: 1}",
+                "i: {between: [z, a], ratio: 0.5}"),
+       1.5 + 0.2 * 0.25, 0.5, 3000},
+      // Held only by a damper to the shaft (a propeller in water): still 0 Hz.
+      {FreeYaml("v: {shaft: engine}, a: {inertia: 1.5}, b: {inertia: 0.5}",
+                "ab: {between: [a, b], stiffness: 3000, damping: 1}, "
+                "water: {between: [b, v], stiffness: 0, damping: 20}",
+                ""),
+       1.5, 0.5, 3000},
+  };
+  for (const auto& c : cases) {
+    const auto model = ModelFromText(c.yaml);
+    const auto params = model->NominalParameters();
+    const auto free = model->FindFreeParts(params.data());
+    EXPECT_EQ(free.count, 1);
+    const auto modes = ComputeModes(model->Assemble(params.data(), {}), free.count);
+    ASSERT_EQ(modes.size(), 2u);
+    EXPECT_TRUE(modes[0].rigid_body);
+    EXPECT_EQ(modes[0].frequency_hz, 0.0);
+    const double expected = std::sqrt(c.k * (c.j1 + c.j2) / (c.j1 * c.j2)) / two_pi;
+    EXPECT_LT(Relative(modes[1].frequency_hz, expected), 1e-12);
+    // The rigid-body shape: every node turns alike in its own frame, scaled by the gears.
+    const Eigen::VectorXd& shape = modes[0].shape;
+    EXPECT_NEAR(shape(shape.size() - 1), shape(shape.size() - 2), 1e-9);
+    // Forced responses are refused with what is missing.
+    try {
+      const Evaluator evaluator(model, params, model->protocol(), model->speeds());
+      ADD_FAILURE() << "a free network must refuse forced analyses";
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find("no spring path to a shaft"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// A ground spring 1e-12 of the others: solvable, with a warning about conditioning.
+TEST(FreeNetworks, NearlyFreeIsAWarning) {
+  const auto model =
+      ModelFromText(FreeYaml("v: {shaft: engine}, a: {inertia: 1.5}, b: {inertia: 0.5}",
+                             "ab: {between: [a, b], stiffness: 3000, damping: 1}, "
+                             "g: {between: [b, v], stiffness: 1e-10, damping: 0}",
+                             ""));
+  ASSERT_EQ(model->warnings().size(), 1u);
+  EXPECT_NE(model->warnings()[0].find("nearly free"), std::string::npos) << model->warnings()[0];
+  EXPECT_EQ(model->FindFreeParts(model->NominalParameters().data()).count, 0);
 }
 
 }  // namespace
