@@ -4,7 +4,7 @@ add_library(torsion_app STATIC common/app_support.cpp common/folder_lock.cpp com
 target_include_directories(torsion_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(torsion_app PUBLIC torsion::torsion CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-add_executable(torsion-sim torsion_sim.cpp)
+add_executable(torsion-sim torsion_sim.cpp sim/modal_views.cpp)
 target_link_libraries(torsion-sim PRIVATE torsion_app)
 
 # torsion-opt, by job: planning and the folder guard, running a study, writing its results, the

@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "sim/modal_views.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/integrator.hpp"
 #include "torsion/model_io.hpp"
-#include "torsion/modes.hpp"
 #include "torsion/nonlinear_integrator.hpp"
 
 namespace {
@@ -66,59 +66,6 @@ int Evaluate(const app::Setup& setup, bool json) {
     if (status != EvalStatus::kOk) std::cout << "  status: " << ToString(status) << "\n";
   }
   return status == EvalStatus::kOk ? 0 : 1;
-}
-
-int Modes(const app::Setup& setup, bool json) {
-  // A model with coupling laws: the modes of its linearization about the static state.
-  const Network net = setup.model->Assemble(setup.parameters.data(), {}).Linearized();
-  const auto modes = ComputeModes(net, setup.model->FindFreeParts(setup.parameters.data()).count);
-  if (!json && setup.model->physics() != NetworkPhysics::kLinear)
-    std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
-  const auto& dofs = setup.model->dof_names();
-  if (json) {
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const auto& m : modes) {
-      nlohmann::ordered_json mode;
-      mode["frequency_hz"] = m.frequency_hz;
-      mode["damped_frequency_hz"] = m.damped_frequency_hz;
-      mode["damping_ratio"] = m.damping_ratio;
-      mode["overdamped"] = m.overdamped;
-      mode["rigid_body"] = m.rigid_body;
-      nlohmann::ordered_json shape;
-      for (std::size_t i = 0; i < dofs.size(); ++i) shape[dofs[i]] = m.shape(i);
-      mode["shape"] = shape;
-      list.push_back(mode);
-    }
-    std::cout << nlohmann::ordered_json{{"model", setup.model->name()}, {"modes", list}}.dump(2)
-              << "\n";
-    return 0;
-  }
-  // Each line formats its numbers in its own stream: no precision or fixed flag leaks on.
-  std::ostringstream header;
-  header << "mode  f_n [Hz]   f_d [Hz]   zeta     shape (";
-  for (const auto& d : dofs) header << d << " ";
-  std::cout << header.str() << ")\n";
-  for (std::size_t k = 0; k < modes.size(); ++k) {
-    const auto& m = modes[k];
-    std::ostringstream line;
-    line << std::setw(4) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
-         << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " " << std::setw(8)
-         << std::setprecision(4) << m.damping_ratio << "  ";
-    for (std::size_t i = 0; i < dofs.size(); ++i) line << std::setw(8) << m.shape(i) << " ";
-    if (m.overdamped) line << " (overdamped)";
-    if (m.rigid_body) line << " (rigid body)";
-    std::cout << line.str() << "\n";
-  }
-  // Engine-order crossings: where order·speed meets a natural frequency.
-  for (const auto& h : net.harmonics)
-    for (std::size_t k = 0; k < modes.size(); ++k) {
-      if (modes[k].rigid_body) continue;
-      std::ostringstream line;
-      line << "order " << FormatNumber(h.order) << " meets mode " << k + 1 << " at " << std::fixed
-           << std::setprecision(0) << modes[k].frequency_hz * 60.0 / h.order << " rpm";
-      std::cout << line.str() << "\n";
-    }
-  return 0;
 }
 
 std::string OutDir(const std::string& out, const app::Setup& setup) {
@@ -323,7 +270,8 @@ int main(int argc, char** argv) {
   CLI::App cli{"torsion-sim: evaluate one design of a torsional network model"};
   app::ModelOptions options;
   options.AddTo(cli, /*model_required=*/false);  // --schema needs none
-  bool json = false, modes = false, sweep = false;
+  bool json = false, modes = false, sweep = false, campbell = false;
+  std::string orders;
   double time_rpm = 0, time_end = 0, time_step = 1e-3;
   std::string out;
   bool schema = false;
@@ -332,6 +280,13 @@ int main(int argc, char** argv) {
   auto* modes_flag =
       cli.add_flag("--modes", modes, "Natural frequencies, damping ratios, mode shapes");
   auto* sweep_flag = cli.add_flag("--sweep", sweep, "std of every signal per speed (CSV + plot)");
+  auto* campbell_flag = cli.add_flag(
+      "--campbell", campbell,
+      "Campbell diagram: natural frequencies, engine orders and their crossings in the speed "
+      "range, with each mode's energy per node and coupling (CSV + plot)");
+  cli.add_option("--orders", orders,
+                 "With --campbell: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
+                 "the orders of the model's torques)");
   auto* time_option =
       cli.add_option("--time", time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
           ->check(CLI::Range(1e-3, 1e5));
@@ -345,6 +300,8 @@ int main(int argc, char** argv) {
   auto* law_option = cli.add_option(
       "--law", law, "The static characteristic of a coupling: torque against twist (CSV + plot)");
   modes_flag->excludes(sweep_flag)->excludes(time_option)->excludes(law_option);
+  campbell_flag->excludes(modes_flag)->excludes(sweep_flag)->excludes(time_option);
+  campbell_flag->excludes(law_option);
   sweep_flag->excludes(time_option)->excludes(law_option);
   time_option->excludes(law_option);
   return app::Main(cli, argc, argv, [&]() {
@@ -359,6 +316,10 @@ int main(int argc, char** argv) {
       app::RefuseOptions(cli, "--modes",
                          {"--protocol", "--duration", "--speeds", "--solver", "--tolerance",
                           "--end", "--step", "--out"});
+    } else if (campbell) {
+      app::RefuseOptions(
+          cli, "--campbell",
+          {"--protocol", "--duration", "--solver", "--tolerance", "--end", "--step"});
     } else if (sweep) {
       app::RefuseOptions(cli, "--sweep", {"--json", "--end", "--step"});
     } else if (!law.empty()) {
@@ -387,7 +348,10 @@ int main(int argc, char** argv) {
                        "is the integrator's tolerance: it acts only when the model is integrated "
                        "(--solver integrator, --time, or auto on tanh or LuGre friction)");
     app::PrintWarnings(*setup.model);
-    if (modes) return Modes(setup, json);
+    if (!campbell && cli.count("--orders"))
+      throw ModelError(SourceMark{}, "--orders", "acts only with --campbell");
+    if (modes) return app::Modes(setup, json);
+    if (campbell) return app::CampbellDiagram(setup, orders, json, out);
     if (const std::string problem = setup.model->ForcedAnalysisProblem(setup.parameters.data());
         !problem.empty() && law.empty())
       throw ModelError(SourceMark{setup.model->spec().file, 0, 0}, "couplings", problem);

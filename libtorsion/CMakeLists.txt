@@ -27,6 +27,7 @@ add_library(torsion
   src/network.cpp
   src/coupling_law.cpp
   src/modes.cpp
+  src/campbell.cpp
   src/steady_state.cpp
   src/transient.cpp
   src/van_loan.cpp

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "test_models.hpp"
+#include "torsion/campbell.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/modes.hpp"
 #include "torsion/transient.hpp"
@@ -304,6 +305,30 @@ TEST(FreeNetworks, NearlyFreeIsAWarning) {
   ASSERT_EQ(model->warnings().size(), 1u);
   EXPECT_NE(model->warnings()[0].find("nearly free"), std::string::npos) << model->warnings()[0];
   EXPECT_EQ(model->FindFreeParts(model->NominalParameters().data()).count, 0);
+}
+
+// The energy of each truck-driveline mode, summed per node and coupling in their own frames
+// (through both gears and the condensed massless nodes), is the mode's: Σkx² / ΣJφ² = ω².
+TEST(Campbell, ModalEnergiesGiveTheEigenvalues) {
+  const auto model = testing::ShippedModel("truck_driveline");
+  const auto params = model->ScenarioParameters("first");
+  const auto modes =
+      ComputeModes(model->Assemble(params.data(), {}), model->FindFreeParts(params.data()).count);
+  const double two_pi = 2 * 3.14159265358979323846;
+  double worst = 0.0;
+  for (const auto& m : modes) {
+    const ModeEnergy e = ModalEnergy(*model, params.data(), m.shape);
+    const double omega = two_pi * m.frequency_hz;
+    if (m.rigid_body) {
+      EXPECT_LT(e.stiffness_sum, 1e-20 * e.inertia_sum);
+      continue;
+    }
+    worst = std::max(worst, Relative(e.stiffness_sum / e.inertia_sum, omega * omega));
+  }
+  std::cout << "[ modal energy ] truck driveline, first gear: Rayleigh quotient against ω², "
+               "worst rel. "
+            << worst << "\n";
+  EXPECT_LT(worst, 1e-10);
 }
 
 }  // namespace

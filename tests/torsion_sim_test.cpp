@@ -61,6 +61,39 @@ TEST(TorsionSim, ModesJson) {
   EXPECT_TRUE(json["modes"][0]["shape"].contains("p"));
 }
 
+// The truck driveline (free, two gears, massless nodes): a rigid-body mode at exactly 0 Hz, and
+// every crossing where f_mode = order·n/60, inside the speed range, with the mode's energy.
+TEST(TorsionSim, CampbellDiagramOfTheTruckDriveline) {
+  const fs::path dir = fs::temp_directory_path() / "torsion_sim_campbell";
+  fs::remove_all(dir);
+  const CommandResult run = Sim(Model("truck_driveline") + " --campbell --orders 1.5:6:1.5 " +
+                                "--speeds 400:3000:27 --json --out " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["orders"].size(), 4u);
+  EXPECT_TRUE(json["modes"][0]["rigid_body"].get<bool>());
+  EXPECT_EQ(json["modes"][0]["frequency_hz"].get<double>(), 0.0);
+  ASSERT_FALSE(json["crossings"].empty());
+  for (const auto& x : json["crossings"]) {
+    const double f = json["modes"][x["mode"].get<int>() - 1]["frequency_hz"].get<double>();
+    const double n = x["speed_rpm"].get<double>(), q = x["order"].get<double>();
+    EXPECT_NEAR(n, 60.0 * f / q, 1e-9 * n);
+    EXPECT_GE(n, 400.0);
+    EXPECT_LE(n, 3000.0);
+  }
+  double kinetic = 0.0;
+  for (const auto& [node, share] : json["modes"][3]["kinetic_energy"].items())
+    kinetic += share.get<double>();
+  EXPECT_NEAR(kinetic, 1.0, 1e-12);
+  for (const char* file :
+       {"campbell_first.csv", "campbell_crossings_first.csv", "campbell_first.gp"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  // Forced analyses of the free driveline say what is missing.
+  const CommandResult forced = Sim(Model("truck_driveline"));
+  EXPECT_EQ(forced.status, 2);
+  EXPECT_THAT(forced.err, HasSubstr("no spring path to a shaft"));
+}
+
 TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
   const fs::path dir =
       fs::temp_directory_path() / ("torsion_sim_out_" + std::to_string(::getpid()));

@@ -106,6 +106,20 @@ void Model::CheckMassless() const {
                            "an inertia");
 }
 
+std::vector<double> Model::NodeInertias(const double* params) const {
+  std::vector<double> inertias;
+  for (const auto& j : inertia_) inertias.push_back(j.Get(params));
+  return inertias;
+}
+
+std::vector<double> Model::CouplingStiffnesses(const double* params) const {
+  std::vector<double> k;
+  for (const auto& c : couplings_)
+    k.push_back(c.has_law ? MakeLaw(c, params).elastic.FirstContact().first
+                          : c.stiffness.Get(params));
+  return k;
+}
+
 Model::FreeParts Model::FindFreeParts(const double* params) const {
   const int n = static_cast<int>(dof_names_.size());
   // Union–find over the nodes and the ground (n), once along springs and gears, once along
@@ -120,11 +134,11 @@ Model::FreeParts Model::FindFreeParts(const double* params) const {
   auto join = [&](std::vector<int>& parent, int a, int b) {
     parent[find(parent, a < 0 ? n : a)] = find(parent, b < 0 ? n : b);
   };
-  for (const auto& c : couplings_) {
-    const double k =
-        c.has_law ? MakeLaw(c, params).elastic.FirstContact().first : c.stiffness.Get(params);
-    if (k > 0) join(spring, c.from, c.to);
-    if (k > 0 || c.damping.Get(params) > 0) join(any, c.from, c.to);
+  const std::vector<double> stiffness = CouplingStiffnesses(params);
+  for (std::size_t i = 0; i < couplings_.size(); ++i) {
+    const Coupling& c = couplings_[i];
+    if (stiffness[i] > 0) join(spring, c.from, c.to);
+    if (stiffness[i] > 0 || c.damping.Get(params) > 0) join(any, c.from, c.to);
   }
   for (const auto& g : gears_) join(spring, g.from, g.to), join(any, g.from, g.to);
   FreeParts free;

@@ -90,6 +90,11 @@ class Model {
   // values; "" if they can. Modes and Campbell diagrams need no grounding.
   std::string ForcedAnalysisProblem(const double* params) const;
 
+  // Per inertia node (0 for a massless one), and per coupling its stiffness (a law's first
+  // slope from rest), at these parameter values.
+  std::vector<double> NodeInertias(const double* params) const;
+  std::vector<double> CouplingStiffnesses(const double* params) const;
+
   // The linear network of one parameter vector, with the given signals as outputs.
   Network Assemble(const double* params, const std::vector<int>& signals) const;
 

@@ -1,0 +1,255 @@
+#include "modal_views.hpp"
+
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "torsion/campbell.hpp"
+#include "torsion/modes.hpp"
+
+namespace torsion::app {
+namespace {
+
+// The modes a modal view shows: of the linearization for a model with laws.
+std::vector<Mode> ModesOf(const Setup& setup, const Network& net) {
+  return ComputeModes(net, setup.model->FindFreeParts(setup.parameters.data()).count);
+}
+
+std::vector<double> ParseOrders(const std::string& text, const Network& net) {
+  std::vector<double> orders;
+  auto number = [&](const std::string& s) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used == s.size() && std::isfinite(v) && v > 0) return v;
+    } catch (const std::exception&) {
+    }
+    throw ModelError(SourceMark{}, "--orders",
+                     "'" + s + "' is not a positive order: give a list (2,4,6) or FROM:TO:STEP");
+  };
+  if (text.empty()) {
+    std::set<double> from_model;
+    for (const auto& h : net.harmonics) from_model.insert(h.order);
+    orders.assign(from_model.begin(), from_model.end());
+  } else if (text.find(':') != std::string::npos) {
+    std::vector<double> parts;
+    std::stringstream in(text);
+    for (std::string part; std::getline(in, part, ':');) parts.push_back(number(part));
+    if (parts.size() != 3 || parts[1] < parts[0] || (parts[1] - parts[0]) / parts[2] > 1000)
+      throw ModelError(
+          SourceMark{}, "--orders",
+          "expected FROM:TO:STEP with FROM ≤ TO and at most 1000 steps, found '" + text + "'");
+    const int steps = static_cast<int>(std::floor((parts[1] - parts[0]) / parts[2] + 1e-9));
+    for (int k = 0; k <= steps; ++k) orders.push_back(parts[0] + k * parts[2]);
+  } else {
+    std::stringstream in(text);
+    for (std::string part; std::getline(in, part, ',');) orders.push_back(number(part));
+  }
+  if (orders.empty())
+    throw ModelError(SourceMark{}, "--orders",
+                     "the model has no harmonic torque: give the engine orders to draw");
+  return orders;
+}
+
+// "J_veh 62%, J_w 30%": the shares of at least 5%, largest first.
+std::string Shares(const std::vector<std::string>& names, const std::vector<double>& shares) {
+  std::vector<std::size_t> order(names.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return shares[a] > shares[b]; });
+  std::ostringstream out;
+  for (std::size_t i : order) {
+    if (shares[i] < 0.05) break;
+    out << (out.tellp() > 0 ? ", " : "") << names[i] << " " << std::fixed << std::setprecision(0)
+        << 100 * shares[i] << "%";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+int Modes(const Setup& setup, bool json) {
+  // A model with coupling laws: the modes of its linearization about the static state.
+  const Network net = setup.model->Assemble(setup.parameters.data(), {}).Linearized();
+  const auto modes = ModesOf(setup, net);
+  if (!json && setup.model->physics() != NetworkPhysics::kLinear)
+    std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
+  const auto& dofs = setup.model->dof_names();
+  if (json) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const auto& m : modes) {
+      nlohmann::ordered_json mode;
+      mode["frequency_hz"] = m.frequency_hz;
+      mode["damped_frequency_hz"] = m.damped_frequency_hz;
+      mode["damping_ratio"] = m.damping_ratio;
+      mode["overdamped"] = m.overdamped;
+      mode["rigid_body"] = m.rigid_body;
+      nlohmann::ordered_json shape;
+      for (std::size_t i = 0; i < dofs.size(); ++i) shape[dofs[i]] = m.shape(i);
+      mode["shape"] = shape;
+      list.push_back(mode);
+    }
+    std::cout << nlohmann::ordered_json{{"model", setup.model->name()}, {"modes", list}}.dump(2)
+              << "\n";
+    return 0;
+  }
+  // Each line formats its numbers in its own stream: no precision or fixed flag leaks on.
+  std::ostringstream header;
+  header << "mode  f_n [Hz]   f_d [Hz]   zeta     shape (";
+  for (const auto& d : dofs) header << d << " ";
+  std::cout << header.str() << ")\n";
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const auto& m = modes[k];
+    std::ostringstream line;
+    line << std::setw(4) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
+         << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " " << std::setw(8)
+         << std::setprecision(4) << m.damping_ratio << "  ";
+    for (std::size_t i = 0; i < dofs.size(); ++i) line << std::setw(8) << m.shape(i) << " ";
+    if (m.overdamped) line << " (overdamped)";
+    if (m.rigid_body) line << " (rigid body)";
+    std::cout << line.str() << "\n";
+  }
+  // Engine-order crossings: where order·speed meets a natural frequency.
+  for (const auto& h : net.harmonics)
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      if (modes[k].rigid_body) continue;
+      std::ostringstream line;
+      line << "order " << FormatNumber(h.order) << " meets mode " << k + 1 << " at " << std::fixed
+           << std::setprecision(0) << modes[k].frequency_hz * 60.0 / h.order << " rpm";
+      std::cout << line.str() << "\n";
+    }
+  return 0;
+}
+
+int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool json,
+                    const std::string& out) {
+  const Model& model = *setup.model;
+  const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
+  const std::vector<Mode> modes = ModesOf(setup, net);
+  const std::vector<double> orders = ParseOrders(orders_text, net);
+  const Campbell campbell = ComputeCampbell(modes, setup.speeds.Speeds(), orders);
+  std::vector<ModeEnergy> energy;
+  for (const auto& m : modes)
+    energy.push_back(ModalEnergy(model, setup.parameters.data(), m.shape));
+  std::vector<std::string> couplings;
+  for (const auto& c : model.spec().couplings) couplings.push_back(c.name);
+  const auto& nodes = model.dof_names();
+
+  const std::string dir = out.empty() ? ResultsDir(model) : out;
+  const std::string label = ScenarioLabel(setup.scenario);
+  const std::string base = "campbell_" + label, cross = "campbell_crossings_" + label;
+  std::ostringstream lines, points;
+  lines << "speed_rpm";
+  for (std::size_t k = 0; k < modes.size(); ++k) lines << ",mode_" << k + 1 << "_Hz";
+  for (double q : orders) lines << ",order_" << FormatNumber(q) << "_Hz";
+  lines << "\n";
+  for (std::size_t s = 0; s < campbell.speeds_rpm.size(); ++s) {
+    lines << FormatNumber(campbell.speeds_rpm[s]);
+    for (const auto& f : campbell.frequencies_hz) lines << "," << FormatNumber(f[s]);
+    for (double q : orders) lines << "," << FormatNumber(q * campbell.speeds_rpm[s] / 60.0);
+    lines << "\n";
+  }
+  points << "order,mode,speed_rpm,frequency_hz";
+  for (const auto& n : nodes) points << ",kinetic_" << n;
+  for (const auto& c : couplings) points << ",strain_" << c;
+  points << "\n";
+  for (const auto& x : campbell.crossings) {
+    points << FormatNumber(x.order) << "," << x.mode + 1 << "," << FormatNumber(x.speed_rpm) << ","
+           << FormatNumber(x.frequency_hz);
+    for (double e : energy[x.mode].kinetic) points << "," << FormatNumber(e);
+    for (double e : energy[x.mode].strain) points << "," << FormatNumber(e);
+    points << "\n";
+  }
+  WriteFileAtomic(dir + "/" + base + ".csv", lines.str());
+  WriteFileAtomic(dir + "/" + cross + ".csv", points.str());
+
+  // Modes as solid lines, orders as grey dashed rays, crossings as labelled points.
+  double top = 0.0;
+  for (const auto& m : modes) top = std::max(top, m.frequency_hz);
+  for (double q : orders) top = std::max(top, std::min(q * setup.speeds.to_rpm / 60.0, 1.2 * top));
+  std::ostringstream plot;
+  plot << "set title '" << model.name() << ": Campbell diagram (scenario " << label
+       << ")' noenhanced\n"
+       << "set xlabel 'engine speed [rpm]'\nset ylabel 'frequency [Hz]'\n"
+       << "set xrange [" << setup.speeds.from_rpm << ":" << setup.speeds.to_rpm << "]\n"
+       << "set yrange [0:" << 1.15 * (top > 0 ? top : 1.0) << "]\n";
+  // Each order line named where it leaves the plot (the right edge or the top).
+  for (double q : orders) {
+    const double ymax = 1.15 * (top > 0 ? top : 1.0), y = q * setup.speeds.to_rpm / 60.0;
+    const double x = y <= ymax ? setup.speeds.to_rpm : ymax * 60.0 / q;
+    plot << "set label '" << FormatNumber(q) << "×' at " << x << "," << std::min(y, ymax)
+         << (y <= ymax ? " left offset 0.3,0" : " center offset 0,0.6") << " tc rgb '#606060'\n";
+  }
+  plot << "plot ";
+  for (std::size_t k = 0; k < modes.size(); ++k)
+    plot << (k ? ", " : "") << "'" << base << ".csv' using 1:" << k + 2
+         << " skip 1 with lines lw 2 title 'mode " << k + 1 << " ("
+         << FormatNumber(std::round(modes[k].frequency_hz * 100) / 100) << " Hz)'";
+  for (std::size_t q = 0; q < orders.size(); ++q)
+    plot << ", '" << base << ".csv' using 1:" << modes.size() + q + 2 << " skip 1 with lines dt "
+         << 2 + q % 4 << " lc rgb '#808080' title 'order " << FormatNumber(orders[q]) << "'";
+  if (!campbell.crossings.empty())
+    plot << ", '" << cross << ".csv' using 3:4 skip 1 with points pt 7 ps 1.3 lc rgb '#b03060'"
+         << " title 'resonances', '" << cross
+         << ".csv' using 3:4:(sprintf('mode %d, order %g', $2, $1))"
+         << " skip 1 with labels offset 0.8,0.8 left font ',8' notitle";
+  plot << "\n";
+  RenderPlot(dir, base, plot.str());
+
+  if (json) {
+    nlohmann::ordered_json doc, list = nlohmann::ordered_json::array(),
+                                crossings = nlohmann::ordered_json::array();
+    doc["model"] = model.name();
+    doc["scenario"] = setup.scenario;
+    doc["speeds_rpm"] = {setup.speeds.from_rpm, setup.speeds.to_rpm};
+    doc["orders"] = orders;
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      nlohmann::ordered_json m, kinetic, strain;
+      m["mode"] = k + 1;
+      m["frequency_hz"] = modes[k].frequency_hz;
+      m["rigid_body"] = modes[k].rigid_body;
+      for (std::size_t i = 0; i < nodes.size(); ++i) kinetic[nodes[i]] = energy[k].kinetic[i];
+      for (std::size_t c = 0; c < couplings.size(); ++c) strain[couplings[c]] = energy[k].strain[c];
+      m["kinetic_energy"] = kinetic;
+      m["strain_energy"] = strain;
+      list.push_back(m);
+    }
+    for (const auto& x : campbell.crossings)
+      crossings.push_back({{"order", x.order},
+                           {"mode", x.mode + 1},
+                           {"speed_rpm", x.speed_rpm},
+                           {"frequency_hz", x.frequency_hz}});
+    doc["modes"] = list;
+    doc["crossings"] = crossings;
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    std::cout << model.name() << ": Campbell diagram, scenario " << label << ", "
+              << setup.speeds.from_rpm << "–" << setup.speeds.to_rpm << " rpm\n";
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      std::ostringstream line;
+      line << "mode " << std::setw(2) << k + 1 << std::fixed << std::setprecision(3)
+           << std::setw(10) << modes[k].frequency_hz << " Hz  ";
+      if (modes[k].rigid_body)
+        line << "(rigid body)";
+      else
+        line << "kinetic: " << Shares(nodes, energy[k].kinetic)
+             << "; strain: " << Shares(couplings, energy[k].strain);
+      std::cout << line.str() << "\n";
+    }
+    for (const auto& x : campbell.crossings) {
+      std::ostringstream line;
+      line << "order " << FormatNumber(x.order) << " meets mode " << x.mode + 1 << " ("
+           << std::fixed << std::setprecision(2) << x.frequency_hz << " Hz) at "
+           << std::setprecision(0) << x.speed_rpm << " rpm";
+      std::cout << line.str() << "\n";
+    }
+    if (campbell.crossings.empty()) std::cout << "no crossing inside the speed range\n";
+  }
+  std::cerr << "wrote " << dir << "/" << base << ".csv, " << cross << ".csv and " << base
+            << ".png\n";
+  return 0;
+}
+
+}  // namespace torsion::app

@@ -1,0 +1,47 @@
+// The Campbell diagram: natural frequencies against engine speed, the engine-order lines
+// f = order·n/60, and where they cross inside the speed range — each crossing a speed at which
+// that order drives that mode into resonance. With each mode, where its energy lives: the
+// shares of its kinetic energy per inertia node and of its strain energy per coupling, so an
+// engineer sees which part of the driveline a resonance shakes.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "torsion/model.hpp"
+#include "torsion/modes.hpp"
+
+namespace torsion {
+
+struct ModeEnergy {
+  std::vector<double> kinetic;  // per inertia node (Model::dof_names), summing to 1
+  std::vector<double> strain;   // per coupling (the model's order), summing to 1
+  // Σ J_i φ_i² and Σ k_c x_c² before normalizing: their ratio is the mode's ω² (Rayleigh).
+  double inertia_sum = 0.0, stiffness_sum = 0.0;
+};
+
+// Energy shares of an undamped mode shape given per inertia node (Mode::shape): ½J_iφ_i² and
+// ½k_c·x_c² with x_c the coupling's twist in the shape (laws at their first slope).
+ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape);
+
+struct CampbellCrossing {
+  double order;
+  int mode;  // index into the modes
+  double speed_rpm, frequency_hz;
+};
+
+struct Campbell {
+  std::vector<double> speeds_rpm;
+  std::vector<double> orders;
+  std::vector<std::vector<double>> frequencies_hz;  // [mode][speed]
+  std::vector<CampbellCrossing> crossings;          // by speed
+};
+
+// Frequencies per speed (today the same at every speed; speed-dependent elements will make
+// them vary) and the crossings of every order line with every elastic mode, located between
+// grid speeds by linear interpolation of f_mode(n) − order·n/60 (exact for constant f).
+Campbell ComputeCampbell(const std::vector<Mode>& modes, const std::vector<double>& speeds_rpm,
+                         const std::vector<double>& orders);
+
+}  // namespace torsion
