@@ -22,6 +22,8 @@ add_library(torsion
   src/model_io.cpp
   src/model.cpp
   src/model_structure.cpp
+  src/model_shafts.cpp
+  src/model_modal_damping.cpp
   src/protocol.cpp
   src/speed_grid.cpp
   src/network.cpp

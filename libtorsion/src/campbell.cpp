@@ -5,21 +5,11 @@
 namespace torsion {
 
 ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape) {
-  const auto& nodes = model.dof_names();
-  const std::vector<double> inertias = model.NodeInertias(params);
-  auto angle = [&](const std::string& node) {
-    const auto it = std::find(nodes.begin(), nodes.end(), node);
-    return it == nodes.end() ? 0.0 : shape(it - nodes.begin());  // a shaft does not move
-  };
+  // φ_i·(Mφ)_i per node: the kinetic energy's share even with a shaft's coupled inertia.
+  const Eigen::VectorXd momentum = model.NodeInertiaMatrix(params) * shape;
   ModeEnergy e;
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    e.kinetic.push_back(inertias[i] * shape(i) * shape(i));
-  const std::vector<double> stiffness = model.CouplingStiffnesses(params);
-  const auto& couplings = model.spec().couplings;
-  for (std::size_t c = 0; c < couplings.size(); ++c) {
-    const double x = angle(couplings[c].from) - angle(couplings[c].to);
-    e.strain.push_back(stiffness[c] * x * x);
-  }
+  for (Eigen::Index i = 0; i < shape.size(); ++i) e.kinetic.push_back(shape(i) * momentum(i));
+  e.strain = model.CouplingStrain(params, shape);
   auto normalize = [](std::vector<double>& v) {
     double sum = 0.0;
     for (double x : v) sum += x;

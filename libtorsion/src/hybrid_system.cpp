@@ -42,13 +42,12 @@ double HybridSystem::MaxStep(double speed_rpm) const {
     const double s = *std::max_element(law.elastic.slope.begin(), law.elastic.slope.end());
     StampTwist(k, law.twist, s);
   }
-  const Eigen::VectorXd scale = net_.M.diagonal().cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd scaled = scale.asDiagonal() * k * scale.asDiagonal();
-  const double omega_max = std::sqrt(
-      std::max(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled, Eigen::EigenvaluesOnly)
-                   .eigenvalues()
-                   .maxCoeff(),
-               0.0));
+  // K φ = ω² M φ (M need not be diagonal: a shaft's consistent inertia).
+  const double omega_max = std::sqrt(std::max(
+      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(k, net_.M, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .maxCoeff(),
+      0.0));
   double period = omega_max > 0 ? kTwoPi / omega_max : 1.0;
   for (const auto& h : net_.harmonics)
     period = std::min(period, kTwoPi / (h.order * AngularSpeed(speed_rpm)));

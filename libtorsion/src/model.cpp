@@ -130,6 +130,11 @@ std::string Model::LawViolation(const double* params, const ValueSpec** where) c
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
     const Coupling& c = couplings_[i];
     const CouplingSpec& spec = spec_.couplings[i];
+    if (c.has_shaft && !(c.inner_diameter.Get(params) < c.outer_diameter.Get(params))) {
+      if (where) *where = &spec.shaft.inner_diameter;
+      return "the inner diameter " + Number(c.inner_diameter.Get(params)) +
+             " of a shaft must be below its outer diameter " + Number(c.outer_diameter.Get(params));
+    }
     if (!c.has_law) continue;
     auto increasing = [&](const std::vector<ValueRef>& breaks, const StagesSpec& stages) {
       for (std::size_t b = 1; b < breaks.size(); ++b) {
@@ -190,6 +195,7 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
   model->CompileCouplings();
   model->CompileGears();
   model->CompileTorques();
+  model->CompileModalDamping();
   model->CheckMassless();
   model->CheckScenarios();
   model->CompileSignals();
@@ -197,6 +203,7 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
   model->CheckStudy();
   model->CheckValues();
   model->CheckGrounded();
+  model->CheckModalDamping();
   model->node_dof_.clear();  // only the passes need it
   return model;
 }
@@ -264,7 +271,9 @@ void Model::CompileCouplings() {
     if (k.from < 0 && k.to < 0)
       throw ModelError(c.from_mark, path + ".between",
                        "a coupling between two shafts has no effect");
-    if (!c.staged)
+    if (c.has_shaft)
+      CompileShaft(c, k);
+    else if (!c.staged)
       k.stiffness =
           ResolveValue(c.stiffness, false, true, "stiffness of coupling '" + c.name + "'");
     k.damping = ResolveValue(c.damping, false, true, "damping of coupling '" + c.name + "'");
@@ -437,6 +446,13 @@ void Model::CheckValues() {
 }
 
 Network Model::Assemble(const double* params, const std::vector<int>& signals) const {
+  Network net = AssembleNodes(params, signals);
+  if (reduced_) net.ChangeCoordinates(NodeMap(params, net.K));
+  AddModalDamping(params, net);
+  return net;
+}
+
+Network Model::AssembleNodes(const double* params, const std::vector<int>& signals) const {
   const int n = static_cast<int>(dof_names_.size());
   Network net;
   net.M = Eigen::MatrixXd::Zero(n, n);
@@ -447,6 +463,10 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
   std::vector<int> law_of(couplings_.size(), -1);
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
     const Coupling& c = couplings_[i];
+    if (c.has_shaft) {
+      StampShaft(c, params, net);
+      continue;
+    }
     if (!c.has_law) {
       StampCoupling(net.K, c.from, c.to, c.stiffness.Get(params));
       StampCoupling(net.C, c.from, c.to, c.damping.Get(params));
@@ -479,10 +499,13 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
     if (s.kind == Signal::Kind::kCouplingTorque && law_of[s.index] >= 0) {
       out.law = law_of[s.index];
     } else if (s.kind == Signal::Kind::kCouplingTorque) {
+      // A shaft's torque: that of its first element, at its `from` end.
       const Coupling& c = couplings_[s.index];
-      const double k = c.stiffness.Get(params), d = c.damping.Get(params);
-      if (c.from >= 0) out.angle(c.from) += k, out.speed(c.from) += d;
-      if (c.to >= 0) out.angle(c.to) -= k, out.speed(c.to) -= d;
+      const int elements = c.has_shaft ? static_cast<int>(c.chain.size()) - 1 : 1;
+      const int a = c.has_shaft ? c.chain[0] : c.from, b = c.has_shaft ? c.chain[1] : c.to;
+      const double k = elements * ShaftStiffness(c, params), d = elements * c.damping.Get(params);
+      if (a >= 0) out.angle(a) += k, out.speed(a) += d;
+      if (b >= 0) out.angle(b) -= k, out.speed(b) -= d;
     } else if (s.kind == Signal::Kind::kAngle) {
       out.angle(s.index) = 1.0;
     } else {
@@ -490,7 +513,6 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
     }
     net.outputs.push_back(std::move(out));
   }
-  if (reduced_) net.ChangeCoordinates(NodeMap(params, net.K));
   return net;
 }
 

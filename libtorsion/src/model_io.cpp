@@ -179,6 +179,29 @@ Field<T> Between() {
           ArrayJson(kNameJson, 2, 2)};
 }
 
+const std::vector<Field<ShaftSpec>> kShaftSchema = {
+    Member("length", true, ReadValue, &ShaftSpec::length),
+    Member("outer_diameter", true, ReadValue, &ShaftSpec::outer_diameter),
+    Member("inner_diameter", false, ReadValue, &ShaftSpec::inner_diameter),
+    Member("shear_modulus", true, ReadValue, &ShaftSpec::shear_modulus),
+    Member("density", true, ReadValue, &ShaftSpec::density),
+    {"elements", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ShaftSpec& s) {
+       s.elements = ReadInt(ctx, v, path);
+       if (s.elements < 1 || s.elements > 200)
+         ctx.Fail(v, path, "a shaft has 1 to 200 elements, found " + Describe(v));
+     },
+     R"({"type":"integer","minimum":1,"maximum":200})"},
+    {"mass", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ShaftSpec& s) {
+       const std::string kind = ReadString(ctx, v, path);
+       if (kind != "consistent" && kind != "lumped")
+         ctx.Fail(v, path, "expected consistent or lumped, found " + Describe(v));
+       s.lumped = kind == "lumped";
+     },
+     R"({"enum":["consistent","lumped"]})"},
+};
+
 const std::vector<Field<CouplingSpec>> kCouplingSchema = {
     Between<CouplingSpec>(),
     Member("stiffness", false, ReadValue, &CouplingSpec::stiffness),
@@ -187,6 +210,13 @@ const std::vector<Field<CouplingSpec>> kCouplingSchema = {
        ReadBlock(ctx, v, path, kSpringSchema, c, FinishSpring);
      },
      ObjectJson(kSpringSchema)},
+    {"shaft", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
+       c.has_shaft = true;
+       c.shaft.mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kShaftSchema, c.shaft);
+     },
+     ObjectJson(kShaftSchema)},
     Member("damping", true, ReadValue, &CouplingSpec::damping),
     {"backlash", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
@@ -200,13 +230,31 @@ const std::vector<Field<CouplingSpec>> kCouplingSchema = {
 };
 void FinishCoupling(const Context& ctx, const YAML::Node& block, const std::string& path,
                     CouplingSpec&) {
-  if (block["stiffness"] && block["spring"])
-    ctx.Fail(block["spring"], Join(path, "spring"),
-             "give either 'stiffness' (a linear spring) or 'spring' (stages), not both");
-  if (!block["stiffness"] && !block["spring"])
+  const int given = static_cast<bool>(block["stiffness"]) + static_cast<bool>(block["spring"]) +
+                    static_cast<bool>(block["shaft"]);
+  if (given > 1) {
+    const char* second = block["shaft"] ? "shaft" : "spring";
+    ctx.Fail(block[second], Join(path, second),
+             "give one of 'stiffness' (a linear spring), 'spring' (stages) or 'shaft' (geometry)");
+  }
+  if (given == 0)
     ctx.Fail(block, path,
-             "missing key 'stiffness' (a linear spring; 'spring' gives one with stages)");
+             "missing key 'stiffness' (a linear spring; 'spring' gives one with stages, 'shaft' "
+             "one from geometry)");
+  if (block["shaft"] && (block["backlash"] || block["friction"]))
+    ctx.Fail(block["shaft"], Join(path, "shaft"),
+             "a shaft from geometry is linear: put backlash or friction on a coupling of its own");
 }
+
+// `damping: {modal: ζ}` or `{modal: [ζ_1, ζ_2, …]}`.
+const std::vector<Field<ModalDampingSpec>> kModalDampingSchema = {
+    {"modal", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModalDampingSpec& d) {
+       d.ratios = v.IsSequence() ? ReadValues(ctx, v, path)
+                                 : std::vector<ValueSpec>{ReadValue(ctx, v, path)};
+     },
+     R"({"oneOf":[)" + kValueJson + "," + kValuesJson + "]}"},
+};
 
 const std::vector<Field<GearSpec>> kGearSchema = {
     Between<GearSpec>(),
@@ -418,6 +466,13 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
     Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode),
     Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings, FinishCoupling),
     Entries("gears", false, kGearSchema, &ModelSpec::gears),
+    {"damping", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
+       m.damping.given = true;
+       m.damping.mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kModalDampingSchema, m.damping);
+     },
+     ObjectJson(kModalDampingSchema)},
     Entries("torques", true, kTorqueSchema, &ModelSpec::torques),
     Entries("design", false, kDesignSchema, &ModelSpec::design),
     {"scenarios", false,

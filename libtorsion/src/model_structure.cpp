@@ -106,18 +106,35 @@ void Model::CheckMassless() const {
                            "an inertia");
 }
 
-std::vector<double> Model::NodeInertias(const double* params) const {
-  std::vector<double> inertias;
-  for (const auto& j : inertia_) inertias.push_back(j.Get(params));
-  return inertias;
+Eigen::MatrixXd Model::NodeInertiaMatrix(const double* params) const {
+  return AssembleNodes(params, {}).M;
 }
 
 std::vector<double> Model::CouplingStiffnesses(const double* params) const {
   std::vector<double> k;
   for (const auto& c : couplings_)
     k.push_back(c.has_law ? MakeLaw(c, params).elastic.FirstContact().first
-                          : c.stiffness.Get(params));
+                          : ShaftStiffness(c, params));
   return k;
+}
+
+std::vector<double> Model::CouplingStrain(const double* params,
+                                          const Eigen::VectorXd& shape) const {
+  const std::vector<double> stiffness = CouplingStiffnesses(params);
+  auto angle = [&](int node) { return node < 0 ? 0.0 : shape(node); };
+  std::vector<double> strain;
+  for (std::size_t i = 0; i < couplings_.size(); ++i) {
+    const Coupling& c = couplings_[i];
+    const std::vector<int> ends = c.has_shaft ? c.chain : std::vector<int>{c.from, c.to};
+    const double elements = static_cast<double>(ends.size() - 1);
+    double sum = 0.0;
+    for (std::size_t e = 0; e + 1 < ends.size(); ++e) {
+      const double x = angle(ends[e]) - angle(ends[e + 1]);
+      sum += elements * stiffness[i] * x * x;
+    }
+    strain.push_back(sum);
+  }
+  return strain;
 }
 
 Model::FreeParts Model::FindFreeParts(const double* params) const {
@@ -175,12 +192,9 @@ void Model::CheckGrounded() {
                      "condensation needs a spring at every massless node");
   if (free.count > 0 || net.dofs() == 0) return;
   // A tiny but positive ground stiffness: solvable, but badly conditioned.
-  const Eigen::VectorXd scale = net.M.diagonal().cwiseSqrt().cwiseInverse();
-  const Eigen::VectorXd eig =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
-          scale.asDiagonal() * net.ReferenceStiffness() * scale.asDiagonal(),
-          Eigen::EigenvaluesOnly)
-          .eigenvalues();
+  const Eigen::VectorXd eig = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(
+                                  net.ReferenceStiffness(), net.M, Eigen::EigenvaluesOnly)
+                                  .eigenvalues();
   if (eig.minCoeff() < 1e-12 * eig.maxCoeff()) {
     std::ostringstream out;
     out.precision(3);

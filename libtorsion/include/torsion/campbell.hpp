@@ -17,12 +17,12 @@ namespace torsion {
 struct ModeEnergy {
   std::vector<double> kinetic;  // per inertia node (Model::dof_names), summing to 1
   std::vector<double> strain;   // per coupling (the model's order), summing to 1
-  // Σ J_i φ_i² and Σ k_c x_c² before normalizing: their ratio is the mode's ω² (Rayleigh).
+  // φᵀMφ and Σ k x² before normalizing: their ratio is the mode's ω² (Rayleigh).
   double inertia_sum = 0.0, stiffness_sum = 0.0;
 };
 
-// Energy shares of an undamped mode shape given per inertia node (Mode::shape): ½J_iφ_i² and
-// ½k_c·x_c² with x_c the coupling's twist in the shape (laws at their first slope).
+// Energy shares of an undamped mode shape given per inertia node (Mode::shape): ½φ_i(Mφ)_i and
+// ½Σk·x² over each coupling's springs in the shape (laws at their first slope).
 ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape);
 
 struct CampbellCrossing {

@@ -92,8 +92,11 @@ class Model {
 
   // Per inertia node (0 for a massless one), and per coupling its stiffness (a law's first
   // slope from rest), at these parameter values.
-  std::vector<double> NodeInertias(const double* params) const;
   std::vector<double> CouplingStiffnesses(const double* params) const;
+  // The inertia matrix over the inertia nodes (shafts' own inertia included) and, for a shape
+  // given per node, Σ k·x² over each coupling's springs (a shaft's elements summed).
+  Eigen::MatrixXd NodeInertiaMatrix(const double* params) const;
+  std::vector<double> CouplingStrain(const double* params, const Eigen::VectorXd& shape) const;
 
   // The linear network of one parameter vector, with the given signals as outputs.
   Network Assemble(const double* params, const std::vector<int>& signals) const;
@@ -114,6 +117,11 @@ class Model {
     ValueRef backlash;
     FrictionLaw friction = FrictionLaw::kNone;
     ValueRef coulomb, static_torque, speed, sigma0, sigma1, sigma2, stribeck_speed;
+    // A shaft from geometry (ShaftSpec): `stiffness` unused; its element chain from → to.
+    bool has_shaft = false;
+    ValueRef length, outer_diameter, inner_diameter, shear_modulus, density;
+    bool lumped = false;
+    std::vector<int> chain;  // node indices of the element ends, from first, to last
   };
   struct Gear {
     int from = -1, to = -1;  // node indices; −1: a shaft
@@ -146,6 +154,15 @@ class Model {
   void CompileNodes();
   void CompileCouplings();
   void CompileLaw(const CouplingSpec& spec, Coupling& coupling);
+  void CompileShaft(const CouplingSpec& spec, Coupling& coupling);
+  void CompileModalDamping();
+  void CheckModalDamping() const;
+  void AddModalDamping(const double* params, Network& net) const;
+  // A coupling's stiffness (a shaft's G·J_p/L as a whole); its elements into a node network.
+  static double ShaftStiffness(const Coupling& coupling, const double* params);
+  static void StampShaft(const Coupling& coupling, const double* params, Network& net);
+  // The network over the inertia nodes, before gears and condensation.
+  Network AssembleNodes(const double* params, const std::vector<int>& signals) const;
   void CompileGears();
   void CheckMassless() const;
   static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
@@ -179,7 +196,8 @@ class Model {
   std::vector<ValueRef> inertia_;
   std::vector<Coupling> couplings_;
   std::vector<Gear> gears_;
-  std::vector<bool> massless_;  // per node: `inertia: 0`
+  std::vector<ValueRef> modal_damping_;  // `damping: {modal: …}`
+  std::vector<bool> massless_;           // per node: `inertia: 0`
   Clusters clusters_;
   bool reduced_ = false;  // gears or massless nodes: NodeMap() is not the identity
   NetworkPhysics physics_ = NetworkPhysics::kLinear;

@@ -70,6 +70,17 @@ struct FrictionSpec {
 };
 
 // A coupling between two nodes: torque from `from` to `to`. Linear, T = k·x + c·ẋ with
+// A coupling given by its geometry: a uniform (hollow) circular shaft, stiffness G·J_p/L and its
+// own inertia ρ·J_p·L (J_p = π(D⁴ − d⁴)/32), split into `elements` finite elements with internal
+// nodes "<coupling>.1" … and per element the consistent inertia ρJ_pL_e/6·[[2, 1], [1, 2]]
+// (openTorsion's) or half to each end (`mass: lumped`).
+struct ShaftSpec {
+  ValueSpec length, outer_diameter, inner_diameter = ValueSpec::Number(0.0), shear_modulus, density;
+  int elements = 1;
+  bool lumped = false;
+  SourceMark mark;
+};
+
 // x = θ_from − θ_to (paper eq. 2 and 6), unless it has stages, a backlash gap or friction
 // (coupling_law.hpp).
 struct CouplingSpec {
@@ -85,6 +96,8 @@ struct CouplingSpec {
   bool has_backlash = false;
   ValueSpec backlash = ValueSpec::Number(0.0);  // total gap [rad]
   FrictionSpec friction;
+  bool has_shaft = false;  // `shaft:` instead of `stiffness:` (linear)
+  ShaftSpec shaft;
   SourceMark mark;
 
   // Anything beyond a linear spring–damper (even with values that make it linear).
@@ -163,6 +176,14 @@ struct StudySpec {
   SourceMark mark;
 };
 
+// Damping known only as modal ratios: C = M·Φ·diag(2ζ_k ω_k)·Φᵀ·M over the undamped,
+// mass-normalized elastic modes Φ (added to the couplings' dampers).
+struct ModalDampingSpec {
+  bool given = false;
+  std::vector<ValueSpec> ratios;  // one for every elastic mode, or a list, lowest mode first
+  SourceMark mark;
+};
+
 struct ModelSpec {
   std::string file;  // where it was read from ("" if built in code)
   int format = 1;
@@ -172,6 +193,7 @@ struct ModelSpec {
   std::vector<NodeSpec> nodes;
   std::vector<CouplingSpec> couplings;
   std::vector<GearSpec> gears;
+  ModalDampingSpec damping;
   std::vector<TorqueSpec> torques;
   std::vector<DesignParameterSpec> design;
   std::vector<ScenarioSpec> scenarios;

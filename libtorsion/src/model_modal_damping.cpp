@@ -1,0 +1,45 @@
+// Damping given as modal ratios (`damping: {modal: ζ}`): compiled to parameter references, and
+// turned into an ordinary damping matrix C = M·Φ·diag(2ζ_k ω_k)·Φᵀ·M per design, so that every
+// solver sees a C like any other and the modes come out with exactly those ratios.
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "torsion/model.hpp"
+
+namespace torsion {
+
+void Model::CompileModalDamping() {
+  for (const auto& r : spec_.damping.ratios)
+    modal_damping_.push_back(ResolveValue(r, false, true, "modal damping ratio"));
+}
+
+// One ratio for all elastic modes, or exactly one per elastic mode.
+void Model::CheckModalDamping() const {
+  if (modal_damping_.size() <= 1) return;
+  const Network net = Assemble(nominal_.data(), {});
+  const int elastic = net.dofs() - FindFreeParts(nominal_.data()).count;
+  if (static_cast<int>(modal_damping_.size()) != elastic)
+    throw ModelError(spec_.damping.mark, "damping.modal",
+                     "the network has " + std::to_string(elastic) + " elastic modes, the list " +
+                         std::to_string(modal_damping_.size()) +
+                         " ratios: give one ratio for all, or one per elastic mode");
+}
+
+void Model::AddModalDamping(const double* params, Network& net) const {
+  if (modal_damping_.empty()) return;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(net.ReferenceStiffness(),
+                                                                        net.M);
+  const Eigen::MatrixXd m_phi = net.M * modes.eigenvectors();  // Φ is M-normalized
+  const int rigid = FindFreeParts(params).count;
+  for (int k = rigid; k < net.dofs(); ++k) {
+    const double ratio =
+        modal_damping_.size() == 1
+            ? modal_damping_[0].Get(params)
+            : modal_damping_[std::min<std::size_t>(k - rigid, modal_damping_.size() - 1)].Get(
+                  params);
+    const double omega = std::sqrt(std::max(modes.eigenvalues()(k), 0.0));
+    net.C.noalias() += 2 * ratio * omega * m_phi.col(k) * m_phi.col(k).transpose();
+  }
+}
+
+}  // namespace torsion

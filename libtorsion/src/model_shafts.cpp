@@ -1,0 +1,72 @@
+// Couplings given as shafts by their geometry (ShaftSpec): the compile pass that makes their
+// internal nodes, and their stiffness, damping and own inertia in a node network.
+#include "torsion/model.hpp"
+
+namespace torsion {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// J_p = π(D⁴ − d⁴)/32 [m⁴].
+double PolarMoment(double outer, double inner) {
+  return kPi * (outer * outer * outer * outer - inner * inner * inner * inner) / 32.0;
+}
+
+bool LiteralZero(const ValueSpec& v) { return v.parameter.empty() && v.number == 0.0; }
+
+}  // namespace
+
+void Model::CompileShaft(const CouplingSpec& spec, Coupling& k) {
+  const ShaftSpec& s = spec.shaft;
+  const std::string of = " of shaft '" + spec.name + "'";
+  k.has_shaft = true;
+  k.length = ResolveValue(s.length, true, false, "length" + of);
+  k.outer_diameter = ResolveValue(s.outer_diameter, true, false, "outer diameter" + of);
+  k.inner_diameter = ResolveValue(s.inner_diameter, false, true, "inner diameter" + of);
+  k.shear_modulus = ResolveValue(s.shear_modulus, true, false, "shear modulus" + of);
+  k.density = ResolveValue(s.density, false, true, "density" + of);
+  k.lumped = s.lumped;
+  // Element ends: from, the internal nodes "<name>.1" … "<name>.<n−1>", to. A shaft with mass
+  // gives its end nodes inertia (an `inertia: 0` end is then not massless); internal nodes of a
+  // massless shaft are condensed out like any massless node.
+  const bool massless = LiteralZero(s.density);
+  k.chain.push_back(k.from);
+  for (int e = 1; e < s.elements; ++e) {
+    k.chain.push_back(static_cast<int>(dof_names_.size()));
+    dof_names_.push_back(spec.name + "." + std::to_string(e));
+    inertia_.push_back(ValueRef{});
+    massless_.push_back(massless);
+    reduced_ = reduced_ || massless;
+  }
+  k.chain.push_back(k.to);
+  if (!massless)
+    for (int end : {k.from, k.to})
+      if (end >= 0) massless_[end] = false;
+}
+
+double Model::ShaftStiffness(const Coupling& c, const double* params) {
+  if (!c.has_shaft) return c.stiffness.Get(params);
+  return c.shear_modulus.Get(params) *
+         PolarMoment(c.outer_diameter.Get(params), c.inner_diameter.Get(params)) /
+         c.length.Get(params);
+}
+
+void Model::StampShaft(const Coupling& c, const double* params, Network& net) {
+  const int elements = static_cast<int>(c.chain.size()) - 1;
+  const double k = elements * ShaftStiffness(c, params), d = elements * c.damping.Get(params);
+  const double inertia = c.density.Get(params) *
+                         PolarMoment(c.outer_diameter.Get(params), c.inner_diameter.Get(params)) *
+                         c.length.Get(params) / elements;
+  for (int e = 0; e < elements; ++e) {
+    const int a = c.chain[e], b = c.chain[e + 1];
+    StampCoupling(net.K, a, b, k);
+    StampCoupling(net.C, a, b, d);
+    // Consistent: J_e/6·[[2, 1], [1, 2]]; lumped: J_e/2 at each end. A shaft end drops out.
+    const double diagonal = c.lumped ? inertia / 2 : inertia / 3;
+    if (a >= 0) net.M(a, a) += diagonal;
+    if (b >= 0) net.M(b, b) += diagonal;
+    if (!c.lumped && a >= 0 && b >= 0) net.M(a, b) += inertia / 6, net.M(b, a) += inertia / 6;
+  }
+}
+
+}  // namespace torsion
