@@ -331,5 +331,146 @@ TEST(Campbell, ModalEnergiesGiveTheEigenvalues) {
   EXPECT_LT(worst, 1e-10);
 }
 
+// openTorsion's asserted frequencies (its tests/tests.py, rounded as it rounds them), written in
+// our format: every case here is free, so a rigid-body mode at 0 Hz comes first.
+std::vector<double> ElasticFrequencies(const std::string& yaml) {
+  const auto model = ModelFromText(yaml);
+  const auto params = model->NominalParameters();
+  const int rigid = model->FindFreeParts(params.data()).count;
+  const auto modes = ComputeModes(model->Assemble(params.data(), {}), rigid);
+  std::vector<double> f;
+  for (int k = 0; k < static_cast<int>(modes.size()); ++k) {
+    if (k < rigid) {
+      EXPECT_EQ(modes[k].frequency_hz, 0.0);
+      continue;
+    }
+    f.push_back(modes[k].frequency_hz);
+  }
+  return f;
+}
+
+std::string Free(const std::string& nodes, const std::string& couplings,
+                 const std::string& gears = "") {
+  return "format: 1\nname: ot\nnodes: {" + nodes + "}\ncouplings: {" + couplings + "}\n" +
+         (gears.empty() ? "" : "gears: {" + gears + "}\n") +
+         "torques: {e: {on: n0, mean: 0}}\nspeeds: {from: 600, to: 2000, points: 3}\n"
+         "protocol: {kind: transient, duration: 1}\n"
+         "objectives: {F: {std_of: s0.torque, over: speeds}}\n";
+}
+
+void ExpectRounded(const std::vector<double>& f, const std::vector<double>& expected,
+                   double digits) {
+  ASSERT_GE(f.size(), expected.size());
+  const double scale = std::pow(10.0, digits);
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    EXPECT_EQ(std::round(f[k] * scale) / scale, expected[k]) << "mode " << k + 1 << ": " << f[k];
+}
+
+TEST(OpenTorsion, ChainFriswellExample971) {
+  ExpectRounded(ElasticFrequencies(
+                    Free("n0: {inertia: 3.5e-3}, n1: {inertia: 3.5e-3}, n2: {inertia: 3.5e-3}, "
+                         "n3: {inertia: 0.15}, n4: {inertia: 0.05}",
+                         "s0: {between: [n0, n1], stiffness: 12e3, damping: 0}, "
+                         "s1: {between: [n1, n2], stiffness: 12e3, damping: 0}, "
+                         "s2: {between: [n2, n3], stiffness: 14e3, damping: 0}, "
+                         "s3: {between: [n3, n4], stiffness: 10e3, damping: 0}")),
+                {81.21, 141.21, 378.95, 536.36}, 2);
+}
+
+// A gear pair of equal radii (ratio 1) between two branches.
+TEST(OpenTorsion, GearedFriswellPageX) {
+  ExpectRounded(
+      ElasticFrequencies(Free("n0: {inertia: 400e-6}, n1: {inertia: 25e-6}, n2: {inertia: 25e-6}, "
+                              "n3: {inertia: 700e-6}, n4: {inertia: 700e-6}",
+                              "s0: {between: [n0, n1], stiffness: 10000, damping: 0}, "
+                              "s1: {between: [n2, n3], stiffness: 5000, damping: 0}, "
+                              "s2: {between: [n1, n4], stiffness: 5000, damping: 0}",
+                              "g: {between: [n1, n2], ratio: 1}")),
+      {425.4, 634.1, 3247.2}, 1);
+}
+
+// A branched gear train (radii 0.5 and 0.8: ratio 1.6) with massless shafts from geometry.
+TEST(OpenTorsion, BranchedGearsAndShaftsFriswell963) {
+  const std::string shaft1 =
+      "shaft: {length: 2.5, outer_diameter: 0.2, shear_modulus: 68e9, density: 0}";
+  const std::string shaft2 =
+      "shaft: {length: 3.5, outer_diameter: 0.25, shear_modulus: 68e9, density: 0}";
+  ExpectRounded(ElasticFrequencies(Free(
+                    "n0: {inertia: 3200}, n1: {inertia: 200}, n2: {inertia: 200}, "
+                    "n3: {inertia: 800}, n4: {inertia: 800}, n5: {inertia: 450}, "
+                    "n6: {inertia: 450}",
+                    "s0: {between: [n0, n1], damping: 0, " + shaft1 + "}, " +
+                        "s1: {between: [n3, n5], damping: 0, " + shaft2 + "}, " +
+                        "s2: {between: [n4, n6], damping: 0, " + shaft2 + "}",
+                    "g12: {between: [n1, n2], ratio: 1}, g13: {between: [n1, n3], ratio: 1.6}, "
+                    "g24: {between: [n2, n4], ratio: 1.6}")),
+                {10.304, 20.479, 24.423}, 3);
+}
+
+// A long hollow shaft with distributed inertia in 5, 8 and 50 elements (consistent inertia).
+TEST(OpenTorsion, ShaftDiscretizationFriswell0909) {
+  const std::vector<std::pair<int, std::vector<double>>> cases = {
+      {5, {1.9417, 4.0719, 6.5437, 9.1547}},
+      {8, {1.9225, 3.9187, 6.0625, 8.4185}},
+      {50, {1.9106, 3.8232, 5.7394, 7.6613}}};
+  for (const auto& [elements, expected] : cases)
+    ExpectRounded(ElasticFrequencies(Free(
+                      "n0: {inertia: 200}, n1: {inertia: 10}",
+                      "s0: {between: [n0, n1], damping: 0, shaft: {length: 800, outer_diameter: "
+                      "0.78, inner_diameter: 0.65, shear_modulus: 75e9, density: 8000, "
+                      "elements: " +
+                          std::to_string(elements) + "}}")),
+                  expected, 4);
+}
+
+// A free–free uniform shaft against the continuous one, f_k = k·c/(2L), c = √(G/ρ): the
+// consistent elements converge from above at second order.
+TEST(Shafts, ConvergeToTheContinuousShaft) {
+  const double length = 2.0, g = 8e10, rho = 7850, c = std::sqrt(g / rho);
+  double previous = 0.0;
+  for (int elements : {10, 40, 160}) {
+    const auto f = ElasticFrequencies(
+        "format: 1\nname: bar\nnodes: {a: {inertia: 0}, b: {inertia: 0}}\n"
+        "couplings: {s: {between: [a, b], damping: 0, shaft: {length: 2, outer_diameter: 0.06, "
+        "shear_modulus: 8e10, density: 7850, elements: " +
+        std::to_string(elements) +
+        "}}}\ntorques: {e: {on: a, mean: 0}}\nspeeds: {from: 600, to: 2000, points: 3}\n"
+        "protocol: {kind: transient, duration: 1}\n"
+        "objectives: {F: {std_of: s.torque, over: speeds}}\n");
+    double worst = 0.0;
+    for (int k = 1; k <= 3; ++k) {
+      const double exact = k * c / (2 * length);
+      EXPECT_GT(f[k - 1], exact);  // consistent inertia: an upper bound
+      worst = std::max(worst, Relative(f[k - 1], exact));
+    }
+    std::cout << "[ continuous shaft ] " << elements
+              << " elements: worst rel. error of the first three modes " << worst << "\n";
+    if (previous > 0) EXPECT_NEAR(previous / worst, 16.0, 1.0);  // second order in 1/n
+    previous = worst;
+  }
+}
+
+// damping: {modal: ζ}: the modes come out with exactly those ratios.
+TEST(ModalDamping, ModesHaveExactlyTheGivenRatios) {
+  for (const std::string ratios : {"0.03", "[0.01, 0.02, 0.05]"}) {
+    const auto model = ModelFromText(
+        "format: 1\nname: modal\nnodes: {v: {shaft: engine}, a: {inertia: 1.2}, "
+        "b: {inertia: 0.4}, c: {inertia: 2.0}}\n"
+        "couplings: {s0: {between: [v, a], stiffness: 2e4, damping: 0}, "
+        "s1: {between: [a, b], stiffness: 5e3, damping: 0}, "
+        "s2: {between: [b, c], stiffness: 8e3, damping: 0}}\n"
+        "damping: {modal: " +
+        ratios +
+        "}\ntorques: {e: {on: a, mean: 0}}\nspeeds: {from: 600, to: 2000, points: 3}\n"
+        "protocol: {kind: transient, duration: 1}\n"
+        "objectives: {F: {std_of: s0.torque, over: speeds}}\n");
+    const auto modes = ComputeModes(model->Assemble(model->NominalParameters().data(), {}));
+    ASSERT_EQ(modes.size(), 3u);
+    const std::vector<double> expected = ratios == "0.03" ? std::vector<double>{0.03, 0.03, 0.03}
+                                                          : std::vector<double>{0.01, 0.02, 0.05};
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(modes[k].damping_ratio, expected[k], 1e-12) << k;
+  }
+}
+
 }  // namespace
 }  // namespace torsion

@@ -154,8 +154,11 @@ Model::FreeParts Model::FindFreeParts(const double* params) const {
   const std::vector<double> stiffness = CouplingStiffnesses(params);
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
     const Coupling& c = couplings_[i];
-    if (stiffness[i] > 0) join(spring, c.from, c.to);
-    if (stiffness[i] > 0 || c.damping.Get(params) > 0) join(any, c.from, c.to);
+    const std::vector<int> ends = c.has_shaft ? c.chain : std::vector<int>{c.from, c.to};
+    for (std::size_t e = 0; e + 1 < ends.size(); ++e) {
+      if (stiffness[i] > 0) join(spring, ends[e], ends[e + 1]);
+      if (stiffness[i] > 0 || c.damping.Get(params) > 0) join(any, ends[e], ends[e + 1]);
+    }
   }
   for (const auto& g : gears_) join(spring, g.from, g.to), join(any, g.from, g.to);
   FreeParts free;
@@ -242,9 +245,12 @@ std::string Model::SpeedConflict(const double* params, SourceMark* mark,
       progress = false;
       for (std::size_t i = 0; i < couplings_.size(); ++i) {
         const CouplingSpec& c = spec_.couplings[i];
-        progress = relate(couplings_[i].from, couplings_[i].to, 1.0, "coupling '" + c.name + "'",
-                          c.to, c.mark, "couplings." + c.name) ||
-                   progress;
+        const Coupling& k = couplings_[i];
+        const std::vector<int> ends = k.has_shaft ? k.chain : std::vector<int>{k.from, k.to};
+        for (std::size_t e = 0; e + 1 < ends.size(); ++e)
+          progress = relate(ends[e], ends[e + 1], 1.0, "coupling '" + c.name + "'", c.to, c.mark,
+                            "couplings." + c.name) ||
+                     progress;
       }
       for (std::size_t i = 0; i < gears_.size(); ++i) {
         const GearSpec& g = spec_.gears[i];
