@@ -445,7 +445,9 @@ TEST(Shafts, ConvergeToTheContinuousShaft) {
     }
     std::cout << "[ continuous shaft ] " << elements
               << " elements: worst rel. error of the first three modes " << worst << "\n";
-    if (previous > 0) EXPECT_NEAR(previous / worst, 16.0, 1.0);  // second order in 1/n
+    if (previous > 0) {
+      EXPECT_NEAR(previous / worst, 16.0, 1.0);  // second order in 1/n
+    }
     previous = worst;
   }
 }
