@@ -1,7 +1,6 @@
 #include "torsion/model.hpp"
 
 #include <cmath>
-#include <numeric>
 #include <sstream>
 
 #include "torsion/response_solver.hpp"
