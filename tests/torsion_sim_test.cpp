@@ -88,6 +88,11 @@ TEST(TorsionSim, CampbellDiagramOfTheTruckDriveline) {
   for (const char* file :
        {"campbell_first.csv", "campbell_crossings_first.csv", "campbell_first.gp"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
+  // Orders that are not positive numbers, or --orders without --campbell, are refused.
+  const CommandResult zero = Sim(Model("truck_driveline") + " --campbell --orders 0,3");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_THAT(zero.err, HasSubstr("--orders: '0' is not a positive order"));
+  EXPECT_EQ(Sim(Model("truck_driveline") + " --modes --orders 3").status, 2);
   // Forced analyses of the free driveline say what is missing.
   const CommandResult forced = Sim(Model("truck_driveline"));
   EXPECT_EQ(forced.status, 2);
