@@ -166,31 +166,49 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
   WriteFileAtomic(dir + "/" + base + ".csv", lines.str());
   WriteFileAtomic(dir + "/" + cross + ".csv", points.str());
 
-  // Modes as solid lines, orders as grey dashed rays, crossings as labelled points.
-  double top = 0.0;
-  for (const auto& m : modes) top = std::max(top, m.frequency_hz);
-  for (double q : orders) top = std::max(top, std::min(q * setup.speeds.to_rpm / 60.0, 1.2 * top));
+  // Orders as grey dashed rays, crossings as labelled points.
+  // The frequency axis spans the elastic modes and the order lines; logarithmic when they span
+  // more than a decade and a half (a driveline: shuffle below 1 Hz, input shaft near 300 Hz).
+  double low = 0.0, high = 0.0;
+  for (const auto& m : modes)
+    if (!m.rigid_body) {
+      low = low > 0 ? std::min(low, m.frequency_hz) : m.frequency_hz;
+      high = std::max(high, m.frequency_hz);
+    }
+  for (double q : orders) {
+    low = low > 0 ? std::min(low, q * setup.speeds.from_rpm / 60.0)
+                  : q * setup.speeds.from_rpm / 60.0;
+    high = std::max(high, q * setup.speeds.to_rpm / 60.0);
+  }
+  const bool log = low > 0 && high / low > 30;
+  const double ymin = log ? 0.7 * low : 0.0, ymax = log ? 1.4 * high : 1.15 * high;
   std::ostringstream plot;
   plot << "set title '" << model.name() << ": Campbell diagram (scenario " << label
        << ")' noenhanced\n"
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'frequency [Hz]'\n"
        << "set xrange [" << setup.speeds.from_rpm << ":" << setup.speeds.to_rpm << "]\n"
-       << "set yrange [0:" << 1.15 * (top > 0 ? top : 1.0) << "]\n";
+       << (log ? "set logscale y\n" : "") << "set yrange [" << ymin << ":" << ymax << "]\n";
   // Each order line named where it leaves the plot (the right edge or the top).
   for (double q : orders) {
-    const double ymax = 1.15 * (top > 0 ? top : 1.0), y = q * setup.speeds.to_rpm / 60.0;
+    const double y = q * setup.speeds.to_rpm / 60.0;
     const double x = y <= ymax ? setup.speeds.to_rpm : ymax * 60.0 / q;
     plot << "set label '" << FormatNumber(q) << "×' at " << x << "," << std::min(y, ymax)
          << (y <= ymax ? " left offset 0.3,0" : " center offset 0,0.6") << " tc rgb '#606060'\n";
   }
+  // Elastic modes as solid lines (a rigid-body mode, at 0 Hz, is listed on stdout only).
   plot << "plot ";
-  for (std::size_t k = 0; k < modes.size(); ++k)
-    plot << (k ? ", " : "") << "'" << base << ".csv' using 1:" << k + 2
+  bool first = true;
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    if (modes[k].rigid_body) continue;
+    plot << (first ? "" : ", ") << "'" << base << ".csv' using 1:" << k + 2
          << " skip 1 with lines lw 2 title 'mode " << k + 1 << " ("
          << FormatNumber(std::round(modes[k].frequency_hz * 100) / 100) << " Hz)'";
-  for (std::size_t q = 0; q < orders.size(); ++q)
-    plot << ", '" << base << ".csv' using 1:" << modes.size() + q + 2 << " skip 1 with lines dt "
-         << 2 + q % 4 << " lc rgb '#808080' title 'order " << FormatNumber(orders[q]) << "'";
+    first = false;
+  }
+  for (std::size_t q = 0; q < orders.size(); ++q)  // there is at least one order
+    plot << (first && q == 0 ? "" : ", ") << "'" << base << ".csv' using 1:" << modes.size() + q + 2
+         << " skip 1 with lines dt " << 2 + q % 4 << " lc rgb '#808080' title 'order "
+         << FormatNumber(orders[q]) << "'";
   if (!campbell.crossings.empty())
     plot << ", '" << cross << ".csv' using 3:4 skip 1 with points pt 7 ps 1.3 lc rgb '#b03060'"
          << " title 'resonances', '" << cross
