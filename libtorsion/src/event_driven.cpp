@@ -117,7 +117,9 @@ class Run {
     bool known = false;       // g0_, d0_ hold the root functions and slopes at ζ
     int quiet = 0;            // steps since the last event or attempt to finish
     while (end_ - t > 0.5 * unit_) {
-      if (finish_ && quiet++ % kStepsPerProof == 0 && NeverLeaves(*regime, zeta)) {
+      // (A window longer than 2^kMaxLevels units — 4e6 steps — is walked: units are int64.)
+      if (finish_ && quiet++ % kStepsPerProof == 0 &&
+          (end_ - t) / unit_ < std::ldexp(1.0, kMaxLevels) && NeverLeaves(*regime, zeta)) {
         FinishInClosedForm(*regime, zeta, t);
         settled_at_ = t;
         break;
