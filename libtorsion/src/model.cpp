@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "torsion/response_solver.hpp"
 
@@ -257,16 +258,26 @@ int Model::NodeDof(const std::string& name, const SourceMark& mark, const std::s
   return it->second;
 }
 
+template <typename Spec>
+std::pair<int, int> Model::Ends(const Spec& spec, const std::string& kind) const {
+  const std::string path = kind + "s." + spec.name;
+  if (node_dof_.count(spec.name))
+    throw ModelError(spec.mark, path,
+                     "a " + kind + " cannot share the name of node '" + spec.name + "'");
+  const int from = NodeDof(spec.from, spec.from_mark, path + ".between");
+  const int to = NodeDof(spec.to, spec.to_mark, path + ".between");
+  if (spec.from == spec.to)
+    throw ModelError(spec.from_mark, path + ".between", "a " + kind + " needs two different nodes");
+  return {from, to};
+}
+template std::pair<int, int> Model::Ends(const CouplingSpec&, const std::string&) const;
+template std::pair<int, int> Model::Ends(const GearSpec&, const std::string&) const;
+
 void Model::CompileCouplings() {
   for (const auto& c : spec_.couplings) {
     const std::string path = "couplings." + c.name;
-    if (node_dof_.count(c.name))
-      throw ModelError(c.mark, path, "a coupling cannot share the name of node '" + c.name + "'");
     Coupling k;
-    k.from = NodeDof(c.from, c.from_mark, path + ".between");
-    k.to = NodeDof(c.to, c.to_mark, path + ".between");
-    if (c.from == c.to)
-      throw ModelError(c.from_mark, path + ".between", "a coupling needs two different nodes");
+    std::tie(k.from, k.to) = Ends(c, "coupling");
     if (k.from < 0 && k.to < 0)
       throw ModelError(c.from_mark, path + ".between",
                        "a coupling between two shafts has no effect");

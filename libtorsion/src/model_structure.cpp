@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include "torsion/model.hpp"
 
@@ -21,13 +22,8 @@ void Model::CompileGears() {
   };
   for (const auto& g : spec_.gears) {
     const std::string path = "gears." + g.name;
-    if (node_dof_.count(g.name))
-      throw ModelError(g.mark, path, "a gear cannot share the name of node '" + g.name + "'");
     Gear gear;
-    gear.from = NodeDof(g.from, g.from_mark, path + ".between");
-    gear.to = NodeDof(g.to, g.to_mark, path + ".between");
-    if (g.from == g.to)
-      throw ModelError(g.from_mark, path + ".between", "a gear needs two different nodes");
+    std::tie(gear.from, gear.to) = Ends(g, "gear");
     gear.ratio = ResolveValue(g.ratio, true, false, "ratio of gear '" + g.name + "'");
     if (gear.ratio.parameter >= 0 && gear.ratio.parameter < design_.size())
       throw ModelError(g.ratio.mark, path + ".ratio",

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "torsion/model_spec.hpp"
@@ -183,6 +184,10 @@ class Model {
   ValueRef ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
                         const std::string& used_as);
   int NodeDof(const std::string& name, const SourceMark& mark, const std::string& path) const;
+  // The node indices of a coupling's or gear's `between` (kind "coupling" or "gear"), checked:
+  // a name of its own, two different nodes. Instantiated for CouplingSpec and GearSpec.
+  template <typename Spec>
+  std::pair<int, int> Ends(const Spec& spec, const std::string& kind) const;
   void CheckValue(int parameter, double value, const SourceMark& mark,
                   const std::string& key_path) const;
 
