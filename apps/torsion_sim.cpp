@@ -177,6 +177,10 @@ void WriteLoops(const app::Setup& setup, const Network& net, const TimeHistory& 
 
 int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const std::string& out) {
   const Model& model = *setup.model;
+  // (Evaluations and sweeps are refused by their Evaluator; a time history has none.)
+  if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
+      !problem.empty())
+    throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
   std::vector<int> signals = CouplingSignals(model);
   const int torques = static_cast<int>(signals.size());
   const bool laws = model.physics() != NetworkPhysics::kLinear;
@@ -352,9 +356,6 @@ int main(int argc, char** argv) {
       throw ModelError(SourceMark{}, "--orders", "acts only with --campbell");
     if (modes) return app::Modes(setup, json);
     if (campbell) return app::CampbellDiagram(setup, orders, json, out);
-    if (const std::string problem = setup.model->ForcedAnalysisProblem(setup.parameters.data());
-        !problem.empty() && law.empty())
-      throw ModelError(SourceMark{setup.model->spec().file, 0, 0}, "couplings", problem);
     if (sweep) return Sweep(setup, out);
     if (!law.empty()) return Law(setup, law, out);
     if (time_rpm > 0) {

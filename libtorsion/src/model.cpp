@@ -278,6 +278,7 @@ void Model::CompileCouplings() {
     const std::string path = "couplings." + c.name;
     Coupling k;
     std::tie(k.from, k.to) = Ends(c, "coupling");
+    k.chain = {k.from, k.to};
     if (k.from < 0 && k.to < 0)
       throw ModelError(c.from_mark, path + ".between",
                        "a coupling between two shafts has no effect");
@@ -511,8 +512,8 @@ Network Model::AssembleNodes(const double* params, const std::vector<int>& signa
     } else if (s.kind == Signal::Kind::kCouplingTorque) {
       // A shaft's torque: that of its first element, at its `from` end.
       const Coupling& c = couplings_[s.index];
-      const int elements = c.has_shaft ? static_cast<int>(c.chain.size()) - 1 : 1;
-      const int a = c.has_shaft ? c.chain[0] : c.from, b = c.has_shaft ? c.chain[1] : c.to;
+      const int elements = static_cast<int>(c.chain.size()) - 1;
+      const int a = c.chain[0], b = c.chain[1];
       const double k = elements * ShaftStiffness(c, params), d = elements * c.damping.Get(params);
       if (a >= 0) out.angle(a) += k, out.speed(a) += d;
       if (b >= 0) out.angle(b) -= k, out.speed(b) -= d;

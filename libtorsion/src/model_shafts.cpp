@@ -30,15 +30,13 @@ void Model::CompileShaft(const CouplingSpec& spec, Coupling& k) {
   // gives its end nodes inertia (an `inertia: 0` end is then not massless); internal nodes of a
   // massless shaft are condensed out like any massless node.
   const bool massless = LiteralZero(s.density);
-  k.chain.push_back(k.from);
   for (int e = 1; e < s.elements; ++e) {
-    k.chain.push_back(static_cast<int>(dof_names_.size()));
+    k.chain.insert(k.chain.end() - 1, static_cast<int>(dof_names_.size()));
     dof_names_.push_back(spec.name + "." + std::to_string(e));
     inertia_.push_back(ValueRef{});
     massless_.push_back(massless);
     reduced_ = reduced_ || massless;
   }
-  k.chain.push_back(k.to);
   if (!massless)
     for (int end : {k.from, k.to})
       if (end >= 0) massless_[end] = false;

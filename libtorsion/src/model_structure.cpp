@@ -121,11 +121,10 @@ std::vector<double> Model::CouplingStrain(const double* params,
   std::vector<double> strain;
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
     const Coupling& c = couplings_[i];
-    const std::vector<int> ends = c.has_shaft ? c.chain : std::vector<int>{c.from, c.to};
-    const double elements = static_cast<double>(ends.size() - 1);
+    const double elements = static_cast<double>(c.chain.size() - 1);
     double sum = 0.0;
-    for (std::size_t e = 0; e + 1 < ends.size(); ++e) {
-      const double x = angle(ends[e]) - angle(ends[e + 1]);
+    for (std::size_t e = 0; e + 1 < c.chain.size(); ++e) {
+      const double x = angle(c.chain[e]) - angle(c.chain[e + 1]);
       sum += elements * stiffness[i] * x * x;
     }
     strain.push_back(sum);
@@ -150,10 +149,9 @@ Model::FreeParts Model::FindFreeParts(const double* params) const {
   const std::vector<double> stiffness = CouplingStiffnesses(params);
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
     const Coupling& c = couplings_[i];
-    const std::vector<int> ends = c.has_shaft ? c.chain : std::vector<int>{c.from, c.to};
-    for (std::size_t e = 0; e + 1 < ends.size(); ++e) {
-      if (stiffness[i] > 0) join(spring, ends[e], ends[e + 1]);
-      if (stiffness[i] > 0 || c.damping.Get(params) > 0) join(any, ends[e], ends[e + 1]);
+    for (std::size_t e = 0; e + 1 < c.chain.size(); ++e) {
+      if (stiffness[i] > 0) join(spring, c.chain[e], c.chain[e + 1]);
+      if (stiffness[i] > 0 || c.damping.Get(params) > 0) join(any, c.chain[e], c.chain[e + 1]);
     }
   }
   for (const auto& g : gears_) join(spring, g.from, g.to), join(any, g.from, g.to);
@@ -241,8 +239,7 @@ std::string Model::SpeedConflict(const double* params, SourceMark* mark,
       progress = false;
       for (std::size_t i = 0; i < couplings_.size(); ++i) {
         const CouplingSpec& c = spec_.couplings[i];
-        const Coupling& k = couplings_[i];
-        const std::vector<int> ends = k.has_shaft ? k.chain : std::vector<int>{k.from, k.to};
+        const std::vector<int>& ends = couplings_[i].chain;
         for (std::size_t e = 0; e + 1 < ends.size(); ++e)
           progress = relate(ends[e], ends[e + 1], 1.0, "coupling '" + c.name + "'", c.to, c.mark,
                             "couplings." + c.name) ||

@@ -122,7 +122,9 @@ class Model {
     bool has_shaft = false;
     ValueRef length, outer_diameter, inner_diameter, shear_modulus, density;
     bool lumped = false;
-    std::vector<int> chain;  // node indices of the element ends, from first, to last
+    // The element ends, `from` first and `to` last: [from, to], with a shaft's internal nodes
+    // between them.
+    std::vector<int> chain;
   };
   struct Gear {
     int from = -1, to = -1;  // node indices; −1: a shaft
