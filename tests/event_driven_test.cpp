@@ -134,46 +134,64 @@ INSTANTIATE_TEST_SUITE_P(
                  "stiffness: 1e5", 300)}),
     [](const auto& info) { return std::string(info.param.name); });
 
-// The closed-form finish (regime_bound.hpp) against walking every step to the window's end:
-// the same statistics to rounding, and the finish taken where the motion settles in one regime.
+// The closed-form finish (regime_bound.hpp) and the repeated forcing periods against walking
+// every step to the window's end: the same statistics to rounding, and the shortcuts taken where
+// the motion settles. Where the motion is sensitive to rounding — a step shorter by 1e-6
+// changes the walked statistics by more than 1e-9 (DMF_arc low at 1100 rpm: by 2%, its gap
+// rattles on chaotically) — no method defines the statistics better, so those speeds are
+// counted, not compared.
 TEST(EventDriven, ClosedFormFinishIsTheWalkedWindow) {
   struct Finish {
     const char* name;
     std::shared_ptr<const Model> model;
     const char* scenario;
+    bool may_be_sensitive;
   };
   const std::vector<Finish> cases = {
       {"two_stage_spring",
        ModelFromText(
            Dmf("spring: {breaks: [0.02], stiffness: [12732, 40000]}", "stiffness: 1e5", 300)),
-       ""},
+       "", false},
       {"rattling_backlash",
-       ModelFromText(Dmf("stiffness: 12732", "stiffness: 1e5, backlash: 0.01", 100)), ""},
+       ModelFromText(Dmf("stiffness: 12732", "stiffness: 1e5, backlash: 0.01", 100)), "", false},
       // Friction that holds at the higher speeds: the stuck regime is finished.
       {"coulomb_sticks",
        ModelFromText(Dmf("stiffness: 12732, friction: {law: coulomb, torque: 80, static: 100}",
                          "stiffness: 1e5", 300)),
-       ""}};
+       "", false},
+      // The shipped model over its 9.3 s window: friction sliding every period.
+      {"DMF_arc_low", ShippedModel("DMF_arc"), "low", true},
+      {"DMF_arc_high", ShippedModel("DMF_arc"), "high", true}};
   for (const auto& c : cases) {
     const Model& model = *c.model;
     const std::vector<int> signals = {model.FindSignal("ps.torque"), model.FindSignal("g.torque")};
     const Network net = model.Assemble(model.ScenarioParameters(c.scenario).data(), signals);
     const double duration = model.protocol().duration_s;
-    EventDrivenSolver finish(0.0, duration), walk(0.0, duration, false);
+    EventDrivenSolver finish(0.0, duration), walk(0.0, duration, false),
+        shorter(0.0, duration, false, 1.0 - 1e-6);
     ASSERT_TRUE(finish.Prepare(net));
     ASSERT_TRUE(walk.Prepare(net));
+    ASSERT_TRUE(shorter.Prepare(net));
     double worst = 0.0, latest = 0.0;
-    int settled = 0;
+    int settled = 0, repeated = 0, sensitive = 0;
     const std::vector<double> speeds = SpeedGrid{600, 2000, 29}.Speeds();
     for (double rpm : speeds) {
-      SignalStats a[2], b[2];
+      SignalStats a[2], b[2], d[2];
       finish.Compute(rpm, a);
       walk.Compute(rpm, b);
+      shorter.Compute(rpm, d);
       EXPECT_EQ(walk.settled_at(), duration);
+      EXPECT_EQ(walk.periods_repeated(), 0);
+      if (std::abs(b[0].std - d[0].std) > 1e-9 * b[0].std ||
+          std::abs(b[1].std - d[1].std) > 1e-9 * b[1].std) {
+        ++sensitive;
+        continue;
+      }
       if (finish.settled_at() < duration) {
         ++settled;
         latest = std::max(latest, finish.settled_at());
       }
+      if (finish.periods_repeated() > 0) ++repeated;
       for (int o = 0; o < 2; ++o)
         for (double rel : {std::abs(a[o].std - b[o].std) / b[o].std,
                            std::abs(a[o].mean - b[o].mean) / std::abs(b[o].mean)}) {
@@ -181,10 +199,12 @@ TEST(EventDriven, ClosedFormFinishIsTheWalkedWindow) {
           EXPECT_LT(rel, 1e-11) << c.name << " " << net.outputs[o].name << " at " << rpm;
         }
     }
-    std::cout << "[ " << c.name << " ] finished in closed form at " << settled << " of "
-              << speeds.size() << " speeds (latest from " << latest
-              << " s); worst rel. difference to walking " << worst << "\n";
+    std::cout << "[ " << c.name << " ] of " << speeds.size() << " speeds: " << sensitive
+              << " sensitive; stopped walking at " << settled << " (latest from " << latest
+              << " s), by repeating periods at " << repeated
+              << "; worst rel. difference to walking " << worst << "\n";
     EXPECT_GT(settled, 0) << c.name;
+    if (!c.may_be_sensitive) EXPECT_EQ(sensitive, 0) << c.name;
   }
 }
 

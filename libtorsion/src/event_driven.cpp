@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
+#include <optional>
 #include <type_traits>
 
 #include "hybrid_system.hpp"
@@ -28,12 +31,53 @@ constexpr Units kFullStep = Units{1} << kLevels;
 constexpr int kMaxLevels = 62;
 // How many quiet steps (no event) between two attempts to prove that no event will come.
 constexpr int kStepsPerProof = 8;
+// A forcing period repeats when the state after it is the state before it to this fraction
+// (of the largest angle and of the largest speed), once the distance still to go to the
+// periodic orbit — the change over a period times 1/(1 − ρ), ρ the change's ratio over two
+// periods — is below kPeriodicTolerance; or at once when the change is at rounding level.
+constexpr double kPeriodicTolerance = 1e-12;
+constexpr double kRoundingChange = 1e-14;
+// Orders are whole multiples of 1/q for some q up to this (half orders: q = 2).
+constexpr int kMaxOrderDenominator = 120;
+
+// Per level j, the sums of the start states of the pieces of 2^j units a regime took inside the
+// window: Σ ζ and Σ ζ ζᵀ (the pieces' integrals are applied to them once, at the end).
+template <int N>
+struct PieceSums {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  std::vector<Vec> sum;
+  std::vector<Mat> outer;
+  std::vector<bool> used;
+  void AddLevel(int size) {
+    sum.push_back(Vec::Zero(size));
+    outer.push_back(Mat::Zero(size, size));
+    used.push_back(false);
+  }
+  void Add(int j, const Vec& z) {
+    sum[j] += z;
+    outer[j].noalias() += z * z.transpose();
+    used[j] = true;
+  }
+  // this += times·part, and part emptied.
+  void Take(PieceSums& part, double times) {
+    for (std::size_t j = 0; j < part.used.size(); ++j) {
+      if (!part.used[j]) continue;
+      sum[j] += times * part.sum[j];
+      outer[j] += times * part.outer[j];
+      used[j] = true;
+      part.sum[j].setZero();
+      part.outer[j].setZero();
+      part.used[j] = false;
+    }
+  }
+};
 
 // A regime met at this speed: its linear system and, for every level j (a piece of 2^j units),
 // the propagator e^{a·2^j·δ} − I (kept apart from I, so that doubling keeps its digits), the
-// window integrals of the outputs over such a piece, and the sums over the pieces the regime
-// took inside the window (their integrals are applied once, at the end). Levels 0…kLevels
-// always, the higher ones when a finish needs them.
+// window integrals of the outputs over such a piece, and its piece sums: those since the last
+// forcing period's end (`part`) and those before (`total`). Levels 0…kLevels always, the higher
+// ones when a finish needs them.
 template <int N>
 struct Regime {
   using Vec = Eigen::Matrix<double, N, 1>;
@@ -49,9 +93,7 @@ struct Regime {
   std::vector<Mat> e;                  // e[j] = e^{a·2^j·δ} − I
   std::vector<Rows> mean;              // mean[j] = outputs·∫ e^{as} ds over a piece
   std::vector<std::vector<Mat>> gram;  // gram[j][o] = ∫ e^{aᵀs} c_oᵀ c_o e^{as} ds
-  std::vector<Vec> sum;                // Σ ζ at the start of each piece of level j
-  std::vector<Mat> outer;              // Σ ζ ζᵀ
-  std::vector<bool> used;
+  PieceSums<N> part, total;
   std::unique_ptr<RegimeBound> bound;  // built at the first attempt to finish in this regime
 };
 
@@ -86,6 +128,27 @@ bool InteriorExtremum(double g0, double d0, double g1, double d1, double tau, do
   return true;
 }
 
+// The common period of the harmonics: 2π/ω times the smallest q/g with every order a whole
+// multiple of g/q. 0 if there are none, or no q up to kMaxOrderDenominator makes them whole.
+double ForcingPeriod(const Network& net, double omega) {
+  if (net.harmonics.empty() || !(omega > 0)) return 0.0;
+  for (long q = 1; q <= kMaxOrderDenominator; ++q) {
+    long g = 0;
+    bool whole = true;
+    for (const auto& h : net.harmonics) {
+      const double multiple = std::abs(h.order) * static_cast<double>(q);
+      const long rounded = std::lround(multiple);
+      if (rounded == 0 || std::abs(multiple - static_cast<double>(rounded)) > 1e-9 * multiple) {
+        whole = false;
+        break;
+      }
+      g = std::gcd(g, rounded);
+    }
+    if (whole) return 2.0 * 3.14159265358979323846 * static_cast<double>(q) / (g * omega);
+  }
+  return 0.0;
+}
+
 // N: the size of ζ when known at compile time (fixed-size Eigen products), else Dynamic.
 template <int N>
 class Run {
@@ -94,12 +157,15 @@ class Run {
   using R = Regime<N>;
 
  public:
-  Run(const Network& net, double speed_rpm, double start, double duration, bool finish)
+  Run(const Network& net, double speed_rpm, double start, double duration, bool finish,
+      double step_scale)
       : system_(net), start_(start), end_(start + duration), finish_(finish), settled_at_(end_) {
     system_.SetSpeed(speed_rpm);
     for (const auto& h : net.harmonics) big_omega_.push_back(h.order * AngularSpeed(speed_rpm));
-    h_ = system_.MaxStep(speed_rpm);
+    h_ = system_.MaxStep(speed_rpm) * step_scale;
     unit_ = h_ / static_cast<double>(kFullStep);
+    if (finish_) period_ = ForcingPeriod(net, AngularSpeed(speed_rpm));
+    next_period_end_ = period_ > 0 ? period_ : std::numeric_limits<double>::infinity();
     const int no = system_.outputs();
     s1_ = VectorXd::Zero(no);
     s2_ = VectorXd::Zero(no);
@@ -117,16 +183,23 @@ class Run {
     bool known = false;       // g0_, d0_ hold the root functions and slopes at ζ
     int quiet = 0;            // steps since the last event or attempt to finish
     while (end_ - t > 0.5 * unit_) {
+      if (t >= next_period_end_ - 0.5 * unit_) {
+        if (AtPeriodEnd(t, zeta)) {
+          known = false;
+          continue;
+        }
+      }
       // (A window longer than 2^kMaxLevels units — 4e6 steps — is walked: units are int64.)
       if (finish_ && quiet++ % kStepsPerProof == 0 &&
           (end_ - t) / unit_ < std::ldexp(1.0, kMaxLevels) && NeverLeaves(*regime, zeta)) {
         FinishInClosedForm(*regime, zeta, t);
-        settled_at_ = t;
+        settled_at_ = std::min(settled_at_, t);
         break;
       }
       // The step: h, or what is left to the window's start or end, in whole units.
       double limit = end_ - t;
       if (t < start_ - 0.5 * unit_) limit = start_ - t;
+      limit = std::min(limit, next_period_end_ - t);
       const Units units = limit >= h_ ? kFullStep : std::max<Units>(1, std::llround(limit / unit_));
       const bool inside = t >= start_ - 0.5 * unit_;
       if (units == kFullStep) {
@@ -144,9 +217,7 @@ class Run {
       Units event = 0;
       if (!FindEvent(*regime, zeta, units, after_event, &event)) {
         if (inside && units == kFullStep) {
-          regime->sum[kLevels] += zeta;
-          regime->outer[kLevels].noalias() += zeta * zeta.transpose();
-          regime->used[kLevels] = true;
+          regime->part.Add(kLevels, zeta);
         } else if (inside) {
           Walk(*regime, zeta, units, regime);
         }
@@ -178,6 +249,7 @@ class Run {
   const VectorXd& sum_of_squares() const { return s2_; }
   long events() const { return events_; }
   double settled_at() const { return settled_at_; }
+  long periods_repeated() const { return periods_repeated_; }
   long regimes() const { return static_cast<long>(cache_.size()); }
   const HybridSystem& system() const { return system_; }
 
@@ -190,6 +262,56 @@ class Run {
       zeta(one + 1 + 2 * h) = std::cos(big_omega_[h] * t);
       zeta(one + 2 + 2 * h) = std::sin(big_omega_[h] * t);
     }
+  }
+
+  // At the end of a forcing period: the period's piece sums go into the totals and, if the state
+  // repeats (kPeriodicTolerance), so do those of the periods that still fit before the window's
+  // start or end, as copies of this one; t then moves past them. True if it did.
+  bool AtPeriodEnd(double& t, Vec& zeta) {
+    const int states = 2 * system_.dofs();
+    PeriodEnd now{zeta.head(states), system_.RegimeKey(), events_, t >= start_ - 0.5 * unit_,
+                  std::numeric_limits<double>::infinity()};
+    long copies = 0;
+    if (last_end_ && last_end_->key == now.key && last_end_->inside == now.inside) {
+      now.change = Change(last_end_->state, now.state);
+      const double ratio = now.change / last_end_->change;  // 0 if the last was the first
+      const bool converged =
+          now.change <= kRoundingChange || (std::isfinite(last_end_->change) && ratio < 1.0 &&
+                                            now.change / (1.0 - ratio) <= kPeriodicTolerance);
+      if (converged)
+        copies = static_cast<long>(
+            std::floor(((now.inside ? end_ : start_) - t + 0.5 * unit_) / period_));
+    }
+    for (auto& [key, r] : cache_) r.total.Take(r.part, 1.0 + static_cast<double>(copies));
+    ++periods_;
+    if (copies > 0) {
+      if (now.inside) settled_at_ = std::min(settled_at_, t);
+      events_ += copies * (events_ - last_end_->events);
+      periods_ += copies;
+      periods_repeated_ += copies;
+      t += static_cast<double>(copies) * period_;
+      SetForcingStates(t, zeta);
+      last_end_.reset();
+    } else {
+      last_end_ = std::move(now);
+    }
+    next_period_end_ = static_cast<double>(periods_ + 1) * period_;
+    return copies > 0;
+  }
+
+  // The change from state a to b over a period: of the angles as a fraction of the largest
+  // angle, of the speeds as a fraction of the largest speed; the larger of the two.
+  double Change(const VectorXd& a, const VectorXd& b) const {
+    const int n = system_.dofs();
+    double change = 0.0;
+    for (int part = 0; part < 2; ++part) {
+      const auto x = a.segment(part * n, n), y = b.segment(part * n, n);
+      const double diff = (x - y).cwiseAbs().maxCoeff();
+      if (diff > 0)
+        change =
+            std::max(change, diff / std::max(x.cwiseAbs().maxCoeff(), y.cwiseAbs().maxCoeff()));
+    }
+    return change;
   }
 
   bool NeverLeaves(R& r, const Vec& zeta) {
@@ -228,9 +350,8 @@ class Run {
     for (int o = 0; o < no; ++o)
       gram[o] = r.gram.back()[o] + phi.transpose() * r.gram.back()[o] * phi;
     r.gram.push_back(std::move(gram));
-    r.sum.push_back(Vec::Zero(size));
-    r.outer.push_back(Mat::Zero(size, size));
-    r.used.push_back(false);
+    r.part.AddLevel(size);
+    r.total.AddLevel(size);
   }
 
   R& Find() {
@@ -265,9 +386,8 @@ class Run {
       const Mat q = r.outputs.row(o).transpose() * r.outputs.row(o);
       r.gram[0][o] = q * d + (a.transpose() * q + q * a) * (d * d / 2);
     }
-    r.sum = {Vec::Zero(size)};
-    r.outer = {Mat::Zero(size, size)};
-    r.used = {false};
+    r.part.AddLevel(size);
+    r.total.AddLevel(size);
     while (static_cast<int>(r.e.size()) <= kLevels) AddLevel(r);
     return r;
   }
@@ -278,11 +398,7 @@ class Run {
     Vec z = z0;
     for (int j = static_cast<int>(r.e.size()) - 1; j >= 0; --j) {
       if (!((units >> j) & 1)) continue;
-      if (sums) {
-        sums->sum[j] += z;
-        sums->outer[j].noalias() += z * z.transpose();
-        sums->used[j] = true;
-      }
+      if (sums) sums->part.Add(j, z);
       Advance(r, j, z);
     }
     return z;
@@ -359,10 +475,11 @@ class Run {
   void Finish() {
     const int no = system_.outputs();
     for (auto& [key, r] : cache_) {
+      r.total.Take(r.part, 1.0);
       for (std::size_t j = 0; j < r.e.size(); ++j) {
-        if (!r.used[j]) continue;
-        s1_ += r.mean[j] * r.sum[j];
-        for (int o = 0; o < no; ++o) s2_(o) += r.gram[j][o].cwiseProduct(r.outer[j]).sum();
+        if (!r.total.used[j]) continue;
+        s1_ += r.mean[j] * r.total.sum[j];
+        for (int o = 0; o < no; ++o) s2_(o) += r.gram[j][o].cwiseProduct(r.total.outer[j]).sum();
       }
     }
   }
@@ -371,6 +488,17 @@ class Run {
   double start_, end_, h_, unit_;
   bool finish_;
   double settled_at_;
+  // The forcing's period (0: none, or walking every step) and the last period's end.
+  struct PeriodEnd {
+    VectorXd state;  // [θ; θ̇]
+    std::vector<int> key;
+    long events;
+    bool inside;
+    double change;  // from the period's start
+  };
+  double period_ = 0.0, next_period_end_;
+  long periods_ = 0, periods_repeated_ = 0;
+  std::optional<PeriodEnd> last_end_;
   std::vector<double> big_omega_;
   std::map<std::vector<int>, R> cache_;
   VectorXd s1_, s2_;
@@ -395,19 +523,20 @@ namespace {
 struct RunCounts {
   long events, regimes;
   double settled_at;
+  long periods_repeated;
 };
 
 template <int N>
 RunCounts Solve(const Network& net, double speed_rpm, double start, double duration, bool finish,
-                SignalStats* stats) {
-  Run<N> run(net, speed_rpm, start, duration, finish);
+                double step_scale, SignalStats* stats) {
+  Run<N> run(net, speed_rpm, start, duration, finish, step_scale);
   const bool ok = run.Solve();
   const auto& reference = run.system().reference();
   for (int o = 0; o < run.system().outputs(); ++o)
     stats[o] = ok ? StatsFromMoments(reference(o), run.sum()(o) / duration,
                                      run.sum_of_squares()(o) / duration)
                   : SignalStats{std::nan(""), std::nan("")};
-  return {run.events(), run.regimes(), run.settled_at()};
+  return {run.events(), run.regimes(), run.settled_at(), run.periods_repeated()};
 }
 
 }  // namespace
@@ -416,11 +545,12 @@ void EventDrivenSolver::Compute(double speed_rpm, SignalStats* stats) {
   // ζ = [θ; θ̇; 1; cos, sin per harmonic]: fixed sizes for the common small networks.
   const int size = 2 * net_->dofs() + 1 + 2 * static_cast<int>(net_->harmonics.size());
   const auto solve = [&](auto size_tag) {
-    const RunCounts counts = Solve<decltype(size_tag)::value>(*net_, speed_rpm, start_, duration_,
-                                                              finish_in_closed_form_, stats);
+    const RunCounts counts = Solve<decltype(size_tag)::value>(
+        *net_, speed_rpm, start_, duration_, finish_in_closed_form_, step_scale_, stats);
     events_ = counts.events;
     regimes_ = counts.regimes;
     settled_at_ = counts.settled_at;
+    periods_repeated_ = counts.periods_repeated;
   };
   switch (size) {
     case 5: solve(std::integral_constant<int, 5>()); break;
