@@ -3,14 +3,18 @@
 // in forced responses, also with a backlash behind the gear (event-driven on both); two gear
 // stages against the closed form of the reduced 2-DOF system; a branched train; a spring, a
 // massless node and a spring against the series spring; free networks: rigid-body modes at
-// exactly 0 Hz and the others as the two-mass formula, forced analyses refused clearly.
+// exactly 0 Hz and the others as the two-mass formula; forced responses of a damper-held
+// network against the integrator and of a balanced free one against its grounded equivalent;
+// unbalanced mean torques refused clearly.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "test_models.hpp"
 #include "torsion/campbell.hpp"
+#include "torsion/evaluator.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/modes.hpp"
 #include "torsion/transient.hpp"
@@ -284,15 +288,143 @@ TEST(FreeNetworks, RigidBodyModeIsExactlyZero) {
     // The rigid-body shape: every node turns alike in its own frame, scaled by the gears.
     const Eigen::VectorXd& shape = modes[0].shape;
     EXPECT_NEAR(shape(shape.size() - 1), shape(shape.size() - 2), 1e-9);
-    // Forced responses are refused with what is missing.
-    try {
-      const Evaluator evaluator(model, params, model->protocol(), model->speeds());
-      ADD_FAILURE() << "a free network must refuse forced analyses";
-    } catch (const ModelError& e) {
-      EXPECT_NE(std::string(e.what()).find("no spring path to a shaft"), std::string::npos)
-          << e.what();
-    }
+    // With no mean torque to balance, forced responses are solved.
+    const Evaluator evaluator(model, params, model->protocol(), model->speeds());
+    std::vector<double> f(1);
+    EXPECT_EQ(evaluator.Evaluate(evaluator.design_space().nominal.data(), f.data()),
+              EvalStatus::kOk);
+    EXPECT_TRUE(std::isfinite(f[0]) && f[0] > 0) << f[0];
   }
+}
+
+// The propeller case: engine —shaft— propeller, the propeller held to the shaft node only by
+// its water damping, the mean engine torque taken by the propeller's load torque. Its forced
+// response (the exact solver: Van Loan's exponentials, as the modal form cannot take the zero
+// eigenvalue) against the event-locating integrator at 1e-10, every signal, every speed.
+const char* kPropeller = R"(format: 1
+name: propeller
+nodes: {engine: {inertia: 2.0}, propeller: {inertia: 6.0}, w: {shaft: engine}}
+couplings:
+  shaft: {between: [engine, propeller], stiffness: 2.0e5, damping: 4}
+  water: {between: [propeller, w], stiffness: 0, damping: 60}
+torques:
+  combustion: {on: engine, mean: 1500, harmonics: [{order: 3, amplitude: 600}, {order: 6, amplitude: 200}]}
+  load: {on: propeller, mean: -1500}
+speeds: {from: 400, to: 1600, points: 29}
+protocol: {kind: transient, duration: 2.0}
+objectives: {F: {std_of: shaft.torque, over: speeds}}
+)";
+
+TEST(FreeNetworks, DamperHeldForcedResponseIsTheIntegrators) {
+  // Linear (Van Loan), and with a gap in the shaft that rattles as the torque comes on (the
+  // event-driven solver, its reference state from the rigid-mode static solution, against the
+  // nonlinear integrator).
+  std::string rattling = kPropeller;
+  rattling.replace(rattling.find("damping: 4}"), 11, "damping: 4, backlash: 0.004}");
+  rattling.replace(rattling.find("points: 29"), 10, "points: 8");
+  for (const std::string& yaml : {std::string(kPropeller), rattling}) {
+    const auto model = ModelFromText(yaml);
+    const bool linear = model->physics() == NetworkPhysics::kLinear;
+    EXPECT_EQ(model->FindFreeParts(model->NominalParameters().data()).count, 1);
+    const std::vector<std::string> names = {"shaft.torque", "water.torque", "engine.speed",
+                                            "propeller.angle"};
+    std::vector<int> signals;
+    for (const auto& n : names) signals.push_back(model->FindSignal(n));
+    const Network net = model->Assemble(model->NominalParameters().data(), signals);
+    EXPECT_EQ(net.rigid_modes, 1);
+    EXPECT_TRUE(net.MeanTorqueBalanced());
+    SolverOptions options;
+    const auto exact = MakeResponseSolver(model->protocol(), options, model->physics());
+    ASSERT_TRUE(exact->Prepare(net));
+    if (linear) {
+      EXPECT_TRUE(dynamic_cast<ExactTransientSolver&>(*exact).used_fallback());
+    }
+    options.method = TransientMethod::kIntegrator;
+    // (With the gap, the integrator at 1e-10 is 1e-6 off the event-driven solution, at 1e-12
+    // 2e-8: it converges to it.)
+    options.integrator_tolerance = linear ? 1e-10 : 1e-12;
+    const auto integrator = MakeResponseSolver(model->protocol(), options, model->physics());
+    ASSERT_TRUE(integrator->Prepare(net));
+    double worst = 0.0;
+    for (double rpm : model->speeds().Speeds()) {
+      SignalStats a[4], b[4];
+      exact->Compute(rpm, a);
+      integrator->Compute(rpm, b);
+      for (int o = 0; o < 4; ++o) {
+        const double scale = std::abs(b[o].mean) + b[o].std;
+        for (double rel :
+             {std::abs(a[o].std - b[o].std) / b[o].std, std::abs(a[o].mean - b[o].mean) / scale}) {
+          worst = std::max(worst, rel);
+          EXPECT_LT(rel, 1e-7) << names[o] << " at " << rpm << (linear ? "" : " (rattling)");
+        }
+      }
+    }
+    std::cout << "[ propeller" << (linear ? "" : ", rattling shaft")
+              << " ] damper-held: exact against the integrator, 4 signals at "
+              << model->speeds().points << " speeds, worst rel. difference " << worst << "\n";
+  }
+}
+
+// A free two-mass network, engine torque on a and the load's on b, balanced: its coupling
+// torque is that of one grounded mass μ = J_a·J_b/(J_a + J_b) on the same spring and damper,
+// driven by μ·(f_a/J_a − f_b/J_b) — the free network by Van Loan, the grounded one modally.
+TEST(FreeNetworks, BalancedFreeTwoMassIsItsGroundedEquivalent) {
+  const double ja = 1.5, jb = 4.0, mu = ja * jb / (ja + jb), t = 800, amp = 300;
+  const auto text = [](const std::string& nodes, const std::string& coupling,
+                       const std::string& torques) {
+    return "format: 1\nname: two_mass\nnodes: {" + nodes + "}\ncouplings: {" + coupling +
+           "}\ntorques: {" + torques +
+           "}\nspeeds: {from: 600, to: 2000, points: 29}\n"
+           "protocol: {kind: transient, duration: 1.5}\n"
+           "objectives: {F: {std_of: ab.torque, over: speeds}}\n";
+  };
+  const auto number = [](double x) {
+    std::ostringstream out;
+    out.precision(17);
+    out << x;
+    return out.str();
+  };
+  const auto free = ModelFromText(
+      text("a: {inertia: " + number(ja) + "}, b: {inertia: " + number(jb) + "}",
+           "ab: {between: [a, b], stiffness: 12000, damping: 6}",
+           "e: {on: a, mean: " + number(t) + ", harmonics: [{order: 3, amplitude: " + number(amp) +
+               "}]}, load: {on: b, mean: " + number(-t) + "}"));
+  const auto grounded = ModelFromText(
+      text("v: {shaft: engine}, a: {inertia: " + number(mu) + "}",
+           "ab: {between: [a, v], stiffness: 12000, damping: 6}",
+           "e: {on: a, mean: " + number(mu * (t / ja + t / jb)) +
+               ", harmonics: [{order: 3, amplitude: " + number(mu * amp / ja) + "}]}"));
+  const std::vector<SignalStats> x = Responses(*free, {"ab.torque"});
+  const std::vector<SignalStats> y = Responses(*grounded, {"ab.torque"});
+  double worst = 0.0;
+  for (std::size_t s = 0; s < x.size(); ++s) {
+    worst = std::max({worst, Relative(x[s].std, y[s].std), Relative(x[s].mean, y[s].mean)});
+    EXPECT_LT(Relative(x[s].std, y[s].std), 1e-10) << s;
+    EXPECT_LT(Relative(x[s].mean, y[s].mean), 1e-10) << s;
+  }
+  std::cout << "[ free two-mass ] against its grounded equivalent, 29 speeds: worst rel. " << worst
+            << "\n";
+}
+
+// Mean torques that do not balance on a free part are refused, with the net torque and where to
+// put the load; modes still work.
+TEST(FreeNetworks, UnbalancedMeanTorqueIsRefusedClearly) {
+  std::string yaml = kPropeller;
+  yaml.replace(yaml.find("mean: -1500"), 11, "mean: -1000");
+  const auto model = ModelFromText(yaml);
+  try {
+    const Evaluator evaluator(model, model->NominalParameters(), model->protocol(),
+                              model->speeds());
+    ADD_FAILURE() << "an unbalanced free network must refuse forced analyses";
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("no spring path to a shaft (they are held only by dampers)"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("net 500 N·m, referred to engine"), std::string::npos) << what;
+    EXPECT_NE(what.find("load torque"), std::string::npos) << what;
+  }
+  EXPECT_EQ(ComputeModes(model->Assemble(model->NominalParameters().data(), {}), 1).size(), 2u);
 }
 
 // A ground spring 1e-12 of the others: solvable, with a warning about conditioning.

@@ -204,7 +204,9 @@ TEST(EventDriven, ClosedFormFinishIsTheWalkedWindow) {
               << " s), by repeating periods at " << repeated
               << "; worst rel. difference to walking " << worst << "\n";
     EXPECT_GT(settled, 0) << c.name;
-    if (!c.may_be_sensitive) EXPECT_EQ(sensitive, 0) << c.name;
+    if (!c.may_be_sensitive) {
+      EXPECT_EQ(sensitive, 0) << c.name;
+    }
   }
 }
 

@@ -77,7 +77,8 @@ bool Evaluator::SolveGrid(const double* params, Workspace& ws) const {
   if (model_->physics() != NetworkPhysics::kLinear && !model_->LawViolation(params).empty())
     return false;  // e.g. breaks out of order
   const Network net = model_->Assemble(params, signals_);
-  if (!ws.solver->Prepare(net)) return false;
+  // (A free part whose mean torques do not balance leaves the rotating frame.)
+  if (!net.MeanTorqueBalanced() || !ws.solver->Prepare(net)) return false;
   const std::size_t no = signals_.size();
   ws.grid.resize(speeds_.size() * no);
   ws.solver->ComputeGrid(speeds_, ws.grid.data());
@@ -184,7 +185,7 @@ std::vector<std::vector<SignalStats>> Evaluator::Sweep(const double* design,
   std::vector<std::vector<SignalStats>> result(signals.size(),
                                                std::vector<SignalStats>(speeds_.size()));
   std::vector<SignalStats> stats(signals.size());
-  if (!solver->Prepare(net)) {
+  if (!net.MeanTorqueBalanced() || !solver->Prepare(net)) {
     for (auto& row : result)
       for (auto& s : row) s = {std::nan(""), std::nan("")};
     return result;

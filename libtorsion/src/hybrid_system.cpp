@@ -23,7 +23,8 @@ HybridSystem::HybridSystem(const Network& net) : net_(net), n_(net.dofs()) {
   slip_.assign(laws, 0);
   SetStuck({});
   // The reference state: static under the mean torque at the first slopes.
-  const Eigen::VectorXd theta = net.ReferenceStiffness().ldlt().solve(net.mean_torque);
+  const Eigen::VectorXd theta =
+      StaticSolve(net.ReferenceStiffness(), net.M, net.mean_torque, net.rigid_modes);
   std::vector<double> y(size(), 0.0);
   for (int i = 0; i < n_; ++i) y[i] = theta(i);
   reference_.resize(outputs());

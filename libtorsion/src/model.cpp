@@ -459,6 +459,7 @@ void Model::CheckValues() {
 Network Model::Assemble(const double* params, const std::vector<int>& signals) const {
   Network net = AssembleNodes(params, signals);
   if (reduced_) net.ChangeCoordinates(NodeMap(params, net.K));
+  net.rigid_modes = FindFreeParts(params).count;
   AddModalDamping(params, net);
   return net;
 }

@@ -30,7 +30,7 @@ void Model::AddModalDamping(const double* params, Network& net) const {
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(net.ReferenceStiffness(),
                                                                         net.M);
   const Eigen::MatrixXd m_phi = net.M * modes.eigenvectors();  // Φ is M-normalized
-  const int rigid = FindFreeParts(params).count;
+  const int rigid = net.rigid_modes;
   for (int k = rigid; k < net.dofs(); ++k) {
     const double ratio =
         modal_damping_.size() == 1

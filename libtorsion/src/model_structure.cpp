@@ -1,6 +1,7 @@
 // How the nodes of a Model hang together: gear clusters, massless nodes, free parts, and the
 // map from the inertia nodes to the network's degrees of freedom (Model::NodeMap).
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -171,12 +172,30 @@ Model::FreeParts Model::FindFreeParts(const double* params) const {
 std::string Model::ForcedAnalysisProblem(const double* params) const {
   const FreeParts free = FindFreeParts(params);
   if (free.count == 0) return "";
+  const Network net = Assemble(params, {});
+  if (net.MeanTorqueBalanced()) return "";
   std::string nodes;
   for (const auto& name : free.nodes) nodes += (nodes.empty() ? "" : ", ") + name;
-  return "node(s) " + nodes + " have no spring path to a shaft (" +
-         (free.held_by_dampers ? "they are held only by dampers" : "they turn freely") +
-         "): modes and the Campbell diagram of such a network work, forced responses need a "
-         "spring to a shaft (free and damper-held forced responses are not solved yet)";
+  std::ostringstream out;
+  out.precision(6);
+  out << "node(s) " << nodes << " have no spring path to a shaft ("
+      << (free.held_by_dampers ? "they are held only by dampers" : "they turn freely")
+      << ") and the mean torques on them do not balance";
+  if (free.count == 1) {
+    // The rigid mode scaled to turn the first free node by 1 rad: Φᵀf is then the net torque
+    // referred to that node.
+    const Eigen::VectorXd mode = net.RigidModes().col(0);
+    const Eigen::VectorXd angles =
+        net.node_map.size() ? Eigen::VectorXd(net.node_map * mode) : mode;
+    const int first = static_cast<int>(
+        std::find(dof_names_.begin(), dof_names_.end(), free.nodes[0]) - dof_names_.begin());
+    out << " (net " << mode.dot(net.mean_torque) / angles(first) << " N·m, referred to "
+        << free.nodes[0] << ")";
+  }
+  out << ": in the frame turning at the engine's mean speed they would accelerate away. Add a "
+         "load torque that takes the mean (`mean:` of the opposite sign on one of them), or a "
+         "spring to a shaft. (Modes and the Campbell diagram need neither.)";
+  return out.str();
 }
 
 // Free parts are allowed (modes, Campbell diagrams); what is held must be well held.

@@ -1,5 +1,6 @@
 #include "torsion/network.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 
 namespace torsion {
@@ -28,7 +29,40 @@ Eigen::RowVectorXd Network::OutputRow(int output) const {
   return row;
 }
 
-Eigen::VectorXd Network::StaticAngles() const { return K.ldlt().solve(mean_torque); }
+Eigen::VectorXd StaticSolve(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
+                            const Eigen::VectorXd& f, int rigid) {
+  if (rigid == 0) return k.ldlt().solve(f);
+  // K = M Φ Λ Φᵀ M with ΦᵀMΦ = I; the first `rigid` eigenvalues are the rigid modes' zeros.
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eigen(k, m);
+  const int n = static_cast<int>(k.rows());
+  const Eigen::MatrixXd elastic = eigen.eigenvectors().rightCols(n - rigid);
+  const Eigen::VectorXd modal = elastic.transpose() * f;
+  return elastic * modal.cwiseQuotient(eigen.eigenvalues().tail(n - rigid));
+}
+
+Eigen::VectorXd Network::StaticAngles() const {
+  return StaticSolve(K, M, mean_torque, rigid_modes);
+}
+
+Eigen::MatrixXd Network::RigidModes() const {
+  if (rigid_modes == 0) return Eigen::MatrixXd::Zero(dofs(), 0);
+  // (Laws at their first slopes: a coupling with a gap still ties its nodes together.)
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eigen(ReferenceStiffness(), M);
+  return eigen.eigenvectors().leftCols(rigid_modes);
+}
+
+Eigen::VectorXd Network::RigidMeanTorque() const { return RigidModes().transpose() * mean_torque; }
+
+bool Network::MeanTorqueBalanced() const {
+  if (rigid_modes == 0) return true;
+  const Eigen::MatrixXd modes = RigidModes();
+  for (int k = 0; k < rigid_modes; ++k) {
+    const double net = modes.col(k).dot(mean_torque);
+    const double size = modes.col(k).cwiseAbs().dot(mean_torque.cwiseAbs());
+    if (std::abs(net) > 1e-9 * size) return false;
+  }
+  return true;
+}
 
 NetworkPhysics Network::Physics() const {
   NetworkPhysics physics = NetworkPhysics::kLinear;

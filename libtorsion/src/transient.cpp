@@ -105,6 +105,13 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
   const Eigen::MatrixXd a = net.StateMatrix();
   if (!a.allFinite()) return false;
   use_fallback_ = false;
+  // Rigid-body modes (free or damper-held parts): a zero eigenvalue, defective when no damper
+  // holds the part, which the modal form cannot take. Van Loan's exponentials can.
+  if (net.rigid_modes > 0) {
+    use_fallback_ = true;
+    if (!fallback_) fallback_ = std::make_unique<VanLoanSolver>(t0_, duration_);
+    return fallback_->Prepare(net);
+  }
 
   Eigen::EigenSolver<Eigen::MatrixXd> eigen(a, /*computeEigenvectors=*/true);
   bool well_conditioned = eigen.info() == Eigen::Success;

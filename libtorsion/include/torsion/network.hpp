@@ -58,6 +58,9 @@ struct Network {
   // Angles of the inertia nodes = node_map·q, when gears tie nodes together or massless nodes
   // are condensed out; empty when the degrees of freedom are the nodes themselves.
   Eigen::MatrixXd node_map;
+  // Rigid-body modes: the parts of the network with no spring path to a shaft (free, or held
+  // only by dampers), each a null direction of K.
+  int rigid_modes = 0;
 
   bool IsLinear() const { return laws.empty(); }
   NetworkPhysics Physics() const;
@@ -74,8 +77,16 @@ struct Network {
   Eigen::VectorXcd StateInput(const Eigen::VectorXcd& torque) const;
   // Output row over x = [θ; θ̇].
   Eigen::RowVectorXd OutputRow(int output) const;
-  // Static response to the mean torque: θ_s = K⁻¹ f_mean.
+  // Static response to the mean torque: θ_s = K⁻¹ f_mean; with rigid modes, the solution
+  // M-orthogonal to them (StaticSolve).
   Eigen::VectorXd StaticAngles() const;
+  // The rigid-body modes as M-orthonormal columns (n × rigid_modes), and how much of the mean
+  // torque drives each (Φᵀ f_mean: zero when the mean torques on every free part balance).
+  Eigen::MatrixXd RigidModes() const;
+  Eigen::VectorXd RigidMeanTorque() const;
+  // Do the mean torques balance on every free part (to 1e-9 of the torques' own size)? A part
+  // whose do not would accelerate away from the frame turning at the engine's mean speed.
+  bool MeanTorqueBalanced() const;
   // K with every law's spring at its first non-zero slope on the drive side from x = 0: the
   // stiffness near the static state, for the grounding check and the reference point of the
   // statistics of nonlinear networks.
@@ -88,6 +99,12 @@ struct Network {
   Eigen::MatrixXd OutputRows() const;
   Eigen::VectorXd StaticOutputs() const;
 };
+
+// K θ = f for a stiffness with `rigid` null directions (rigid-body modes): with rigid = 0 by
+// LDLᵀ, else from the generalized eigenvectors of (K, M) without the rigid ones — the solution
+// M-orthogonal to the rigid modes (f's share along them is dropped: check it balances first).
+Eigen::VectorXd StaticSolve(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
+                            const Eigen::VectorXd& f, int rigid);
 
 // Mean and standard deviation of one signal over a window (or over a period in steady state).
 struct SignalStats {
