@@ -2,10 +2,11 @@
 # DMF primary, DMF secondary, gearbox input shaft, the gearbox (a rigid gear, a scenario per
 # gear), propshaft, final drive (a rigid gear), half-shafts, wheels, tyres and the vehicle's
 # inertia. Nothing is held by a shaft: the whole truck rolls freely, so the network has a
-# rigid-body mode (0 Hz) and is a model for modes and Campbell diagrams:
+# rigid-body mode (0 Hz); the road load balances the engine's mean torque, so it also has
+# forced responses:
 #   torsion-sim models/truck_driveline.yaml --modes
 #   torsion-sim models/truck_driveline.yaml --campbell --scenario first
-# (forced responses of free networks are not solved yet: torsion-sim says so).
+#   torsion-sim models/truck_driveline.yaml --sweep --scenario first
 #
 # Every node turns at its own mean speed and reports its angle in its own frame: the gearbox
 # output at the engine speed / i_g, the wheels at the engine speed / (i_g·i_fd). A gear
@@ -34,6 +35,7 @@ parameters:
   c_tyre: 2000
   J_veh: 10000         # vehicle m·r_w² = 40 000 kg · (0.5 m)² [kg·m²]
   T_m: 1500            # mean engine torque [N·m]
+  T_road: -59670       # road load at the wheels, first gear (scenarios: the others) [N·m]
   a_e: 1500            # amplitude of the 3rd engine order [N·m]
 
 nodes:
@@ -60,23 +62,31 @@ gears:
 torques:
   combustion: {on: engine, mean: T_m, harmonics: [{order: 3, amplitude: a_e},
                                                   {order: 6, amplitude: a_e}]}
+  # Driving at steady speed: the road (rolling resistance, grade, air) takes the engine's mean
+  # torque, T_m·i_g·i_fd at the wheels. The mean torques on the free driveline balance, so it
+  # has forced responses in the frame turning at the engine's mean speed. (A T_m set by --set
+  # needs its T_road too: torsion-sim says what the balance misses.)
+  road: {on: vehicle, mean: T_road}
 
-scenarios:             # the gear
-  first: {i_g: 11.7}
-  second: {i_g: 9.36}
-  third: {i_g: 7.49}
-  fourth: {i_g: 5.99}
-  fifth: {i_g: 4.79}
-  sixth: {i_g: 3.83}
-  seventh: {i_g: 3.07}
-  eighth: {i_g: 2.45}
-  ninth: {i_g: 1.96}
-  tenth: {i_g: 1.57}
-  eleventh: {i_g: 1.25}
-  twelfth: {i_g: 1.0}
+scenarios:             # the gear, and the road load that takes the engine's mean torque in it
+  first: {i_g: 11.7, T_road: -59670}
+  second: {i_g: 9.36, T_road: -47736}
+  third: {i_g: 7.49, T_road: -38199}
+  fourth: {i_g: 5.99, T_road: -30549}
+  fifth: {i_g: 4.79, T_road: -24429}
+  sixth: {i_g: 3.83, T_road: -19533}
+  seventh: {i_g: 3.07, T_road: -15657}
+  eighth: {i_g: 2.45, T_road: -12495}
+  ninth: {i_g: 1.96, T_road: -9996}
+  tenth: {i_g: 1.57, T_road: -8007}
+  eleventh: {i_g: 1.25, T_road: -6375}
+  twelfth: {i_g: 1.0, T_road: -5100}
 
 speeds: {from: 600, to: 2000, points: 141}
-protocol: {kind: transient, duration: 9.3}
+# The periodic steady state: the order response through the driveline. (The transient
+# protocol from rest is a tip-in of the full torque, dominated by the 0.7 Hz shuffle: F1 974
+# against 10.2 in first gear.)
+protocol: {kind: steady}
 
-objectives:            # for when free networks can be forced: the torque into the gearbox
+objectives:            # the torque into the gearbox
   F1: {std_of: input.torque, over: speeds, divide_by: T_m}

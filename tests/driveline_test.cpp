@@ -17,6 +17,7 @@
 #include "torsion/evaluator.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/modes.hpp"
+#include "torsion/steady_state.hpp"
 #include "torsion/transient.hpp"
 
 namespace torsion {
@@ -394,16 +395,29 @@ TEST(FreeNetworks, BalancedFreeTwoMassIsItsGroundedEquivalent) {
            "ab: {between: [a, v], stiffness: 12000, damping: 6}",
            "e: {on: a, mean: " + number(mu * (t / ja + t / jb)) +
                ", harmonics: [{order: 3, amplitude: " + number(mu * amp / ja) + "}]}"));
-  const std::vector<SignalStats> x = Responses(*free, {"ab.torque"});
-  const std::vector<SignalStats> y = Responses(*grounded, {"ab.torque"});
-  double worst = 0.0;
-  for (std::size_t s = 0; s < x.size(); ++s) {
-    worst = std::max({worst, Relative(x[s].std, y[s].std), Relative(x[s].mean, y[s].mean)});
-    EXPECT_LT(Relative(x[s].std, y[s].std), 1e-10) << s;
-    EXPECT_LT(Relative(x[s].mean, y[s].mean), 1e-10) << s;
+  // The transient window and the periodic steady state.
+  const auto steady = [](const torsion::Model& model) {
+    const Network net =
+        model.Assemble(model.NominalParameters().data(), {model.FindSignal("ab.torque")});
+    SteadyStateSolver solver;
+    EXPECT_TRUE(solver.Prepare(net));
+    std::vector<SignalStats> stats(model.speeds().points);
+    solver.ComputeGrid(model.speeds().Speeds(), stats.data());
+    return stats;
+  };
+  for (const bool transient : {true, false}) {
+    const std::vector<SignalStats> x = transient ? Responses(*free, {"ab.torque"}) : steady(*free);
+    const std::vector<SignalStats> y =
+        transient ? Responses(*grounded, {"ab.torque"}) : steady(*grounded);
+    double worst = 0.0;
+    for (std::size_t s = 0; s < x.size(); ++s) {
+      worst = std::max({worst, Relative(x[s].std, y[s].std), Relative(x[s].mean, y[s].mean)});
+      EXPECT_LT(Relative(x[s].std, y[s].std), 1e-10) << s;
+      EXPECT_LT(Relative(x[s].mean, y[s].mean), 1e-10) << s;
+    }
+    std::cout << "[ free two-mass ] " << (transient ? "transient" : "steady state")
+              << " against its grounded equivalent, 29 speeds: worst rel. " << worst << "\n";
   }
-  std::cout << "[ free two-mass ] against its grounded equivalent, 29 speeds: worst rel. " << worst
-            << "\n";
 }
 
 // Mean torques that do not balance on a free part are refused, with the net torque and where to

@@ -93,10 +93,15 @@ TEST(TorsionSim, CampbellDiagramOfTheTruckDriveline) {
   EXPECT_EQ(zero.status, 2);
   EXPECT_THAT(zero.err, HasSubstr("--orders: '0' is not a positive order"));
   EXPECT_EQ(Sim(Model("truck_driveline") + " --modes --orders 3").status, 2);
-  // Forced analyses of the free driveline say what is missing.
-  const CommandResult forced = Sim(Model("truck_driveline"));
-  EXPECT_EQ(forced.status, 2);
-  EXPECT_THAT(forced.err, HasSubstr("no spring path to a shaft"));
+  // The free driveline is forced where the road takes the engine's mean torque; without the
+  // road load, torsion-sim says what is missing.
+  const CommandResult forced = Sim(Model("truck_driveline") + " --json");
+  EXPECT_EQ(forced.status, 0) << forced.err;
+  EXPECT_THAT(forced.out, HasSubstr("\"status\": \"ok\""));
+  const CommandResult unbalanced = Sim(Model("truck_driveline") + " --set T_road=0");
+  EXPECT_EQ(unbalanced.status, 2);
+  EXPECT_THAT(unbalanced.err, HasSubstr("no spring path to a shaft (they turn freely) and the "
+                                        "mean torques on them do not balance (net 1500 N·m"));
 }
 
 TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
