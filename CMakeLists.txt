@@ -44,9 +44,29 @@ find_package(SUNDIALS 6 REQUIRED CONFIG)     # CVODES: the integrator of nonline
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+# The Python module, when Python's development files and pybind11 are there (the set-up script
+# installs them). Its static libraries then need position-independent code.
+option(TORSION_PYTHON "Build the Python module (pybind11)" ON)
+if(TORSION_PYTHON)
+  set(PYBIND11_FINDPYTHON ON)
+  # Debian's interpreter (its python3-numpy, python3-pytest), not one earlier on PATH.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "pybind11 not found: no Python module (scripts/setup-debian.sh installs it)")
+  endif()
+endif()
+
 add_subdirectory(libtorsion)
 add_subdirectory(plugins)
 add_subdirectory(apps)
+if(TORSION_PYTHON AND pybind11_FOUND)
+  add_subdirectory(python)
+endif()
 
 # The installed package: `cmake --install build --prefix DIR`, then find_package(torsion) gives
 # torsion::torsion, torsion::core, torsion::plugins (and one target per plugin).

@@ -58,3 +58,13 @@ add_test(NAME ModelSchema.ShippedModelsValidMalformedRefused
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/model_schema_test.py
                  $<TARGET_FILE:torsion-sim> ${PROJECT_SOURCE_DIR}/models
                  ${PROJECT_SOURCE_DIR}/docs/model.schema.json)
+
+# The Python module (python/) under pytest: against torsion-sim, torsion-opt and torsion-gsa.
+if(TARGET _torsion)
+  add_test(NAME Python.ModuleAgreesWithTheApps
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -s -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.ModuleAgreesWithTheApps PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TORSION_BUILD_DIR=${PROJECT_BINARY_DIR};TORSION_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    TIMEOUT 900)
+endif()

@@ -29,3 +29,20 @@ for (n, x), (_, y) in zip(a, b):
     assert float(x) == float(y), (n, x, y)
 print("consumer and torsion-sim agree on", len(a), "objectives")
 PY
+# The Python module, when it was built: installed into the prefix's site-packages, it imports
+# from there and gives the same numbers.
+if [ -d "$build/python/torsion" ]; then
+  site=$(find "$work/prefix" -path '*site-packages/torsion/__init__.py' -printf '%h\n' | head -1)
+  test -n "$site" || { echo "the Python module was not installed"; exit 1; }
+  PYTHONPATH=$(dirname "$site") /usr/bin/python3 - "$model" "$work/sim.txt" "$site" <<'PY'
+import sys
+import torsion
+assert torsion.__file__.startswith(sys.argv[3]), torsion.__file__
+ev = torsion.load(sys.argv[1]).evaluator()
+expected = [line.split() for line in open(sys.argv[2])]
+values = ev.evaluate(ev.nominal)
+for (name, value), got in zip(expected, values):
+    assert float(value) == got, (name, value, got)
+print("the installed Python module agrees on", len(values), "objectives")
+PY
+fi

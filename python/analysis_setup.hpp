@@ -1,0 +1,40 @@
+// What every Python call that analyses a model takes as keywords — scenario, set, protocol,
+// duration, speeds, solver, tolerance — resolved as torsion-sim resolves its options: the same
+// checks, the same ModelError texts (with the keyword as the key).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "torsion/evaluator.hpp"
+#include "torsion/model.hpp"
+
+namespace torsion::python {
+
+struct SetupKeywords {
+  std::optional<std::string> scenario;  // none: the model's first
+  std::map<std::string, double> set;    // like --set NAME=VALUE
+  std::optional<std::string> protocol;  // "transient" | "steady"
+  std::optional<double> duration;
+  std::optional<std::tuple<double, double, int>> speeds;  // (from, to, points)
+  std::string solver = "auto";
+  double tolerance = SolverOptions().integrator_tolerance;
+};
+
+struct AnalysisSetup {
+  std::shared_ptr<const Model> model;
+  std::string scenario;
+  std::vector<double> parameters;
+  Protocol protocol;
+  SpeedGrid speeds;
+  SolverOptions solver;
+};
+
+// Applies the keywords to the model. Throws ModelError on bad values.
+AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& keywords);
+
+}  // namespace torsion::python

@@ -1,0 +1,135 @@
+// What the binding files share: NumPy conversion, the Python-side Model (a loaded model and the
+// `set` given to load()) and Evaluator, and the studies' registration (studies.cpp).
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "analysis_setup.hpp"
+#include "torsion/error.hpp"
+
+namespace torsion::python {
+
+namespace py = pybind11;
+
+// 0 threads: all cores.
+inline int Threads(int threads) {
+  return threads > 0 ? threads
+                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+inline Array ToArray(const std::vector<double>& values) {
+  Array out(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+// A loaded model with the `set` given to load() (applied before every call's own `set`).
+struct PyModel {
+  std::shared_ptr<const Model> model;
+  std::map<std::string, double> set;
+
+  AnalysisSetup Setup(SetupKeywords keywords) const {
+    for (const auto& [name, value] : set) keywords.set.try_emplace(name, value);
+    return Resolve(model, keywords);
+  }
+};
+
+// The design vector: the given one (checked against the design space), else the parameters'.
+inline std::vector<double> DesignOf(const AnalysisSetup& setup,
+                                    const std::optional<Array>& design) {
+  const int d = setup.model->design_space().size();
+  if (!design) return std::vector<double>(setup.parameters.begin(), setup.parameters.begin() + d);
+  if (design->ndim() != 1 || design->shape(0) != d)
+    throw ModelError(SourceMark{}, "design",
+                     "expected " + std::to_string(d) + " values (" +
+                         std::to_string(design->size()) + " given), in the order of design_names");
+  return std::vector<double>(design->data(), design->data() + d);
+}
+
+struct PyEvaluator {
+  AnalysisSetup setup;
+  std::shared_ptr<Evaluator> evaluator;
+
+  explicit PyEvaluator(AnalysisSetup s)
+      : setup(std::move(s)),
+        evaluator(std::make_shared<Evaluator>(setup.model, setup.parameters, setup.protocol,
+                                              setup.speeds, setup.solver)) {}
+
+  py::object Evaluate(const Array& x, int threads, bool return_status) const {
+    const int d = evaluator->dimension(), m = evaluator->objective_count();
+    const bool single = x.ndim() == 1;
+    if (!(single ? x.shape(0) == d : x.ndim() == 2 && x.shape(1) == d))
+      throw ModelError(SourceMark{}, "X",
+                       "expected an array of shape (n, " + std::to_string(d) + ") or (" +
+                           std::to_string(d) + ",): one column per design parameter");
+    const std::vector<double> designs(x.data(), x.data() + x.size());
+    std::vector<double> objectives;
+    std::vector<EvalStatus> status;
+    {
+      py::gil_scoped_release release;
+      status = evaluator->EvaluateBatch(designs, objectives, Threads(threads));
+    }
+    const py::ssize_t n = single ? 1 : x.shape(0);
+    Array f = single ? Array(m) : Array({n, static_cast<py::ssize_t>(m)});
+    std::copy(objectives.begin(), objectives.end(), f.mutable_data());
+    if (!return_status) return std::move(f);
+    py::array_t<int> codes(n);
+    for (py::ssize_t i = 0; i < n; ++i) codes.mutable_data()[i] = static_cast<int>(status[i]);
+    return py::make_tuple(f, codes);
+  }
+
+  py::dict Sweep(const std::optional<Array>& design,
+                 const std::optional<std::vector<std::string>>& signals) const {
+    const Model& model = *setup.model;
+    std::vector<std::string> names = signals ? *signals : model.signal_names();
+    std::vector<int> indices;
+    for (const auto& name : names) {
+      const int index = model.FindSignal(name);
+      if (index < 0) throw ModelError(SourceMark{}, "signals", "no signal '" + name + "'");
+      indices.push_back(index);
+    }
+    const std::vector<double> x = DesignOf(setup, design);
+    std::vector<std::vector<SignalStats>> stats;
+    {
+      py::gil_scoped_release release;
+      stats = evaluator->Sweep(x.data(), indices);
+    }
+    py::dict mean, std_dev;
+    for (std::size_t s = 0; s < names.size(); ++s) {
+      std::vector<double> a, b;
+      for (const auto& st : stats[s]) a.push_back(st.mean), b.push_back(st.std);
+      mean[py::str(names[s])] = ToArray(a);
+      std_dev[py::str(names[s])] = ToArray(b);
+    }
+    py::dict out;
+    out["speeds_rpm"] = ToArray(evaluator->speeds());
+    out["mean"] = mean;
+    out["std"] = std_dev;
+    return out;
+  }
+};
+
+// model.pareto(...) and model.sensitivity(...) (studies.cpp).
+py::dict Pareto(const PyModel& model, const std::optional<std::string>& scenario,
+                const std::map<std::string, double>& set, std::optional<int> population,
+                std::optional<int> generations, std::optional<std::uint64_t> seed, int threads,
+                std::optional<bool> refine);
+py::dict Sensitivity(const PyModel& model, const std::optional<std::string>& method,
+                     const std::optional<std::string>& scenario,
+                     const std::map<std::string, double>& set,
+                     const std::optional<std::string>& distribution, std::optional<double> cov,
+                     std::optional<int> points, std::optional<int> samples,
+                     std::optional<int> bootstrap, std::optional<std::uint64_t> seed, int threads);
+
+}  // namespace torsion::python

@@ -1,0 +1,240 @@
+// The Python module `torsion` (its compiled part, torsion._torsion): load a model, evaluate
+// designs in parallel with the GIL released, modes, sweeps, time histories; the studies
+// (Pareto search, sensitivity) are in studies.cpp. Errors in the model or the keywords raise
+// torsion.ModelError with the text torsion-sim prints.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "analysis_setup.hpp"
+#include "bindings.hpp"
+#include "torsion/error.hpp"
+#include "torsion/integrator.hpp"
+#include "torsion/model_io.hpp"
+#include "torsion/modes.hpp"
+#include "torsion/nonlinear_integrator.hpp"
+
+namespace py = pybind11;
+
+namespace torsion::python {
+namespace {
+
+SetupKeywords Keywords(const std::optional<std::string>& scenario,
+                       const std::map<std::string, double>& set,
+                       const std::optional<std::string>& protocol,
+                       const std::optional<double>& duration,
+                       const std::optional<std::tuple<double, double, int>>& speeds,
+                       const std::string& solver, double tolerance) {
+  return SetupKeywords{scenario, set, protocol, duration, speeds, solver, tolerance};
+}
+
+py::list Modes(const PyModel& m, const std::optional<std::string>& scenario,
+               const std::map<std::string, double>& set, const std::optional<Array>& design) {
+  SetupKeywords keywords;
+  keywords.scenario = scenario;
+  keywords.set = set;
+  AnalysisSetup setup = m.Setup(keywords);
+  const std::vector<double> x = DesignOf(setup, design);
+  std::copy(x.begin(), x.end(), setup.parameters.begin());
+  const Model& model = *setup.model;
+  Network net = model.Assemble(setup.parameters.data(), {});
+  if (!net.IsLinear()) net = net.Linearized();
+  const auto modes = ComputeModes(net, model.FindFreeParts(setup.parameters.data()).count);
+  py::list out;
+  for (const auto& mode : modes) {
+    py::dict d, shape;
+    d["frequency_hz"] = mode.frequency_hz;
+    d["damped_frequency_hz"] = mode.damped_frequency_hz;
+    d["damping_ratio"] = mode.damping_ratio;
+    d["overdamped"] = mode.overdamped;
+    d["rigid_body"] = mode.rigid_body;
+    const auto& nodes = model.dof_names();
+    for (std::size_t i = 0; i < nodes.size(); ++i) shape[py::str(nodes[i])] = mode.shape(i);
+    d["shape"] = shape;
+    out.append(d);
+  }
+  return out;
+}
+
+py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>& end, double step,
+                       const std::optional<std::vector<std::string>>& signals,
+                       const std::optional<std::string>& scenario,
+                       const std::map<std::string, double>& set, const std::optional<Array>& design,
+                       double tolerance) {
+  SetupKeywords keywords;
+  keywords.scenario = scenario;
+  keywords.set = set;
+  AnalysisSetup setup = m.Setup(keywords);
+  const Model& model = *setup.model;
+  const std::vector<double> x = DesignOf(setup, design);
+  std::copy(x.begin(), x.end(), setup.parameters.begin());
+  if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
+      !problem.empty())
+    throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
+  std::vector<std::string> names;
+  if (signals) {
+    names = *signals;
+  } else {
+    for (const auto& c : model.spec().couplings) names.push_back(c.name + ".torque");
+  }
+  std::vector<int> indices;
+  for (const auto& name : names) {
+    const int index = model.FindSignal(name);
+    if (index < 0) throw ModelError(SourceMark{}, "signals", "no signal '" + name + "'");
+    indices.push_back(index);
+  }
+  const Network net = model.Assemble(setup.parameters.data(), indices);
+  const double end_s = end ? *end : setup.protocol.start_s + setup.protocol.duration_s;
+  TimeHistory history;
+  {
+    py::gil_scoped_release release;
+    if (net.IsLinear()) {
+      history = SimulateTimeHistory(net, rpm, end_s, step, tolerance);
+    } else {
+      NonlinearHistory nonlinear = SimulateNonlinear(net, rpm, end_s, step, tolerance);
+      if (!nonlinear.ok) throw std::runtime_error("the integration failed (step size collapse)");
+      history = TimeHistory{std::move(nonlinear.time_s), std::move(nonlinear.outputs)};
+    }
+  }
+  py::dict out;
+  out["time_s"] = ToArray(history.time_s);
+  for (std::size_t o = 0; o < names.size(); ++o)
+    out[py::str(names[o])] = ToArray(history.outputs[o]);
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_torsion, m) {
+  m.doc() = "libtorsion: torsional-vibration simulation and optimization of drivetrains.";
+  static py::exception<ModelError> model_error(m, "ModelError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ModelError& e) {
+      model_error(e.what());
+    }
+  });
+
+  py::enum_<EvalStatus>(m, "Status", "Outcome of one design's evaluation.", py::arithmetic())
+      .value("OK", EvalStatus::kOk)
+      .value("SOLVER_FAILED", EvalStatus::kSolverFailed)
+      .value("NON_FINITE", EvalStatus::kNonFinite);
+
+  py::class_<PyEvaluator>(m, "Evaluator",
+                          "The objectives of designs of one model, scenario, protocol and speed "
+                          "grid. Made by Model.evaluator().")
+      .def_property_readonly(
+          "design_names", [](const PyEvaluator& e) { return e.evaluator->design_space().names; },
+          "The design parameters, in the order of X's columns.")
+      .def_property_readonly(
+          "bounds",
+          [](const PyEvaluator& e) {
+            std::vector<std::pair<double, double>> b;
+            const auto& space = e.evaluator->design_space();
+            for (int j = 0; j < space.size(); ++j) b.emplace_back(space.lower[j], space.upper[j]);
+            return b;
+          },
+          "(lower, upper) per design parameter, as scipy.optimize takes them.")
+      .def_property_readonly(
+          "nominal",
+          [](const PyEvaluator& e) {
+            return ToArray(std::vector<double>(
+                e.setup.parameters.begin(), e.setup.parameters.begin() + e.evaluator->dimension()));
+          },
+          "The design of the scenario and `set` values (the model's nominal design otherwise).")
+      .def_property_readonly(
+          "objective_names", [](const PyEvaluator& e) { return e.evaluator->objective_names(); },
+          "The objectives, in the order of the result's columns.")
+      .def_property_readonly("scenario", [](const PyEvaluator& e) { return e.setup.scenario; })
+      .def_property_readonly("speeds_rpm",
+                             [](const PyEvaluator& e) { return ToArray(e.evaluator->speeds()); })
+      .def("evaluate", &PyEvaluator::Evaluate, py::arg("X"), py::arg("threads") = 0,
+           py::arg("return_status") = false,
+           "Objectives of the designs X (n × d, or one design of d values): an (n × m) array, "
+           "NaN where a design failed. Evaluated in parallel on `threads` (0: all cores) with "
+           "the GIL released; the result does not depend on the thread count. With "
+           "return_status, also the Status code of each design.")
+      .def("sweep", &PyEvaluator::Sweep, py::arg("design") = py::none(),
+           py::arg("signals") = py::none(),
+           "Mean and std of every signal (or the given ones) at every speed: {'speeds_rpm', "
+           "'mean': {signal: array}, 'std': {signal: array}}, as torsion-sim --sweep writes.");
+
+  py::class_<PyModel>(m, "Model", "A model file, loaded and checked. Made by torsion.load().")
+      .def_property_readonly("name", [](const PyModel& pm) { return pm.model->name(); })
+      .def_property_readonly("file", [](const PyModel& pm) { return pm.model->spec().file; })
+      .def_property_readonly("scenarios",
+                             [](const PyModel& pm) { return pm.model->ScenarioNames(); })
+      .def_property_readonly("parameter_names",
+                             [](const PyModel& pm) { return pm.model->parameter_names(); })
+      .def_property_readonly("design_names",
+                             [](const PyModel& pm) { return pm.model->design_space().names; })
+      .def_property_readonly("signal_names",
+                             [](const PyModel& pm) { return pm.model->signal_names(); })
+      .def_property_readonly("nodes", [](const PyModel& pm) { return pm.model->dof_names(); })
+      .def_property_readonly(
+          "warnings", [](const PyModel& pm) { return pm.model->warnings(); },
+          "What the loader noticed but allowed (a nominal outside its bounds, ...).")
+      .def(
+          "evaluator",
+          [](const PyModel& pm, const std::optional<std::string>& scenario,
+             const std::map<std::string, double>& set, const std::optional<std::string>& protocol,
+             const std::optional<double>& duration,
+             const std::optional<std::tuple<double, double, int>>& speeds,
+             const std::string& solver, double tolerance) {
+            return PyEvaluator(
+                pm.Setup(Keywords(scenario, set, protocol, duration, speeds, solver, tolerance)));
+          },
+          py::kw_only(), py::arg("scenario") = py::none(),
+          py::arg("set") = std::map<std::string, double>{}, py::arg("protocol") = py::none(),
+          py::arg("duration") = py::none(), py::arg("speeds") = py::none(),
+          py::arg("solver") = "auto", py::arg("tolerance") = SolverOptions().integrator_tolerance,
+          "An Evaluator for a scenario (default: the first), parameter overrides `set` "
+          "({name: value}, like --set), protocol ('transient' or 'steady'), window duration "
+          "[s], speeds (from_rpm, to_rpm, points), solver ('auto', 'exact', 'vanloan', "
+          "'integrator') and the integrator's tolerance: torsion-sim's options.")
+      .def("modes", &Modes, py::kw_only(), py::arg("scenario") = py::none(),
+           py::arg("set") = std::map<std::string, double>{}, py::arg("design") = py::none(),
+           "Natural frequencies, damping ratios and mode shapes (a list of dicts, as "
+           "torsion-sim --modes --json): of the linearization about the static state for a "
+           "model with coupling laws; rigid-body modes at exactly 0 Hz.")
+      .def("time_history", &TimeHistoryOf, py::arg("rpm"), py::kw_only(),
+           py::arg("end") = py::none(), py::arg("step") = 1e-3, py::arg("signals") = py::none(),
+           py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},
+           py::arg("design") = py::none(), py::arg("tolerance") = 1e-9,
+           "The time history from zero relative state at one engine speed: {'time_s': array, "
+           "signal: array}, every coupling torque by default (torsion-sim --time). `end` "
+           "defaults to the protocol's window end, `step` is the sampling interval [s].")
+      .def("pareto", &Pareto, py::kw_only(), py::arg("scenario") = py::none(),
+           py::arg("set") = std::map<std::string, double>{}, py::arg("population") = py::none(),
+           py::arg("generations") = py::none(), py::arg("seed") = py::none(),
+           py::arg("threads") = 0, py::arg("refine") = py::none(),
+           "The model's Pareto study (study.pareto: NSGA-II on F1, F2 by default, then the "
+           "refinement unless refine=False), as torsion-opt runs it: {'design_names', "
+           "'objective_names', 'designs' (k × d), 'objectives' (k × m, the searched "
+           "objectives), 'hypervolume' per generation, 'evaluations'}. The same seed and "
+           "options give the same front on any thread count.")
+      .def("sensitivity", &Sensitivity, py::kw_only(), py::arg("method") = py::none(),
+           py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},
+           py::arg("distribution") = py::none(), py::arg("cov") = py::none(),
+           py::arg("points") = py::none(), py::arg("samples") = py::none(),
+           py::arg("bootstrap") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
+           "Global sensitivity indices of every objective to every design parameter (method "
+           "'mdrm' or 'sobol', default the model's study.sensitivity), the inputs about the "
+           "scenario's design as torsion-gsa takes them: {'method', 'parameters', "
+           "'objectives', 'total' and 'first' (objectives × parameters), bootstrap intervals "
+           "for Sobol, 'evaluations', 'warnings'}.");
+
+  m.def(
+      "load",
+      [](const std::string& path, const std::map<std::string, double>& set) {
+        PyModel pm{LoadModel(path), set};
+        pm.Setup({});  // checks `set` now, so a bad override fails at load()
+        return pm;
+      },
+      py::arg("path"), py::arg("set") = std::map<std::string, double>{},
+      "Loads a model file (YAML). Errors raise torsion.ModelError 'file:line:col: key: "
+      "message'. `set` ({name: value}) overrides parameters for everything made from it.");
+}
+
+}  // namespace torsion::python

@@ -1,0 +1,80 @@
+# Type hints of the compiled module (python/module.cpp, studies.cpp).
+from enum import IntEnum
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union, overload
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = npt.ArrayLike
+Speeds = Tuple[float, float, int]
+
+class ModelError(ValueError):
+    """A model file or keyword that cannot be used: 'file:line:col: key: message'."""
+
+class Status(IntEnum):
+    OK: int
+    SOLVER_FAILED: int
+    NON_FINITE: int
+
+class Evaluator:
+    @property
+    def design_names(self) -> List[str]: ...
+    @property
+    def bounds(self) -> List[Tuple[float, float]]: ...
+    @property
+    def nominal(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def objective_names(self) -> List[str]: ...
+    @property
+    def scenario(self) -> str: ...
+    @property
+    def speeds_rpm(self) -> npt.NDArray[np.float64]: ...
+    @overload
+    def evaluate(self, X: ArrayLike, threads: int = 0,
+                 return_status: bool = False) -> npt.NDArray[np.float64]: ...
+    @overload
+    def evaluate(self, X: ArrayLike, threads: int = 0, *,
+                 return_status: bool) -> Union[npt.NDArray[np.float64],
+                                               Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32]]]: ...
+    def sweep(self, design: Optional[ArrayLike] = None,
+              signals: Optional[Sequence[str]] = None) -> Dict[str, Any]: ...
+
+class Model:
+    @property
+    def name(self) -> str: ...
+    @property
+    def file(self) -> str: ...
+    @property
+    def scenarios(self) -> List[str]: ...
+    @property
+    def parameter_names(self) -> List[str]: ...
+    @property
+    def design_names(self) -> List[str]: ...
+    @property
+    def signal_names(self) -> List[str]: ...
+    @property
+    def nodes(self) -> List[str]: ...
+    @property
+    def warnings(self) -> List[str]: ...
+    def evaluator(self, *, scenario: Optional[str] = None, set: Dict[str, float] = ...,
+                  protocol: Optional[str] = None, duration: Optional[float] = None,
+                  speeds: Optional[Speeds] = None, solver: str = "auto",
+                  tolerance: float = 1e-8) -> Evaluator: ...
+    def modes(self, *, scenario: Optional[str] = None, set: Dict[str, float] = ...,
+              design: Optional[ArrayLike] = None) -> List[Dict[str, Any]]: ...
+    def time_history(self, rpm: float, *, end: Optional[float] = None, step: float = 1e-3,
+                     signals: Optional[Sequence[str]] = None, scenario: Optional[str] = None,
+                     set: Dict[str, float] = ..., design: Optional[ArrayLike] = None,
+                     tolerance: float = 1e-9) -> Dict[str, npt.NDArray[np.float64]]: ...
+    def pareto(self, *, scenario: Optional[str] = None, set: Dict[str, float] = ...,
+               population: Optional[int] = None, generations: Optional[int] = None,
+               seed: Optional[int] = None, threads: int = 0,
+               refine: Optional[bool] = None) -> Dict[str, Any]: ...
+    def sensitivity(self, *, method: Optional[str] = None, scenario: Optional[str] = None,
+                    set: Dict[str, float] = ..., distribution: Optional[str] = None,
+                    cov: Optional[float] = None, points: Optional[int] = None,
+                    samples: Optional[int] = None, bootstrap: Optional[int] = None,
+                    seed: Optional[int] = None,
+                    threads: int = 0) -> Dict[str, Any]: ...
+
+def load(path: str, set: Dict[str, float] = ...) -> Model: ...

@@ -1,0 +1,169 @@
+"""The Python module against the command-line programs: the same numbers bit for bit, the same
+error texts, results independent of the thread count, and the batch throughput printed beside
+the C++ batch's."""
+import json
+import re
+import time
+
+import numpy as np
+import pytest
+
+import torsion
+from conftest import BUILD, app, model_path, run
+
+
+def sim_json(model, *args):
+    status, out, err = run(app("torsion-sim"), model_path(model), "--json", *args)
+    assert status == 0, err
+    return json.loads(out)
+
+
+def random_designs(evaluator, n, seed=1):
+    lower, upper = np.array(evaluator.bounds).T
+    return np.random.default_rng(seed).uniform(lower, upper, size=(n, len(lower)))
+
+
+@pytest.mark.parametrize(
+    "model, scenario, sets, speeds",
+    [("psptsTMF", "low", {}, None),
+     ("DMF", "high", {"J_p": 1.25, "k_ps": 5000.0}, None),
+     ("psptsTMF", "high", {"T_m": 2500.0}, (800.0, 1800.0, 21)),
+     ("DMF_arc", "low", {}, (600.0, 2000.0, 8))])
+def test_evaluate_is_torsion_sim_bit_for_bit(model, scenario, sets, speeds):
+    args = ["--scenario", scenario]
+    for name, value in sets.items():
+        args += ["--set", "%s=%r" % (name, value)]
+    if speeds:
+        args += ["--speeds", "%r:%r:%d" % speeds]
+    expected = sim_json(model, *args)
+    ev = torsion.load(model_path(model)).evaluator(scenario=scenario, set=sets, speeds=speeds)
+    f, status = ev.evaluate(ev.nominal, return_status=True)
+    assert torsion.Status(int(status[0])) == torsion.Status.OK
+    assert ev.objective_names == list(expected["objectives"])
+    for name, value in zip(ev.objective_names, f):
+        assert value == expected["objectives"][name], name  # exactly
+
+
+def test_set_at_load_is_the_same_as_set_at_the_evaluator():
+    a = torsion.load(model_path("DMF"), set={"T_m": 900.0}).evaluator()
+    b = torsion.load(model_path("DMF")).evaluator(set={"T_m": 900.0})
+    assert np.array_equal(a.evaluate(a.nominal), b.evaluate(b.nominal))
+
+
+def test_errors_raise_model_error_with_torsion_sims_text(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    text = open(model_path("DMF")).read().replace("stiffness: k_ps", "stifness: k_ps", 1)
+    bad.write_text(text)
+    with pytest.raises(torsion.ModelError) as caught:
+        torsion.load(str(bad))
+    message = str(caught.value)
+    assert re.match(r".*bad\.yaml:\d+:\d+: couplings\.ps\.stifness: ", message), message
+    status, _, err = run(app("torsion-sim"), str(bad))
+    assert status == 2
+    assert err.strip() == "error: " + message
+    assert isinstance(caught.value, ValueError)
+    model = torsion.load(model_path("DMF"))
+    with pytest.raises(torsion.ModelError, match="did you mean 'J_p'"):
+        model.evaluator(set={"J_px": 1.0})
+    with pytest.raises(torsion.ModelError, match="no scenario 'medium'"):
+        model.evaluator(scenario="medium")
+    with pytest.raises(torsion.ModelError, match="speeds"):
+        model.evaluator(speeds=(2000.0, 600.0, 10))
+    with pytest.raises(torsion.ModelError, match=r"shape \(n, 4\)"):
+        model.evaluator().evaluate(np.zeros((3, 3)))
+
+
+def test_threads_do_not_change_results():
+    ev = torsion.load(model_path("psptsTMF")).evaluator(scenario="low")
+    x = random_designs(ev, 300)
+    one = ev.evaluate(x, threads=1)
+    two = ev.evaluate(x, threads=2)
+    assert one.shape == (300, 5)
+    assert np.array_equal(one, two)
+
+
+def test_sweep_is_torsion_sim_sweep(tmp_path):
+    status, _, err = run(app("torsion-sim"), model_path("DMF"), "--sweep", "--out", str(tmp_path))
+    assert status == 0, err
+    rows = [line.split(",") for line in open(tmp_path / "sweep_low.csv").read().split()]
+    header, values = rows[0], np.array(rows[1:], dtype=float)
+    sweep = torsion.load(model_path("DMF")).evaluator().sweep()
+    assert np.array_equal(sweep["speeds_rpm"], values[:, 0])
+    for column, name in enumerate(header):
+        for stat in ("mean", "std"):
+            if name.endswith("_" + stat):
+                signal = name[: -len(stat) - 1]
+                assert np.array_equal(sweep[stat][signal], values[:, column]), name
+
+
+def test_modes_are_torsion_sim_modes():
+    expected = sim_json("psptsTMF", "--modes")["modes"]
+    modes = torsion.load(model_path("psptsTMF")).modes()
+    assert len(modes) == len(expected)
+    for a, b in zip(modes, expected):
+        assert a["frequency_hz"] == b["frequency_hz"]
+        assert a["damping_ratio"] == b["damping_ratio"]
+        assert a["shape"] == b["shape"]
+
+
+def test_time_history_is_torsion_sim_time(tmp_path):
+    status, _, err = run(app("torsion-sim"), model_path("DMF"), "--time", "1000", "--end", "0.2",
+                         "--out", str(tmp_path))
+    assert status == 0, err
+    rows = [line.split(",") for line in open(tmp_path / "time_1000rpm_low.csv").read().split()]
+    header, values = rows[0], np.array(rows[1:], dtype=float)
+    history = torsion.load(model_path("DMF")).time_history(1000.0, end=0.2)
+    assert np.array_equal(history["time_s"], values[:, 0])
+    for column, name in enumerate(header[1:], start=1):
+        assert np.array_equal(history[name], values[:, column]), name
+
+
+def test_pareto_is_torsion_opts_front_and_independent_of_threads(tmp_path):
+    status, _, err = run(app("torsion-opt"), model_path("DMF"), "--scenario", "low",
+                         "--population", "12", "--generations", "3", "--no-refine", "--quiet",
+                         "--out", str(tmp_path))
+    assert status == 0, err
+    rows = [line.split(",") for line in open(tmp_path / "low" / "pareto.csv").read().split()]
+    header, values = rows[0], np.array(rows[1:], dtype=float)
+    model = torsion.load(model_path("DMF"))
+    one = model.pareto(scenario="low", population=12, generations=3, refine=False, threads=1)
+    two = model.pareto(scenario="low", population=12, generations=3, refine=False, threads=2)
+    assert np.array_equal(one["designs"], two["designs"])
+    assert np.array_equal(one["objectives"], two["objectives"])
+    designs = values[:, [header.index(name) for name in one["design_names"]]]
+    assert np.array_equal(one["designs"], designs)
+    objectives = values[:, [header.index(name) for name in one["objective_names"]]]
+    assert np.array_equal(one["objectives"], objectives)
+
+
+def test_sensitivity_is_torsion_gsa():
+    status, out, err = run(app("torsion-gsa"), model_path("DMF"), "--method", "mdrm", "--json")
+    assert status == 0, err
+    expected = json.loads(out)
+    result = torsion.load(model_path("DMF")).sensitivity(method="mdrm")
+    assert result["evaluations"] == expected["evaluations"]
+    for k, objective in enumerate(result["objectives"]):
+        assert list(expected["indices"][objective]) == result["parameters"]
+        for j, parameter in enumerate(result["parameters"]):
+            assert result["total"][k, j] == expected["indices"][objective][parameter]
+            assert result["first"][k, j] == expected["first_order"][objective][parameter]
+
+
+def test_batch_throughput_beside_the_cpp_batch():
+    """A printout, not a timed assertion: 10 000 designs from Python against torsion_bench's
+    C++ batch (1000 designs, one thread) in the same run."""
+    ev = torsion.load(model_path("psptsTMF")).evaluator(scenario="low")
+    x = random_designs(ev, 10000)
+    start = time.perf_counter()
+    f = ev.evaluate(x, threads=1)
+    python_rate = len(x) / (time.perf_counter() - start)
+    assert np.isfinite(f).all()
+    bench = BUILD / "bench" / "torsion_bench"
+    if not bench.exists():
+        print("\n[ python batch ] %.0f designs/s on 1 thread (no torsion_bench)" % python_rate)
+        return
+    status, out, _ = run(str(bench), "--benchmark_filter=BM_Batch_psptsTMF/1/",
+                         "--benchmark_format=json")
+    cpp_rate = json.loads(out)["benchmarks"][0]["items_per_second"]
+    print("\n[ python batch ] %.0f designs/s from Python, %.0f from C++ (1 thread): %.3f"
+          % (python_rate, cpp_rate, python_rate / cpp_rate))
