@@ -45,8 +45,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 # The Python module, when Python's development files and pybind11 are there (the set-up script
-# installs them). Its static libraries then need position-independent code.
+# installs them). Its static libraries then need position-independent code. Not under the
+# sanitizers: Debian's python3 does not load an ASan-instrumented module.
 option(TORSION_PYTHON "Build the Python module (pybind11)" ON)
+if(TORSION_SANITIZE OR TORSION_FUZZ)
+  set(TORSION_PYTHON OFF)
+endif()
 if(TORSION_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   # Debian's interpreter (its python3-numpy, python3-pytest), not one earlier on PATH.
