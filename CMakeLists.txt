@@ -65,6 +65,18 @@ if(TORSION_PYTHON)
   endif()
 endif()
 
+# MPI for torsion-opt and torsion-gsa (`mpirun -n N ...`): on when Open MPI is installed.
+# (Not under the sanitizers: Open MPI's own allocations would drown the leak reports.)
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND AND NOT TORSION_SANITIZE AND NOT TORSION_FUZZ)
+  option(TORSION_MPI "Distribute studies over MPI ranks" ON)
+else()
+  option(TORSION_MPI "Distribute studies over MPI ranks" OFF)
+endif()
+if(TORSION_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "TORSION_MPI=ON but no MPI found (libopenmpi-dev, openmpi-bin)")
+endif()
+
 add_subdirectory(libtorsion)
 add_subdirectory(plugins)
 add_subdirectory(apps)

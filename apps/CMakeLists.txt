@@ -1,8 +1,13 @@
 # Shared by the command-line programs: argument helpers, policies, the folder lock, atomic
 # result files, gnuplot plots drawn in the background.
-add_library(torsion_app STATIC common/app_support.cpp common/folder_lock.cpp common/plots.cpp)
+add_library(torsion_app STATIC common/app_support.cpp common/folder_lock.cpp common/plots.cpp
+            common/mpi_session.cpp)
 target_include_directories(torsion_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(torsion_app PUBLIC torsion::torsion CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TORSION_MPI)
+  target_link_libraries(torsion_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(torsion_app PRIVATE TORSION_WITH_MPI=1)
+endif()
 
 add_executable(torsion-sim torsion_sim.cpp sim/modal_views.cpp)
 target_link_libraries(torsion-sim PRIVATE torsion_app)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "mpi_session.hpp"
 #include "register_plugins.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/evaluator_problem.hpp"
@@ -32,6 +33,7 @@ Json Indices(const SensitivityResult& r, const std::vector<std::vector<double>>&
 }  // namespace
 
 int main(int argc, char** argv) {
+  const app::MpiSession mpi(&argc, &argv);  // `mpirun -n N`: every rank evaluates a share
   CLI::App cli{"torsion-gsa: global sensitivity indices of a model's objectives"};
   app::ModelOptions model_options;
   model_options.AddTo(cli);

@@ -10,6 +10,7 @@
 
 #include "app_support.hpp"
 #include "comparison.hpp"
+#include "mpi_session.hpp"
 #include "study_outputs.hpp"
 #include "study_plan.hpp"
 #include "study_run.hpp"
@@ -27,6 +28,7 @@ extern "C" void OnSignal(int) { g_stop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  const app::MpiSession mpi(&argc, &argv);  // `mpirun -n N`: every rank evaluates a share
   CLI::App cli{"torsion-opt: weight–vibration Pareto optimization of torsional network models"};
   OptOptions o;
   std::optional<int> threads;

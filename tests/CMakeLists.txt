@@ -68,3 +68,12 @@ if(TARGET _torsion)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TORSION_BUILD_DIR=${PROJECT_BINARY_DIR};TORSION_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 900)
 endif()
+
+# MPI (apps/common/mpi_session): mpirun -n 3 against one process, resume across rank counts, a
+# killed worker.
+if(TORSION_MPI)
+  add_test(NAME Mpi.RanksGiveTheSameResults
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.py ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Mpi.RanksGiveTheSameResults PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

@@ -163,7 +163,15 @@ int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body)
   return status;
 }
 
+namespace {
+bool writes_results = true;
+}  // namespace
+
+bool WritesResults() { return writes_results; }
+void SetWritesResults(bool writes) { writes_results = writes; }
+
 void WriteFileAtomic(const std::string& path, const std::string& content) {
+  if (!writes_results) return;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
   const std::string temp = path + ".tmp." + std::to_string(::getpid());

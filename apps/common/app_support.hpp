@@ -75,6 +75,10 @@ void RefuseOptions(const CLI::App& app, const std::string& action,
 // stderr), anything else → 1; then waits for the plots queued by RenderPlot.
 int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
+// Whether this process writes results (files, plots, folder locks): all but the MPI workers.
+bool WritesResults();
+void SetWritesResults(bool writes);
+
 // Writes `content` to `path` through a temporary file and a rename, so that a reader (or a
 // crash) never sees a half-written file. Creates parent folders.
 void WriteFileAtomic(const std::string& path, const std::string& content);

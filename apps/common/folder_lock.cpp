@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <string>
 
+#include "app_support.hpp"
 #include "torsion/error.hpp"
 
 namespace torsion::app {
 
 FolderLock::FolderLock(const std::string& dir) {
+  if (!WritesResults()) return;  // an MPI worker: rank 0 holds the lock for the run
   std::filesystem::create_directories(dir);
   const std::string path = (std::filesystem::path(dir) / ".lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);

@@ -94,6 +94,7 @@ class PlotWorker {
 }  // namespace
 
 void RenderPlot(const std::string& dir, const std::string& name, const std::string& body) {
+  if (!WritesResults()) return;
   std::ostringstream script;
   script << "# Rendered by libtorsion; edit and run `gnuplot " << name << ".gp` to restyle.\n"
          << "set terminal pngcairo size 1100,680 enhanced font 'Sans,12'\n"

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "mpi_session.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/integrator.hpp"
@@ -209,6 +210,8 @@ void WriteSummary(const StudyResult& r) {
   s["best"] = BestPerObjective(r);
   s["partial"] = r.search.interrupted;
   s["generations_done"] = r.search.generations_done;
+  if (const Json processes = app::ProcessReport(r.processes_at_start); !processes.is_null())
+    s["processes"] = processes;
   app::WriteFileAtomic(plan.dir + "/summary.json", s.dump(2) + "\n");
 }
 

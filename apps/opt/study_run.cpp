@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app_support.hpp"
+#include "mpi_session.hpp"
 #include "register_plugins.hpp"
 #include "torsion/evaluator_problem.hpp"
 #include "torsion/pareto.hpp"
@@ -19,6 +20,7 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
                      const PlannedStudy& plan, const std::atomic<bool>& stop) {
   StudyResult r;
   r.start = std::chrono::steady_clock::now();
+  r.processes_at_start = app::DistributionSnapshot();
   r.model = model;
   r.model_path = o.models[plan.model];
   r.plan = &plan;
@@ -47,7 +49,11 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
               << g.seconds << " s, ~" << per_gen * (options.generations - g.generation)
               << " s left   " << std::defaultfloat << std::setprecision(6) << std::flush;
   };
-  hooks.stop = [&stop] { return stop.load(); };
+  // Across MPI ranks the stop is collective: every rank stops after the same generation.
+  hooks.stop = [&stop] {
+    Distributor* ranks = CurrentDistributor();
+    return ranks ? ranks->Any(stop.load()) : stop.load();
+  };
   hooks.resume = plan.resume ? &*plan.resume : nullptr;
   // A checkpoint costs a JSON document and an fsync: write one at most every
   // --checkpoint-every seconds, and always for the last generation and when stopped. A resumed

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "study_plan.hpp"
+#include "torsion/distributed.hpp"
 #include "torsion/model.hpp"
 #include "torsion/plugin.hpp"
 
@@ -32,6 +33,7 @@ struct StudyResult {
   double hypervolume_search = 0, hypervolume_refined = 0;
   double search_s = 0, refine_s = 0;
   std::chrono::steady_clock::time_point start;
+  Distributor::Stats processes_at_start;  // the MPI ranks' counts when the study began
   // Figures 4–6 of the best design and of the baseline (filled by WriteSweepAndTime).
   std::vector<double> sweep_speeds, best_sweep, baseline_sweep, best_time, baseline_time;
   std::string baseline_name;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "torsion/distributed.hpp"
 #include "torsion/parallel.hpp"
 
 namespace torsion {
@@ -42,13 +43,48 @@ std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double
   const int count = static_cast<int>(designs.size() / d);
   objectives.assign(static_cast<std::size_t>(count) * m, 0.0);
   std::vector<char> ok(count, 1);
-  ParallelRanges(count, threads, [&](int begin, int end) {
-    auto workspace = problem.MakeWorkspace();
-    for (int i = begin; i < end; ++i)
-      ok[i] = problem.Evaluate(&designs[static_cast<std::size_t>(i) * d],
-                               &objectives[static_cast<std::size_t>(i) * m], workspace.get());
-  });
+  // Designs [begin, end) on `threads` threads: objectives and ok into f and flags.
+  const auto evaluate = [&](int begin, int end, double* f, char* flags) {
+    ParallelRanges(end - begin, threads, [&](int from, int to) {
+      auto workspace = problem.MakeWorkspace();
+      for (int i = from; i < to; ++i)
+        flags[i] = problem.Evaluate(&designs[static_cast<std::size_t>(begin + i) * d],
+                                    &f[static_cast<std::size_t>(i) * m], workspace.get());
+    });
+  };
+  Distributor* distributor = CurrentDistributor();
+  if (!distributor || distributor->ranks() == 1) {
+    evaluate(0, count, objectives.data(), ok.data());
+    return ok;
+  }
+  // Across processes: m objectives and the ok flag per design.
+  std::vector<double> results(static_cast<std::size_t>(count) * (m + 1));
+  distributor->For(
+      count, m + 1,
+      [&](int begin, int end, double* out) {
+        std::vector<double> f(static_cast<std::size_t>(end - begin) * m);
+        std::vector<char> flags(end - begin);
+        evaluate(begin, end, f.data(), flags.data());
+        for (int i = 0; i < end - begin; ++i) {
+          std::copy(&f[static_cast<std::size_t>(i) * m], &f[static_cast<std::size_t>(i + 1) * m],
+                    out + static_cast<std::size_t>(i) * (m + 1));
+          out[static_cast<std::size_t>(i) * (m + 1) + m] = flags[i];
+        }
+      },
+      results.data());
+  for (int i = 0; i < count; ++i) {
+    const double* row = &results[static_cast<std::size_t>(i) * (m + 1)];
+    std::copy(row, row + m, &objectives[static_cast<std::size_t>(i) * m]);
+    ok[i] = row[m] != 0.0;
+  }
   return ok;
 }
+
+namespace {
+Distributor* current_distributor = nullptr;
+}  // namespace
+
+Distributor* CurrentDistributor() { return current_distributor; }
+void SetDistributor(Distributor* distributor) { current_distributor = distributor; }
 
 }  // namespace torsion

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "torsion/distributed.hpp"
 #include "torsion/parallel.hpp"
 #include "torsion/pareto.hpp"
 
@@ -153,12 +154,45 @@ RefineResult CeresRefiner::Refine(const Problem& problem, const std::vector<Pare
   std::vector<ParetoPoint> refined(front.size());
   std::atomic<long> evaluations{0};
   const int count = static_cast<int>(front.size());
-  // Each point is refined on its own by one thread: the result does not depend on `threads`.
-  ParallelRanges(count, options.threads, [&](int begin, int end) {
-    auto workspace = problem.MakeWorkspace();
-    for (int i = begin; i < end; ++i)
-      refined[i] = RefineOne(problem, front[i], *a, options, workspace.get(), &evaluations);
-  });
+  // Each point is refined on its own by one thread: the result does not depend on `threads`
+  // (nor, across processes, on which process refined it).
+  Distributor* distributor = CurrentDistributor();
+  if (!distributor || distributor->ranks() == 1) {
+    ParallelRanges(count, options.threads, [&](int begin, int end) {
+      auto workspace = problem.MakeWorkspace();
+      for (int i = begin; i < end; ++i)
+        refined[i] = RefineOne(problem, front[i], *a, options, workspace.get(), &evaluations);
+    });
+  } else {
+    // Per point: x, f, refined, its evaluation count.
+    const int d = problem.dimension(), m = problem.objective_count(), width = d + m + 2;
+    std::vector<double> rows(static_cast<std::size_t>(count) * width);
+    distributor->For(
+        count, width,
+        [&](int begin, int end, double* out) {
+          ParallelRanges(end - begin, options.threads, [&](int from, int to) {
+            auto workspace = problem.MakeWorkspace();
+            for (int i = from; i < to; ++i) {
+              std::atomic<long> used{0};
+              const ParetoPoint p =
+                  RefineOne(problem, front[begin + i], *a, options, workspace.get(), &used);
+              double* row = out + static_cast<std::size_t>(i) * width;
+              std::copy(p.x.begin(), p.x.end(), row);
+              std::copy(p.f.begin(), p.f.end(), row + d);
+              row[d + m] = p.refined;
+              row[d + m + 1] = static_cast<double>(used.load());
+            }
+          });
+        },
+        rows.data());
+    for (int i = 0; i < count; ++i) {
+      const double* row = &rows[static_cast<std::size_t>(i) * width];
+      refined[i].x.assign(row, row + d);
+      refined[i].f.assign(row + d, row + d + m);
+      refined[i].refined = row[d + m] != 0.0;
+      evaluations += static_cast<long>(row[d + m + 1]);
+    }
+  }
 
   RefineResult result;
   for (const auto& p : refined) result.improved += p.refined;
