@@ -43,8 +43,9 @@ void ModelOptions::AddTo(CLI::App& app, bool model_required) {
   app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)");
   app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
   app.add_option("--solver", solver,
-                 "Transient solver: auto (exact for linear models, the integrator for models "
-                 "with coupling laws) | exact | vanloan | integrator")
+                 "Transient solver: auto (exact where the physics allows: closed form for "
+                 "linear models, event-driven for stages, backlash, Coulomb friction; else the "
+                 "integrator) | exact | vanloan | integrator")
       ->check(CLI::IsMember(Names<TransientMethod>()));
   app.add_option("--tolerance", tolerance, "Integrator relative tolerance");
 }
