@@ -1,11 +1,12 @@
 // What the binding files share: NumPy conversion, the Python-side Model (a loaded model and the
-// `set` given to load()) and Evaluator, and the studies' registration (studies.cpp).
+// `set` given to load()) and Evaluator, and the studies (studies.cpp).
 #pragma once
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,7 +35,8 @@ inline Array ToArray(const std::vector<double>& values) {
   return out;
 }
 
-// A loaded model with the `set` given to load() (applied before every call's own `set`).
+// A loaded model with the `set` given to load(): it applies to every call, whose own `set`
+// takes precedence.
 struct PyModel {
   std::shared_ptr<const Model> model;
   std::map<std::string, double> set;
