@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     for (const auto& study : plan.studies) {
       results.push_back(RunStudy(o, models[study.model], study, g_stop));
       WriteStudyOutputs(results.back(), o);
-      if (results.back().search.interrupted || g_stop) {
+      if (results.back().interrupted) {
         std::cerr << "interrupted: the partial front and the checkpoint are in " << study.dir
                   << "; continue with --resume\n";
         return 130;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -171,6 +172,49 @@ TEST_F(Resume, ConcurrentRunIntoTheSameFolderIsRefused) {
   const auto checkpoint = nlohmann::json::parse(ReadFile(dir_ / "high/checkpoint.json"));
   EXPECT_EQ(checkpoint["fingerprint"]["seed"].get<int>(), 3);
   EXPECT_EQ(RunToEnd(OptArgs(dir_, {"--no-refine", "--resume"}, "250")), 0);
+}
+
+// SIGINT during the refinement of a costly model (DMF_arc on 3 speeds over 1.5 s: a point takes
+// seconds) stops it within an iteration, writes the partly refined front as partial and exits
+// 130; --resume then repeats the refinement and ends as a run that never stopped.
+TEST_F(Resume, SigintDuringTheRefinementStopsIt) {
+#ifdef TORSION_SANITIZED
+  GTEST_SKIP() << "three refinements of a nonlinear model: too slow under the sanitizers";
+#endif
+  std::ifstream in(std::string(TORSION_MODELS_DIR) + "/DMF_arc.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("points: 141"), 11, "points: 3");
+  yaml.replace(yaml.find("duration: 9.3"), 13, "duration: 1.5");
+  yaml.replace(yaml.find("baseline: DMF.yaml"), 18,
+               "baseline: " + std::string(TORSION_MODELS_DIR) + "/DMF.yaml");
+  fs::create_directories(dir_);
+  const fs::path model = dir_ / "arc6.yaml";
+  std::ofstream(model) << yaml;
+  const auto args = [&](const fs::path& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> a = {
+        TORSION_OPT, model.string(),  "--scenario", "low",     "--population",
+        "4",         "--generations", "1",          "--quiet", "--checkpoint-every",
+        "0",         "--out",         out.string()};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const pid_t pid = Spawn(args(dir_ / "stopped", {}));
+  ASSERT_TRUE(WaitForGeneration(dir_ / "stopped/low/checkpoint.json", 1, pid));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the refinement
+  const auto asked = std::chrono::steady_clock::now();
+  kill(pid, SIGINT);
+  EXPECT_EQ(Wait(pid), 130);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  const auto summary = nlohmann::json::parse(ReadFile(dir_ / "stopped/low/summary.json"));
+  EXPECT_TRUE(summary["partial"].get<bool>());
+  EXPECT_TRUE(fs::exists(dir_ / "stopped/low/pareto.csv"));
+  ASSERT_EQ(RunToEnd(args(dir_ / "stopped", {"--resume"})), 0);
+  ASSERT_EQ(RunToEnd(args(dir_ / "whole", {})), 0);
+  EXPECT_EQ(ReadFile(dir_ / "stopped/low/pareto.csv"), ReadFile(dir_ / "whole/low/pareto.csv"));
+  std::cout << "[ refinement stop ] exit 130 " << seconds << " s after SIGINT\n";
 }
 
 }  // namespace

@@ -208,7 +208,7 @@ void WriteSummary(const StudyResult& r) {
   s["front_size"] = r.front.size();
   s["refined_points"] = r.refinement.improved;
   s["best"] = BestPerObjective(r);
-  s["partial"] = r.search.interrupted;
+  s["partial"] = r.interrupted;
   s["generations_done"] = r.search.generations_done;
   if (const Json processes = app::ProcessReport(r.processes_at_start); !processes.is_null())
     s["processes"] = processes;
@@ -225,7 +225,7 @@ std::string PlotColour(const Model& model) {
 void WriteStudyOutputs(StudyResult& r, const OptOptions& options) {
   app::WriteFileAtomic(r.plan->dir + "/pareto.csv", Csv(r));
   WriteFrontPlot(r);
-  if (!r.front.empty() && !r.search.interrupted) WriteSweepAndTime(r, options.time_rpm);
+  if (!r.front.empty() && !r.interrupted) WriteSweepAndTime(r, options.time_rpm);
   WriteSummary(r);
   if (!options.quiet && !r.front.empty())
     std::cerr << r.model->name() << " " << r.scenario << ": " << r.front.size() << " points, best "

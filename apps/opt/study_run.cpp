@@ -50,10 +50,11 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
               << " s left   " << std::defaultfloat << std::setprecision(6) << std::flush;
   };
   // Across MPI ranks the stop is collective: every rank stops after the same generation.
-  hooks.stop = [&stop] {
+  const auto stopped = [&stop] {
     Distributor* ranks = CurrentDistributor();
     return ranks ? ranks->Any(stop.load()) : stop.load();
   };
+  hooks.stop = stopped;
   hooks.resume = plan.resume ? &*plan.resume : nullptr;
   // A checkpoint costs a JSON document and an fsync: write one at most every
   // --checkpoint-every seconds, and always for the last generation and when stopped. A resumed
@@ -86,9 +87,11 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   if (r.refined) {
     RefineOptions ro;
     ro.threads = o.threads;
+    ro.stop = [&stop] { return stop.load(); };  // the points not begun stay as searched
     r.refinement = plugins.MakeRefiner(study.refine.method)->Refine(problem, front, ro);
     front = r.refinement.front;
   }
+  r.interrupted = r.search.interrupted || stopped();
   r.refine_s = r.Seconds() - r.search_s;
   r.hypervolume_refined = FrontHypervolume(front, options.reference);
   if (!o.quiet && r.refined)

@@ -30,6 +30,8 @@ struct StudyResult {
   ParetoResult search;                 // its front before refinement
   RefineResult refinement;
   bool refined = false;  // the refinement ran
+  // Stopped (SIGINT, SIGTERM) in the search or the refinement; on every MPI rank alike.
+  bool interrupted = false;
   double hypervolume_search = 0, hypervolume_refined = 0;
   double search_s = 0, refine_s = 0;
   std::chrono::steady_clock::time_point start;

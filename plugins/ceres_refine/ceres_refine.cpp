@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "torsion/distributed.hpp"
@@ -56,9 +57,18 @@ struct Residuals {
 };
 
 // Refines one point; returns it unchanged if nothing better is found.
+struct StopCallback final : ceres::IterationCallback {
+  explicit StopCallback(const std::function<bool()>* stop) : stop(stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return (*stop)() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+  const std::function<bool()>* stop;
+};
+
 ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
                       const std::vector<double>& a, const RefineOptions& options,
                       Problem::Workspace* workspace, std::atomic<long>* evaluations) {
+  if (options.stop && options.stop()) return {point.x, point.f, false};
   const int d = problem.dimension();
   const std::vector<double> lo = problem.lower(), hi = problem.upper();
   Elimination elimination;
@@ -108,8 +118,13 @@ ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
   solver.function_tolerance = options.function_tolerance;
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
+  // A stop request ends the point between two iterations (costly models: an iteration is one
+  // Jacobian, a point many); the point then stays as it was.
+  StopCallback stop_callback{&options.stop};
+  if (options.stop) solver.callbacks.push_back(&stop_callback);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &least_squares, &summary);
+  if (summary.termination_type == ceres::USER_FAILURE) return point;
 
   ParetoPoint candidate;
   candidate.x.resize(d);

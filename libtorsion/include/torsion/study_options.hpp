@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct RefineOptions {
   int max_iterations = 25;  // per point, >= 1
   double function_tolerance = 1e-7;
   int threads = 1;
+  // Polled before each point (from any thread): once true, the points not yet begun are left
+  // as they are (a stop request).
+  std::function<bool()> stop;
 
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;
