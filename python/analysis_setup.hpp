@@ -32,6 +32,8 @@ struct AnalysisSetup {
   Protocol protocol;
   SpeedGrid speeds;
   SolverOptions solver;
+
+  Evaluator MakeEvaluator() const { return Evaluator(model, parameters, protocol, speeds, solver); }
 };
 
 // Applies the keywords to the model. Throws ModelError on bad values.

@@ -35,18 +35,6 @@ inline Array ToArray(const std::vector<double>& values) {
   return out;
 }
 
-// A loaded model with the `set` given to load(): it applies to every call, whose own `set`
-// takes precedence.
-struct PyModel {
-  std::shared_ptr<const Model> model;
-  std::map<std::string, double> set;
-
-  AnalysisSetup Setup(SetupKeywords keywords) const {
-    for (const auto& [name, value] : set) keywords.set.try_emplace(name, value);
-    return Resolve(model, keywords);
-  }
-};
-
 // The design vector: the given one (checked against the design space), else the parameters'.
 inline std::vector<double> DesignOf(const AnalysisSetup& setup,
                                     const std::optional<Array>& design) {
@@ -59,14 +47,36 @@ inline std::vector<double> DesignOf(const AnalysisSetup& setup,
   return std::vector<double>(design->data(), design->data() + d);
 }
 
+// A loaded model with the `set` given to load(): it applies to every call, whose own `set`
+// takes precedence.
+struct PyModel {
+  std::shared_ptr<const Model> model;
+  std::map<std::string, double> set;
+
+  AnalysisSetup Setup(SetupKeywords keywords) const {
+    for (const auto& [name, value] : set) keywords.set.try_emplace(name, value);
+    return Resolve(model, keywords);
+  }
+  // The scenario's setup with `set`, its parameters at `design` (none: the scenario's design).
+  AnalysisSetup SetupAt(const std::optional<std::string>& scenario,
+                        const std::map<std::string, double>& call_set,
+                        const std::optional<Array>& design = std::nullopt) const {
+    SetupKeywords keywords;
+    keywords.scenario = scenario;
+    keywords.set = call_set;
+    AnalysisSetup setup = Setup(keywords);
+    const std::vector<double> x = DesignOf(setup, design);
+    std::copy(x.begin(), x.end(), setup.parameters.begin());
+    return setup;
+  }
+};
+
 struct PyEvaluator {
   AnalysisSetup setup;
   std::shared_ptr<Evaluator> evaluator;
 
   explicit PyEvaluator(AnalysisSetup s)
-      : setup(std::move(s)),
-        evaluator(std::make_shared<Evaluator>(setup.model, setup.parameters, setup.protocol,
-                                              setup.speeds, setup.solver)) {}
+      : setup(std::move(s)), evaluator(std::make_shared<Evaluator>(setup.MakeEvaluator())) {}
 
   py::object Evaluate(const Array& x, int threads, bool return_status) const {
     const int d = evaluator->dimension(), m = evaluator->objective_count();

@@ -30,16 +30,11 @@ SetupKeywords Keywords(const std::optional<std::string>& scenario,
 
 py::list Modes(const PyModel& m, const std::optional<std::string>& scenario,
                const std::map<std::string, double>& set, const std::optional<Array>& design) {
-  SetupKeywords keywords;
-  keywords.scenario = scenario;
-  keywords.set = set;
-  AnalysisSetup setup = m.Setup(keywords);
-  const std::vector<double> x = DesignOf(setup, design);
-  std::copy(x.begin(), x.end(), setup.parameters.begin());
+  const AnalysisSetup setup = m.SetupAt(scenario, set, design);
   const Model& model = *setup.model;
   Network net = model.Assemble(setup.parameters.data(), {});
   if (!net.IsLinear()) net = net.Linearized();
-  const auto modes = ComputeModes(net, model.FindFreeParts(setup.parameters.data()).count);
+  const auto modes = ComputeModes(net, net.rigid_modes);
   py::list out;
   for (const auto& mode : modes) {
     py::dict d, shape;
@@ -61,13 +56,8 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
                        const std::optional<std::string>& scenario,
                        const std::map<std::string, double>& set, const std::optional<Array>& design,
                        double tolerance) {
-  SetupKeywords keywords;
-  keywords.scenario = scenario;
-  keywords.set = set;
-  AnalysisSetup setup = m.Setup(keywords);
+  const AnalysisSetup setup = m.SetupAt(scenario, set, design);
   const Model& model = *setup.model;
-  const std::vector<double> x = DesignOf(setup, design);
-  std::copy(x.begin(), x.end(), setup.parameters.begin());
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
       !problem.empty())
     throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);

@@ -36,14 +36,10 @@ py::dict Pareto(const PyModel& pm, const std::optional<std::string>& scenario,
                 const std::map<std::string, double>& set, std::optional<int> population,
                 std::optional<int> generations, std::optional<std::uint64_t> seed, int threads,
                 std::optional<bool> refine) {
-  SetupKeywords keywords;
-  keywords.scenario = scenario;
-  keywords.set = set;
-  const AnalysisSetup setup = pm.Setup(keywords);
+  const AnalysisSetup setup = pm.SetupAt(scenario, set);
   const Model& model = *setup.model;
   const auto& study = model.spec().study;
-  const Evaluator evaluator(setup.model, setup.parameters, setup.protocol, setup.speeds,
-                            setup.solver);
+  const Evaluator evaluator = setup.MakeEvaluator();
   ParetoOptions options = study.pareto.options;
   if (population) options.population = *population;
   if (generations) options.generations = *generations;
@@ -90,10 +86,7 @@ py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method
                      const std::optional<std::string>& distribution, std::optional<double> cov,
                      std::optional<int> points, std::optional<int> samples,
                      std::optional<int> bootstrap, std::optional<std::uint64_t> seed, int threads) {
-  SetupKeywords keywords;
-  keywords.scenario = scenario;
-  keywords.set = set;
-  const AnalysisSetup setup = pm.Setup(keywords);
+  const AnalysisSetup setup = pm.SetupAt(scenario, set);
   const Model& model = *setup.model;
   const auto& defaults = model.spec().study.sensitivity;
   SensitivityOptions o = defaults.options;
@@ -114,8 +107,7 @@ py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method
   if (const auto violation = o.Check())
     throw ViolationError(*violation, SourceMark{}, violation->field);
   const std::string name = method ? *method : defaults.method;
-  const Evaluator evaluator(setup.model, setup.parameters, setup.protocol, setup.speeds,
-                            setup.solver);
+  const Evaluator evaluator = setup.MakeEvaluator();
   std::vector<int> all(evaluator.objective_count());
   for (int k = 0; k < evaluator.objective_count(); ++k) all[k] = k;
   const int d = evaluator.dimension();

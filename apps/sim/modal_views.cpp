@@ -14,11 +14,6 @@
 namespace torsion::app {
 namespace {
 
-// The modes a modal view shows: of the linearization for a model with laws.
-std::vector<Mode> ModesOf(const Setup& setup, const Network& net) {
-  return ComputeModes(net, setup.model->FindFreeParts(setup.parameters.data()).count);
-}
-
 std::vector<double> ParseOrders(const std::string& text, const Network& net) {
   std::vector<double> orders;
   auto number = [&](const std::string& s) {
@@ -74,7 +69,7 @@ std::string Shares(const std::vector<std::string>& names, const std::vector<doub
 int Modes(const Setup& setup, bool json) {
   // A model with coupling laws: the modes of its linearization about the static state.
   const Network net = setup.model->Assemble(setup.parameters.data(), {}).Linearized();
-  const auto modes = ModesOf(setup, net);
+  const auto modes = ComputeModes(net, net.rigid_modes);
   if (!json && setup.model->physics() != NetworkPhysics::kLinear)
     std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
   const auto& dofs = setup.model->dof_names();
@@ -128,7 +123,7 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
                     const std::string& out) {
   const Model& model = *setup.model;
   const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
-  const std::vector<Mode> modes = ModesOf(setup, net);
+  const std::vector<Mode> modes = ComputeModes(net, net.rigid_modes);
   const std::vector<double> orders = ParseOrders(orders_text, net);
   const Campbell campbell = ComputeCampbell(modes, setup.speeds.Speeds(), orders);
   std::vector<ModeEnergy> energy;
