@@ -23,6 +23,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options(-fno-math-errno)
 if(TORSION_NATIVE)
   add_compile_options(-march=native)
+  add_compile_definitions(TORSION_NATIVE_BUILD=1)
 endif()
 if(TORSION_SANITIZE OR TORSION_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined

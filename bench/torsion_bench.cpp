@@ -11,6 +11,7 @@
 #include "torsion/evaluator.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
+#include "torsion/transient.hpp"
 
 namespace {
 
@@ -54,6 +55,51 @@ void BM_VanLoan_psptsTMF(benchmark::State& state) {
 }
 void BM_Integrator1e8_psptsTMF(benchmark::State& state) {
   Evaluate(state, "psptsTMF", TransientMethod::kIntegrator, 1e-8);
+}
+
+// The parts of one exact evaluation of the published psptsTMF design (BM_Exact_psptsTMF is
+// their sum plus the objectives): assembling the network, the eigen step alone, Prepare()
+// (the eigen step, the left eigenvectors and the modal products) and the speed loop.
+struct PsptsParts {
+  std::shared_ptr<const Model> model =
+      LoadModel(std::string(TORSION_MODELS_DIR) + "/psptsTMF.yaml");
+  std::vector<double> params = model->ScenarioParameters("low");
+  std::vector<int> signals;
+  std::vector<double> speeds = model->speeds().Speeds();
+  PsptsParts() {
+    std::copy(kPsptsDesign.begin(), kPsptsDesign.end(), params.begin());
+    for (const auto& objective : model->objectives())
+      if (objective.signal >= 0) signals.push_back(objective.signal);
+  }
+  Network Assemble() const { return model->Assemble(params.data(), signals); }
+};
+
+void BM_Part_Assemble_psptsTMF(benchmark::State& state) {
+  const PsptsParts parts;
+  for (auto _ : state) benchmark::DoNotOptimize(parts.Assemble());
+}
+void BM_Part_EigenStep_psptsTMF(benchmark::State& state) {
+  const Network net = PsptsParts().Assemble();
+  for (auto _ : state) {
+    Eigen::EigenSolver<Eigen::MatrixXd> solver(net.StateMatrix());
+    benchmark::DoNotOptimize(solver.eigenvectors());
+  }
+}
+void BM_Part_Prepare_psptsTMF(benchmark::State& state) {
+  const Network net = PsptsParts().Assemble();
+  ExactTransientSolver solver(0.0, 9.3);
+  for (auto _ : state) benchmark::DoNotOptimize(solver.Prepare(net));
+}
+void BM_Part_SpeedLoop_psptsTMF(benchmark::State& state) {
+  const PsptsParts parts;
+  const Network net = parts.Assemble();
+  ExactTransientSolver solver(0.0, 9.3);
+  solver.Prepare(net);
+  std::vector<SignalStats> stats(parts.speeds.size() * parts.signals.size());
+  for (auto _ : state) {
+    solver.ComputeGrid(parts.speeds, stats.data());
+    benchmark::DoNotOptimize(stats.data());
+  }
 }
 
 // Random designs within the bounds, evaluated as one batch over state.range(0) threads.
@@ -149,6 +195,10 @@ BENCHMARK(BM_Modes_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StateEigen_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Exact_DMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Part_Assemble_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Part_EigenStep_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Part_Prepare_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Part_SpeedLoop_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_VanLoan_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Integrator1e8_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Batch_psptsTMF)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

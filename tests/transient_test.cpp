@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -210,6 +212,64 @@ TEST(ExactTransient, VectorizedGridEqualsSpeedBySpeed) {
           EXPECT_NEAR(grid[i * signals.size() + o].mean, one[o].mean,
                       1e-9 * (1 + std::abs(one[o].mean)));
         }
+      }
+    }
+  }
+}
+
+// The vectorized grid against the single-speed sums on what the shipped models do not have:
+// two orders with phases, overdamped (real) modes, an undamped network with speeds a hair above
+// its resonances, a window that starts late, and a grid that is not a whole number of blocks.
+TEST(ExactTransient, VectorizedGridEqualsSpeedBySpeedOnEveryKindOfMode) {
+  const auto model = testing::ModelFromText(
+      "format: 1\nname: orders\nparameters: {c_a: 5, c_ps: 20}\n"
+      "nodes: {p: {inertia: 1.5}, s: {inertia: 0.1}, t: {inertia: 0.2}, v: {shaft: engine}}\n"
+      "couplings: {ps: {between: [p, s], stiffness: 3000, damping: c_ps},"
+      " a: {between: [p, t], stiffness: 5000, damping: c_a},"
+      " g: {between: [s, v], stiffness: 1e5, damping: 0.1}}\n"
+      "torques: {e: {on: p, mean: 300, harmonics: [{order: 1.5, amplitude: 200, phase: 0.7},"
+      " {order: 3, amplitude: 500}]}}\n"
+      "speeds: {from: 600, to: 2000, points: 5}\nprotocol: {kind: transient, duration: 9.3}\n"
+      "objectives: {F: {std_of: g.torque, over: speeds}}\n");
+  std::vector<int> signals;
+  for (const char* s : {"g.torque", "ps.torque", "a.torque", "t.speed"})
+    signals.push_back(model->FindSignal(s));
+  const int c_a = model->FindParameter("c_a"), c_ps = model->FindParameter("c_ps");
+  struct Case {
+    const char* name;
+    double c_a, c_ps;
+  };
+  for (const Case& c : {Case{"light damping", 5, 20}, Case{"overdamped absorber", 3000, 20},
+                        Case{"undamped ps and a", 0, 0}}) {
+    SCOPED_TRACE(c.name);
+    auto params = model->NominalParameters();
+    params[c_a] = c.c_a, params[c_ps] = c.c_ps;
+    const Network net = model->Assemble(params.data(), signals);
+    const Eigen::VectorXcd lambda =
+        Eigen::EigenSolver<Eigen::MatrixXd>(net.StateMatrix()).eigenvalues();
+    std::vector<double> speeds = SpeedGrid{600, 2000, 37}.Speeds();
+    bool real_mode = false;
+    for (int k = 0; k < lambda.size(); ++k) {
+      real_mode |= lambda(k).imag() == 0.0;
+      // Order 3 a hair (1e-5) above this mode's damped frequency, if it lies in the range.
+      const double rpm =
+          (1 + 1e-5) * lambda(k).imag() / 3.0 * 60.0 / (2.0 * 3.14159265358979323846);
+      if (rpm > 600 && rpm < 2000) speeds.push_back(rpm);
+    }
+    std::sort(speeds.begin(), speeds.end());
+    if (std::string(c.name) == "overdamped absorber") EXPECT_TRUE(real_mode);
+    ExactTransientSolver solver(0.5, 9.3);
+    ASSERT_TRUE(solver.Prepare(net));
+    ASSERT_FALSE(solver.used_fallback());
+    std::vector<SignalStats> grid(speeds.size() * signals.size()), one(signals.size());
+    solver.ComputeGrid(speeds, grid.data());
+    for (std::size_t i = 0; i < speeds.size(); ++i) {
+      solver.Compute(speeds[i], one.data());
+      for (std::size_t o = 0; o < signals.size(); ++o) {
+        EXPECT_NEAR(grid[i * signals.size() + o].std / one[o].std, 1.0, 1e-12)
+            << speeds[i] << " rpm, signal " << o;
+        EXPECT_NEAR(grid[i * signals.size() + o].mean, one[o].mean,
+                    1e-9 * (1 + std::abs(one[o].mean)));
       }
     }
   }

@@ -18,7 +18,9 @@ Eigen::MatrixXd Network::StateMatrix() const {
 Eigen::VectorXcd Network::StateInput(const Eigen::VectorXcd& torque) const {
   const int n = dofs();
   Eigen::VectorXcd b = Eigen::VectorXcd::Zero(2 * n);
-  b.tail(n) = M.cast<std::complex<double>>().inverse() * torque;
+  const Eigen::LLT<Eigen::MatrixXd> m(M);  // M is symmetric positive definite
+  b.tail(n).real() = m.solve(torque.real());
+  b.tail(n).imag() = m.solve(torque.imag());
   return b;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "torsion/van_loan.hpp"
+#include "transient_grid.hpp"
 
 namespace torsion {
 namespace {
@@ -26,13 +27,54 @@ Complex WindowIntegral(Complex s, double t0, double duration) {
   return t0 == 0.0 ? integral : integral * std::exp(s * t0);
 }
 
+namespace {
+
+// The left eigenvectors W = V⁻¹ (rows) of the state matrix and the reciprocal condition number
+// 1/(‖V‖₁‖W‖₁). M, C and K are symmetric, so the eigenvectors v_k are orthogonal in the
+// symmetric form 𝒜 = [C M; M 0] of the first-order system: W₀ = diag(1/v_kᵀ𝒜v_k)·Vᵀ𝒜, without a
+// factorization. The computed eigenvectors are 𝒜-orthogonal only to ~1e-10 (the state mixes
+// angles and speeds), so one Newton step W = W₀ + (I − W₀V)W₀ makes W the inverse of the V
+// the sums use, to rounding. Where W₀ is far from it (nearly repeated eigenvalues), W = V⁻¹ by
+// LU. false: V is singular.
+bool LeftEigenvectors(const Network& net, const Eigen::MatrixXcd& v, Eigen::MatrixXcd& w,
+                      double& rcond) {
+  const int n = net.dofs(), ns = 2 * n;
+  const auto top = v.topRows(n), bottom = v.bottomRows(n);
+  w.resize(ns, ns);
+  w.leftCols(n) = top.transpose() * net.C + bottom.transpose() * net.M;
+  w.rightCols(n) = top.transpose() * net.M;
+  bool orthogonal = true;
+  for (int k = 0; k < ns && orthogonal; ++k) {
+    const std::complex<double> norm = w.row(k) * v.col(k);
+    orthogonal = norm != 0.0;
+    if (orthogonal) w.row(k) /= norm;
+  }
+  if (orthogonal) {
+    Eigen::MatrixXcd residual = -w * v;
+    residual.diagonal().array() += 1.0;
+    orthogonal = residual.cwiseAbs().maxCoeff() <= 1e-6;
+    if (orthogonal) w += residual * w;
+  }
+  if (orthogonal) {
+    rcond =
+        1.0 / (v.cwiseAbs().colwise().sum().maxCoeff() * w.cwiseAbs().colwise().sum().maxCoeff());
+    return std::isfinite(rcond);
+  }
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(v);
+  rcond = lu.rcond();
+  if (!std::isfinite(rcond)) return false;
+  w = lu.inverse();
+  return true;
+}
+
+}  // namespace
+
 // Everything the solver keeps between Prepare() and Compute(): the modal products of the
 // design, the tables of the speed grid and the scratch of the per-speed sums.
 struct ExactTransientSolver::Impl {
   Impl(double start_s, double duration_s) : t0_(start_s), duration_(duration_s) {}
   bool Prepare(const Network& net);
   void Compute(double speed_rpm, SignalStats* stats);
-  void ComputeGrid(SignalStats* stats);  // at speeds_
 
   using Complex = std::complex<double>;
   double t0_, duration_;
@@ -56,25 +98,25 @@ struct ExactTransientSolver::Impl {
   std::vector<Complex> d_plus_, d_minus_, e_plus_, e_minus_, c_, u_, y_;
   std::vector<double> xi_;
   // What depends on the speed and the window only, per harmonic: e^{iΩt0}, e^{iΩD},
-  // ∫e^{iΩt}, ∫e^{i(Ω_h+Ω_g)t}, ∫e^{i(Ω_h−Ω_g)t}: for one speed by Compute(), for the
-  // whole grid (as arrays_) by ComputeGrid().
+  // ∫e^{iΩt}, ∫e^{i(Ω_h+Ω_g)t}, ∫e^{i(Ω_h−Ω_g)t}, for one speed (the grid's: table_).
   struct SpeedFactors {
     std::vector<Complex> rot_t0, rot_d, harmonic, sum, difference;
   };
+  // ∫e^{st} over the window from e^{s·t0} and e^{s·D} (products of the modes' own: no exp),
+  // or with the careful form where |s·D| is small and e^{sD} − 1 cancels.
+  Complex PairWindowIntegral(Complex s, Complex exp_t0, Complex exp_d) const {
+    if (std::abs(s) * duration_ < 0.5) return WindowIntegral(s, t0_, duration_);
+    return exp_t0 * (exp_d - 1.0) / s;
+  }
   void FillSpeedFactors(double speed_rpm, int harmonics, SpeedFactors& f) const;
   void ComputeWith(double speed_rpm, const SpeedFactors& f, SignalStats* stats);
-  std::vector<double> speeds_;       // the grid of ComputeGrid()
-  std::vector<double> grid_orders_;  // the orders arrays_ was made for
   SpeedFactors single_;
-  void EnsureGridTable();
-  // The speed factors of the grid as arrays over the speeds ([h][speed] or [h·H + g][speed]).
-  struct GridArrays {
-    std::vector<double> omega, rot_t0_re, rot_t0_im, rot_d_re, rot_d_im, harmonic_re, harmonic_im;
-    std::vector<double> sum_re, sum_im, difference_re, difference_im;
-  } arrays_;
-  // Scratch of ComputeGrid, sized once per grid and network shape.
-  std::vector<double> c_re_, c_im_, dp_re_, dp_im_, dm_re_, dm_im_, ep_re_, ep_im_, em_re_, em_im_;
-  std::vector<double> u_re_, u_im_, y_re_, y_im_, integral_, integral_sq_;
+  // The grid: the modal form as the vectorized kernel takes it, and the grid's table.
+  void FillModalForm();
+  TransientModalForm form_;
+  std::vector<double> speeds_;  // the grid the table was made for
+  TransientSpeedTable table_;
+  std::vector<double> grid_scratch_;
 };
 
 ExactTransientSolver::ExactTransientSolver(double start_s, double duration_s)
@@ -91,11 +133,12 @@ void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
 void ExactTransientSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
   Impl& m = *impl_;
   if (m.use_fallback_) return m.fallback_->ComputeGrid(speeds_rpm, stats);
-  if (speeds_rpm != m.speeds_) {  // a new grid: tabulate it again
+  // A new grid, or a network with other harmonics: tabulate the grid again.
+  if (speeds_rpm != m.speeds_ || m.table_.orders != m.order_) {
     m.speeds_ = speeds_rpm;
-    m.grid_orders_.clear();
+    m.table_.Build(speeds_rpm, m.order_, m.t0_, m.duration_);
   }
-  m.ComputeGrid(stats);
+  ComputeTransientGrid(m.form_, m.table_, m.grid_scratch_, stats);
 }
 
 bool ExactTransientSolver::used_fallback() const { return impl_->use_fallback_; }
@@ -115,13 +158,10 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
 
   Eigen::EigenSolver<Eigen::MatrixXd> eigen(a, /*computeEigenvectors=*/true);
   bool well_conditioned = eigen.info() == Eigen::Success;
-  Eigen::MatrixXcd w;
+  Eigen::MatrixXcd v, w;
   if (well_conditioned) {
-    const Eigen::MatrixXcd v = eigen.eigenvectors();
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(v);
-    rcond_ = lu.rcond();
-    well_conditioned = std::isfinite(rcond_) && rcond_ > kMinEigenvectorRcond;
-    if (well_conditioned) w = lu.inverse();
+    v = eigen.eigenvectors();  // (computed anew on every call)
+    well_conditioned = LeftEigenvectors(net, v, w, rcond_) && rcond_ > kMinEigenvectorRcond;
   } else {
     rcond_ = 0.0;
   }
@@ -142,7 +182,6 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
     return fallback_->Prepare(net);
   }
 
-  const Eigen::MatrixXcd& v = eigen.eigenvectors();
   reps_ = static_cast<int>(reps.size());
   outputs_ = static_cast<int>(net.outputs.size());
   harmonics_ = static_cast<int>(net.harmonics.size());
@@ -203,8 +242,11 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
   const int m = 2 * r;
   for (int k = 0; k < r; ++k) {
     for (int l = 0; l < r; ++l) {
-      const Complex gp = WindowIntegral(lambda_[k] + lambda_[l], t0_, duration_);
-      const Complex gm = WindowIntegral(lambda_[k] + std::conj(lambda_[l]), t0_, duration_);
+      const Complex gp = PairWindowIntegral(lambda_[k] + lambda_[l], exp_t0_[k] * exp_t0_[l],
+                                            exp_d_[k] * exp_d_[l]);
+      const Complex gm =
+          PairWindowIntegral(lambda_[k] + std::conj(lambda_[l]), exp_t0_[k] * std::conj(exp_t0_[l]),
+                             exp_d_[k] * std::conj(exp_d_[l]));
       const double f = 0.5 * weight_[k] * weight_[l];
       phi_[k * m + l] = f * (gp.real() + gm.real());              // a_k a_l
       phi_[(r + k) * m + (r + l)] = f * (gm.real() - gp.real());  // b_k b_l
@@ -227,7 +269,59 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
   u_.resize(r);
   y_.resize(nh);
   xi_.resize(m);
+  FillModalForm();
   return true;
+}
+
+void ExactTransientSolver::Impl::FillModalForm() {
+  const int r = reps_, nh = harmonics_, no = outputs_, m = 2 * r;
+  TransientModalForm& f = form_;
+  f.reps = r, f.harmonics = nh, f.outputs = no;
+  f.start = t0_, f.duration = duration_;
+  f.lambda = lambda_;
+  f.sigma.resize(r), f.omega_d.resize(r), f.weight = weight_;
+  f.exp_d_re.resize(r), f.exp_d_im.resize(r), f.exp_t0_re.resize(r), f.exp_t0_im.resize(r);
+  f.c0_re.resize(r), f.c0_im.resize(r);
+  for (int i = 0; i < r; ++i) {
+    f.sigma[i] = lambda_[i].real(), f.omega_d[i] = lambda_[i].imag();
+    f.exp_d_re[i] = exp_d_[i].real(), f.exp_d_im[i] = exp_d_[i].imag();
+    f.exp_t0_re[i] = exp_t0_[i].real(), f.exp_t0_im[i] = exp_t0_[i].imag();
+    f.c0_re[i] = beta0_over_lambda_[i].real(), f.c0_im[i] = beta0_over_lambda_[i].imag();
+  }
+  for (auto* v : {&f.half_bp_re, &f.half_bp_im, &f.half_bm_re, &f.half_bm_im}) v->resize(nh * r);
+  for (int j = 0; j < nh * r; ++j) {
+    f.half_bp_re[j] = 0.5 * beta_plus_[j].real(), f.half_bp_im[j] = 0.5 * beta_plus_[j].imag();
+    f.half_bm_re[j] = 0.5 * beta_minus_[j].real(), f.half_bm_im[j] = 0.5 * beta_minus_[j].imag();
+  }
+  for (auto* v : {&f.pp_re, &f.pp_im, &f.pm_re, &f.pm_im}) v->resize(no * nh * r);
+  f.gamma_re.resize(no * r), f.gamma_im.resize(no * r);
+  f.mean_form.assign(no * m, 0.0);
+  f.square_form.assign(no * r * (m + 1), 0.0);
+  f.static_output = static_output_;
+  Eigen::MatrixXd phi = Eigen::Map<const Eigen::MatrixXd>(phi_.data(), m, m);
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(m, m);  // ξ = L κ for u = γ c
+  for (int o = 0; o < no; ++o) {
+    for (int i = 0; i < r; ++i) {
+      const Complex gamma = gamma_[o * r + i];
+      f.gamma_re[o * r + i] = gamma.real(), f.gamma_im[o * r + i] = gamma.imag();
+      for (int h = 0; h < nh; ++h) {
+        const int k = (o * nh + h) * r + i;
+        const Complex pm = weight_[i] == 2.0 ? p_minus_[k] : Complex(0.0);
+        f.pp_re[k] = p_plus_[k].real(), f.pp_im[k] = p_plus_[k].imag();
+        f.pm_re[k] = pm.real(), f.pm_im[k] = pm.imag();
+      }
+      // ∫ homogeneous = Σ w Re(γ c ∫e^{λt}): Re(c·g) = Re c·Re g − Im c·Im g.
+      const Complex g = weight_[i] * gamma * mean_integral_[i];
+      f.mean_form[o * m + i] = g.real(), f.mean_form[o * m + r + i] = -g.imag();
+      l(i, i) = gamma.real(), l(i, r + i) = -gamma.imag();
+      l(r + i, i) = gamma.imag(), l(r + i, r + i) = gamma.real();
+    }
+    const Eigen::MatrixXd phi_o = l.transpose() * phi * l;
+    for (int a = 0, p = 0; a < m; ++a)
+      for (int b = a; b < m; ++b, ++p)
+        f.square_form[o * r * (m + 1) + p] =
+            (a == b ? 1.0 : 2.0) * 0.5 * (phi_o(a, b) + phi_o(b, a));
+  }
 }
 
 void ExactTransientSolver::Impl::FillSpeedFactors(double speed_rpm, int harmonics,
@@ -256,217 +350,6 @@ void ExactTransientSolver::Impl::Compute(double speed_rpm, SignalStats* stats) {
   if (use_fallback_) return fallback_->Compute(speed_rpm, stats);
   FillSpeedFactors(speed_rpm, harmonics_, single_);
   ComputeWith(speed_rpm, single_, stats);
-}
-
-void ExactTransientSolver::Impl::EnsureGridTable() {
-  const int ns = static_cast<int>(speeds_.size()), nh = harmonics_;
-  if (grid_orders_ == order_ && arrays_.omega.size() == static_cast<std::size_t>(nh) * ns) return;
-  // First design, or a network with other harmonics: tabulate the grid.
-  grid_orders_ = order_;
-  GridArrays& a = arrays_;
-  for (auto* v : {&a.omega, &a.rot_t0_re, &a.rot_t0_im, &a.rot_d_re, &a.rot_d_im, &a.harmonic_re,
-                  &a.harmonic_im})
-    v->assign(static_cast<std::size_t>(nh) * ns, 0.0);
-  for (auto* v : {&a.sum_re, &a.sum_im, &a.difference_re, &a.difference_im})
-    v->assign(static_cast<std::size_t>(nh) * nh * ns, 0.0);
-  SpeedFactors f;
-  for (int i = 0; i < ns; ++i) {
-    FillSpeedFactors(speeds_[i], nh, f);
-    for (int h = 0; h < nh; ++h) {
-      const std::size_t j = static_cast<std::size_t>(h) * ns + i;
-      a.omega[j] = order_[h] * AngularSpeed(speeds_[i]);
-      a.rot_t0_re[j] = f.rot_t0[h].real(), a.rot_t0_im[j] = f.rot_t0[h].imag();
-      a.rot_d_re[j] = f.rot_d[h].real(), a.rot_d_im[j] = f.rot_d[h].imag();
-      a.harmonic_re[j] = f.harmonic[h].real(), a.harmonic_im[j] = f.harmonic[h].imag();
-      for (int g = 0; g < nh; ++g) {
-        const std::size_t k = (static_cast<std::size_t>(h) * nh + g) * ns + i;
-        a.sum_re[k] = f.sum[h * nh + g].real(), a.sum_im[k] = f.sum[h * nh + g].imag();
-        a.difference_re[k] = f.difference[h * nh + g].real();
-        a.difference_im[k] = f.difference[h * nh + g].imag();
-      }
-    }
-  }
-}
-
-// The same sums as ComputeWith(), reorganized: every quantity is an array over the speeds and
-// every loop runs over the speeds innermost, with real arithmetic on split real/imaginary
-// parts, which GCC vectorizes. (ComputeWith() stays the reference for single speeds; the tests
-// compare the two.)
-void ExactTransientSolver::Impl::ComputeGrid(SignalStats* stats) {
-  EnsureGridTable();
-  const int ns = static_cast<int>(speeds_.size()), r = reps_, nh = harmonics_, no = outputs_;
-  const std::size_t rs = static_cast<std::size_t>(r) * ns, hrs = static_cast<std::size_t>(nh) * rs;
-  for (auto* v : {&c_re_, &c_im_, &u_re_, &u_im_}) v->resize(rs);
-  for (auto* v : {&dp_re_, &dp_im_, &dm_re_, &dm_im_, &ep_re_, &ep_im_, &em_re_, &em_im_})
-    v->resize(hrs);
-  for (auto* v : {&y_re_, &y_im_}) v->resize(static_cast<std::size_t>(nh) * ns);
-  integral_.resize(ns);
-  integral_sq_.resize(ns);
-  const GridArrays& g = arrays_;
-  const double d2 = duration_ * duration_;
-
-  // Shared by all outputs: c_k (x(0) = 0), d± = 1/(±iΩ − λ), e± = ∫e^{(λ ± iΩ)t}.
-  for (int i = 0; i < r; ++i) {
-    double* __restrict cr = &c_re_[i * ns];
-    double* __restrict ci = &c_im_[i * ns];
-    for (int s = 0; s < ns; ++s)
-      cr[s] = beta0_over_lambda_[i].real(), ci[s] = beta0_over_lambda_[i].imag();
-  }
-  for (int h = 0; h < nh; ++h) {
-    const double* __restrict omega = &g.omega[h * ns];
-    const double* __restrict t0r = &g.rot_t0_re[h * ns];
-    const double* __restrict t0i = &g.rot_t0_im[h * ns];
-    const double* __restrict rdr = &g.rot_d_re[h * ns];
-    const double* __restrict rdi = &g.rot_d_im[h * ns];
-    for (int i = 0; i < r; ++i) {
-      const std::size_t j = (static_cast<std::size_t>(h) * r + i) * ns;
-      double* __restrict dpr = &dp_re_[j];
-      double* __restrict dpi = &dp_im_[j];
-      double* __restrict dmr = &dm_re_[j];
-      double* __restrict dmi = &dm_im_[j];
-      double* __restrict epr = &ep_re_[j];
-      double* __restrict epi = &ep_im_[j];
-      double* __restrict emr = &em_re_[j];
-      double* __restrict emi = &em_im_[j];
-      double* __restrict cr = &c_re_[i * ns];
-      double* __restrict ci = &c_im_[i * ns];
-      const double sigma = lambda_[i].real(), wd = lambda_[i].imag();
-      const Complex bp = beta_plus_[h * r + i], bm = beta_minus_[h * r + i];
-      const double xdr = exp_d_[i].real(), xdi = exp_d_[i].imag();
-      const double x0r = exp_t0_[i].real(), x0i = exp_t0_[i].imag();
-      const bool at_zero = t0_ == 0.0;
-      for (int s = 0; s < ns; ++s) {
-        const double a = -sigma, b1 = omega[s] - wd, b2 = -omega[s] - wd;
-        const double n1 = 1.0 / (a * a + b1 * b1), n2 = 1.0 / (a * a + b2 * b2);
-        dpr[s] = a * n1, dpi[s] = -b1 * n1;
-        dmr[s] = a * n2, dmi[s] = -b2 * n2;
-        cr[s] -= 0.5 * (bp.real() * dpr[s] - bp.imag() * dpi[s] + bm.real() * dmr[s] -
-                        bm.imag() * dmi[s]);
-        ci[s] -= 0.5 * (bp.real() * dpi[s] + bp.imag() * dpr[s] + bm.real() * dmi[s] +
-                        bm.imag() * dmr[s]);
-        // e⁺ = −e^{λt0}e^{iΩt0}(e^{λD}e^{iΩD} − 1)·d⁻;  e⁻ the same with −Ω and d⁺.
-        const double s0r = at_zero ? 1.0 : x0r * t0r[s] - x0i * t0i[s];
-        const double s0i = at_zero ? 0.0 : x0r * t0i[s] + x0i * t0r[s];
-        const double qr = xdr * rdr[s] - xdi * rdi[s] - 1.0, qi = xdr * rdi[s] + xdi * rdr[s];
-        const double pr = s0r * qr - s0i * qi, pi = s0r * qi + s0i * qr;
-        epr[s] = -(pr * dmr[s] - pi * dmi[s]), epi[s] = -(pr * dmi[s] + pi * dmr[s]);
-        const double m0r = at_zero ? 1.0 : x0r * t0r[s] + x0i * t0i[s];
-        const double m0i = at_zero ? 0.0 : -x0r * t0i[s] + x0i * t0r[s];
-        const double wr = xdr * rdr[s] + xdi * rdi[s] - 1.0, wi = -xdr * rdi[s] + xdi * rdr[s];
-        const double mr = m0r * wr - m0i * wi, mi = m0r * wi + m0i * wr;
-        emr[s] = -(mr * dpr[s] - mi * dpi[s]), emi[s] = -(mr * dpi[s] + mi * dpr[s]);
-      }
-      // Where |λ ± iΩ|·D is small, e^{sD} − 1 cancels: the careful form (rare, near an
-      // undamped resonance).
-      for (int s = 0; s < ns; ++s) {
-        const double a = -sigma, b1 = omega[s] - wd, b2 = -omega[s] - wd;
-        if (d2 * (a * a + b2 * b2) <= 0.25) {
-          const Complex e = WindowIntegral(lambda_[i] + Complex(0.0, omega[s]), t0_, duration_);
-          epr[s] = e.real(), epi[s] = e.imag();
-        }
-        if (d2 * (a * a + b1 * b1) <= 0.25) {
-          const Complex e = WindowIntegral(lambda_[i] - Complex(0.0, omega[s]), t0_, duration_);
-          emr[s] = e.real(), emi[s] = e.imag();
-        }
-      }
-    }
-  }
-
-  const int m = 2 * r;
-  for (int o = 0; o < no; ++o) {
-    double* __restrict in = integral_.data();
-    double* __restrict sq = integral_sq_.data();
-    for (int s = 0; s < ns; ++s) in[s] = 0.0, sq[s] = 0.0;
-    for (int i = 0; i < r; ++i) {
-      const double gr = gamma_[o * r + i].real(), gi = gamma_[o * r + i].imag();
-      const double mr = weight_[i] * mean_integral_[i].real(),
-                   mi = weight_[i] * mean_integral_[i].imag();
-      const double* __restrict cr = &c_re_[i * ns];
-      const double* __restrict ci = &c_im_[i * ns];
-      double* __restrict ur = &u_re_[i * ns];
-      double* __restrict ui = &u_im_[i * ns];
-      for (int s = 0; s < ns; ++s) {
-        ur[s] = gr * cr[s] - gi * ci[s];
-        ui[s] = gr * ci[s] + gi * cr[s];
-        in[s] += ur[s] * mr - ui[s] * mi;
-      }
-    }
-    // ξᵀΦξ with ξ = [Re u; Im u].
-    for (int a = 0; a < m; ++a) {
-      const double* __restrict xa = a < r ? &u_re_[a * ns] : &u_im_[(a - r) * ns];
-      for (int b = a; b < m; ++b) {
-        const double f = (a == b ? 1.0 : 2.0) * phi_[a * m + b];
-        if (f == 0.0) continue;
-        const double* __restrict xb = b < r ? &u_re_[b * ns] : &u_im_[(b - r) * ns];
-        for (int s = 0; s < ns; ++s) sq[s] += f * xa[s] * xb[s];
-      }
-    }
-    for (int h = 0; h < nh; ++h) {
-      double* __restrict yr = &y_re_[h * ns];
-      double* __restrict yi = &y_im_[h * ns];
-      for (int s = 0; s < ns; ++s) yr[s] = 0.0, yi[s] = 0.0;
-      for (int i = 0; i < r; ++i) {
-        const std::size_t j = (static_cast<std::size_t>(h) * r + i) * ns;
-        const Complex pp = p_plus_[(o * nh + h) * r + i];
-        const Complex pm = weight_[i] == 2.0 ? p_minus_[(o * nh + h) * r + i] : Complex(0.0);
-        const double* __restrict dpr = &dp_re_[j];
-        const double* __restrict dpi = &dp_im_[j];
-        const double* __restrict dmr = &dm_re_[j];
-        const double* __restrict dmi = &dm_im_[j];
-        for (int s = 0; s < ns; ++s) {
-          // y += P⁺d⁺ + conj(P⁻d⁻)
-          yr[s] +=
-              pp.real() * dpr[s] - pp.imag() * dpi[s] + pm.real() * dmr[s] - pm.imag() * dmi[s];
-          yi[s] +=
-              pp.real() * dpi[s] + pp.imag() * dpr[s] - pm.real() * dmi[s] - pm.imag() * dmr[s];
-        }
-      }
-      const double* __restrict hr = &g.harmonic_re[h * ns];
-      const double* __restrict hi = &g.harmonic_im[h * ns];
-      for (int s = 0; s < ns; ++s) in[s] += yr[s] * hr[s] - yi[s] * hi[s];
-      for (int i = 0; i < r; ++i) {
-        const std::size_t j = (static_cast<std::size_t>(h) * r + i) * ns;
-        const double w = weight_[i];
-        const double* __restrict ur = &u_re_[i * ns];
-        const double* __restrict ui = &u_im_[i * ns];
-        const double* __restrict epr = &ep_re_[j];
-        const double* __restrict epi = &ep_im_[j];
-        const double* __restrict emr = &em_re_[j];
-        const double* __restrict emi = &em_im_[j];
-        for (int s = 0; s < ns; ++s) {
-          // t = y e⁺ + ȳ e⁻;  ∫ 2·hom·harm += w Re(u t)
-          const double tr = yr[s] * epr[s] - yi[s] * epi[s] + yr[s] * emr[s] + yi[s] * emi[s];
-          const double ti = yr[s] * epi[s] + yi[s] * epr[s] + yr[s] * emi[s] - yi[s] * emr[s];
-          sq[s] += w * (ur[s] * tr - ui[s] * ti);
-        }
-      }
-    }
-    for (int h = 0; h < nh; ++h)
-      for (int k = 0; k < nh; ++k) {
-        const std::size_t j = (static_cast<std::size_t>(h) * nh + k) * ns;
-        const double* __restrict ahr = &y_re_[h * ns];
-        const double* __restrict ahi = &y_im_[h * ns];
-        const double* __restrict akr = &y_re_[k * ns];
-        const double* __restrict aki = &y_im_[k * ns];
-        const double* __restrict sr = &g.sum_re[j];
-        const double* __restrict si = &g.sum_im[j];
-        const double* __restrict dr = &g.difference_re[j];
-        const double* __restrict di = &g.difference_im[j];
-        for (int s = 0; s < ns; ++s) {
-          // ½Re[Y_h Y_k Σ + Y_h Ȳ_k Δ]
-          const double pr = ahr[s] * akr[s] - ahi[s] * aki[s],
-                       pi = ahr[s] * aki[s] + ahi[s] * akr[s];
-          const double qr = ahr[s] * akr[s] + ahi[s] * aki[s],
-                       qi = ahi[s] * akr[s] - ahr[s] * aki[s];
-          sq[s] += 0.5 * (pr * sr[s] - pi * si[s] + qr * dr[s] - qi * di[s]);
-        }
-      }
-    const double inv_d = 1.0 / duration_;
-    for (int s = 0; s < ns; ++s) {
-      stats[static_cast<std::size_t>(s) * no + o] =
-          StatsFromMoments(static_output_[o], in[s] * inv_d, sq[s] * inv_d);
-    }
-  }
 }
 
 void ExactTransientSolver::Impl::ComputeWith(double speed_rpm, const SpeedFactors& f,
