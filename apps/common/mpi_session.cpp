@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 
@@ -106,10 +107,24 @@ class MpiDistributor final : public Distributor {
 };
 
 struct MpiSession::Impl {
+  bool initialized = false;
   std::unique_ptr<MpiDistributor> distributor;
 };
 
+namespace {
+// Started by mpirun/mpiexec (Open MPI, or a PMI-based launcher such as Slurm's srun)? A program
+// started alone is one process: MPI_Init would only spawn Open MPI's singleton daemon, which
+// costs about 0.4 s of start-up.
+bool LaunchedByMpi() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(name)) return true;
+  return false;
+}
+}  // namespace
+
 MpiSession::MpiSession(int* argc, char*** argv) : impl_(std::make_unique<Impl>()) {
+  if (!LaunchedByMpi()) return;
+  impl_->initialized = true;
   int provided = 0;
   MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
@@ -128,7 +143,7 @@ MpiSession::MpiSession(int* argc, char*** argv) : impl_(std::make_unique<Impl>()
 MpiSession::~MpiSession() {
   SetDistributor(nullptr);
   impl_->distributor.reset();
-  MPI_Finalize();
+  if (impl_->initialized) MPI_Finalize();
 }
 
 #else  // without MPI: one process

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "app_support.hpp"
 
@@ -20,21 +21,42 @@ struct Plot {
   std::string dir, name;
 };
 
-void Draw(const Plot& plot) {
-  const std::string part = plot.name + ".png.part";
-  const std::string command = "cd '" + plot.dir + "' && gnuplot -e \"outfile='" + part + "'\" '" +
-                              plot.name + ".gp' > /dev/null 2>&1";
-  if (std::system(command.c_str()) != 0) {
-    std::cerr << "warning: could not render " << plot.name << ".png in " << plot.dir
-              << " (is gnuplot installed?); the data files are written\n";
-    std::error_code ignored;
-    fs::remove(fs::path(plot.dir) / part, ignored);
-    return;
+std::string Quoted(const std::string& text) { return "'" + text + "'"; }
+
+// Renders the plots with one gnuplot process (its start costs as much as a plot), each script
+// from its own folder and with gnuplot's settings reset in between. Returns false if gnuplot
+// failed; then no PNG of the batch is renamed into place.
+bool DrawTogether(const std::vector<Plot>& plots) {
+  std::string command = "gnuplot";
+  for (const Plot& plot : plots) {
+    const std::string dir = fs::absolute(plot.dir).string();
+    command += " -e \"reset; cd " + Quoted(dir) + "; outfile=" + Quoted(plot.name + ".png.part") +
+               "\" " + Quoted(dir + "/" + plot.name + ".gp");
   }
-  fs::rename(fs::path(plot.dir) / part, fs::path(plot.dir) / (plot.name + ".png"));
+  command += " > /dev/null 2>&1";
+  const bool drawn = std::system(command.c_str()) == 0;
+  for (const Plot& plot : plots) {
+    const fs::path part = fs::path(plot.dir) / (plot.name + ".png.part");
+    std::error_code ignored;
+    if (drawn)
+      fs::rename(part, fs::path(plot.dir) / (plot.name + ".png"), ignored);
+    else
+      fs::remove(part, ignored);
+  }
+  return drawn;
 }
 
-// One worker thread, started with the first plot; it drains the queue before the program ends.
+// A batch at once; if it fails, each plot alone, so the warning names the one that failed.
+void Draw(const std::vector<Plot>& plots) {
+  if (plots.size() > 1 && DrawTogether(plots)) return;
+  for (const Plot& plot : plots)
+    if (!DrawTogether({plot}))
+      std::cerr << "warning: could not render " << plot.name << ".png in " << plot.dir
+                << " (is gnuplot installed?); the data files are written\n";
+}
+
+// One worker thread, started with the first plot; it draws what is queued in batches and drains
+// the queue before the program ends.
 class PlotWorker {
  public:
   static PlotWorker& Get() {
@@ -66,16 +88,16 @@ class PlotWorker {
  private:
   void Loop() {
     for (;;) {
-      Plot plot;
+      std::vector<Plot> batch;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [this] { return stop_ || !queue_.empty(); });
         if (queue_.empty()) return;  // stopped, and nothing left to draw
-        plot = std::move(queue_.front());
-        queue_.pop_front();
+        batch.assign(queue_.begin(), queue_.end());
+        queue_.clear();
         busy_ = true;
       }
-      Draw(plot);
+      Draw(batch);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         busy_ = false;
