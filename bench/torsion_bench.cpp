@@ -18,21 +18,22 @@ namespace {
 using namespace torsion;
 
 Evaluator MakeEvaluator(const std::string& model_name, TransientMethod method,
-                        double tolerance = 1e-8) {
+                        double tolerance = 1e-8, bool steady = false) {
   const auto model = LoadModel(std::string(TORSION_MODELS_DIR) + "/" + model_name + ".yaml");
   SolverOptions options;
   options.method = method;
   options.integrator_tolerance = tolerance;
-  return Evaluator(model, model->ScenarioParameters("low"), model->protocol(), model->speeds(),
-                   options);
+  Protocol protocol = model->protocol();
+  if (steady) protocol.kind = Protocol::Kind::kSteady;
+  return Evaluator(model, model->ScenarioParameters("low"), protocol, model->speeds(), options);
 }
 
 // The published optimum of Table 1 for psptsTMF (a realistic, lightly damped design).
 const std::vector<double> kPsptsDesign = {1.48, 0.11, 0.34, 2683, 18, 6216, 12, 2764, 12};
 
 void Evaluate(benchmark::State& state, const std::string& model_name, TransientMethod method,
-              double tolerance) {
-  const Evaluator evaluator = MakeEvaluator(model_name, method, tolerance);
+              double tolerance, bool steady = false) {
+  const Evaluator evaluator = MakeEvaluator(model_name, method, tolerance, steady);
   std::vector<double> design = evaluator.design_space().nominal;
   if (model_name == "psptsTMF") design = kPsptsDesign;
   std::vector<double> objectives(evaluator.objective_count());
@@ -49,6 +50,13 @@ void BM_Exact_psptsTMF(benchmark::State& state) {
 }
 void BM_Exact_DMF(benchmark::State& state) {
   Evaluate(state, "DMF", TransientMethod::kExact, 1e-8);
+}
+// The periodic steady state (protocol {kind: steady}) of the same designs.
+void BM_Steady_psptsTMF(benchmark::State& state) {
+  Evaluate(state, "psptsTMF", TransientMethod::kAuto, 1e-8, /*steady=*/true);
+}
+void BM_Steady_DMF(benchmark::State& state) {
+  Evaluate(state, "DMF", TransientMethod::kAuto, 1e-8, /*steady=*/true);
 }
 void BM_VanLoan_psptsTMF(benchmark::State& state) {
   Evaluate(state, "psptsTMF", TransientMethod::kVanLoan, 1e-8);
@@ -195,6 +203,8 @@ BENCHMARK(BM_Modes_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StateEigen_Chain)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Exact_DMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Steady_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Steady_DMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_Assemble_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_EigenStep_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_Prepare_psptsTMF)->Unit(benchmark::kMicrosecond);

@@ -31,6 +31,7 @@ add_library(torsion
   src/modes.cpp
   src/campbell.cpp
   src/steady_state.cpp
+  src/steady_grid.cpp
   src/transient.cpp
   src/transient_grid.cpp
   src/van_loan.cpp
@@ -52,9 +53,10 @@ target_link_libraries(torsion
 # loop of the exact solver works on finite numbers only.
 set_source_files_properties(src/transient.cpp PROPERTIES COMPILE_OPTIONS
                             "$<$<CXX_COMPILER_ID:GNU>:-fcx-fortran-rules>")
-# The speed loop's AVX2 and AVX-512 variants must round as the baseline one does, so results do
+# The speed loops' AVX2 and AVX-512 variants must round as the baseline one does, so results do
 # not depend on the machine (or on the MPI rank's machine): no fused multiply-add contraction.
-set_source_files_properties(src/transient_grid.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/transient_grid.cpp src/steady_grid.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)
 
 install(TARGETS torsion_core torsion EXPORT torsionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -7,6 +7,7 @@
 #include <complex>
 
 #include "test_models.hpp"
+#include "torsion/speed_grid.hpp"
 
 namespace torsion {
 namespace {
@@ -51,6 +52,47 @@ TEST(SteadyState, EnginePowerEqualsPowerDissipatedInTheDampers) {
     EXPECT_GT(power_in, 0);
     EXPECT_NEAR(power_in / power_out, 1.0, 1e-10) << rpm << " rpm";
   }
+}
+
+// The many-speeds-at-once solve (pivoting per speed by selects, vectorized) against Eigen's LU
+// speed by speed, on every signal of shipped models (up to 8 coordinates, free parts), on two
+// orders with phases, and across a grid that is not a whole number of blocks.
+TEST(SteadyState, GridEqualsSpeedBySpeed) {
+  const std::vector<double> speeds = SpeedGrid{600, 2000, 37}.Speeds();
+  auto check = [&](const std::shared_ptr<const Model>& model, const std::string& scenario) {
+    SCOPED_TRACE(model->name() + " " + scenario);
+    std::vector<int> signals(model->signal_names().size());
+    for (std::size_t i = 0; i < signals.size(); ++i) signals[i] = static_cast<int>(i);
+    const auto params = model->ScenarioParameters(scenario);
+    const Network net = model->Assemble(params.data(), signals);
+    SteadyStateSolver solver;
+    ASSERT_TRUE(solver.Prepare(net));
+    std::vector<SignalStats> grid(speeds.size() * signals.size()), one(signals.size());
+    solver.ComputeGrid(speeds, grid.data());
+    for (std::size_t i = 0; i < speeds.size(); ++i) {
+      solver.Compute(speeds[i], one.data());
+      for (std::size_t o = 0; o < signals.size(); ++o) {
+        const SignalStats& g = grid[i * signals.size() + o];
+        EXPECT_NEAR(g.std, one[o].std, 1e-12 * one[o].std + 1e-300)
+            << model->signal_names()[o] << " at " << speeds[i] << " rpm";
+        EXPECT_EQ(g.mean, one[o].mean);
+      }
+    }
+  };
+  check(testing::ShippedModel("psptsTMF"), "high");
+  check(testing::ShippedModel("DMF"), "low");
+  check(testing::ShippedModel("truck_driveline_psptsTMF"), "sixth");
+  check(testing::ModelFromText(
+            "format: 1\nname: orders\n"
+            "nodes: {p: {inertia: 1.5}, s: {inertia: 0.1}, t: {inertia: 0.2}, v: {shaft: engine}}\n"
+            "couplings: {ps: {between: [p, s], stiffness: 3000, damping: 20},"
+            " a: {between: [p, t], stiffness: 5000, damping: 0},"
+            " g: {between: [s, v], stiffness: 1e5, damping: 0.1}}\n"
+            "torques: {e: {on: p, mean: 300, harmonics: [{order: 1.5, amplitude: 200, phase: 0.7},"
+            " {order: 3, amplitude: 500}]}}\n"
+            "speeds: {from: 600, to: 2000, points: 5}\nprotocol: {kind: steady}\n"
+            "objectives: {F: {std_of: g.torque, over: speeds}}\n"),
+        "");
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "steady_grid.hpp"
+
 namespace torsion {
 
 bool SteadyStateSolver::Prepare(const Network& net) {
@@ -31,6 +33,12 @@ void SteadyStateSolver::Compute(double speed_rpm, SignalStats* stats) {
     stats[o].mean = static_outputs_(o);
     stats[o].std = std::sqrt(0.5 * amplitudes_.row(o).squaredNorm());
   }
+}
+
+void SteadyStateSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
+  if (net_->dofs() <= kMaxGridDofs)
+    return ComputeSteadyGrid(*net_, static_outputs_, speeds_rpm, scratch_, stats);
+  ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
 }
 
 }  // namespace torsion

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "torsion/transient.hpp"
+#include "vector_variants.hpp"
 
 namespace torsion {
 
@@ -274,16 +275,6 @@ TORSION_INLINE void ComputeBlock(const TransientModalForm& f, const TransientSpe
 }
 
 }  // namespace
-
-// AVX-512, AVX2 + FMA and baseline variants, chosen at load time (GCC on x86-64; a
-// -march=native build has no need of them).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(TORSION_NATIVE_BUILD)
-#define TORSION_VECTOR_VARIANTS \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define TORSION_VECTOR_VARIANTS
-#endif
 
 TORSION_VECTOR_VARIANTS void ComputeTransientGrid(const TransientModalForm& form,
                                                   const TransientSpeedTable& table,

@@ -11,9 +11,8 @@ class SteadyStateSolver final : public ResponseSolver {
  public:
   bool Prepare(const Network& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
-  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override {
-    ComputeSpeedBySpeed(*this, static_cast<int>(net_->outputs.size()), speeds_rpm, stats);
-  }
+  // Up to 12 coordinates: many speeds at once (steady_grid.hpp); else speed by speed.
+  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
   // Complex amplitude of output `o` at harmonic `h`, valid after Compute().
   std::complex<double> amplitude(int o, int h) const { return amplitudes_(o, h); }
 
@@ -21,6 +20,7 @@ class SteadyStateSolver final : public ResponseSolver {
   const Network* net_ = nullptr;
   Eigen::VectorXd static_outputs_;
   Eigen::MatrixXcd amplitudes_;
+  std::vector<double> scratch_;
 };
 
 }  // namespace torsion
