@@ -323,8 +323,8 @@ void ExactTransientSolver::Impl::FillModalForm() {
   f.mean_form.assign(no * m, 0.0);
   f.square_form.assign(no * r * (m + 1), 0.0);
   f.static_output = static_output_;
-  Eigen::MatrixXd phi = Eigen::Map<const Eigen::MatrixXd>(phi_.data(), m, m);
-  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(m, m);  // ξ = L κ for u = γ c
+  // ξ = Lκ for u = γc: column a of L has two entries, rows i and r + i of mode i = a mod r.
+  std::vector<double> l_top(m), l_bottom(m);
   for (int o = 0; o < no; ++o) {
     for (int i = 0; i < r; ++i) {
       const Complex gamma = gamma_[o * r + i];
@@ -338,14 +338,20 @@ void ExactTransientSolver::Impl::FillModalForm() {
       // ∫ homogeneous = Σ w Re(γ c ∫e^{λt}): Re(c·g) = Re c·Re g − Im c·Im g.
       const Complex g = weight_[i] * gamma * mean_integral_[i];
       f.mean_form[o * m + i] = g.real(), f.mean_form[o * m + r + i] = -g.imag();
-      l(i, i) = gamma.real(), l(i, r + i) = -gamma.imag();
-      l(r + i, i) = gamma.imag(), l(r + i, r + i) = gamma.real();
+      l_top[i] = gamma.real(), l_bottom[i] = gamma.imag();           // Re c_i
+      l_top[r + i] = -gamma.imag(), l_bottom[r + i] = gamma.real();  // Im c_i
     }
-    const Eigen::MatrixXd phi_o = l.transpose() * phi * l;
+    // Φ_o = LᵀΦL (Φ is symmetric), four terms per entry.
     for (int a = 0, p = 0; a < m; ++a)
-      for (int b = a; b < m; ++b, ++p)
-        f.square_form[o * r * (m + 1) + p] =
-            (a == b ? 1.0 : 2.0) * 0.5 * (phi_o(a, b) + phi_o(b, a));
+      for (int b = a; b < m; ++b, ++p) {
+        const int ia = a % r, ib = b % r;
+        const double* top = &phi_[ia * m];
+        const double* bottom = &phi_[(r + ia) * m];
+        const double phi_ab =
+            l_top[a] * (l_top[b] * top[ib] + l_bottom[b] * top[r + ib]) +
+            l_bottom[a] * (l_top[b] * bottom[ib] + l_bottom[b] * bottom[r + ib]);
+        f.square_form[o * r * (m + 1) + p] = (a == b ? 1.0 : 2.0) * phi_ab;
+      }
   }
 }
 
