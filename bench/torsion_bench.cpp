@@ -93,6 +93,14 @@ void BM_Part_EigenStep_psptsTMF(benchmark::State& state) {
     benchmark::DoNotOptimize(solver.eigenvectors());
   }
 }
+// The floor of a specialised eigen step: eigenvalues only, fixed size.
+void BM_Part_EigenvaluesOnly_psptsTMF(benchmark::State& state) {
+  const Eigen::Matrix<double, 6, 6> a = PsptsParts().Assemble().StateMatrix();
+  for (auto _ : state) {
+    Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>> solver(a, /*computeEigenvectors=*/false);
+    benchmark::DoNotOptimize(solver.eigenvalues());
+  }
+}
 void BM_Part_Prepare_psptsTMF(benchmark::State& state) {
   const Network net = PsptsParts().Assemble();
   ExactTransientSolver solver(0.0, 9.3);
@@ -207,6 +215,7 @@ BENCHMARK(BM_Steady_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Steady_DMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_Assemble_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_EigenStep_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Part_EigenvaluesOnly_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_Prepare_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_SpeedLoop_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_VanLoan_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(3);
