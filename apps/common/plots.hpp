@@ -1,6 +1,7 @@
 // Plots by gnuplot, drawn in the background. RenderPlot writes DIR/NAME.gp at once and queues
 // its PNG; one worker thread renders the queue in order (what has queued up by one gnuplot
-// process) while the program computes on, so no study waits for gnuplot. app::Main waits for the queue before the program exits.
+// process) while the program computes on, so no study waits for gnuplot. app::Main waits for the
+// queue before the program exits.
 #pragma once
 
 #include <string>

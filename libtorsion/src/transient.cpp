@@ -347,9 +347,8 @@ void ExactTransientSolver::Impl::FillModalForm() {
         const int ia = a % r, ib = b % r;
         const double* top = &phi_[ia * m];
         const double* bottom = &phi_[(r + ia) * m];
-        const double phi_ab =
-            l_top[a] * (l_top[b] * top[ib] + l_bottom[b] * top[r + ib]) +
-            l_bottom[a] * (l_top[b] * bottom[ib] + l_bottom[b] * bottom[r + ib]);
+        const double phi_ab = l_top[a] * (l_top[b] * top[ib] + l_bottom[b] * top[r + ib]) +
+                              l_bottom[a] * (l_top[b] * bottom[ib] + l_bottom[b] * bottom[r + ib]);
         f.square_form[o * r * (m + 1) + p] = (a == b ? 1.0 : 2.0) * phi_ab;
       }
   }
