@@ -10,9 +10,8 @@
 #include "app_support.hpp"
 #include "sim/modal_views.hpp"
 #include "torsion/enum_names.hpp"
-#include "torsion/integrator.hpp"
 #include "torsion/model_io.hpp"
-#include "torsion/nonlinear_integrator.hpp"
+#include "torsion/time_history.hpp"
 
 namespace {
 
@@ -119,19 +118,6 @@ int Sweep(const app::Setup& setup, const std::string& out) {
   return 0;
 }
 
-// The time history of a network: integrated with events when it has coupling laws.
-TimeHistory Integrate(const Network& net, double rpm, double end_s, double step_s,
-                      double tolerance) {
-  if (net.IsLinear()) return SimulateTimeHistory(net, rpm, end_s, step_s, tolerance);
-  NonlinearHistory nonlinear = SimulateNonlinear(net, rpm, end_s, step_s, tolerance);
-  if (!nonlinear.ok)
-    throw std::runtime_error(
-        "the integration failed at t = " +
-        FormatNumber(nonlinear.time_s.empty() ? 0.0 : nonlinear.time_s.back()) +
-        " s (step size collapse or more than 2e6 events)");
-  return TimeHistory{std::move(nonlinear.time_s), std::move(nonlinear.outputs)};
-}
-
 // The hysteresis loops of a time history: torque against twist for every coupling with a law
 // (the picture engineers look at first), twist from the angles of its two nodes.
 void WriteLoops(const app::Setup& setup, const Network& net, const TimeHistory& history,
@@ -187,7 +173,8 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const
   if (laws)  // the node angles too, for the twists of the loops
     for (const auto& node : model.dof_names()) signals.push_back(model.FindSignal(node + ".angle"));
   const Network net = model.Assemble(setup.parameters.data(), signals);
-  const TimeHistory history = Integrate(net, rpm, end_s, step_s, setup.solver.integrator_tolerance);
+  const TimeHistory history =
+      SimulateAnyNetwork(net, rpm, end_s, step_s, setup.solver.integrator_tolerance);
   std::ostringstream csv;
   csv << "time_s";
   for (int o = 0; o < torques; ++o) csv << "," << net.outputs[o].name;

@@ -40,6 +40,7 @@ add_library(torsion
   src/hybrid_system.cpp
   src/regime_bound.cpp
   src/nonlinear_integrator.cpp
+  src/time_history.cpp
   src/event_driven.cpp
   src/evaluator.cpp
   src/evaluator_problem.cpp

@@ -9,10 +9,9 @@
 #include "analysis_setup.hpp"
 #include "bindings.hpp"
 #include "torsion/error.hpp"
-#include "torsion/integrator.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
-#include "torsion/nonlinear_integrator.hpp"
+#include "torsion/time_history.hpp"
 
 namespace py = pybind11;
 
@@ -78,13 +77,7 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
   TimeHistory history;
   {
     py::gil_scoped_release release;
-    if (net.IsLinear()) {
-      history = SimulateTimeHistory(net, rpm, end_s, step, tolerance);
-    } else {
-      NonlinearHistory nonlinear = SimulateNonlinear(net, rpm, end_s, step, tolerance);
-      if (!nonlinear.ok) throw std::runtime_error("the integration failed (step size collapse)");
-      history = TimeHistory{std::move(nonlinear.time_s), std::move(nonlinear.outputs)};
-    }
+    history = SimulateAnyNetwork(net, rpm, end_s, step, tolerance);
   }
   py::dict out;
   out["time_s"] = ToArray(history.time_s);

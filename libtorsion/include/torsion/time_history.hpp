@@ -1,0 +1,15 @@
+// The time history of any network, as torsion-sim --time and the Python module give it: the
+// linear integrator (integrator.hpp), or CVODES with events when the network has coupling laws
+// (nonlinear_integrator.hpp).
+#pragma once
+
+#include "torsion/integrator.hpp"
+
+namespace torsion {
+
+// Outputs sampled every `step_s` over [0, end_s], from zero relative state. Throws
+// std::runtime_error naming the time where an integration with coupling laws failed.
+TimeHistory SimulateAnyNetwork(const Network& net, double speed_rpm, double end_s, double step_s,
+                               double tolerance);
+
+}  // namespace torsion

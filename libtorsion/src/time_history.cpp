@@ -1,0 +1,23 @@
+#include "torsion/time_history.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include "torsion/error.hpp"
+#include "torsion/nonlinear_integrator.hpp"
+
+namespace torsion {
+
+TimeHistory SimulateAnyNetwork(const Network& net, double speed_rpm, double end_s, double step_s,
+                               double tolerance) {
+  if (net.IsLinear()) return SimulateTimeHistory(net, speed_rpm, end_s, step_s, tolerance);
+  NonlinearHistory nonlinear = SimulateNonlinear(net, speed_rpm, end_s, step_s, tolerance);
+  if (!nonlinear.ok)
+    throw std::runtime_error(
+        "the integration failed at t = " +
+        ShortestText(nonlinear.time_s.empty() ? 0.0 : nonlinear.time_s.back()) +
+        " s (step size collapse or more than 2e6 events)");
+  return TimeHistory{std::move(nonlinear.time_s), std::move(nonlinear.outputs)};
+}
+
+}  // namespace torsion
