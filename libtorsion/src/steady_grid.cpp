@@ -24,12 +24,13 @@ Plain PlainOf(const Network& net) {
   Plain p;
   p.n = net.dofs(), p.outputs = static_cast<int>(net.outputs.size());
   const int n = p.n;
-  for (const auto* x : {&net.M, &net.C, &net.K}) {
-    std::vector<double>& to = x == &net.M ? p.m : x == &net.C ? p.c : p.k;
-    to.resize(n * n);
+  auto row_major = [n](const Eigen::MatrixXd& x) {
+    std::vector<double> to(n * n);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) to[i * n + j] = (*x)(i, j);
-  }
+      for (int j = 0; j < n; ++j) to[i * n + j] = x(i, j);
+    return to;
+  };
+  p.m = row_major(net.M), p.c = row_major(net.C), p.k = row_major(net.K);
   for (const auto& o : net.outputs)
     for (int j = 0; j < n; ++j) p.angle.push_back(o.angle(j)), p.speed.push_back(o.speed(j));
   for (const auto& h : net.harmonics) {
@@ -60,8 +61,8 @@ TORSION_INLINE void SwapWhere(const double* __restrict pivot, double r, double* 
   }
 }
 
-// One block of speeds [first, first + B) (ω per speed in `omega`): the std of every output,
-// into std_of[o·B + s].
+// One block of speeds (ω per speed in `omega`): the std of every output into sq[o·B + s] (first
+// the sum of |Y|² over the harmonics, then its square root).
 TORSION_INLINE void SolveBlock(const Plain& p, const double* __restrict omega, double* scratch,
                                double* __restrict sq) {
   const int n = p.n, no = p.outputs, nh = static_cast<int>(p.orders.size());

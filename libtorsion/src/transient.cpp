@@ -30,8 +30,8 @@ Complex WindowIntegral(Complex s, double t0, double duration) {
 namespace {
 
 // Eigenvalues and eigenvectors of the state matrix. Fixed-size matrices for the common small
-// networks: Eigen then unrolls the Householder steps and allocates nothing (1.6 µs of 7.8 µs
-// for 6 states).
+// networks: Eigen then unrolls the Householder steps and allocates nothing (Prepare() of
+// psptsTMF, 6 states: 9.6 → 9.0 µs).
 template <int N>
 bool FixedStateEigen(const Eigen::MatrixXd& a, Eigen::VectorXcd& lambda, Eigen::MatrixXcd& v) {
   const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> eigen(a);
