@@ -44,6 +44,7 @@ add_library(torsion
   src/event_driven.cpp
   src/evaluator.cpp
   src/evaluator_problem.cpp
+  src/analysis.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
 target_link_libraries(torsion

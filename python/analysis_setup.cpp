@@ -4,55 +4,33 @@
 #include "torsion/error.hpp"
 
 namespace torsion::python {
-namespace {
-
-void FailIf(const std::optional<Violation>& violation, const std::string& keyword) {
-  if (violation) throw ViolationError(*violation, SourceMark{}, keyword);
-}
-
-}  // namespace
 
 AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& keywords) {
-  AnalysisSetup setup;
-  setup.model = std::move(model);
-  const Model& m = *setup.model;
-  const auto names = m.ScenarioNames();
-  setup.scenario = keywords.scenario ? *keywords.scenario : (names.empty() ? "" : names.front());
-  setup.parameters = m.ScenarioParameters(setup.scenario);
-  for (const auto& [name, value] : keywords.set) m.Override(setup.parameters, name, value);
-  if (!keywords.set.empty()) {
-    const std::string problem = m.LawViolation(setup.parameters.data());
-    if (!problem.empty()) throw ModelError(SourceMark{}, "set", problem);
-  }
-  setup.protocol = m.protocol();
+  AnalysisRequest request;
+  request.scenario = keywords.scenario;
+  request.set.assign(keywords.set.begin(), keywords.set.end());
   if (keywords.protocol) {
-    const auto kind = Parse<Protocol::Kind>(*keywords.protocol);
-    if (!kind)
+    request.protocol = Parse<Protocol::Kind>(*keywords.protocol);
+    if (!request.protocol)
       throw ModelError(
           SourceMark{}, "protocol",
           "expected " + NameList<Protocol::Kind>() + ", found '" + *keywords.protocol + "'");
-    if (*kind == Protocol::Kind::kTransient && setup.protocol.kind == Protocol::Kind::kSteady)
-      setup.protocol.start_s = 0;
-    setup.protocol.kind = *kind;
   }
-  if (keywords.duration) setup.protocol.duration_s = *keywords.duration;
-  FailIf(setup.protocol.Check(), "duration");
-  setup.speeds = m.speeds();
+  request.duration_s = keywords.duration;
   if (keywords.speeds) {
-    std::tie(setup.speeds.from_rpm, setup.speeds.to_rpm, setup.speeds.points) = *keywords.speeds;
-    FailIf(setup.speeds.Check(), "speeds");
+    SpeedGrid grid;
+    std::tie(grid.from_rpm, grid.to_rpm, grid.points) = *keywords.speeds;
+    request.speeds = grid;
   }
   const auto method = Parse<TransientMethod>(keywords.solver);
   if (!method)
     throw ModelError(
         SourceMark{}, "solver",
         "expected " + NameList<TransientMethod>() + ", found '" + keywords.solver + "'");
-  setup.solver.method = *method;
-  setup.solver.integrator_tolerance = keywords.tolerance;
-  FailIf(setup.solver.Check(), "tolerance");
-  const std::string mismatch = SolverMismatch(setup.protocol, setup.solver, m.physics());
-  if (!mismatch.empty()) throw ModelError(SourceMark{}, "solver", mismatch);
-  return setup;
+  request.method = *method;
+  request.tolerance = keywords.tolerance;
+  return ResolveAnalysis(std::move(model), request,
+                         {"set", "protocol", "duration", "speeds", "solver", "tolerance"});
 }
 
 }  // namespace torsion::python

@@ -1,6 +1,6 @@
 // What every Python call that analyses a model takes as keywords — scenario, set, protocol,
-// duration, speeds, solver, tolerance — resolved as torsion-sim resolves its options: the same
-// checks, the same ModelError texts (with the keyword as the key).
+// duration, speeds, solver, tolerance — parsed, then resolved by the library's ResolveAnalysis
+// as torsion-sim's flags are: the same checks, the same ModelError texts (the keyword as key).
 #pragma once
 
 #include <map>
@@ -10,8 +10,7 @@
 #include <tuple>
 #include <vector>
 
-#include "torsion/evaluator.hpp"
-#include "torsion/model.hpp"
+#include "torsion/analysis.hpp"
 
 namespace torsion::python {
 
@@ -25,16 +24,7 @@ struct SetupKeywords {
   double tolerance = SolverOptions().integrator_tolerance;
 };
 
-struct AnalysisSetup {
-  std::shared_ptr<const Model> model;
-  std::string scenario;
-  std::vector<double> parameters;
-  Protocol protocol;
-  SpeedGrid speeds;
-  SolverOptions solver;
-
-  Evaluator MakeEvaluator() const { return Evaluator(model, parameters, protocol, speeds, solver); }
-};
+using AnalysisSetup = Analysis;
 
 // Applies the keywords to the model. Throws ModelError on bad values.
 AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& keywords);

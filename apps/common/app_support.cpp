@@ -50,68 +50,39 @@ void ModelOptions::AddTo(CLI::App& app, bool model_required) {
   app.add_option("--tolerance", tolerance, "Integrator relative tolerance");
 }
 
-Evaluator Setup::MakeEvaluator() const {
-  return Evaluator(model, parameters, protocol, speeds, solver);
-}
-
-std::vector<double> Setup::Design() const {
-  return std::vector<double>(parameters.begin(), parameters.begin() + model->design_space().size());
-}
-
 Setup LoadSetup(const ModelOptions& options) {
-  Setup setup;
-  setup.model = LoadModel(options.model_path);
-  const auto names = setup.model->ScenarioNames();
-  setup.scenario =
-      options.scenario.empty() ? (names.empty() ? "" : names.front()) : options.scenario;
-  setup.parameters = setup.model->ScenarioParameters(setup.scenario);
+  AnalysisRequest request;
+  if (!options.scenario.empty()) request.scenario = options.scenario;
   for (const auto& set : options.sets) {
     const auto eq = set.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ModelError(SourceMark{}, "--set", "expected NAME=VALUE, found '" + set + "'");
     const std::string name = set.substr(0, eq);
-    setup.model->Override(setup.parameters, name, ParseDouble(set.substr(eq + 1), "--set " + name));
+    request.set.emplace_back(name, ParseDouble(set.substr(eq + 1), "--set " + name));
   }
-  if (!options.sets.empty()) {
-    const ValueSpec* where = nullptr;
-    const std::string problem = setup.model->LawViolation(setup.parameters.data(), &where);
-    if (!problem.empty()) throw ModelError(SourceMark{}, "--set", problem);
-  }
-  setup.protocol = setup.model->protocol();
-  if (!options.protocol.empty()) {
-    const auto kind = *Parse<Protocol::Kind>(options.protocol);
-    if (kind == Protocol::Kind::kTransient && setup.protocol.kind == Protocol::Kind::kSteady)
-      setup.protocol.start_s = 0;
-    setup.protocol.kind = kind;
-  }
-  if (options.duration_s) setup.protocol.duration_s = *options.duration_s;
-  FailIf(setup.protocol.Check(), {{"duration", "--duration"}, {"start", "--duration"}});
-  setup.speeds = setup.model->speeds();
+  if (!options.protocol.empty()) request.protocol = *Parse<Protocol::Kind>(options.protocol);
+  request.duration_s = options.duration_s;
   if (!options.speeds.empty()) {
     const auto a = options.speeds.find(':'), b = options.speeds.rfind(':');
     if (a == std::string::npos || a == b)
       throw ModelError(SourceMark{}, "--speeds",
                        "expected FROM:TO:POINTS, found '" + options.speeds + "'");
-    setup.speeds.from_rpm = ParseDouble(options.speeds.substr(0, a), "--speeds");
-    setup.speeds.to_rpm = ParseDouble(options.speeds.substr(a + 1, b - a - 1), "--speeds");
+    SpeedGrid grid;
+    grid.from_rpm = ParseDouble(options.speeds.substr(0, a), "--speeds");
+    grid.to_rpm = ParseDouble(options.speeds.substr(a + 1, b - a - 1), "--speeds");
     const double points = ParseDouble(options.speeds.substr(b + 1), "--speeds");
     if (points != std::floor(points) || std::abs(points) > 1e9)
       throw ModelError(
           SourceMark{}, "--speeds",
           "POINTS must be a whole number, found '" + options.speeds.substr(b + 1) + "'");
-    setup.speeds.points = static_cast<int>(points);
-    FailIf(setup.speeds.Check(),
-           {{"from", "--speeds"}, {"to", "--speeds"}, {"points", "--speeds"}});
+    grid.points = static_cast<int>(points);
+    request.speeds = grid;
   }
-  setup.solver.method = *Parse<TransientMethod>(options.solver);
-  setup.solver.integrator_tolerance = options.tolerance;
-  FailIf(setup.solver.Check(), {{"integrator_tolerance", "--tolerance"}});
-  const std::string mismatch = SolverMismatch(setup.protocol, setup.solver, setup.model->physics());
-  if (!mismatch.empty())
-    throw ModelError(SourceMark{},
-                     setup.protocol.kind == Protocol::Kind::kSteady ? "--protocol" : "--solver",
-                     mismatch);
-  return setup;
+  request.method = *Parse<TransientMethod>(options.solver);
+  request.tolerance = options.tolerance;
+  return ResolveAnalysis(
+      LoadModel(options.model_path), request,
+      {"--set", "--protocol", "--duration", "--speeds", "--solver", "--tolerance"});
 }
 
 void FailIf(const std::optional<Violation>& violation,

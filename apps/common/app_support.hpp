@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "plots.hpp"
+#include "torsion/analysis.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/model.hpp"
 
@@ -34,17 +35,7 @@ struct ModelOptions {
 };
 
 // A loaded model with everything the options say applied.
-struct Setup {
-  std::shared_ptr<const Model> model;
-  std::string scenario;            // resolved name ("" if the model has none)
-  std::vector<double> parameters;  // full parameter vector
-  Protocol protocol;
-  SpeedGrid speeds;
-  SolverOptions solver;
-
-  Evaluator MakeEvaluator() const;
-  std::vector<double> Design() const;  // the design part of `parameters`
-};
+using Setup = Analysis;
 
 // Loads and applies the options. Throws ModelError on bad input (exit status 2).
 Setup LoadSetup(const ModelOptions& options);

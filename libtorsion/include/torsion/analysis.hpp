@@ -1,0 +1,50 @@
+// One analysis of a model as a user asks for it — scenario, parameter overrides, protocol,
+// speed grid, solver — resolved and checked once for every front end: torsion-sim and
+// torsion-gsa (flags) and the Python module (keywords). Errors name the flag or keyword.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "torsion/evaluator.hpp"
+#include "torsion/model.hpp"
+
+namespace torsion {
+
+// What the user overrides, parsed; unset: the model's own.
+struct AnalysisRequest {
+  std::optional<std::string> scenario;              // none: the model's first (or none)
+  std::vector<std::pair<std::string, double>> set;  // parameter overrides, in order
+  std::optional<Protocol::Kind> protocol;
+  std::optional<double> duration_s;
+  std::optional<SpeedGrid> speeds;
+  TransientMethod method = TransientMethod::kAuto;
+  double tolerance = SolverOptions().integrator_tolerance;
+};
+
+// How errors name each request field: command-line flags or Python keywords.
+struct AnalysisKeys {
+  std::string set, protocol, duration, speeds, solver, tolerance;
+};
+
+struct Analysis {
+  std::shared_ptr<const Model> model;
+  std::string scenario;            // resolved name ("" if the model has none)
+  std::vector<double> parameters;  // full parameter vector
+  Protocol protocol;
+  SpeedGrid speeds;
+  SolverOptions solver;
+
+  Evaluator MakeEvaluator() const;
+  std::vector<double> Design() const;  // the design part of `parameters`
+};
+
+// Applies the request to the model. Throws ModelError (an unknown scenario or parameter, a law
+// the overrides break, a protocol, grid or tolerance out of range, no solver for the physics).
+Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisRequest& request,
+                         const AnalysisKeys& keys);
+
+}  // namespace torsion

@@ -1,0 +1,61 @@
+#include "torsion/analysis.hpp"
+
+#include "torsion/error.hpp"
+
+namespace torsion {
+namespace {
+
+void FailIf(const std::optional<Violation>& violation, const std::string& key) {
+  if (violation) throw ViolationError(*violation, SourceMark{}, key);
+}
+
+}  // namespace
+
+Evaluator Analysis::MakeEvaluator() const {
+  return Evaluator(model, parameters, protocol, speeds, solver);
+}
+
+std::vector<double> Analysis::Design() const {
+  return std::vector<double>(parameters.begin(), parameters.begin() + model->design_space().size());
+}
+
+Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisRequest& request,
+                         const AnalysisKeys& keys) {
+  Analysis a;
+  a.model = std::move(model);
+  const Model& m = *a.model;
+  const auto names = m.ScenarioNames();
+  a.scenario = request.scenario ? *request.scenario : (names.empty() ? "" : names.front());
+  a.parameters = m.ScenarioParameters(a.scenario);
+  for (const auto& [name, value] : request.set) m.Override(a.parameters, name, value);
+  if (!request.set.empty()) {
+    const std::string problem = m.LawViolation(a.parameters.data());
+    if (!problem.empty()) throw ModelError(SourceMark{}, keys.set, problem);
+  }
+  a.protocol = m.protocol();
+  if (request.protocol) {
+    // A steady model's protocol has no window; asked for a transient, it starts at 0.
+    if (*request.protocol == Protocol::Kind::kTransient &&
+        a.protocol.kind == Protocol::Kind::kSteady)
+      a.protocol.start_s = 0;
+    a.protocol.kind = *request.protocol;
+  }
+  if (request.duration_s) a.protocol.duration_s = *request.duration_s;
+  FailIf(a.protocol.Check(), keys.duration);
+  a.speeds = m.speeds();
+  if (request.speeds) {
+    a.speeds = *request.speeds;
+    FailIf(a.speeds.Check(), keys.speeds);
+  }
+  a.solver.method = request.method;
+  a.solver.integrator_tolerance = request.tolerance;
+  FailIf(a.solver.Check(), keys.tolerance);
+  const std::string mismatch = SolverMismatch(a.protocol, a.solver, m.physics());
+  if (!mismatch.empty())
+    throw ModelError(SourceMark{},
+                     a.protocol.kind == Protocol::Kind::kSteady ? keys.protocol : keys.solver,
+                     mismatch);
+  return a;
+}
+
+}  // namespace torsion
