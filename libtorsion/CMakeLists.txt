@@ -32,6 +32,7 @@ add_library(torsion
   src/campbell.cpp
   src/steady_state.cpp
   src/steady_grid.cpp
+  src/state_modes.cpp
   src/transient.cpp
   src/transient_grid.cpp
   src/van_loan.cpp

@@ -1,8 +1,8 @@
 #include "torsion/transient.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "state_modes.hpp"
 #include "torsion/van_loan.hpp"
 #include "transient_grid.hpp"
 
@@ -26,74 +26,6 @@ Complex WindowIntegral(Complex s, double t0, double duration) {
   const Complex integral = ExpM1(s * duration) / s;
   return t0 == 0.0 ? integral : integral * std::exp(s * t0);
 }
-
-namespace {
-
-// Eigenvalues and eigenvectors of the state matrix. Fixed-size matrices for the common small
-// networks: Eigen then unrolls the Householder steps and allocates nothing (Prepare() of
-// psptsTMF, 6 states: 9.6 → 9.0 µs).
-template <int N>
-bool FixedStateEigen(const Eigen::MatrixXd& a, Eigen::VectorXcd& lambda, Eigen::MatrixXcd& v) {
-  const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> eigen(a);
-  if (eigen.info() != Eigen::Success) return false;
-  lambda = eigen.eigenvalues();
-  v = eigen.eigenvectors();
-  return true;
-}
-
-bool StateEigen(const Eigen::MatrixXd& a, Eigen::VectorXcd& lambda, Eigen::MatrixXcd& v) {
-  switch (a.rows()) {
-    case 4: return FixedStateEigen<4>(a, lambda, v);
-    case 6: return FixedStateEigen<6>(a, lambda, v);
-    case 8: return FixedStateEigen<8>(a, lambda, v);
-    default: break;
-  }
-  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(a);
-  if (eigen.info() != Eigen::Success) return false;
-  lambda = eigen.eigenvalues();
-  v = eigen.eigenvectors();  // (computed anew on every call)
-  return true;
-}
-
-// The left eigenvectors W = V⁻¹ (rows) of the state matrix and the reciprocal condition number
-// 1/(‖V‖₁‖W‖₁). M, C and K are symmetric, so the eigenvectors v_k are orthogonal in the
-// symmetric form 𝒜 = [C M; M 0] of the first-order system: W₀ = diag(1/v_kᵀ𝒜v_k)·Vᵀ𝒜, without a
-// factorization. The computed eigenvectors are 𝒜-orthogonal only to ~1e-10 (the state mixes
-// angles and speeds), so one Newton step W = W₀ + (I − W₀V)W₀ makes W the inverse of the V
-// the sums use, to rounding. Where W₀ is far from it (nearly repeated eigenvalues), W = V⁻¹ by
-// LU. false: V is singular.
-bool LeftEigenvectors(const Network& net, const Eigen::MatrixXcd& v, Eigen::MatrixXcd& w,
-                      double& rcond) {
-  const int n = net.dofs(), ns = 2 * n;
-  const auto top = v.topRows(n), bottom = v.bottomRows(n);
-  w.resize(ns, ns);
-  w.leftCols(n) = top.transpose() * net.C + bottom.transpose() * net.M;
-  w.rightCols(n) = top.transpose() * net.M;
-  bool orthogonal = true;
-  for (int k = 0; k < ns && orthogonal; ++k) {
-    const std::complex<double> norm = w.row(k) * v.col(k);
-    orthogonal = norm != 0.0;
-    if (orthogonal) w.row(k) /= norm;
-  }
-  if (orthogonal) {
-    Eigen::MatrixXcd residual = -w * v;
-    residual.diagonal().array() += 1.0;
-    orthogonal = residual.cwiseAbs().maxCoeff() <= 1e-6;
-    if (orthogonal) w += residual * w;
-  }
-  if (orthogonal) {
-    rcond =
-        1.0 / (v.cwiseAbs().colwise().sum().maxCoeff() * w.cwiseAbs().colwise().sum().maxCoeff());
-    return std::isfinite(rcond);
-  }
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(v);
-  rcond = lu.rcond();
-  if (!std::isfinite(rcond)) return false;
-  w = lu.inverse();
-  return true;
-}
-
-}  // namespace
 
 // Everything the solver keeps between Prepare() and Compute(): the modal products of the
 // design, the tables of the speed grid and the scratch of the per-speed sums.
@@ -182,14 +114,12 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
     return fallback_->Prepare(net);
   }
 
-  Eigen::VectorXcd eigenvalues;
-  Eigen::MatrixXcd v, w;
-  bool well_conditioned = StateEigen(a, eigenvalues, v);
-  if (well_conditioned) {
-    well_conditioned = LeftEigenvectors(net, v, w, rcond_) && rcond_ > kMinEigenvectorRcond;
-  } else {
-    rcond_ = 0.0;
-  }
+  StateModes modes;
+  bool well_conditioned = DecomposeState(net, a, modes);
+  rcond_ = well_conditioned ? modes.rcond : 0.0;
+  well_conditioned = well_conditioned && rcond_ > kMinEigenvectorRcond;
+  const Eigen::VectorXcd& eigenvalues = modes.lambda;
+  const Eigen::MatrixXcd &v = modes.v, &w = modes.w;
   // Eigen returns conjugate pairs as exact conjugates; keep the one with Im > 0.
   std::vector<int> reps;
   if (well_conditioned) {
