@@ -9,7 +9,6 @@ namespace torsion {
 namespace {
 
 constexpr int B = 16;  // speeds per block
-#define TORSION_INLINE [[gnu::always_inline]] inline
 
 // The row-major n×n matrices and the network's vectors as plain doubles.
 struct Plain {

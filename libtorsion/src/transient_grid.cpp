@@ -49,7 +49,6 @@ void TransientSpeedTable::Build(const std::vector<double>& speeds_rpm,
 namespace {
 
 constexpr int B = kSpeedBlock;
-#define TORSION_INLINE [[gnu::always_inline]] inline
 
 // Each loop over a block's speeds is a function of its own: GCC trusts __restrict on
 // parameters (also once inlined), not on local pointers, and vectorizes only what it can

@@ -11,3 +11,6 @@
 #else
 #define TORSION_VECTOR_VARIANTS
 #endif
+
+// The loops a variant function calls must be compiled into each variant: inlined always.
+#define TORSION_INLINE [[gnu::always_inline]] inline
