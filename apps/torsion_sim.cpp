@@ -275,6 +275,11 @@ int main(int argc, char** argv) {
       "--campbell", campbell,
       "Campbell diagram: natural frequencies, engine orders and their crossings in the speed "
       "range, with each mode's energy per node and coupling (CSV + plot)");
+  double modes_rpm = 0;
+  cli.add_option("--speed", modes_rpm,
+                 "With --modes, for a model with centrifugal pendulums (whose modes change "
+                 "with the speed): the engine speed [rpm] (default: the grid's lowest)")
+      ->check(CLI::Range(1e-3, 1e5));
   cli.add_option("--orders", orders,
                  "With --campbell: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
                  "the orders of the model's torques)");
@@ -341,7 +346,9 @@ int main(int argc, char** argv) {
     app::PrintWarnings(*setup.model);
     if (!campbell && cli.count("--orders"))
       throw ModelError(SourceMark{}, "--orders", "acts only with --campbell");
-    if (modes) return app::Modes(setup, json);
+    if (cli.count("--speed") && !modes)
+      throw ModelError(SourceMark{}, "--speed", "acts only with --modes");
+    if (modes) return app::Modes(setup, modes_rpm > 0 ? modes_rpm : setup.speeds.from_rpm, json);
     if (campbell) return app::CampbellDiagram(setup, orders, json, out);
     if (sweep) return Sweep(setup, out);
     if (!law.empty()) return Law(setup, law, out);

@@ -22,9 +22,11 @@ add_library(torsion
   src/model_io.cpp
   src/model.cpp
   src/model_structure.cpp
+  src/model_pendulums.cpp
   src/model_shafts.cpp
   src/model_modal_damping.cpp
   src/protocol.cpp
+  src/speed_by_speed_solver.cpp
   src/speed_grid.cpp
   src/network.cpp
   src/coupling_law.cpp

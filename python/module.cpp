@@ -27,12 +27,15 @@ SetupKeywords Keywords(const std::optional<std::string>& scenario,
   return SetupKeywords{scenario, set, protocol, duration, speeds, solver, tolerance};
 }
 
-py::list Modes(const PyModel& m, const std::optional<std::string>& scenario,
-               const std::map<std::string, double>& set, const std::optional<Array>& design) {
+py::list Modes(const PyModel& m, const std::optional<double>& rpm,
+               const std::optional<std::string>& scenario, const std::map<std::string, double>& set,
+               const std::optional<Array>& design) {
   const AnalysisSetup setup = m.SetupAt(scenario, set, design);
   const Model& model = *setup.model;
-  Network net = model.Assemble(setup.parameters.data(), {});
-  if (!net.IsLinear()) net = net.Linearized();
+  if (rpm && !(*rpm > 0)) throw py::value_error("rpm: the engine speed must be positive");
+  const Network net = model.Assemble(setup.parameters.data(), {})
+                          .Linearized()
+                          .AtSpeed(rpm ? *rpm : model.speeds().from_rpm);
   const auto modes = ComputeModes(net, net.rigid_modes);
   py::list out;
   for (const auto& mode : modes) {
@@ -176,11 +179,13 @@ PYBIND11_MODULE(_torsion, m) {
           "({name: value}, like --set), protocol ('transient' or 'steady'), window duration "
           "[s], speeds (from_rpm, to_rpm, points), solver ('auto', 'exact', 'vanloan', "
           "'integrator') and the integrator's tolerance: torsion-sim's options.")
-      .def("modes", &Modes, py::kw_only(), py::arg("scenario") = py::none(),
-           py::arg("set") = std::map<std::string, double>{}, py::arg("design") = py::none(),
+      .def("modes", &Modes, py::kw_only(), py::arg("rpm") = py::none(),
+           py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},
+           py::arg("design") = py::none(),
            "Natural frequencies, damping ratios and mode shapes (a list of dicts, as "
            "torsion-sim --modes --json): of the linearization about the static state for a "
-           "model with coupling laws; rigid-body modes at exactly 0 Hz.")
+           "model with coupling laws; rigid-body modes at exactly 0 Hz. rpm: the engine speed "
+           "of a model with centrifugal pendulums (default: the grid's lowest).")
       .def("time_history", &TimeHistoryOf, py::arg("rpm"), py::kw_only(),
            py::arg("end") = py::none(), py::arg("step") = 1e-3, py::arg("signals") = py::none(),
            py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},

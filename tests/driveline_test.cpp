@@ -335,7 +335,8 @@ TEST(FreeNetworks, DamperHeldForcedResponseIsTheIntegrators) {
     EXPECT_EQ(net.rigid_modes, 1);
     EXPECT_TRUE(net.MeanTorqueBalanced());
     SolverOptions options;
-    const auto exact = MakeResponseSolver(model->protocol(), options, model->physics());
+    const auto exact =
+        MakeResponseSolver(model->protocol(), options, model->physics(), model->speed_dependent());
     ASSERT_TRUE(exact->Prepare(net));
     if (linear) {
       EXPECT_TRUE(dynamic_cast<ExactTransientSolver&>(*exact).used_fallback());
@@ -344,7 +345,8 @@ TEST(FreeNetworks, DamperHeldForcedResponseIsTheIntegrators) {
     // (With the gap, the integrator at 1e-10 is 1e-6 off the event-driven solution, at 1e-12
     // 2e-8: it converges to it.)
     options.integrator_tolerance = linear ? 1e-10 : 1e-12;
-    const auto integrator = MakeResponseSolver(model->protocol(), options, model->physics());
+    const auto integrator =
+        MakeResponseSolver(model->protocol(), options, model->physics(), model->speed_dependent());
     ASSERT_TRUE(integrator->Prepare(net));
     double worst = 0.0;
     for (double rpm : model->speeds().Speeds()) {

@@ -64,7 +64,8 @@ TEST_P(ShippedModelFuzz, MutationsNeverCrash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ShippedModelFuzz,
-                         ::testing::Values("psptsTMF", "psptTMF", "pstsTMF", "ptsTMF", "DMF"));
+                         ::testing::Values("psptsTMF", "psptTMF", "pstsTMF", "ptsTMF", "DMF",
+                                           "DMF_CPVA"));
 
 }  // namespace
 }  // namespace torsion

@@ -42,6 +42,11 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text.replace(pos, from.size(), to);
 }
 
+// kGood with a pendulum `cp: BLOCK` (line 12) on its own lines before the torques.
+std::string WithPendulum(const std::string& block) {
+  return Replace(kGood, "torques:\n", "pendulums:\n  cp: " + block + "\ntorques:\n");
+}
+
 std::string ErrorOf(const std::string& yaml) {
   try {
     testing::ModelFromText(yaml);
@@ -244,6 +249,27 @@ std::vector<BadCase> BadCases() {
        Replace(kGood, "stiffness: k_ps, damping: 10}",
                "stiffness: k_ps, damping: 10, friction: {law: coulomb, torque: -5}}"),
        "9:88", "friction torque of coupling 'ps' must not be negative"},
+      {"pendulum_on_a_shaft", WithPendulum("{on: v, mass: 1, radius: 0.1, length: 0.01}"), "12:12",
+       "a pendulum on shaft 'v' is never excited"},
+      {"pendulum_unknown_node", WithPendulum("{on: q, mass: 1, radius: 0.1, length: 0.01}"),
+       "12:12", "unknown node 'q'"},
+      {"pendulum_negative_mass", WithPendulum("{on: s, mass: -1, radius: 0.1, length: 0.01}"),
+       "12:21", "the mass of pendulum 'cp' must be positive"},
+      {"pendulum_zero_length", WithPendulum("{on: s, mass: 1, radius: 0.1, length: 0}"), "12:45",
+       "the length of pendulum 'cp' must be positive"},
+      {"pendulum_missing_length", WithPendulum("{on: s, mass: 1, radius: 0.1}"), "12:7",
+       "missing key 'length'"},
+      {"pendulum_misspelled_key", WithPendulum("{on: s, mass: 1, radus: 0.1, length: 0.01}"),
+       "12:24", "did you mean 'radius'"},
+      {"pendulum_negative_damping",
+       WithPendulum("{on: s, mass: 1, radius: 0.1, length: 0.01, damping: -1}"), "12:60",
+       "the damping of pendulum 'cp' must not be negative"},
+      {"pendulum_named_like_a_coupling",
+       Replace(WithPendulum("{on: s, mass: 1, radius: 0.1, length: 0.01}"), "  cp: {", "  ps: {"),
+       "12:3", "a pendulum needs a name of its own"},
+      {"pendulum_with_modal_damping",
+       WithPendulum("{on: s, mass: 1, radius: 0.1, length: 0.01}") + "damping: {modal: 0.05}\n",
+       "25:10", "modal damping and centrifugal pendulums do not mix"},
       {"steady_nonlinear",
        Replace(Replace(kGood, "stiffness: k_ps, damping: 10}",
                        "stiffness: k_ps, damping: 10, backlash: 0.01}"),

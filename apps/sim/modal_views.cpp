@@ -64,14 +64,27 @@ std::string Shares(const std::vector<std::string>& names, const std::vector<doub
   return out.str();
 }
 
+// "12.3" or, when pendulums make it change with the speed, "12.3–15.8".
+std::string FrequencyRange(const Campbell& campbell, std::size_t mode) {
+  const auto& f = campbell.frequencies_hz[mode];
+  auto rounded = [](double v) { return FormatNumber(std::round(v * 100) / 100); };
+  const auto [low, high] = std::minmax_element(f.begin(), f.end());
+  return *high - *low > 0.005 ? rounded(*low) + "–" + rounded(*high) : rounded(f[0]);
+}
+
 }  // namespace
 
-int Modes(const Setup& setup, bool json) {
-  // A model with coupling laws: the modes of its linearization about the static state.
-  const Network net = setup.model->Assemble(setup.parameters.data(), {}).Linearized();
+int Modes(const Setup& setup, double speed_rpm, bool json) {
+  // A model with coupling laws: the modes of its linearization about the static state; with
+  // centrifugal pendulums, at one engine speed.
+  const Network net =
+      setup.model->Assemble(setup.parameters.data(), {}).Linearized().AtSpeed(speed_rpm);
   const auto modes = ComputeModes(net, net.rigid_modes);
   if (!json && setup.model->physics() != NetworkPhysics::kLinear)
     std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
+  if (!json && setup.model->speed_dependent())
+    std::cout << "(at " << FormatNumber(speed_rpm)
+              << " rpm: the centrifugal pendulums make the modes depend on the speed)\n";
   const auto& dofs = setup.model->dof_names();
   if (json) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
@@ -87,8 +100,10 @@ int Modes(const Setup& setup, bool json) {
       mode["shape"] = shape;
       list.push_back(mode);
     }
-    std::cout << nlohmann::ordered_json{{"model", setup.model->name()}, {"modes", list}}.dump(2)
-              << "\n";
+    nlohmann::ordered_json doc{{"model", setup.model->name()}};
+    if (setup.model->speed_dependent()) doc["speed_rpm"] = speed_rpm;
+    doc["modes"] = list;
+    std::cout << doc.dump(2) << "\n";
     return 0;
   }
   // Each line formats its numbers in its own stream: no precision or fixed flag leaks on.
@@ -107,7 +122,9 @@ int Modes(const Setup& setup, bool json) {
     if (m.rigid_body) line << " (rigid body)";
     std::cout << line.str() << "\n";
   }
-  // Engine-order crossings: where order·speed meets a natural frequency.
+  // Engine-order crossings: where order·speed meets a natural frequency (with pendulums, the
+  // frequencies hold at this speed only: --campbell follows them).
+  if (setup.model->speed_dependent()) return 0;
   for (const auto& h : net.harmonics)
     for (std::size_t k = 0; k < modes.size(); ++k) {
       if (modes[k].rigid_body) continue;
@@ -123,14 +140,20 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
                     const std::string& out) {
   const Model& model = *setup.model;
   const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
-  const std::vector<Mode> modes = ComputeModes(net, net.rigid_modes);
   const std::vector<double> orders = ParseOrders(orders_text, net);
-  const Campbell campbell = ComputeCampbell(modes, setup.speeds.Speeds(), orders);
-  std::vector<ModeEnergy> energy;
+  const Campbell campbell = ComputeCampbell(net, setup.speeds.Speeds(), orders);
+  // With pendulums the table of modes is at the first speed, each crossing's shares at its own.
+  const std::vector<Mode>& modes = campbell.modes;
+  std::vector<ModeEnergy> energy, crossing_energy;
   for (const auto& m : modes)
-    energy.push_back(ModalEnergy(model, setup.parameters.data(), m.shape));
-  std::vector<std::string> couplings;
-  for (const auto& c : model.spec().couplings) couplings.push_back(c.name);
+    energy.push_back(ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm));
+  for (const auto& x : campbell.crossings)
+    crossing_energy.push_back(
+        ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm));
+  // Where strain energy lives: the couplings, and the pendulums' centrifugal stiffness.
+  std::vector<std::string> springs;
+  for (const auto& c : model.spec().couplings) springs.push_back(c.name);
+  for (const auto& p : model.spec().pendulums) springs.push_back(p.name);
   const auto& nodes = model.dof_names();
 
   const std::string dir = out.empty() ? ResultsDir(model) : out;
@@ -149,13 +172,14 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
   }
   points << "order,mode,speed_rpm,frequency_hz";
   for (const auto& n : nodes) points << ",kinetic_" << n;
-  for (const auto& c : couplings) points << ",strain_" << c;
+  for (const auto& c : springs) points << ",strain_" << c;
   points << "\n";
-  for (const auto& x : campbell.crossings) {
+  for (std::size_t i = 0; i < campbell.crossings.size(); ++i) {
+    const auto& x = campbell.crossings[i];
     points << FormatNumber(x.order) << "," << x.mode + 1 << "," << FormatNumber(x.speed_rpm) << ","
            << FormatNumber(x.frequency_hz);
-    for (double e : energy[x.mode].kinetic) points << "," << FormatNumber(e);
-    for (double e : energy[x.mode].strain) points << "," << FormatNumber(e);
+    for (double e : crossing_energy[i].kinetic) points << "," << FormatNumber(e);
+    for (double e : crossing_energy[i].strain) points << "," << FormatNumber(e);
     points << "\n";
   }
   WriteFileAtomic(dir + "/" + base + ".csv", lines.str());
@@ -165,11 +189,12 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
   // The frequency axis spans the elastic modes and the order lines; logarithmic when they span
   // more than a decade and a half (a driveline: shuffle below 1 Hz, input shaft near 300 Hz).
   double low = 0.0, high = 0.0;
-  for (const auto& m : modes)
-    if (!m.rigid_body) {
-      low = low > 0 ? std::min(low, m.frequency_hz) : m.frequency_hz;
-      high = std::max(high, m.frequency_hz);
-    }
+  for (std::size_t k = 0; k < modes.size(); ++k)
+    if (!modes[k].rigid_body)
+      for (double f : campbell.frequencies_hz[k]) {
+        low = low > 0 ? std::min(low, f) : f;
+        high = std::max(high, f);
+      }
   for (double q : orders) {
     low = low > 0 ? std::min(low, q * setup.speeds.from_rpm / 60.0)
                   : q * setup.speeds.from_rpm / 60.0;
@@ -196,8 +221,8 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
   for (std::size_t k = 0; k < modes.size(); ++k) {
     if (modes[k].rigid_body) continue;
     plot << (first ? "" : ", ") << "'" << base << ".csv' using 1:" << k + 2
-         << " skip 1 with lines lw 2 title 'mode " << k + 1 << " ("
-         << FormatNumber(std::round(modes[k].frequency_hz * 100) / 100) << " Hz)'";
+         << " skip 1 with lines lw 2 title 'mode " << k + 1 << " (" << FrequencyRange(campbell, k)
+         << " Hz)'";
     first = false;
   }
   for (std::size_t q = 0; q < orders.size(); ++q)  // there is at least one order
@@ -218,6 +243,7 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
     doc["model"] = model.name();
     doc["scenario"] = setup.scenario;
     doc["speeds_rpm"] = {setup.speeds.from_rpm, setup.speeds.to_rpm};
+    doc["speed_dependent"] = campbell.speed_dependent;
     doc["orders"] = orders;
     for (std::size_t k = 0; k < modes.size(); ++k) {
       nlohmann::ordered_json m, kinetic, strain;
@@ -225,7 +251,7 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
       m["frequency_hz"] = modes[k].frequency_hz;
       m["rigid_body"] = modes[k].rigid_body;
       for (std::size_t i = 0; i < nodes.size(); ++i) kinetic[nodes[i]] = energy[k].kinetic[i];
-      for (std::size_t c = 0; c < couplings.size(); ++c) strain[couplings[c]] = energy[k].strain[c];
+      for (std::size_t c = 0; c < springs.size(); ++c) strain[springs[c]] = energy[k].strain[c];
       m["kinetic_energy"] = kinetic;
       m["strain_energy"] = strain;
       list.push_back(m);
@@ -241,6 +267,9 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
   } else {
     std::cout << model.name() << ": Campbell diagram, scenario " << label << ", "
               << setup.speeds.from_rpm << "–" << setup.speeds.to_rpm << " rpm\n";
+    if (campbell.speed_dependent)
+      std::cout << "(centrifugal pendulums: the modes change with the speed; listed at "
+                << setup.speeds.from_rpm << " rpm, each crossing's shares at its own speed)\n";
     for (std::size_t k = 0; k < modes.size(); ++k) {
       std::ostringstream line;
       line << "mode " << std::setw(2) << k + 1 << std::fixed << std::setprecision(3)
@@ -249,7 +278,7 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
         line << "(rigid body)";
       else
         line << "kinetic: " << Shares(nodes, energy[k].kinetic)
-             << "; strain: " << Shares(couplings, energy[k].strain);
+             << "; strain: " << Shares(springs, energy[k].strain);
       std::cout << line.str() << "\n";
     }
     for (const auto& x : campbell.crossings) {

@@ -8,7 +8,8 @@
 
 namespace torsion::app {
 
-int Modes(const Setup& setup, bool json);
+// `speed_rpm`: where a model with centrifugal pendulums is linearized (others ignore it).
+int Modes(const Setup& setup, double speed_rpm, bool json);
 // orders: "" (the model's torque orders), a list "2,4,6" or a range "FROM:TO:STEP".
 int CampbellDiagram(const Setup& setup, const std::string& orders, bool json,
                     const std::string& out);

@@ -4,12 +4,15 @@
 
 namespace torsion {
 
-ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape) {
+ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape,
+                       double speed_rpm) {
   // φ_i·(Mφ)_i per node: the kinetic energy's share even with a shaft's coupled inertia.
   const Eigen::VectorXd momentum = model.NodeInertiaMatrix(params) * shape;
   ModeEnergy e;
   for (Eigen::Index i = 0; i < shape.size(); ++i) e.kinetic.push_back(shape(i) * momentum(i));
   e.strain = model.CouplingStrain(params, shape);
+  for (const double strain : model.PendulumStrain(params, shape, speed_rpm))
+    e.strain.push_back(strain);
   auto normalize = [](std::vector<double>& v) {
     double sum = 0.0;
     for (double x : v) sum += x;
@@ -22,15 +25,29 @@ ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::Ve
   return e;
 }
 
-Campbell ComputeCampbell(const std::vector<Mode>& modes, const std::vector<double>& speeds_rpm,
+Campbell ComputeCampbell(const Network& net, const std::vector<double>& speeds_rpm,
                          const std::vector<double>& orders) {
   Campbell c;
   c.speeds_rpm = speeds_rpm;
   c.orders = orders;
-  for (const auto& m : modes) c.frequencies_hz.emplace_back(speeds_rpm.size(), m.frequency_hz);
+  c.speed_dependent = net.SpeedDependent();
+  if (speeds_rpm.empty()) return c;
+  // Modes per speed; one set for all when they do not change.
+  std::vector<std::vector<Mode>> at;
+  for (std::size_t s = 0; s < (c.speed_dependent ? speeds_rpm.size() : 1); ++s)
+    at.push_back(ComputeModes(net.AtSpeed(speeds_rpm[s]), net.rigid_modes));
+  auto modes_at = [&](std::size_t s) -> const std::vector<Mode>& {
+    return at[c.speed_dependent ? s : 0];
+  };
+  c.modes = at[0];
+  for (std::size_t k = 0; k < c.modes.size(); ++k) {
+    c.frequencies_hz.emplace_back();
+    for (std::size_t s = 0; s < speeds_rpm.size(); ++s)
+      c.frequencies_hz[k].push_back(modes_at(s)[k].frequency_hz);
+  }
   for (double order : orders)
-    for (std::size_t k = 0; k < modes.size(); ++k) {
-      if (modes[k].rigid_body) continue;
+    for (std::size_t k = 0; k < c.modes.size(); ++k) {
+      if (c.modes[k].rigid_body) continue;
       const auto& f = c.frequencies_hz[k];
       auto gap = [&](std::size_t s) { return f[s] - order * speeds_rpm[s] / 60.0; };
       for (std::size_t s = 0; s + 1 < speeds_rpm.size(); ++s) {
@@ -39,7 +56,9 @@ Campbell ComputeCampbell(const std::vector<Mode>& modes, const std::vector<doubl
         if (!((g0 > 0 && g1 <= 0) || (g0 < 0 && g1 >= 0) || (s == 0 && g0 == 0))) continue;
         const double u = g0 == g1 ? 0.0 : g0 / (g0 - g1);
         const double n = speeds_rpm[s] + u * (speeds_rpm[s + 1] - speeds_rpm[s]);
-        c.crossings.push_back({order, static_cast<int>(k), n, order * n / 60.0});
+        const std::size_t nearest = u < 0.5 ? s : s + 1;
+        c.crossings.push_back({order, static_cast<int>(k), n, order * n / 60.0,
+                               modes_at(nearest)[k].shape, speeds_rpm[nearest]});
       }
     }
   std::sort(c.crossings.begin(), c.crossings.end(),

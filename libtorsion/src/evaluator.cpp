@@ -69,7 +69,8 @@ std::vector<double> Evaluator::ParametersOf(const double* design) const {
 std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
   auto ws = std::make_unique<Workspace>();
   ws->params = parameters_;
-  ws->solver = MakeResponseSolver(protocol_, options_, model_->physics());
+  ws->solver =
+      MakeResponseSolver(protocol_, options_, model_->physics(), model_->speed_dependent());
   return ws;
 }
 
@@ -181,7 +182,8 @@ std::vector<std::vector<SignalStats>> Evaluator::Sweep(const double* design,
                                                        const std::vector<int>& signals) const {
   const std::vector<double> params = ParametersOf(design);
   const Network net = model_->Assemble(params.data(), signals);
-  auto solver = MakeResponseSolver(protocol_, options_, model_->physics());
+  auto solver =
+      MakeResponseSolver(protocol_, options_, model_->physics(), model_->speed_dependent());
   std::vector<std::vector<SignalStats>> result(signals.size(),
                                                std::vector<SignalStats>(speeds_.size()));
   std::vector<SignalStats> stats(signals.size());

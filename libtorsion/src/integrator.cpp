@@ -87,8 +87,9 @@ void IntegratorSolver::Compute(double speed_rpm, SignalStats* stats) {
   }
 }
 
-TimeHistory SimulateTimeHistory(const Network& net, double speed_rpm, double end_s, double step_s,
-                                double tolerance) {
+TimeHistory SimulateTimeHistory(const Network& network, double speed_rpm, double end_s,
+                                double step_s, double tolerance) {
+  const Network net = network.AtSpeed(speed_rpm);  // centrifugal pendulums: K at this speed
   const Eigen::MatrixXd a = net.StateMatrix();
   const ForcedSystem system = MakeSystem(net, a, speed_rpm);
   const int n = net.states();

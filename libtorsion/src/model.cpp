@@ -193,6 +193,7 @@ std::shared_ptr<const Model> Model::Compile(ModelSpec spec) {
   model->CompileParameters();
   model->CompileNodes();
   model->CompileCouplings();
+  model->CompilePendulums();
   model->CompileGears();
   model->CompileTorques();
   model->CompileModalDamping();
@@ -504,6 +505,7 @@ Network Model::AssembleNodes(const double* params, const std::vector<int>& signa
     }
     it->torque(h.dof) += amplitude;
   }
+  StampPendulums(params, net);
   for (int signal : signals) {
     Network::Output out{signal_names_[signal], Eigen::RowVectorXd::Zero(n),
                         Eigen::RowVectorXd::Zero(n)};

@@ -261,6 +261,19 @@ const std::vector<Field<GearSpec>> kGearSchema = {
     Member("ratio", true, ReadValue, &GearSpec::ratio),
 };
 
+const std::vector<Field<PendulumSpec>> kPendulumSchema = {
+    {"on", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, PendulumSpec& p) {
+       p.node = ReadName(ctx, v, path);
+       p.node_mark = ctx.MarkOf(v);
+     },
+     kNameJson},
+    Member("mass", true, ReadValue, &PendulumSpec::mass),
+    Member("radius", true, ReadValue, &PendulumSpec::radius),
+    Member("length", true, ReadValue, &PendulumSpec::length),
+    Member("damping", false, ReadValue, &PendulumSpec::damping),
+};
+
 const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
     {"order", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, HarmonicSpec& h) {
@@ -466,6 +479,7 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
     Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode),
     Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings, FinishCoupling),
     Entries("gears", false, kGearSchema, &ModelSpec::gears),
+    Entries("pendulums", false, kPendulumSchema, &ModelSpec::pendulums),
     {"damping", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.damping.given = true;

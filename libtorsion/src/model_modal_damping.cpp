@@ -9,6 +9,12 @@
 namespace torsion {
 
 void Model::CompileModalDamping() {
+  // The modes of a network with pendulums change with the speed, and a C fixed by their
+  // ratios would too: such damping belongs to the couplings and the pendulums themselves.
+  if (spec_.damping.given && !pendulums_.empty())
+    throw ModelError(spec_.damping.mark, "damping.modal",
+                     "modal damping and centrifugal pendulums do not mix (the modes change with "
+                     "the speed): give the couplings and pendulums their own 'damping'");
   for (const auto& r : spec_.damping.ratios)
     modal_damping_.push_back(ResolveValue(r, false, true, "modal damping ratio"));
 }

@@ -156,6 +156,8 @@ Model::FreeParts Model::FindFreeParts(const double* params) const {
     }
   }
   for (const auto& g : gears_) join(spring, g.from, g.to), join(any, g.from, g.to);
+  // A pendulum's swing is held by its centrifugal stiffness (at any speed above 0).
+  for (const auto& p : pendulums_) join(spring, p.dof, -1), join(any, p.dof, -1);
   FreeParts free;
   free.held_by_dampers = true;
   std::vector<bool> counted(n + 1, false);
@@ -201,7 +203,7 @@ std::string Model::ForcedAnalysisProblem(const double* params) const {
 // Free parts are allowed (modes, Campbell diagrams); what is held must be well held.
 void Model::CheckGrounded() {
   const FreeParts free = FindFreeParts(nominal_.data());
-  const Network net = Assemble(nominal_.data(), {});
+  const Network net = Assemble(nominal_.data(), {}).AtSpeed(spec_.speeds.from_rpm);
   if (!net.K.allFinite())
     throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
                      "a massless node is held by no spring at the nominal design: static "
@@ -221,8 +223,8 @@ void Model::CheckGrounded() {
   }
 }
 
-std::string Model::SpeedConflict(const double* params, SourceMark* mark,
-                                 std::string* key_path) const {
+std::string Model::SpeedConflict(const double* params, SourceMark* mark, std::string* key_path,
+                                 std::vector<double>* factors) const {
   const int n = static_cast<int>(dof_names_.size());
   // σ per node, spread from the shafts (σ = 1) and, where none is reached, from a first node.
   std::vector<double> sigma(n, std::nan(""));
@@ -275,6 +277,7 @@ std::string Model::SpeedConflict(const double* params, SourceMark* mark,
   spread();
   for (int i = 0; i < n; ++i)
     if (std::isnan(sigma[i])) sigma[i] = 1.0, spread();
+  if (factors) *factors = sigma;
   return conflict;
 }
 

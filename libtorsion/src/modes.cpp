@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 
 namespace torsion {
@@ -22,6 +23,10 @@ double PairScore(double mac, double omega, double magnitude) {
 }  // namespace
 
 std::vector<Mode> ComputeModes(const Network& net, int rigid_modes) {
+  if (net.SpeedDependent())
+    throw std::invalid_argument(
+        "the modes of a network with centrifugal pendulums depend on the engine speed: compute "
+        "them at one speed (Network::AtSpeed)");
   const int n = net.dofs();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(net.K, net.M);
   Eigen::EigenSolver<Eigen::MatrixXd> damped(net.StateMatrix());

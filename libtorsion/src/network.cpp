@@ -48,8 +48,11 @@ Eigen::VectorXd Network::StaticAngles() const {
 
 Eigen::MatrixXd Network::RigidModes() const {
   if (rigid_modes == 0) return Eigen::MatrixXd::Zero(dofs(), 0);
-  // (Laws at their first slopes: a coupling with a gap still ties its nodes together.)
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eigen(ReferenceStiffness(), M);
+  // (Laws at their first slopes: a coupling with a gap still ties its nodes together.
+  // Pendulums at some speed: the rigid modes, with every swing at 0, do not depend on it.)
+  Eigen::MatrixXd k = ReferenceStiffness();
+  if (SpeedDependent()) k += 1e4 * K_speed;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eigen(k, M);
   return eigen.eigenvectors().leftCols(rigid_modes);
 }
 
@@ -78,6 +81,7 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
   M = map.transpose() * M * map;
   C = map.transpose() * C * map;
   K = map.transpose() * K * map;
+  if (SpeedDependent()) K_speed = map.transpose() * K_speed * map;
   mean_torque = map.transpose() * mean_torque;
   for (auto& h : harmonics) h.torque = map.transpose().cast<std::complex<double>>() * h.torque;
   for (auto& o : outputs) {
@@ -86,6 +90,15 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
   }
   for (auto& law : laws) law.twist = law.twist * map;
   node_map = map;
+}
+
+Network Network::AtSpeed(double speed_rpm) const {
+  Network at = *this;
+  if (!SpeedDependent()) return at;
+  const double omega = AngularSpeed(speed_rpm);
+  at.K += omega * omega * K_speed;
+  at.K_speed.resize(0, 0);
+  return at;
 }
 
 Eigen::MatrixXd Network::ReferenceStiffness() const {

@@ -201,8 +201,9 @@ void NonlinearIntegratorSolver::ComputeGrid(const std::vector<double>& speeds_rp
 long NonlinearIntegratorSolver::steps() const { return steps_; }
 long NonlinearIntegratorSolver::events() const { return events_; }
 
-NonlinearHistory SimulateNonlinear(const Network& net, double speed_rpm, double end_s,
+NonlinearHistory SimulateNonlinear(const Network& network, double speed_rpm, double end_s,
                                    double step_s, double tolerance) {
+  const Network net = network.AtSpeed(speed_rpm);  // centrifugal pendulums: K at this speed
   HybridSystem system(net);
   system.SetSpeed(speed_rpm);
   Integration run(system, tolerance, system.MaxStep(speed_rpm));

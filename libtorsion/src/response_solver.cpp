@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "speed_by_speed_solver.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/integrator.hpp"
@@ -46,9 +47,11 @@ std::string SolverMismatch(const Protocol& protocol, const SolverOptions& option
   return "";
 }
 
-std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
-                                                   const SolverOptions& options,
-                                                   NetworkPhysics physics) {
+namespace {
+
+std::unique_ptr<ResponseSolver> MakeSolverOfOneNetwork(const Protocol& protocol,
+                                                       const SolverOptions& options,
+                                                       NetworkPhysics physics) {
   if (const std::string mismatch = SolverMismatch(protocol, options, physics); !mismatch.empty())
     throw std::invalid_argument(mismatch);
   if (protocol.kind == Protocol::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
@@ -69,6 +72,16 @@ std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
     case TransientMethod::kExact: break;
   }
   return std::make_unique<ExactTransientSolver>(protocol.start_s, protocol.duration_s);
+}
+
+}  // namespace
+
+std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
+                                                   const SolverOptions& options,
+                                                   NetworkPhysics physics, bool speed_dependent) {
+  auto solver = MakeSolverOfOneNetwork(protocol, options, physics);
+  if (!speed_dependent) return solver;
+  return std::make_unique<internal::SpeedBySpeedSolver>(std::move(solver));
 }
 
 }  // namespace torsion

@@ -16,32 +16,41 @@ namespace torsion {
 
 struct ModeEnergy {
   std::vector<double> kinetic;  // per inertia node (Model::dof_names), summing to 1
-  std::vector<double> strain;   // per coupling (the model's order), summing to 1
+  // per coupling (the model's order), then per pendulum (its centrifugal stiffness), summing
+  // to 1
+  std::vector<double> strain;
   // φᵀMφ and Σ k x² before normalizing: their ratio is the mode's ω² (Rayleigh).
   double inertia_sum = 0.0, stiffness_sum = 0.0;
 };
 
 // Energy shares of an undamped mode shape given per inertia node (Mode::shape): ½φ_i(Mφ)_i and
-// ½Σk·x² over each coupling's springs in the shape (laws at their first slope).
-ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape);
+// ½Σk·x² over each coupling's springs in the shape (laws at their first slope), and over each
+// pendulum's swing with its stiffness at `speed_rpm`.
+ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape,
+                       double speed_rpm = 0.0);
 
 struct CampbellCrossing {
   double order;
-  int mode;  // index into the modes
+  int mode;  // index into the modes (sorted by frequency at every speed)
   double speed_rpm, frequency_hz;
+  Eigen::VectorXd shape;   // the mode's shape at the grid speed nearest the crossing,
+  double shape_speed_rpm;  // that speed
 };
 
 struct Campbell {
   std::vector<double> speeds_rpm;
   std::vector<double> orders;
+  bool speed_dependent = false;  // centrifugal pendulums: the modes change with the speed
+  std::vector<Mode> modes;       // at the first speed (at every speed if not speed_dependent)
   std::vector<std::vector<double>> frequencies_hz;  // [mode][speed]
   std::vector<CampbellCrossing> crossings;          // by speed
 };
 
-// Frequencies per speed (today the same at every speed; speed-dependent elements will make
-// them vary) and the crossings of every order line with every elastic mode, located between
-// grid speeds by linear interpolation of f_mode(n) − order·n/60 (exact for constant f).
-Campbell ComputeCampbell(const std::vector<Mode>& modes, const std::vector<double>& speeds_rpm,
+// The modes at every speed of the grid (once, when the network does not depend on the speed)
+// and the crossings of every order line with every elastic mode, located between grid speeds
+// by linear interpolation of f_mode(n) − order·n/60 (exact for constant f). With pendulums the
+// modes are sorted by frequency at each speed: where two would cross they veer apart instead.
+Campbell ComputeCampbell(const Network& net, const std::vector<double>& speeds_rpm,
                          const std::vector<double>& orders);
 
 }  // namespace torsion

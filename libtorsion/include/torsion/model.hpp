@@ -69,6 +69,9 @@ class Model {
 
   // What the couplings need of a solver (the same for every design).
   NetworkPhysics physics() const { return physics_; }
+  // Centrifugal pendulums: the stiffness, and so every response, depends on the engine speed
+  // (Network::K_speed; solvers prepare each speed on its own).
+  bool speed_dependent() const { return !pendulums_.empty(); }
 
   // Signals: "<coupling>.torque" for every coupling, "<node>.angle|speed" for every inertia.
   const std::vector<std::string>& signal_names() const { return signal_names_; }
@@ -98,6 +101,9 @@ class Model {
   // given per node, Σ k·x² over each coupling's springs (a shaft's elements summed).
   Eigen::MatrixXd NodeInertiaMatrix(const double* params) const;
   std::vector<double> CouplingStrain(const double* params, const Eigen::VectorXd& shape) const;
+  // Per pendulum, m·R·r·Ω²·φ² of the shape's swing at this engine speed.
+  std::vector<double> PendulumStrain(const double* params, const Eigen::VectorXd& shape,
+                                     double speed_rpm) const;
 
   // The linear network of one parameter vector, with the given signals as outputs.
   Network Assemble(const double* params, const std::vector<int>& signals) const;
@@ -141,6 +147,10 @@ class Model {
     // Gears in an order where one end's scale is known: (gear, true if `from` is that end).
     std::vector<std::pair<int, bool>> order;
   };
+  struct Pendulum {
+    int node = -1, dof = -1;  // the carrier's dof and the swing's
+    ValueRef mass, radius, length, damping;
+  };
   struct Harmonic {
     int dof;
     double order;
@@ -166,6 +176,10 @@ class Model {
   static void StampShaft(const Coupling& coupling, const double* params, Network& net);
   // The network over the inertia nodes, before gears and condensation.
   Network AssembleNodes(const double* params, const std::vector<int>& signals) const;
+  void CompilePendulums();
+  // m·R·r·σ² per pendulum: its stiffness per (rad/s)² of engine speed (σ: its node's factor).
+  std::vector<double> PendulumStiffnessPerSpeed(const double* params) const;
+  void StampPendulums(const double* params, Network& net) const;
   void CompileGears();
   void CheckMassless() const;
   static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
@@ -178,7 +192,9 @@ class Model {
   void CheckGrounded();
   // The mean-speed factor of every node (1 at the shafts, divided by each gear ratio on the
   // way): a coupling joining nodes of different mean speeds would wind up. "" if none does.
-  std::string SpeedConflict(const double* params, SourceMark* mark, std::string* key_path) const;
+  // `factors`, if given, receives the factor of every dof.
+  std::string SpeedConflict(const double* params, SourceMark* mark, std::string* key_path,
+                            std::vector<double>* factors = nullptr) const;
   // Node angles = map·q; empty when every inertia node is a degree of freedom.
   Eigen::MatrixXd NodeMap(const double* params, const Eigen::MatrixXd& node_stiffness) const;
 
@@ -203,6 +219,7 @@ class Model {
   std::vector<ValueRef> inertia_;
   std::vector<Coupling> couplings_;
   std::vector<Gear> gears_;
+  std::vector<Pendulum> pendulums_;
   std::vector<ValueRef> modal_damping_;  // `damping: {modal: …}`
   std::vector<bool> massless_;           // per node: `inertia: 0`
   Clusters clusters_;

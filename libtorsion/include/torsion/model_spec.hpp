@@ -114,6 +114,23 @@ struct GearSpec {
   SourceMark mark;
 };
 
+// A centrifugal pendulum absorber on an inertia node (as in a DMF's secondary wheel): a mass m on
+// a pivot at radius R from the axis, swinging on a length r. Linearized about its rotating
+// equilibrium, its swing φ (relative to the radial line) adds a degree of freedom with inertia
+// m·r², coupled to the node by m·r·(R + r), and a stiffness m·R·r·Ω² at the node's mean speed Ω:
+// it is tuned to the engine order n = √(R/r) (times the node's speed factor behind gears).
+// Identical pendulums on one node act as one of their total mass.
+struct PendulumSpec {
+  std::string name;
+  std::string node;
+  SourceMark node_mark;
+  ValueSpec mass;                              // kg
+  ValueSpec radius;                            // R, axis to pivot [m]
+  ValueSpec length;                            // r, pivot to centre of mass [m]
+  ValueSpec damping = ValueSpec::Number(0.0);  // viscous, on the swing φ [N·m·s/rad]
+  SourceMark mark;
+};
+
 // amplitude·sin(order·ω·t + phase), ω the engine's mean speed [rad/s] (paper eq. 5).
 struct HarmonicSpec {
   double order = 0.0;
@@ -193,6 +210,7 @@ struct ModelSpec {
   std::vector<NodeSpec> nodes;
   std::vector<CouplingSpec> couplings;
   std::vector<GearSpec> gears;
+  std::vector<PendulumSpec> pendulums;
   ModalDampingSpec damping;
   std::vector<TorqueSpec> torques;
   std::vector<DesignParameterSpec> design;

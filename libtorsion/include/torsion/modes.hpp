@@ -20,7 +20,9 @@ struct Mode {
 };
 
 // Modes sorted by undamped frequency; the lowest `rigid_modes` are the rigid-body modes of the
-// network's free parts (Model::FindFreeParts), reported at exactly 0 Hz.
+// network's free parts (Model::FindFreeParts), reported at exactly 0 Hz. A network whose
+// stiffness depends on the speed (centrifugal pendulums) has modes at one speed only: pass
+// net.AtSpeed(rpm) (std::invalid_argument otherwise).
 std::vector<Mode> ComputeModes(const Network& net, int rigid_modes = 0);
 
 }  // namespace torsion

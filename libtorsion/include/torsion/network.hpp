@@ -4,6 +4,8 @@
 //   M θ̈ + C θ̇ + K θ + Σ_l g_l T_l = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6),
 // K and C from the linear couplings, T_l the torque of each coupling law (stages, backlash,
 // friction), g_l = e_from − e_to. Solvers of linear networks take only networks without laws.
+// Centrifugal pendulums make K depend on the engine speed ω: K(ω) = K + ω²·K_speed. A network
+// with K_speed is solved at one speed at a time (AtSpeed).
 #pragma once
 
 #include <Eigen/Dense>
@@ -51,6 +53,8 @@ struct Network {
   };
 
   Eigen::MatrixXd M, C, K;  // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
+  // n×n stiffness per (rad/s)² of engine speed [N·m·s²/rad]: centrifugal pendulums; empty if none.
+  Eigen::MatrixXd K_speed;
   Eigen::VectorXd mean_torque;  // n [N·m]
   std::vector<Harmonic> harmonics;
   std::vector<Output> outputs;
@@ -63,6 +67,10 @@ struct Network {
   int rigid_modes = 0;
 
   bool IsLinear() const { return laws.empty(); }
+  // Does K depend on the engine speed (centrifugal pendulums)?
+  bool SpeedDependent() const { return K_speed.size() > 0; }
+  // The network at one engine speed: K(ω) folded into K, no K_speed left.
+  Network AtSpeed(double speed_rpm) const;
   NetworkPhysics Physics() const;
 
   int dofs() const { return static_cast<int>(M.rows()); }

@@ -54,9 +54,11 @@ std::string SolverMismatch(const Protocol& protocol, const SolverOptions& option
                            NetworkPhysics physics);
 
 // The solver of a protocol: steady state, or transient statistics over the protocol's window.
-// Throws std::invalid_argument with SolverMismatch's message if none fits.
-std::unique_ptr<ResponseSolver> MakeResponseSolver(
-    const Protocol& protocol, const SolverOptions& options = {},
-    NetworkPhysics physics = NetworkPhysics::kLinear);
+// `speed_dependent` (a model with centrifugal pendulums): one that prepares the network anew
+// at every speed. Throws std::invalid_argument with SolverMismatch's message if none fits.
+std::unique_ptr<ResponseSolver> MakeResponseSolver(const Protocol& protocol,
+                                                   const SolverOptions& options = {},
+                                                   NetworkPhysics physics = NetworkPhysics::kLinear,
+                                                   bool speed_dependent = false);
 
 }  // namespace torsion

@@ -1,0 +1,28 @@
+// A solver for networks whose stiffness depends on the engine speed (centrifugal pendulums):
+// every speed is a network of its own (Network::AtSpeed), so the inner solver is prepared, and
+// its per-design work (an eigen-decomposition, say) done, once per speed.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "torsion/response_solver.hpp"
+
+namespace torsion::internal {
+
+class SpeedBySpeedSolver final : public ResponseSolver {
+ public:
+  explicit SpeedBySpeedSolver(std::unique_ptr<ResponseSolver> inner) : inner_(std::move(inner)) {}
+
+  bool Prepare(const Network& net) override;
+  // A speed at which the inner solver cannot be prepared gives NaN statistics.
+  void Compute(double speed_rpm, SignalStats* stats) override;
+  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
+
+ private:
+  std::unique_ptr<ResponseSolver> inner_;
+  const Network* net_ = nullptr;
+  Network at_speed_;  // what inner_ was last prepared with
+};
+
+}  // namespace torsion::internal
