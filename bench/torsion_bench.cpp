@@ -58,6 +58,13 @@ void BM_Steady_psptsTMF(benchmark::State& state) {
 void BM_Steady_DMF(benchmark::State& state) {
   Evaluate(state, "DMF", TransientMethod::kAuto, 1e-8, /*steady=*/true);
 }
+// A centrifugal pendulum makes K depend on the speed: one decomposition per speed (141).
+void BM_Exact_DMF_CPVA(benchmark::State& state) {
+  Evaluate(state, "DMF_CPVA", TransientMethod::kExact, 1e-8);
+}
+void BM_Steady_DMF_CPVA(benchmark::State& state) {
+  Evaluate(state, "DMF_CPVA", TransientMethod::kAuto, 1e-8, /*steady=*/true);
+}
 void BM_VanLoan_psptsTMF(benchmark::State& state) {
   Evaluate(state, "psptsTMF", TransientMethod::kVanLoan, 1e-8);
 }
@@ -213,6 +220,8 @@ BENCHMARK(BM_Exact_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Exact_DMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Steady_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Steady_DMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Exact_DMF_CPVA)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Steady_DMF_CPVA)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_Assemble_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_EigenStep_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_EigenvaluesOnly_psptsTMF)->Unit(benchmark::kMicrosecond);

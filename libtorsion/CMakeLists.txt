@@ -28,6 +28,7 @@ add_library(torsion
   src/protocol.cpp
   src/speed_by_speed_solver.cpp
   src/speed_grid.cpp
+  src/speed_table.cpp
   src/network.cpp
   src/coupling_law.cpp
   src/modes.cpp

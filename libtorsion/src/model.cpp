@@ -338,11 +338,26 @@ void Model::CompileTorques() {
       throw ModelError(
           t.node_mark, path + ".on",
           "a torque on shaft '" + t.node + "' has no effect: the shaft's motion is prescribed");
-    mean_torques_.emplace_back(dof, ResolveValue(t.mean, false, false, ""));
+    mean_torques_.push_back({dof, ResolveTabled(t.mean), t.mean.table});
     for (const auto& h : t.harmonics)
-      harmonics_.push_back(Harmonic{dof, h.order, ResolveValue(h.amplitude, false, false, ""),
-                                    ResolveValue(h.phase, false, false, "")});
+      harmonics_.push_back(Harmonic{dof, h.order, ResolveTabled(h.amplitude),
+                                    ResolveTabled(h.phase), h.amplitude.table, h.phase.table});
   }
+}
+
+ValueRef Model::ResolveTabled(const ValueSpec& value) {
+  if (value.table.empty()) return ResolveValue(value, false, false, "");
+  if (const std::string problem = value.table.Problem(); !problem.empty())
+    throw ModelError(value.mark, value.key_path, problem);
+  tabled_torques_ = true;
+  const double low = spec_.speeds.from_rpm, high = spec_.speeds.to_rpm;
+  if (low < value.table.rpm.front() || high > value.table.rpm.back())
+    warnings_.push_back(value.mark.file + ":" + std::to_string(value.mark.line) + ":" +
+                        std::to_string(value.mark.column) + ": " + value.key_path +
+                        ": the table covers " + Number(value.table.rpm.front()) + "–" +
+                        Number(value.table.rpm.back()) + " rpm, the speeds " + Number(low) + "–" +
+                        Number(high) + " rpm: beyond its rows it holds the end values");
+  return ValueRef{};
 }
 
 // Scenarios override fixed parameters only.
@@ -492,18 +507,37 @@ Network Model::AssembleNodes(const double* params, const std::vector<int>& signa
     if (c.to >= 0) net.laws.back().twist(c.to) = -1.0;
   }
   net.mean_torque = Eigen::VectorXd::Zero(n);
-  for (const auto& [dof, value] : mean_torques_) net.mean_torque(dof) += value.Get(params);
+  // Tabled values go to the network as speed torques, added at each speed (Network::AtSpeed).
+  auto unit = [n](int dof) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+    e(dof) = 1.0;
+    return e;
+  };
+  for (const auto& t : mean_torques_) {
+    if (t.table.empty())
+      net.mean_torque(t.dof) += t.value.Get(params);
+    else
+      net.speed_torques.push_back({-1, unit(t.dof), t.table, SpeedTable::Constant(0.0)});
+  }
   for (const auto& h : harmonics_) {
-    // a·sin(Ωt + φ) = Re(−i·a·e^{iφ} · e^{iΩt})
-    const std::complex<double> amplitude =
-        std::complex<double>(0.0, -h.amplitude.Get(params)) * std::polar(1.0, h.phase.Get(params));
     auto it = net.harmonics.begin();
     while (it != net.harmonics.end() && it->order != h.order) ++it;
     if (it == net.harmonics.end()) {
       net.harmonics.push_back(Network::Harmonic{h.order, Eigen::VectorXcd::Zero(n)});
       it = net.harmonics.end() - 1;
     }
-    it->torque(h.dof) += amplitude;
+    if (!h.amplitude_table.empty() || !h.phase_table.empty()) {
+      const auto table_or = [&](const SpeedTable& table, const ValueRef& value) {
+        return table.empty() ? SpeedTable::Constant(value.Get(params)) : table;
+      };
+      net.speed_torques.push_back({static_cast<int>(it - net.harmonics.begin()), unit(h.dof),
+                                   table_or(h.amplitude_table, h.amplitude),
+                                   table_or(h.phase_table, h.phase)});
+      continue;
+    }
+    // a·sin(Ωt + φ) = Re(−i·a·e^{iφ} · e^{iΩt})
+    it->torque(h.dof) +=
+        std::complex<double>(0.0, -h.amplitude.Get(params)) * std::polar(1.0, h.phase.Get(params));
   }
   StampPendulums(params, net);
   for (int signal : signals) {

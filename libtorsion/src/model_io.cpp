@@ -261,6 +261,44 @@ const std::vector<Field<GearSpec>> kGearSchema = {
     Member("ratio", true, ReadValue, &GearSpec::ratio),
 };
 
+// A value that may follow the engine speed: a number, a parameter, or {table: [[rpm, v], …]}.
+ValueSpec ReadSpeedValue(const Context& ctx, const YAML::Node& v, const std::string& path) {
+  if (!v.IsMap()) return ReadValue(ctx, v, path);
+  const MapReader r(ctx, v, path, {"table"});
+  const YAML::Node rows = r.Required("table");
+  const std::string rows_path = r.PathOf("table");
+  if (!rows.IsSequence())
+    ctx.Fail(rows, rows_path, "expected a list of rows [rpm, value], found " + Describe(rows));
+  ValueSpec value;
+  value.mark = ctx.MarkOf(v);
+  value.key_path = path;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string row_path = rows_path + "[" + std::to_string(i) + "]";
+    if (!rows[i].IsSequence() || rows[i].size() != 2)
+      ctx.Fail(rows[i], row_path, "expected a row [rpm, value], found " + Describe(rows[i]));
+    const double rpm = ReadNumber(ctx, rows[i][0], row_path);
+    if (!(rpm > 0)) ctx.Fail(rows[i][0], row_path, "the speeds of a table must be positive");
+    if (i > 0 && !(rpm > value.table.rpm.back()))
+      ctx.Fail(rows[i][0], row_path, "the speeds of a table must increase row by row");
+    value.table.rpm.push_back(rpm);
+    value.table.value.push_back(ReadNumber(ctx, rows[i][1], row_path));
+  }
+  if (rows.size() < 2) ctx.Fail(rows, rows_path, "a table needs at least two rows [rpm, value]");
+  return value;
+}
+const std::string kSpeedValueJson =
+    R"({"anyOf":[)" + kValueJson + R"(,{"type":"object","properties":{"table":)" +
+    ArrayJson(ArrayJson(kNumberJson, 2, 2), 2) + R"(},"required":["table"],)" +
+    R"("additionalProperties":false}]})";
+template <typename T>
+Field<T> SpeedValue(const char* key, bool required, ValueSpec T::*member) {
+  return {key, required,
+          [member](const Context& ctx, const YAML::Node& v, const std::string& path, T& out) {
+            out.*member = ReadSpeedValue(ctx, v, path);
+          },
+          kSpeedValueJson};
+}
+
 const std::vector<Field<PendulumSpec>> kPendulumSchema = {
     {"on", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, PendulumSpec& p) {
@@ -281,8 +319,8 @@ const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
        if (!(h.order > 0)) ctx.Fail(v, path, "must be positive");
      },
      R"({"type":"number","exclusiveMinimum":0})"},
-    Member("amplitude", true, ReadValue, &HarmonicSpec::amplitude),
-    Member("phase", false, ReadValue, &HarmonicSpec::phase),
+    SpeedValue("amplitude", true, &HarmonicSpec::amplitude),
+    SpeedValue("phase", false, &HarmonicSpec::phase),
 };
 
 const std::vector<Field<TorqueSpec>> kTorqueSchema = {
@@ -292,7 +330,7 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
        t.node_mark = ctx.MarkOf(v);
      },
      kNameJson},
-    Member("mean", false, ReadValue, &TorqueSpec::mean),
+    SpeedValue("mean", false, &TorqueSpec::mean),
     {"harmonics", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
        if (!v.IsSequence()) ctx.Fail(v, path, "expected a list, found " + Describe(v));

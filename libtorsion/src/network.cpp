@@ -89,15 +89,29 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
     o.speed = o.speed * map;
   }
   for (auto& law : laws) law.twist = law.twist * map;
+  for (auto& t : speed_torques) t.direction = map.transpose() * t.direction;
   node_map = map;
 }
 
 Network Network::AtSpeed(double speed_rpm) const {
   Network at = *this;
   if (!SpeedDependent()) return at;
-  const double omega = AngularSpeed(speed_rpm);
-  at.K += omega * omega * K_speed;
-  at.K_speed.resize(0, 0);
+  if (K_speed.size() > 0) {
+    const double omega = AngularSpeed(speed_rpm);
+    at.K += omega * omega * K_speed;
+    at.K_speed.resize(0, 0);
+  }
+  for (const SpeedTorque& t : speed_torques) {
+    const double amplitude = t.amplitude.At(speed_rpm);
+    if (t.harmonic < 0) {
+      at.mean_torque += amplitude * t.direction;
+    } else {  // a·sin(Ωt + φ) = Re(−i·a·e^{iφ} · e^{iΩt}), as Model::Assemble
+      const std::complex<double> value =
+          std::complex<double>(0.0, -amplitude) * std::polar(1.0, t.phase.At(speed_rpm));
+      at.harmonics[t.harmonic].torque += value * t.direction.cast<std::complex<double>>();
+    }
+  }
+  at.speed_torques.clear();
   return at;
 }
 

@@ -7,13 +7,16 @@ namespace torsion::internal {
 bool SpeedBySpeedSolver::Prepare(const Network& net) {
   net_ = &net;
   if (!net.SpeedDependent()) return inner_->Prepare(net);
-  return net.M.allFinite() && net.C.allFinite() && net.K.allFinite() && net.K_speed.allFinite();
+  return net.M.allFinite() && net.C.allFinite() && net.K.allFinite() &&
+         (net.K_speed.size() == 0 || net.K_speed.allFinite());
 }
 
 void SpeedBySpeedSolver::Compute(double speed_rpm, SignalStats* stats) {
   if (!net_->SpeedDependent()) return inner_->Compute(speed_rpm, stats);
   at_speed_ = net_->AtSpeed(speed_rpm);
-  if (inner_->Prepare(at_speed_)) return inner_->Compute(speed_rpm, stats);
+  // (A tabled mean torque can unbalance a free part at some speeds only.)
+  if (at_speed_.MeanTorqueBalanced() && inner_->Prepare(at_speed_))
+    return inner_->Compute(speed_rpm, stats);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t o = 0; o < net_->outputs.size(); ++o) stats[o] = {nan, nan};
 }

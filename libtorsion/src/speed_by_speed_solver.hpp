@@ -1,4 +1,5 @@
-// A solver for networks whose stiffness depends on the engine speed (centrifugal pendulums):
+// A solver for networks that depend on the engine speed (centrifugal pendulums, torques tabled
+// against the speed):
 // every speed is a network of its own (Network::AtSpeed), so the inner solver is prepared, and
 // its per-design work (an eigen-decomposition, say) done, once per speed.
 #pragma once
@@ -15,7 +16,8 @@ class SpeedBySpeedSolver final : public ResponseSolver {
   explicit SpeedBySpeedSolver(std::unique_ptr<ResponseSolver> inner) : inner_(std::move(inner)) {}
 
   bool Prepare(const Network& net) override;
-  // A speed at which the inner solver cannot be prepared gives NaN statistics.
+  // A speed at which the inner solver cannot be prepared, or where the mean torques on a free
+  // part do not balance, gives NaN statistics.
   void Compute(double speed_rpm, SignalStats* stats) override;
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
 

@@ -69,9 +69,10 @@ class Model {
 
   // What the couplings need of a solver (the same for every design).
   NetworkPhysics physics() const { return physics_; }
-  // Centrifugal pendulums: the stiffness, and so every response, depends on the engine speed
-  // (Network::K_speed; solvers prepare each speed on its own).
-  bool speed_dependent() const { return !pendulums_.empty(); }
+  // Centrifugal pendulums or torques tabled against the speed: the network, and so every
+  // response, depends on the engine speed (Network::AtSpeed; solvers prepare each speed on its
+  // own).
+  bool speed_dependent() const { return !pendulums_.empty() || tabled_torques_; }
 
   // Signals: "<coupling>.torque" for every coupling, "<node>.angle|speed" for every inertia.
   const std::vector<std::string>& signal_names() const { return signal_names_; }
@@ -151,10 +152,17 @@ class Model {
     int node = -1, dof = -1;  // the carrier's dof and the swing's
     ValueRef mass, radius, length, damping;
   };
+  // A torque's values; a table (non-empty) instead of the ValueRef where it follows the speed.
+  struct MeanTorque {
+    int dof;
+    ValueRef value;
+    SpeedTable table;
+  };
   struct Harmonic {
     int dof;
     double order;
     ValueRef amplitude, phase;
+    SpeedTable amplitude_table, phase_table;
   };
   struct Signal {
     enum class Kind { kCouplingTorque, kAngle, kSpeed } kind;
@@ -184,6 +192,8 @@ class Model {
   void CheckMassless() const;
   static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
   void CompileTorques();
+  // A torque value: its ValueRef, or (a table) a constant 0 with the table checked.
+  ValueRef ResolveTabled(const ValueSpec& value);
   void CheckScenarios() const;
   void CompileSignals();
   void CompileObjectives();
@@ -225,8 +235,9 @@ class Model {
   Clusters clusters_;
   bool reduced_ = false;  // gears or massless nodes: NodeMap() is not the identity
   NetworkPhysics physics_ = NetworkPhysics::kLinear;
-  std::vector<std::pair<int, ValueRef>> mean_torques_;
+  std::vector<MeanTorque> mean_torques_;
   std::vector<Harmonic> harmonics_;
+  bool tabled_torques_ = false;  // a torque value given as a table against the speed
   std::vector<std::string> signal_names_;
   std::vector<Signal> signals_;
   std::vector<Objective> objectives_;

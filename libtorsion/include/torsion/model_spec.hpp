@@ -11,19 +11,25 @@
 #include "torsion/error.hpp"
 #include "torsion/protocol.hpp"
 #include "torsion/speed_grid.hpp"
+#include "torsion/speed_table.hpp"
 #include "torsion/study_options.hpp"
 
 namespace torsion {
 
-// A number, or the name of a parameter whose value is used (e.g. `stiffness: k_ps`).
+// A number, or the name of a parameter whose value is used (e.g. `stiffness: k_ps`), or, where
+// a value may follow the engine speed (a torque's mean, a harmonic's amplitude and phase), a
+// table against the speed.
 struct ValueSpec {
   double number = 0.0;
-  std::string parameter;  // empty: the value is `number`
+  std::string parameter;  // empty: the value is `number` (or `table`)
+  SpeedTable table;       // non-empty: `{table: [[rpm, value], …]}`
   SourceMark mark;
   std::string key_path;  // e.g. "couplings.ps.stiffness"
 
-  static ValueSpec Number(double value) { return ValueSpec{value, "", {}, ""}; }
-  static ValueSpec Parameter(std::string name) { return ValueSpec{0.0, std::move(name), {}, ""}; }
+  static ValueSpec Number(double value) { return ValueSpec{value, "", {}, {}, ""}; }
+  static ValueSpec Parameter(std::string name) {
+    return ValueSpec{0.0, std::move(name), {}, {}, ""};
+  }
 };
 
 // A named fixed value (scenario quantities such as T_m, a_e).

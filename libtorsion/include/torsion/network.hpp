@@ -4,8 +4,9 @@
 //   M θ̈ + C θ̇ + K θ + Σ_l g_l T_l = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6),
 // K and C from the linear couplings, T_l the torque of each coupling law (stages, backlash,
 // friction), g_l = e_from − e_to. Solvers of linear networks take only networks without laws.
-// Centrifugal pendulums make K depend on the engine speed ω: K(ω) = K + ω²·K_speed. A network
-// with K_speed is solved at one speed at a time (AtSpeed).
+// Centrifugal pendulums make K depend on the engine speed ω: K(ω) = K + ω²·K_speed, and torques
+// given as tables against the speed make f_mean and f_h depend on it. Such a network is solved
+// at one speed at a time (AtSpeed).
 #pragma once
 
 #include <Eigen/Dense>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "torsion/coupling_law.hpp"
+#include "torsion/speed_table.hpp"
 
 namespace torsion {
 
@@ -52,11 +54,19 @@ struct Network {
     int law = -1;
   };
 
+  // A torque that follows the engine speed (`{table: …}` in a model), added by AtSpeed.
+  struct SpeedTorque {
+    int harmonic = -1;            // index into `harmonics`; −1: a mean torque
+    Eigen::VectorXd direction;    // per coordinate: its node (ChangeCoordinates maps it)
+    SpeedTable amplitude, phase;  // N·m and rad; one row: a constant
+  };
+
   Eigen::MatrixXd M, C, K;  // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
   // n×n stiffness per (rad/s)² of engine speed [N·m·s²/rad]: centrifugal pendulums; empty if none.
   Eigen::MatrixXd K_speed;
   Eigen::VectorXd mean_torque;  // n [N·m]
   std::vector<Harmonic> harmonics;
+  std::vector<SpeedTorque> speed_torques;
   std::vector<Output> outputs;
   std::vector<CouplingLaw> laws;
   // Angles of the inertia nodes = node_map·q, when gears tie nodes together or massless nodes
@@ -67,9 +77,10 @@ struct Network {
   int rigid_modes = 0;
 
   bool IsLinear() const { return laws.empty(); }
-  // Does K depend on the engine speed (centrifugal pendulums)?
-  bool SpeedDependent() const { return K_speed.size() > 0; }
-  // The network at one engine speed: K(ω) folded into K, no K_speed left.
+  // Does K or a torque depend on the engine speed (pendulums, tables)?
+  bool SpeedDependent() const { return K_speed.size() > 0 || !speed_torques.empty(); }
+  // The network at one engine speed: K(ω) folded into K and the tabled torques into the
+  // torques, no K_speed or speed_torques left.
   Network AtSpeed(double speed_rpm) const;
   NetworkPhysics Physics() const;
 
