@@ -9,6 +9,7 @@
 
 #include "app_support.hpp"
 #include "sim/modal_views.hpp"
+#include "sim/runup_view.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/time_history.hpp"
@@ -280,9 +281,10 @@ int main(int argc, char** argv) {
                  "With --modes, for a model with centrifugal pendulums (whose modes change "
                  "with the speed): the engine speed [rpm] (default: the grid's lowest)")
       ->check(CLI::Range(1e-3, 1e5));
-  cli.add_option("--orders", orders,
-                 "With --campbell: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
-                 "the orders of the model's torques)");
+  cli.add_option(
+      "--orders", orders,
+      "With --campbell or --runup: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
+      "the orders of the model's torques)");
   auto* time_option =
       cli.add_option("--time", time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
           ->check(CLI::Range(1e-3, 1e5));
@@ -291,6 +293,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 1e4));
   cli.add_option("--step", time_step, "With --time: sampling step [s]")
       ->check(CLI::Range(1e-7, 10.0));
+  std::string runup;
+  auto* runup_option = cli.add_option(
+      "--runup", runup,
+      "Run-up (or run-down) FROM:TO:SECONDS [rpm, rpm, s]: time history, order cuts against the "
+      "steady state and a waterfall of every coupling torque (CSV + plots); --orders picks the "
+      "orders");
   cli.add_option("--out", out, "Results folder (default: results/<model>)");
   std::string law;
   auto* law_option = cli.add_option(
@@ -300,6 +308,8 @@ int main(int argc, char** argv) {
   campbell_flag->excludes(law_option);
   sweep_flag->excludes(time_option)->excludes(law_option);
   time_option->excludes(law_option);
+  for (auto* other : {modes_flag, sweep_flag, campbell_flag, time_option, law_option})
+    runup_option->excludes(other);
   return app::Main(cli, argc, argv, [&]() {
     if (schema) {
       std::cout << ModelSchemaJson();
@@ -322,6 +332,13 @@ int main(int argc, char** argv) {
       app::RefuseOptions(
           cli, "--law",
           {"--json", "--protocol", "--duration", "--speeds", "--solver", "--end", "--step"});
+    } else if (!runup.empty()) {
+      app::RefuseOptions(cli, "--runup",
+                         {"--json", "--protocol", "--duration", "--speeds", "--end", "--step"});
+      if (options.solver != "integrator" && options.solver != "auto")
+        throw ModelError(SourceMark{}, "--solver",
+                         "a run-up is always integrated: --runup takes only --solver integrator "
+                         "(or auto)");
     } else if (time_rpm > 0) {
       app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
       if (options.solver != "integrator" && options.solver != "auto")
@@ -329,14 +346,14 @@ int main(int argc, char** argv) {
                          "a time history is always integrated: --time "
                          "takes only --solver integrator (or auto)");
     } else {
-      app::RefuseOptions(cli, "an evaluation (no --modes, --sweep, --time or --law)",
+      app::RefuseOptions(cli, "an evaluation (no --modes, --sweep, --time, --runup or --law)",
                          {"--end", "--step", "--out"});
     }
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
-    if (time_rpm > 0 && !cli.count("--tolerance")) options.tolerance = 1e-9;
+    if ((time_rpm > 0 || !runup.empty()) && !cli.count("--tolerance")) options.tolerance = 1e-9;
     const app::Setup setup = app::LoadSetup(options);
     const bool integrates =
-        time_rpm > 0 || options.solver == "integrator" ||
+        time_rpm > 0 || !runup.empty() || options.solver == "integrator" ||
         (options.solver == "auto" && setup.model->physics() == NetworkPhysics::kSmooth &&
          setup.protocol.kind == Protocol::Kind::kTransient);
     if (cli.count("--tolerance") && (modes || !law.empty() || !integrates))
@@ -344,12 +361,13 @@ int main(int argc, char** argv) {
                        "is the integrator's tolerance: it acts only when the model is integrated "
                        "(--solver integrator, --time, or auto on tanh or LuGre friction)");
     app::PrintWarnings(*setup.model);
-    if (!campbell && cli.count("--orders"))
-      throw ModelError(SourceMark{}, "--orders", "acts only with --campbell");
+    if (!campbell && runup.empty() && cli.count("--orders"))
+      throw ModelError(SourceMark{}, "--orders", "acts only with --campbell or --runup");
     if (cli.count("--speed") && !modes)
       throw ModelError(SourceMark{}, "--speed", "acts only with --modes");
     if (modes) return app::Modes(setup, modes_rpm > 0 ? modes_rpm : setup.speeds.from_rpm, json);
     if (campbell) return app::CampbellDiagram(setup, orders, json, out);
+    if (!runup.empty()) return app::RunUp(setup, runup, orders, out);
     if (sweep) return Sweep(setup, out);
     if (!law.empty()) return Law(setup, law, out);
     if (time_rpm > 0) {

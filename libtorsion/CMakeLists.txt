@@ -30,6 +30,7 @@ add_library(torsion
   src/speed_grid.cpp
   src/speed_table.cpp
   src/network.cpp
+  src/order_analysis.cpp
   src/coupling_law.cpp
   src/modes.cpp
   src/campbell.cpp
@@ -40,6 +41,7 @@ add_library(torsion
   src/transient_grid.cpp
   src/van_loan.cpp
   src/response_solver.cpp
+  src/runup.cpp
   src/integrator.cpp
   src/hybrid_system.cpp
   src/regime_bound.cpp

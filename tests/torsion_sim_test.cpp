@@ -123,6 +123,37 @@ TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
   fs::remove_all(dir);
 }
 
+// Issue 14: a run-up writes its time history, order cuts and waterfalls; bad ramps are refused.
+TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("torsion_sim_runup_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const CommandResult run = Sim(Model("DMF_CPVA") + " --runup 600:2000:3 --out " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string label = "600-2000rpm_3s_low";
+  for (const std::string file :
+       {"runup_" + label + ".csv", "runup_orders_" + label + ".csv",
+        "runup_modes_" + label + ".csv", "runup_waterfall_g.torque_" + label + ".csv",
+        "runup_waterfall_ps.torque_" + label + ".gp"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  std::ifstream orders(dir / ("runup_orders_" + label + ".csv"));
+  std::string header;
+  std::getline(orders, header);
+  EXPECT_THAT(header, HasSubstr("g.torque_order_3,g.torque_order_3_steady"));
+  EXPECT_THAT(header, HasSubstr("cpva.angle_order_3"));
+  fs::remove_all(dir);
+  for (const char* args :
+       {" --runup 600:600:3", " --runup 600:2000", " --runup fast",
+        " --runup 600:2000:3 --speeds 600:2000:5", " --runup 600:2000:3 --json"}) {
+    const CommandResult bad = Sim(Model("DMF") + args);
+    EXPECT_EQ(bad.status, 2) << args;
+    EXPECT_THAT(bad.err, HasSubstr("--")) << args;
+  }
+  const CommandResult law = Sim(Model("DMF_arc") + " --runup 600:2000:3");
+  EXPECT_EQ(law.status, 2);
+  EXPECT_THAT(law.err, HasSubstr("coupling laws"));
+}
+
 // A model file in the temp folder, removed with the object.
 struct TempModel {
   explicit TempModel(const std::string& text)

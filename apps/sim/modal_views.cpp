@@ -14,6 +14,30 @@
 namespace torsion::app {
 namespace {
 
+// "J_veh 62%, J_w 30%": the shares of at least 5%, largest first.
+std::string Shares(const std::vector<std::string>& names, const std::vector<double>& shares) {
+  std::vector<std::size_t> order(names.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return shares[a] > shares[b]; });
+  std::ostringstream out;
+  for (std::size_t i : order) {
+    if (shares[i] < 0.05) break;
+    out << (out.tellp() > 0 ? ", " : "") << names[i] << " " << std::fixed << std::setprecision(0)
+        << 100 * shares[i] << "%";
+  }
+  return out.str();
+}
+
+// "12.3" or, when pendulums make it change with the speed, "12.3–15.8".
+std::string FrequencyRange(const Campbell& campbell, std::size_t mode) {
+  const auto& f = campbell.frequencies_hz[mode];
+  auto rounded = [](double v) { return FormatNumber(std::round(v * 100) / 100); };
+  const auto [low, high] = std::minmax_element(f.begin(), f.end());
+  return *high - *low > 0.005 ? rounded(*low) + "–" + rounded(*high) : rounded(f[0]);
+}
+
+}  // namespace
+
 std::vector<double> ParseOrders(const std::string& text, const Network& net) {
   std::vector<double> orders;
   auto number = [&](const std::string& s) {
@@ -49,30 +73,6 @@ std::vector<double> ParseOrders(const std::string& text, const Network& net) {
                      "the model has no harmonic torque: give the engine orders to draw");
   return orders;
 }
-
-// "J_veh 62%, J_w 30%": the shares of at least 5%, largest first.
-std::string Shares(const std::vector<std::string>& names, const std::vector<double>& shares) {
-  std::vector<std::size_t> order(names.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return shares[a] > shares[b]; });
-  std::ostringstream out;
-  for (std::size_t i : order) {
-    if (shares[i] < 0.05) break;
-    out << (out.tellp() > 0 ? ", " : "") << names[i] << " " << std::fixed << std::setprecision(0)
-        << 100 * shares[i] << "%";
-  }
-  return out.str();
-}
-
-// "12.3" or, when pendulums make it change with the speed, "12.3–15.8".
-std::string FrequencyRange(const Campbell& campbell, std::size_t mode) {
-  const auto& f = campbell.frequencies_hz[mode];
-  auto rounded = [](double v) { return FormatNumber(std::round(v * 100) / 100); };
-  const auto [low, high] = std::minmax_element(f.begin(), f.end());
-  return *high - *low > 0.005 ? rounded(*low) + "–" + rounded(*high) : rounded(f[0]);
-}
-
-}  // namespace
 
 int Modes(const Setup& setup, double speed_rpm, bool json) {
   // A model with coupling laws: the modes of its linearization about the static state; with

@@ -3,10 +3,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app_support.hpp"
 
 namespace torsion::app {
+
+// The engine orders of --orders: "" (the orders of the network's torques), a list "2,4,6" or a
+// range "FROM:TO:STEP". Throws ModelError naming --orders.
+std::vector<double> ParseOrders(const std::string& text, const Network& net);
 
 // `speed_rpm`: where a model with centrifugal pendulums is linearized (others ignore it).
 int Modes(const Setup& setup, double speed_rpm, bool json);

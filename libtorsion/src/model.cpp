@@ -480,6 +480,19 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
   return net;
 }
 
+Eigen::VectorXd Model::FrameInertia(const double* params) const {
+  const Network nodes = AssembleNodes(params, {});
+  std::vector<double> factor;
+  SourceMark mark;
+  std::string key_path;
+  SpeedConflict(params, &mark, &key_path, &factor);
+  for (const Pendulum& p : pendulums_) factor[p.dof] = 0.0;
+  const Eigen::VectorXd inertia =
+      nodes.M * Eigen::Map<const Eigen::VectorXd>(factor.data(), nodes.dofs());
+  if (!reduced_) return inertia;
+  return NodeMap(params, nodes.K).transpose() * inertia;
+}
+
 Network Model::AssembleNodes(const double* params, const std::vector<int>& signals) const {
   const int n = static_cast<int>(dof_names_.size());
   Network net;

@@ -108,6 +108,10 @@ class Model {
 
   // The linear network of one parameter vector, with the given signals as outputs.
   Network Assemble(const double* params, const std::vector<int>& signals) const;
+  // M·σ in the network's coordinates: the torque per unit engine acceleration that the frames,
+  // each turning at its node's mean speed (σ × the engine's), need (run-ups). A pendulum's
+  // swing does not turn with its frame (σ = 0 there).
+  Eigen::VectorXd FrameInertia(const double* params) const;
 
  private:
   // What a parameter may be, from where it is used ("inertia of node 'p'" must be > 0).

@@ -1,0 +1,227 @@
+#include "runup_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "modal_views.hpp"
+#include "torsion/campbell.hpp"
+#include "torsion/order_analysis.hpp"
+#include "torsion/runup.hpp"
+#include "torsion/steady_state.hpp"
+
+namespace torsion::app {
+namespace {
+
+RunUpSpec ParseRamp(const std::string& text) {
+  RunUpSpec spec;
+  std::vector<double> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ':');) {
+    try {
+      std::size_t used = 0;
+      parts.push_back(std::stod(part, &used));
+      if (used != part.size()) parts.clear();
+    } catch (const std::exception&) {
+      parts.clear();
+    }
+    if (parts.empty()) break;
+  }
+  if (parts.size() != 3)
+    throw ModelError(
+        SourceMark{}, "--runup",
+        "expected FROM:TO:SECONDS (rpm, rpm, s), e.g. 600:2000:10, found '" + text + "'");
+  spec.from_rpm = parts[0], spec.to_rpm = parts[1], spec.duration_s = parts[2];
+  if (const std::string problem = spec.Problem(); !problem.empty())
+    throw ModelError(SourceMark{}, "--runup", problem + ", found '" + text + "'");
+  return spec;
+}
+
+// Per window speed and order, the steady state's amplitude of each output (|X_h| of the
+// harmonic of that order; NaN for an order the model does not excite).
+std::vector<std::vector<std::vector<double>>> SteadyAmplitudes(const Network& net,
+                                                               const std::vector<double>& speeds,
+                                                               const std::vector<double>& orders) {
+  const int no = static_cast<int>(net.outputs.size());
+  std::vector<std::vector<std::vector<double>>> amplitude(
+      no, std::vector<std::vector<double>>(orders.size(), std::vector<double>(speeds.size())));
+  SteadyStateSolver solver;
+  std::vector<SignalStats> stats(no);
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const Network at = net.AtSpeed(speeds[i]);
+    const bool ok = solver.Prepare(at);
+    if (ok) solver.Compute(speeds[i], stats.data());
+    for (std::size_t q = 0; q < orders.size(); ++q) {
+      int h = 0;
+      while (h < static_cast<int>(at.harmonics.size()) && at.harmonics[h].order != orders[q]) ++h;
+      for (int o = 0; o < no; ++o)
+        amplitude[o][q][i] = ok && h < static_cast<int>(at.harmonics.size())
+                                 ? std::abs(solver.amplitude(o, h))
+                                 : std::nan("");
+    }
+  }
+  return amplitude;
+}
+
+}  // namespace
+
+int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders_text,
+          const std::string& out) {
+  const Model& model = *setup.model;
+  const RunUpSpec spec = ParseRamp(ramp);
+  if (model.physics() != NetworkPhysics::kLinear)
+    throw ModelError(SourceMark{model.spec().file, 0, 0}, "--runup",
+                     "a run-up of a model with coupling laws (stages, backlash, friction) is not "
+                     "computed yet: only linear models");
+  std::vector<int> signals;
+  for (const auto& c : model.spec().couplings)
+    signals.push_back(model.FindSignal(c.name + ".torque"));
+  for (const auto& p : model.spec().pendulums)
+    signals.push_back(model.FindSignal(p.name + ".angle"));
+  const Network net = model.Assemble(setup.parameters.data(), signals);
+  const std::vector<double> orders = ParseOrders(orders_text, net);
+  const RunUpHistory history = SimulateRunUp(net, model.FrameInertia(setup.parameters.data()), spec,
+                                             setup.solver.integrator_tolerance);
+  const int no = static_cast<int>(net.outputs.size());
+  for (double per_alpha : history.engine_torque_per_acceleration)
+    std::cerr << "(a free network: its engine torque grows by "
+              << FormatNumber(std::round(per_alpha * spec.Acceleration() * 10) / 10)
+              << " N·m to accelerate it along the ramp)\n";
+
+  const std::string dir = out.empty() ? ResultsDir(model) : out;
+  std::ostringstream label;
+  label << FormatNumber(spec.from_rpm) << "-" << FormatNumber(spec.to_rpm) << "rpm_"
+        << FormatNumber(spec.duration_s) << "s_" << ScenarioLabel(setup.scenario);
+  const std::string base = "runup_" + label.str();
+  const std::string title = model.name() + ": run-up " + FormatNumber(spec.from_rpm) + " → " +
+                            FormatNumber(spec.to_rpm) + " rpm in " + FormatNumber(spec.duration_s) +
+                            " s (scenario " + setup.scenario + ")";
+
+  // The time history, every 4th sample (the order analysis uses all of them).
+  std::ostringstream csv;
+  csv << "time_s,speed_rpm";
+  for (const auto& o : net.outputs) csv << "," << o.name;
+  csv << "\n";
+  for (std::size_t k = 0; k < history.time_s.size(); k += 4) {
+    csv << FormatNumber(history.time_s[k]) << "," << FormatNumber(history.speed_rpm[k]);
+    for (int o = 0; o < no; ++o) csv << "," << FormatNumber(history.outputs[o][k]);
+    csv << "\n";
+  }
+  WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+  const int torques = static_cast<int>(model.spec().couplings.size());
+  std::ostringstream plot;
+  plot << "set title '" << title << "' noenhanced\nset xlabel 'time [s]'\n"
+       << "set ylabel 'torque [N·m]'\nset x2label 'engine speed [rpm]'\n"
+       << "set x2range [" << spec.from_rpm << ":" << spec.to_rpm << "]\nset x2tics\n"
+       << "set xrange [0:" << spec.duration_s << "]\nset xtics nomirror\nplot ";
+  for (int o = 0; o < torques; ++o)
+    plot << (o ? ", " : "") << "'" << base << ".csv' using 1:" << o + 3
+         << " skip 1 with lines lw 1 title '" << net.outputs[o].name << "' noenhanced";
+  plot << "\n";
+  RenderPlot(dir, base, plot.str());
+
+  // Order cuts beside the steady state's amplitudes.
+  std::vector<OrderCuts> cuts;
+  for (int o = 0; o < no; ++o)
+    cuts.push_back(TrackOrders(history, o, orders, spec.samples_per_revolution));
+  const auto steady = SteadyAmplitudes(net, cuts[0].speed_rpm, orders);
+  const std::string order_base = "runup_orders_" + label.str();
+  std::ostringstream order_csv;
+  order_csv << "speed_rpm";
+  for (int o = 0; o < no; ++o)
+    for (double q : orders)
+      order_csv << "," << net.outputs[o].name << "_order_" << FormatNumber(q) << ","
+                << net.outputs[o].name << "_order_" << FormatNumber(q) << "_steady";
+  order_csv << "\n";
+  for (std::size_t i = 0; i < cuts[0].speed_rpm.size(); ++i) {
+    order_csv << FormatNumber(cuts[0].speed_rpm[i]);
+    for (int o = 0; o < no; ++o)
+      for (std::size_t q = 0; q < orders.size(); ++q)
+        order_csv << "," << FormatNumber(cuts[o].amplitude[q][i]) << ","
+                  << (std::isnan(steady[o][q][i]) ? "" : FormatNumber(steady[o][q][i]));
+    order_csv << "\n";
+  }
+  WriteFileAtomic(dir + "/" + order_base + ".csv", order_csv.str());
+  std::ostringstream order_plot;
+  order_plot << "set title '" << title << ": order cuts' noenhanced\n"
+             << "set xlabel 'engine speed [rpm]'\nset ylabel 'amplitude of the order [N·m]'\n"
+             << "set logscale y\nset datafile missing ''\nset key outside right top\n"
+             << "set xrange [" << std::min(spec.from_rpm, spec.to_rpm) << ":"
+             << std::max(spec.from_rpm, spec.to_rpm) << "]\nplot ";
+  // Torques only (the pendulums' swing is in rad): run-up solid, steady state dashed.
+  for (int o = 0, line = 0; o < torques; ++o)
+    for (std::size_t q = 0; q < orders.size(); ++q, ++line) {
+      const int column = 2 + 2 * static_cast<int>(o * orders.size() + q);
+      const std::string name = net.outputs[o].name + " order " + FormatNumber(orders[q]);
+      order_plot << (line ? ", " : "") << "'" << order_base << ".csv' using 1:" << column
+                 << " skip 1 with lines lw 2 lc " << line + 1 << " title '" << name
+                 << "' noenhanced, '' using 1:" << column + 1 << " skip 1 with lines dt 2 lc "
+                 << line + 1 << " title 'steady' noenhanced";
+    }
+  order_plot << "\n";
+  RenderPlot(dir, order_base, order_plot.str());
+
+  // A waterfall per coupling torque: up to 1.5 × the highest order at the top speed, with the
+  // natural frequencies (grey, from the Campbell diagram) where resonances sit.
+  const double top = std::max(spec.from_rpm, spec.to_rpm);
+  const double max_hz = 1.5 * *std::max_element(orders.begin(), orders.end()) * top / 60.0;
+  const Campbell campbell = ComputeCampbell(net, cuts[0].speed_rpm, orders);
+  const std::string modes_base = "runup_modes_" + label.str();
+  std::ostringstream modes_csv;
+  modes_csv << "speed_rpm";
+  for (std::size_t k = 0; k < campbell.modes.size(); ++k) modes_csv << ",mode_" << k + 1 << "_Hz";
+  modes_csv << "\n";
+  for (std::size_t i = 0; i < campbell.speeds_rpm.size(); ++i) {
+    modes_csv << FormatNumber(campbell.speeds_rpm[i]);
+    for (const auto& f : campbell.frequencies_hz) modes_csv << "," << FormatNumber(f[i]);
+    modes_csv << "\n";
+  }
+  WriteFileAtomic(dir + "/" + modes_base + ".csv", modes_csv.str());
+  for (int o = 0; o < torques; ++o) {
+    const Spectrogram s = ComputeSpectrogram(history, o, max_hz, 241, spec.samples_per_revolution);
+    const std::string name = net.outputs[o].name;
+    const std::string wbase = "runup_waterfall_" + name + "_" + label.str();
+    std::ostringstream w;
+    w << "speed_rpm,frequency_hz,amplitude\n";  // gnuplot's grid: one blank line per window
+    double peak = 0;
+    for (std::size_t i = 0; i < s.speed_rpm.size(); ++i) {
+      for (std::size_t j = 0; j < s.frequency_hz.size(); ++j) {
+        w << FormatNumber(s.speed_rpm[i]) << "," << FormatNumber(s.frequency_hz[j]) << ","
+          << FormatNumber(s.amplitude[i][j]) << "\n";
+        peak = std::max(peak, s.amplitude[i][j]);
+      }
+      w << "\n";
+    }
+    WriteFileAtomic(dir + "/" + wbase + ".csv", w.str());
+    std::ostringstream wp;
+    wp << "set title '" << title << ": " << name << "' noenhanced\n"
+       << "set xlabel 'engine speed [rpm]'\nset ylabel 'frequency [Hz]'\n"
+       << "set cblabel 'amplitude [N·m]'\nset logscale cb\n"
+       << "set cbrange [" << std::max(peak * 1e-3, 1e-300) << ":" << std::max(peak, 1e-300)
+       << "]\nset palette defined (0 '#000004', 1 '#3b0f70', 2 '#8c2981', 3 '#de4968', "
+          "4 '#fe9f6d', 5 '#fcfdbf')\n"
+       << "set xrange [" << std::min(s.speed_rpm.front(), s.speed_rpm.back()) << ":"
+       << std::max(s.speed_rpm.front(), s.speed_rpm.back()) << "]\n"
+       << "set yrange [0:" << max_hz << "]\nset datafile separator ','\nset view map\n"
+       << "set pm3d map corners2color c1\nunset key\n";
+    // The orders as thin white rays, named at the top speed.
+    for (double q : orders)
+      wp << "set label '" << FormatNumber(q) << "×' at " << top << ","
+         << std::min(q * top / 60.0, max_hz) << " left offset 0.5,0 tc rgb '#404040' front\n";
+    wp << "splot '" << wbase << ".csv' using 1:2:($3 > 0 ? $3 : 1e-300) skip 1 with pm3d";
+    for (double q : orders)
+      wp << ", '+' using 1:(" << q << "*$1/60):(1) with lines lc rgb '#ffffff' dt 2 lw 1";
+    for (std::size_t k = 0; k < campbell.modes.size(); ++k)
+      if (!campbell.modes[k].rigid_body)
+        wp << ", '" << modes_base << ".csv' using 1:" << k + 2
+           << ":(1) skip 1 with lines lc rgb '#a0a0a0' lw 1";
+    wp << "\n";
+    RenderPlot(dir, wbase, wp.str());
+  }
+  std::cerr << "wrote " << dir << "/" << base << ".csv, " << order_base
+            << ".csv and runup_waterfall_*_" << label.str() << ".csv, with their plots\n";
+  return 0;
+}
+
+}  // namespace torsion::app

@@ -1,0 +1,176 @@
+// Run-ups: the ramp against the convolution integral of a 1-DOF passage through resonance,
+// order tracking on a signal of known amplitude, a slow ramp against the steady state, and the
+// engine torque that accelerates a free driveline.
+#include "torsion/runup.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <iostream>
+
+#include "test_models.hpp"
+#include "torsion/campbell.hpp"
+#include "torsion/order_analysis.hpp"
+#include "torsion/quadrature.hpp"
+#include "torsion/steady_state.hpp"
+
+namespace torsion {
+namespace {
+
+using namespace std::complex_literals;
+constexpr double kPi = 3.14159265358979323846;
+
+double Relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+// J θ̈ + c θ̇ + k θ = a·sin(φ_e(t)) − J·α through the ramp 1500 → 4500 rpm in 5 s: order 1 passes
+// the natural frequency (50.3 Hz, ζ ≈ 0.8%) at about 3020 rpm. The reference is Duhamel's
+// integral θ(t) = θ_s + θ_free(t) + ∫₀ᵗ h(t − s)·a·sin(φ_e(s)) ds, by composite Gauss–Legendre.
+TEST(RunUp, OneDofPassageThroughResonanceIsDuhamelsIntegral) {
+  const double j = 0.1, k = 1e4, c = 0.5, a = 10.0;
+  const std::string yaml =
+      "format: 1\nname: one\nnodes: {p: {inertia: 0.1}, v: {shaft: engine}}\n"
+      "couplings: {g: {between: [p, v], stiffness: 1e4, damping: 0.5}}\n"
+      "torques: {e: {on: p, harmonics: [{order: 1, amplitude: 10}]}}\n"
+      "speeds: {from: 600, to: 2000, points: 3}\nprotocol: {kind: steady}\n"
+      "objectives: {F: {std_of: g.torque, over: speeds}}\n";
+  const auto model = testing::ModelFromText(yaml);
+  const auto params = model->NominalParameters();
+  const Network net = model->Assemble(params.data(), {model->FindSignal("p.angle")});
+  const RunUpSpec spec{1500, 4500, 5.0, 64};
+  const RunUpHistory history = SimulateRunUp(net, model->FrameInertia(params.data()), spec, 1e-11);
+
+  const double wn = std::sqrt(k / j), zeta = c / (2 * std::sqrt(k * j));
+  const double wd = wn * std::sqrt(1 - zeta * zeta), alpha = spec.Acceleration();
+  const double w0 = AngularSpeed(spec.from_rpm);
+  const std::complex<double> x = -1i * a / (k - j * w0 * w0 + 1i * c * w0);
+  const double theta0 = x.real(), rate0 = (1i * w0 * x).real();  // periodic state at the start
+  double worst = 0, peak = 0;
+  for (std::size_t i = 0; i < history.time_s.size(); i += 97) {
+    const double t = history.time_s[i];
+    const double decay = std::exp(-zeta * wn * t);
+    double theta = -j * alpha / k + decay * (theta0 * std::cos(wd * t) +
+                                             (rate0 + zeta * wn * theta0) / wd * std::sin(wd * t));
+    if (t > 0) {
+      const QuadratureRule rule = GaussLegendre(8, 0.0, t, 40 + static_cast<int>(400 * t));
+      double integral = 0;
+      for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
+        const double s = rule.nodes[q], tau = t - s;
+        integral += rule.weights[q] * std::exp(-zeta * wn * tau) * std::sin(wd * tau) / (j * wd) *
+                    a * std::sin(spec.EngineAngleAt(s));
+      }
+      theta += integral * t;  // the rule's weights are those of U(0, t): they sum to 1
+    }
+    peak = std::max(peak, std::abs(history.outputs[0][i]));
+    worst = std::max(worst, std::abs(history.outputs[0][i] - theta));
+  }
+  std::cout << "[ run-up ] 1-DOF passage through resonance: worst |θ − Duhamel| " << worst
+            << " rad, peak " << peak << " rad\n";
+  EXPECT_LT(worst, 1e-7 * peak);
+}
+
+// A signal a·sin(3φ_e + φ) + a fixed 47 Hz tone: the order cut at 3 is a (the tone leaks in
+// only through the window's sidelobes).
+TEST(RunUp, OrderTrackingRecoversAKnownAmplitude) {
+  RunUpSpec spec{800, 2400, 6.0, 64};
+  RunUpHistory history;
+  history.outputs.resize(2);
+  const double total = spec.EngineAngleAt(spec.duration_s);
+  for (long s = 0; 2 * kPi * s / 64 <= total; ++s) {
+    const double t = spec.TimeAtEngineAngle(2 * kPi * s / 64), phi = spec.EngineAngleAt(t);
+    history.time_s.push_back(t);
+    history.speed_rpm.push_back(spec.SpeedAt(t));
+    history.engine_angle_rad.push_back(phi);
+    history.outputs[0].push_back(5.0 + 12.0 * std::sin(3 * phi + 0.4));
+    history.outputs[1].push_back(history.outputs[0].back() + 3.0 * std::sin(2 * kPi * 47 * t));
+  }
+  const OrderCuts pure = TrackOrders(history, 0, {3.0, 6.0}, 64);
+  const OrderCuts toned = TrackOrders(history, 1, {3.0}, 64);
+  ASSERT_GT(pure.speed_rpm.size(), 50u);
+  double worst_pure = 0, worst_toned = 0, other = 0;
+  for (std::size_t i = 0; i < pure.speed_rpm.size(); ++i) {
+    worst_pure = std::max(worst_pure, Relative(pure.amplitude[0][i], 12.0));
+    other = std::max(other, pure.amplitude[1][i]);
+    // (Where order 3 passes 47 Hz, near 940 rpm, the two cannot be told apart.)
+    if (std::abs(3 * pure.speed_rpm[i] / 60 - 47) > 10)
+      worst_toned = std::max(worst_toned, Relative(toned.amplitude[0][i], 12.0));
+  }
+  std::cout << "[ run-up ] order tracking: pure order rel. error " << worst_pure
+            << ", with a 47 Hz tone " << worst_toned << ", order 6 of it " << other << "\n";
+  EXPECT_LT(worst_pure, 1e-12);
+  EXPECT_LT(other, 1e-10);
+  EXPECT_LT(worst_toned, 0.02);
+
+  // The spectrogram puts the tone at 47 Hz.
+  const Spectrogram s = ComputeSpectrogram(history, 1, 200, 401, 64);
+  const std::size_t middle = s.speed_rpm.size() / 2;
+  std::size_t tone = 0;
+  for (std::size_t f = 0; f < s.frequency_hz.size(); ++f)
+    if (std::abs(s.frequency_hz[f] - 47) < std::abs(s.frequency_hz[tone] - 47)) tone = f;
+  EXPECT_NEAR(s.amplitude[middle][tone], 3.0, 0.3);
+}
+
+// A slow ramp (60 s) is a string of steady states, away from resonances: where order 3 lies
+// more than 10% from every natural frequency (the Campbell diagram's, at that speed).
+TEST(RunUp, ASlowRampApproachesTheSteadySweep) {
+  for (const char* name : {"DMF", "DMF_CPVA"}) {
+    const auto model = testing::ShippedModel(name);
+    const auto params = model->ScenarioParameters("low");
+    const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+    const RunUpSpec spec{600, 2000, 60.0, 64};
+    const RunUpHistory history = SimulateRunUp(net, model->FrameInertia(params.data()), spec);
+    const OrderCuts cuts = TrackOrders(history, 0, {3.0}, 64);
+    const Campbell campbell = ComputeCampbell(net, cuts.speed_rpm, {3.0});
+    double worst = 0, at = 0, near = 0;
+    SteadyStateSolver solver;
+    for (std::size_t i = 0; i < cuts.speed_rpm.size(); ++i) {
+      const Network at_speed = net.AtSpeed(cuts.speed_rpm[i]);
+      ASSERT_TRUE(solver.Prepare(at_speed));
+      SignalStats stats;
+      solver.Compute(cuts.speed_rpm[i], &stats);
+      const double d = Relative(cuts.amplitude[0][i], std::abs(solver.amplitude(0, 0)));
+      bool resonant = false;
+      for (const auto& f : campbell.frequencies_hz)
+        resonant = resonant || std::abs(3 * cuts.speed_rpm[i] / 60 - f[i]) < 0.1 * f[i];
+      if (resonant) {
+        near = std::max(near, d);
+      } else if (d > worst) {
+        worst = d, at = cuts.speed_rpm[i];
+      }
+    }
+    std::cout << "[ run-up ] " << name << ", 600 → 2000 rpm in 60 s: order 3 of g.torque against "
+              << "the steady state, worst rel. " << worst << " (at " << at
+              << " rpm) away from resonances, " << near << " near them\n";
+    EXPECT_LT(worst, 0.02) << name;  // the pendulum (ζ ≈ 0.2%) remembers its veering longest
+  }
+}
+
+// A driveline without a shaft follows the ramp only if its engine torque grows by J·α, J the
+// inertia referred to the engine: J1 + J2 + J3 + (J_w + J_veh)/(i_g·i_fd)².
+TEST(RunUp, AFreeDrivelineIsAcceleratedByItsEngine) {
+  const auto model = testing::ShippedModel("truck_driveline");
+  const auto params = model->ScenarioParameters("first");
+  auto p = [&](const char* name) { return params[model->FindParameter(name)]; };
+  const double ratio = p("i_g") * p("i_fd");
+  const double referred = p("J1") + p("J2") + p("J3") + (p("J_w") + p("J_veh")) / (ratio * ratio);
+  const Network net = model->Assemble(params.data(), {model->FindSignal("dmf.torque")});
+  const RunUpHistory history =
+      SimulateRunUp(net, model->FrameInertia(params.data()), RunUpSpec{800, 1200, 2.0, 32});
+  ASSERT_EQ(history.engine_torque_per_acceleration.size(), 1u);
+  EXPECT_LT(Relative(history.engine_torque_per_acceleration[0], referred), 1e-10);
+}
+
+TEST(RunUp, BadRampsAndNetworksAreRefused) {
+  EXPECT_NE(RunUpSpec({600, 600, 10, 64}).Problem(), "");
+  EXPECT_NE(RunUpSpec({600, 2000, 0, 64}).Problem(), "");
+  EXPECT_NE(RunUpSpec({-5, 2000, 10, 64}).Problem(), "");
+  EXPECT_EQ(RunUpSpec({2000, 600, 10, 64}).Problem(), "");  // a run-down
+  const auto model = testing::ShippedModel("DMF_arc");
+  const auto params = model->NominalParameters();
+  EXPECT_THROW(SimulateRunUp(model->Assemble(params.data(), {}), model->FrameInertia(params.data()),
+                             RunUpSpec{}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace torsion
