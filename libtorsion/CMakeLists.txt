@@ -29,6 +29,7 @@ add_library(torsion
   src/speed_by_speed_solver.cpp
   src/speed_grid.cpp
   src/speed_table.cpp
+  src/time_profile.cpp
   src/network.cpp
   src/order_analysis.cpp
   src/coupling_law.cpp

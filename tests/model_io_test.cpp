@@ -47,6 +47,11 @@ std::string WithPendulum(const std::string& block) {
   return Replace(kGood, "torques:\n", "pendulums:\n  cp: " + block + "\ntorques:\n");
 }
 
+// kGood with `profile: BLOCK` on its engine torque (line 12).
+std::string WithProfile(const std::string& block) {
+  return Replace(kGood, "amplitude: a_e}]}", "amplitude: a_e}], profile: " + block + "}");
+}
+
 std::string ErrorOf(const std::string& yaml) {
   try {
     testing::ModelFromText(yaml);
@@ -284,6 +289,17 @@ std::vector<BadCase> BadCases() {
       {"table_where_no_speed_value_goes",
        Replace(kGood, "stiffness: k_ps,", "stiffness: {table: [[800, 1], [900, 2]]},"), "9:36",
        "expected a number or a parameter name"},
+      {"profile_of_two_kinds",
+       WithProfile("{step: {at: 1, value: 2}, ramp: {start: 0, end: 1, value: 3}}"), "12:80",
+       "give one of 'step', 'ramp' or 'table'"},
+      {"profile_ramp_backwards", WithProfile("{ramp: {start: 2, end: 1, value: 3}}"), "12:103",
+       "must come after 'start'"},
+      {"profile_table_backwards", WithProfile("{table: [[0, 0], [0.5, 1], [0.2, 2]]}"), "12:108",
+       "the times of a profile must not decrease"},
+      {"profile_step_before_zero", WithProfile("{step: {at: -1, value: 2}}"), "12:92",
+       "must not be negative"},
+      {"profile_misspelled", WithProfile("{step: {at: 1, valu: 2}}"), "12:95",
+       "did you mean 'value'"},
       {"steady_nonlinear",
        Replace(Replace(kGood, "stiffness: k_ps, damping: 10}",
                        "stiffness: k_ps, damping: 10, backlash: 0.01}"),

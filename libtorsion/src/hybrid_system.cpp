@@ -84,13 +84,20 @@ double HybridSystem::SlidingFriction(int law, const double* y) const {
   return 0.0;
 }
 
-void HybridSystem::ComputeForces(double t, const double* y, Forces& forces) const {
-  Eigen::Map<const Eigen::VectorXd> theta(y, n_), rate(y + n_, n_);
-  forces.f = net_.mean_torque - net_.K * theta - net_.C * rate;
+Eigen::VectorXd HybridSystem::ExternalTorque(double t) const {
+  Eigen::VectorXd f = net_.mean_torque;
   for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
     const double c = std::cos(big_omega_[h] * t), s = std::sin(big_omega_[h] * t);
-    forces.f += net_.harmonics[h].torque.real() * c - net_.harmonics[h].torque.imag() * s;
+    f += net_.harmonics[h].torque.real() * c - net_.harmonics[h].torque.imag() * s;
   }
+  if (profiles_)
+    for (const auto& p : net_.time_torques) f += p.profile.At(t) * p.direction;
+  return f;
+}
+
+void HybridSystem::ComputeForces(double t, const double* y, Forces& forces) const {
+  Eigen::Map<const Eigen::VectorXd> theta(y, n_), rate(y + n_, n_);
+  forces.f = ExternalTorque(t) - net_.K * theta - net_.C * rate;
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l)
     AddTorque(l, ElasticTorque(l, y) + SlidingFriction(l, y), forces.f);
   forces.acc.noalias() = acc_map_ * forces.f;
@@ -377,12 +384,7 @@ std::vector<int> HybridSystem::RegimeKey() const {
 void HybridSystem::PowerRates(double t, const double* y, double* input, double* absorbed,
                               double* friction) const {
   Eigen::Map<const Eigen::VectorXd> rate(y + n_, n_);
-  Eigen::VectorXd f = net_.mean_torque;
-  for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
-    const double c = std::cos(big_omega_[h] * t), s = std::sin(big_omega_[h] * t);
-    f += net_.harmonics[h].torque.real() * c - net_.harmonics[h].torque.imag() * s;
-  }
-  *input = f.dot(rate);
+  *input = ExternalTorque(t).dot(rate);
   *absorbed = rate.dot(net_.C * rate);
   *friction = 0.0;
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {

@@ -28,6 +28,8 @@ class HybridSystem {
   double MaxStep(double speed_rpm) const;
 
   void SetSpeed(double speed_rpm);
+  // Time histories: the network's time torques (profiles) act too; the protocols leave them out.
+  void UseProfiles() { profiles_ = true; }
   // The regime of the state y at time t (the start): regions from the twists (on an edge, the
   // side the twist accelerates to), and every Coulomb coupling stuck that can hold.
   void StartRegime(double t, double* y);
@@ -79,6 +81,8 @@ class HybridSystem {
   double ElasticTorque(int law, const double* y) const;
   double SlidingFriction(int law, const double* y) const;  // 0 when stuck or frictionless
   void ComputeForces(double t, const double* y, Forces& forces) const;
+  // The mean, harmonic and (with UseProfiles) profile torques at time t.
+  Eigen::VectorXd ExternalTorque(double t) const;
   void SetStuck(const std::vector<int>& stuck);
   void ResolveStuck(double t, double* y, std::vector<int> candidates,
                     const std::vector<int>& released);
@@ -90,6 +94,7 @@ class HybridSystem {
   std::vector<int> lugre_state_;  // law → index of its z in y, −1 if none
   int lugre_count_ = 0;
   std::vector<double> big_omega_;
+  bool profiles_ = false;
   Eigen::VectorXd reference_;
   // The regime.
   std::vector<int> region_;

@@ -3,6 +3,8 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 
+#include "profile_breaks.hpp"
+
 namespace torsion {
 namespace {
 
@@ -15,6 +17,8 @@ struct ForcedSystem {
   Eigen::VectorXd b0;
   std::vector<double> big_omega;
   std::vector<Eigen::VectorXcd> b;
+  // Time histories: profile torques, B·direction each.
+  std::vector<std::pair<Eigen::VectorXd, const TimeProfile*>> profiles;
   const Eigen::MatrixXd* rows = nullptr;
   const Eigen::VectorXd* static_output = nullptr;
   bool quadrature = false;
@@ -29,6 +33,7 @@ struct ForcedSystem {
       const double c = std::cos(big_omega[h] * t), sn = std::sin(big_omega[h] * t);
       dx += b[h].real() * c - b[h].imag() * sn;
     }
+    for (const auto& [direction, profile] : profiles) dx += profile->At(t) * direction;
     if (!quadrature) return;
     const int no = static_cast<int>(rows->rows());
     for (int o = 0; o < no; ++o) {
@@ -91,7 +96,10 @@ TimeHistory SimulateTimeHistory(const Network& network, double speed_rpm, double
                                 double step_s, double tolerance) {
   const Network net = network.AtSpeed(speed_rpm);  // centrifugal pendulums: K at this speed
   const Eigen::MatrixXd a = net.StateMatrix();
-  const ForcedSystem system = MakeSystem(net, a, speed_rpm);
+  ForcedSystem system = MakeSystem(net, a, speed_rpm);
+  for (const auto& t : net.time_torques)
+    system.profiles.emplace_back(net.StateInput(t.direction.cast<std::complex<double>>()).real(),
+                                 &t.profile);
   const int n = net.states();
   const int no = static_cast<int>(net.outputs.size());
   TimeHistory history;
@@ -102,9 +110,10 @@ TimeHistory SimulateTimeHistory(const Network& network, double speed_rpm, double
     Eigen::Map<const Eigen::VectorXd> state(s.data(), n);
     for (int o = 0; o < no; ++o) history.outputs[o].push_back(net.OutputRow(o).dot(state));
   };
-  odeint::integrate_const(
-      odeint::make_dense_output(tolerance * 1e-6, tolerance, odeint::runge_kutta_dopri5<State>()),
-      system, x, 0.0, end_s, step_s, observe);
+  std::vector<double> times;
+  for (long i = 0; i * step_s <= end_s * (1 + 1e-12); ++i) times.push_back(i * step_s);
+  internal::IntegrateTimesAcrossBreaks(system, x, times, internal::ProfileBreaks(net, end_s),
+                                       tolerance, observe);
   return history;
 }
 

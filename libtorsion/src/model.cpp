@@ -339,6 +339,15 @@ void Model::CompileTorques() {
           t.node_mark, path + ".on",
           "a torque on shaft '" + t.node + "' has no effect: the shaft's motion is prescribed");
     mean_torques_.push_back({dof, ResolveTabled(t.mean), t.mean.table});
+    if (!t.profile.empty()) {
+      if (const std::string problem = t.profile.Problem(); !problem.empty())
+        throw ModelError(t.profile_mark, path + ".profile", problem);
+      profiles_.emplace_back(dof, t.profile);
+      warnings_.push_back(t.profile_mark.file + ":" + std::to_string(t.profile_mark.line) + ":" +
+                          std::to_string(t.profile_mark.column) + ": " + path +
+                          ".profile: acts in time histories and run-ups (--time, --runup); "
+                          "evaluations, sweeps and studies leave it out");
+    }
     for (const auto& h : t.harmonics)
       harmonics_.push_back(Harmonic{dof, h.order, ResolveTabled(h.amplitude),
                                     ResolveTabled(h.phase), h.amplitude.table, h.phase.table});
@@ -532,6 +541,7 @@ Network Model::AssembleNodes(const double* params, const std::vector<int>& signa
     else
       net.speed_torques.push_back({-1, unit(t.dof), t.table, SpeedTable::Constant(0.0)});
   }
+  for (const auto& [dof, profile] : profiles_) net.time_torques.push_back({unit(dof), profile});
   for (const auto& h : harmonics_) {
     auto it = net.harmonics.begin();
     while (it != net.harmonics.end() && it->order != h.order) ++it;

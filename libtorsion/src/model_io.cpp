@@ -299,6 +299,63 @@ Field<T> SpeedValue(const char* key, bool required, ValueSpec T::*member) {
           kSpeedValueJson};
 }
 
+// `profile:` of a torque: {step: {at, value}}, {ramp: {start, end, value}} or
+// {table: [[t, value], …]}, numbers in s and N·m.
+struct StepSpec {
+  double at = 0, value = 0;
+};
+struct RampSpec {
+  double start = 0, end = 0, value = 0;
+};
+const std::vector<Field<StepSpec>> kStepSchema = {
+    Member("at", true, ReadNumber, &StepSpec::at),
+    Member("value", true, ReadNumber, &StepSpec::value),
+};
+const std::vector<Field<RampSpec>> kRampSchema = {
+    Member("start", true, ReadNumber, &RampSpec::start),
+    Member("end", true, ReadNumber, &RampSpec::end),
+    Member("value", true, ReadNumber, &RampSpec::value),
+};
+const std::vector<Field<TimeProfile>> kProfileSchema = {
+    {"step", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TimeProfile& p) {
+       StepSpec step;
+       ReadBlock(ctx, v, path, kStepSchema, step);
+       if (!(step.at >= 0)) ctx.Fail(v["at"], Join(path, "at"), "must not be negative");
+       p = TimeProfile::Step(step.at, step.value);
+     },
+     ObjectJson(kStepSchema)},
+    {"ramp", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TimeProfile& p) {
+       RampSpec ramp;
+       ReadBlock(ctx, v, path, kRampSchema, ramp);
+       if (!(ramp.start >= 0)) ctx.Fail(v["start"], Join(path, "start"), "must not be negative");
+       if (!(ramp.end > ramp.start))
+         ctx.Fail(v["end"], Join(path, "end"), "must come after 'start' (a jump is a step)");
+       p = TimeProfile::Ramp(ramp.start, ramp.end, ramp.value);
+     },
+     ObjectJson(kRampSchema)},
+    {"table", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TimeProfile& p) {
+       if (!v.IsSequence() || v.size() == 0)
+         ctx.Fail(v, path, "expected a list of rows [time, value], found " + Describe(v));
+       for (std::size_t i = 0; i < v.size(); ++i) {
+         const std::string row = path + "[" + std::to_string(i) + "]";
+         if (!v[i].IsSequence() || v[i].size() != 2)
+           ctx.Fail(v[i], row, "expected a row [time, value], found " + Describe(v[i]));
+         p.time_s.push_back(ReadNumber(ctx, v[i][0], row));
+         p.value.push_back(ReadNumber(ctx, v[i][1], row));
+         if (const std::string problem = p.Problem(); !problem.empty())
+           ctx.Fail(v[i][0], row, problem);
+       }
+     },
+     ArrayJson(ArrayJson(kNumberJson, 2, 2), 1)},
+};
+void FinishProfile(const Context& ctx, const YAML::Node& block, const std::string& path,
+                   TimeProfile&) {
+  if (block.size() != 1) ctx.Fail(block, path, "give one of 'step', 'ramp' or 'table'");
+}
+
 const std::vector<Field<PendulumSpec>> kPendulumSchema = {
     {"on", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, PendulumSpec& p) {
@@ -342,6 +399,12 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
        }
      },
      ArrayJson(ObjectJson(kHarmonicSchema), 0)},
+    {"profile", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
+       t.profile_mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kProfileSchema, t.profile, FinishProfile);
+     },
+     ObjectJson(kProfileSchema)},  // (exactly one key: the loader's FinishProfile)
 };
 
 const std::vector<Field<SpeedGrid>> kSpeedsSchema = {

@@ -90,6 +90,7 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
   }
   for (auto& law : laws) law.twist = law.twist * map;
   for (auto& t : speed_torques) t.direction = map.transpose() * t.direction;
+  for (auto& t : time_torques) t.direction = map.transpose() * t.direction;
   node_map = map;
 }
 

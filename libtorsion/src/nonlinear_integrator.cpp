@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "hybrid_system.hpp"
+#include "profile_breaks.hpp"
 
 namespace torsion {
 namespace {
@@ -94,6 +95,9 @@ class Integration {
     CVodeGetQuad(mem_, &t_, q_);
     return true;
   }
+
+  // The forcing has a kink or a jump at the current time: BDF's history ends here.
+  bool RestartHere() { return Restart(true); }
 
   double time() const { return t_; }
   const double* state() const { return N_VGetArrayPointer(y_); }
@@ -206,6 +210,7 @@ NonlinearHistory SimulateNonlinear(const Network& network, double speed_rpm, dou
   const Network net = network.AtSpeed(speed_rpm);  // centrifugal pendulums: K at this speed
   HybridSystem system(net);
   system.SetSpeed(speed_rpm);
+  system.UseProfiles();
   Integration run(system, tolerance, system.MaxStep(speed_rpm));
   const int no = system.outputs();
   NonlinearHistory history;
@@ -222,8 +227,13 @@ NonlinearHistory SimulateNonlinear(const Network& network, double speed_rpm, dou
   history.ok = run.Start();
   const long samples = static_cast<long>(std::floor(end_s / step_s + 1e-9));
   if (history.ok) sample();
+  const std::vector<double> breaks = internal::ProfileBreaks(net, end_s);
+  auto stop = breaks.begin();
   for (long i = 1; i <= samples && history.ok; ++i) {
-    history.ok = run.AdvanceTo(std::min(i * step_s, end_s));
+    const double t = std::min(i * step_s, end_s);
+    for (; stop != breaks.end() && *stop < t && history.ok; ++stop)
+      history.ok = (*stop <= run.time() || run.AdvanceTo(*stop)) && run.RestartHere();
+    if (history.ok) history.ok = run.AdvanceTo(t);
     if (history.ok) sample();
   }
   history.events = run.events();

@@ -1,13 +1,13 @@
 #include "torsion/runup.hpp"
 
-#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <stdexcept>
+
+#include "profile_breaks.hpp"
 
 namespace torsion {
 namespace {
 
-namespace odeint = boost::numeric::odeint;
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 using State = std::vector<double>;
 
@@ -26,6 +26,7 @@ struct RampSystem {
     const SpeedTable *amplitude, *phase;
   };
   std::vector<Tabled> tabled;
+  std::vector<std::pair<Eigen::VectorXd, const TimeProfile*>> profiles;  // M⁻¹·direction each
 
   void operator()(const State& s, State& ds, double t) const {
     Eigen::Map<const Eigen::VectorXd> theta(s.data(), n), rate(s.data() + n, n);
@@ -49,6 +50,7 @@ struct RampSystem {
       // a·sin(q·φ_e + φ)
       drate += a * std::sin(orders[e.harmonic] * angle + e.phase->At(rpm)) * e.minv_direction;
     }
+    for (const auto& [minv_direction, profile] : profiles) drate += profile->At(t) * minv_direction;
   }
 };
 
@@ -143,10 +145,13 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
   }
   for (const auto& t : net.speed_torques)
     system.tabled.push_back({t.harmonic, m.solve(t.direction), &t.amplitude, &t.phase});
+  for (const auto& t : net.time_torques)
+    system.profiles.emplace_back(m.solve(t.direction), &t.profile);
 
   // The start: the static state under the mean torque and the ramp's load, plus the periodic
   // steady state of every harmonic, at from_rpm.
-  const Eigen::VectorXd load = start.mean_torque - spec.Acceleration() * frame;
+  Eigen::VectorXd load = start.mean_torque - spec.Acceleration() * frame;
+  for (const auto& t : start.time_torques) load += t.profile.At(0.0) * t.direction;
   if (!start.MeanTorqueBalanced())
     throw std::invalid_argument(
         "the mean torques on a free part of the network do not balance at the start speed");
@@ -174,16 +179,16 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
   const Eigen::MatrixXd rows = net.OutputRows();
   history.outputs.assign(rows.rows(), {});
   State x(x0.data(), x0.data() + 2 * n);
-  odeint::integrate_times(
-      odeint::make_dense_output(tolerance * 1e-6, tolerance, odeint::runge_kutta_dopri5<State>()),
-      system, x, times.begin(), times.end(), 1e-4, [&](const State& s, double t) {
-        Eigen::Map<const Eigen::VectorXd> state(s.data(), 2 * n);
-        history.time_s.push_back(t);
-        history.speed_rpm.push_back(spec.SpeedAt(t));
-        history.engine_angle_rad.push_back(spec.EngineAngleAt(t));
-        for (Eigen::Index o = 0; o < rows.rows(); ++o)
-          history.outputs[o].push_back(rows.row(o).dot(state));
-      });
+  internal::IntegrateTimesAcrossBreaks(system, x, times,
+                                       internal::ProfileBreaks(net, spec.duration_s), tolerance,
+                                       [&](const State& s, double t) {
+                                         Eigen::Map<const Eigen::VectorXd> state(s.data(), 2 * n);
+                                         history.time_s.push_back(t);
+                                         history.speed_rpm.push_back(spec.SpeedAt(t));
+                                         history.engine_angle_rad.push_back(spec.EngineAngleAt(t));
+                                         for (Eigen::Index o = 0; o < rows.rows(); ++o)
+                                           history.outputs[o].push_back(rows.row(o).dot(state));
+                                       });
   return history;
 }
 

@@ -240,6 +240,7 @@ class Model {
   bool reduced_ = false;  // gears or massless nodes: NodeMap() is not the identity
   NetworkPhysics physics_ = NetworkPhysics::kLinear;
   std::vector<MeanTorque> mean_torques_;
+  std::vector<std::pair<int, TimeProfile>> profiles_;  // per torque with a profile: its dof
   std::vector<Harmonic> harmonics_;
   bool tabled_torques_ = false;  // a torque value given as a table against the speed
   std::vector<std::string> signal_names_;

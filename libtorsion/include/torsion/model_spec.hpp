@@ -13,6 +13,7 @@
 #include "torsion/speed_grid.hpp"
 #include "torsion/speed_table.hpp"
 #include "torsion/study_options.hpp"
+#include "torsion/time_profile.hpp"
 
 namespace torsion {
 
@@ -151,6 +152,8 @@ struct TorqueSpec {
   SourceMark node_mark;
   ValueSpec mean;  // N·m
   std::vector<HarmonicSpec> harmonics;
+  TimeProfile profile;  // added in time histories and run-ups only; empty: none
+  SourceMark profile_mark;
   SourceMark mark;
 };
 

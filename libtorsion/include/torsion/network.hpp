@@ -18,6 +18,7 @@
 
 #include "torsion/coupling_law.hpp"
 #include "torsion/speed_table.hpp"
+#include "torsion/time_profile.hpp"
 
 namespace torsion {
 
@@ -61,12 +62,20 @@ struct Network {
     SpeedTable amplitude, phase;  // N·m and rad; one row: a constant
   };
 
+  // A torque against time (`profile:` of a torque). Time histories and run-ups add it; the
+  // protocols' statistics (steady state, transient window) leave it out.
+  struct TimeTorque {
+    Eigen::VectorXd direction;  // per coordinate, as SpeedTorque
+    TimeProfile profile;
+  };
+
   Eigen::MatrixXd M, C, K;  // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
   // n×n stiffness per (rad/s)² of engine speed [N·m·s²/rad]: centrifugal pendulums; empty if none.
   Eigen::MatrixXd K_speed;
   Eigen::VectorXd mean_torque;  // n [N·m]
   std::vector<Harmonic> harmonics;
   std::vector<SpeedTorque> speed_torques;
+  std::vector<TimeTorque> time_torques;
   std::vector<Output> outputs;
   std::vector<CouplingLaw> laws;
   // Angles of the inertia nodes = node_map·q, when gears tie nodes together or massless nodes

@@ -1,5 +1,5 @@
 format: 1
-name: pendulums_and_tables
+name: pendulums_tables_profiles
 parameters: {a3: 500, m: 2}
 nodes:
   p: {inertia: 1.8}
@@ -15,6 +15,9 @@ torques:
       harmonics: [{order: 3, amplitude: {table: [[600, 400], [2000, 650]]},
                    phase: {table: [[600, 0], [2000, 0.3]]}},
                   {order: 1.5, amplitude: a3}]}
+  tip_in: {on: p, profile: {ramp: {start: 0.2, end: 0.4, value: 300}}}
+  clutch: {on: s, profile: {table: [[0, 0], [0.1, -50], [0.1, -80], [0.5, 0]]}}
+  kick: {on: s, profile: {step: {at: 0.3, value: 20}}}
 design: {J_s: {nominal: 0.9, bounds: [0.1, 1.2]}}
 speeds: {from: 600, to: 2000, points: 5}
 protocol: {kind: steady}
