@@ -11,6 +11,8 @@
 #include "torsion/error.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
+#include "torsion/order_analysis.hpp"
+#include "torsion/runup.hpp"
 #include "torsion/time_history.hpp"
 
 namespace py = pybind11;
@@ -53,6 +55,25 @@ py::list Modes(const PyModel& m, const std::optional<double>& rpm,
   return out;
 }
 
+// The `signals` keyword: the given names, or every coupling torque.
+std::vector<std::string> SignalNames(const Model& model,
+                                     const std::optional<std::vector<std::string>>& signals) {
+  if (signals) return *signals;
+  std::vector<std::string> names;
+  for (const auto& c : model.spec().couplings) names.push_back(c.name + ".torque");
+  return names;
+}
+
+std::vector<int> SignalIndices(const Model& model, const std::vector<std::string>& names) {
+  std::vector<int> indices;
+  for (const auto& name : names) {
+    const int index = model.FindSignal(name);
+    if (index < 0) throw ModelError(SourceMark{}, "signals", "no signal '" + name + "'");
+    indices.push_back(index);
+  }
+  return indices;
+}
+
 py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>& end, double step,
                        const std::optional<std::vector<std::string>>& signals,
                        const std::optional<std::string>& scenario,
@@ -63,19 +84,8 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
       !problem.empty())
     throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
-  std::vector<std::string> names;
-  if (signals) {
-    names = *signals;
-  } else {
-    for (const auto& c : model.spec().couplings) names.push_back(c.name + ".torque");
-  }
-  std::vector<int> indices;
-  for (const auto& name : names) {
-    const int index = model.FindSignal(name);
-    if (index < 0) throw ModelError(SourceMark{}, "signals", "no signal '" + name + "'");
-    indices.push_back(index);
-  }
-  const Network net = model.Assemble(setup.parameters.data(), indices);
+  const std::vector<std::string> names = SignalNames(model, signals);
+  const Network net = model.Assemble(setup.parameters.data(), SignalIndices(model, names));
   const double end_s = end ? *end : setup.protocol.start_s + setup.protocol.duration_s;
   TimeHistory history;
   {
@@ -86,6 +96,48 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
   out["time_s"] = ToArray(history.time_s);
   for (std::size_t o = 0; o < names.size(); ++o)
     out[py::str(names[o])] = ToArray(history.outputs[o]);
+  return out;
+}
+
+py::dict RunUpOf(const PyModel& m, double from_rpm, double to_rpm, double seconds,
+                 const std::optional<std::vector<double>>& orders,
+                 const std::optional<std::vector<std::string>>& signals,
+                 const std::optional<std::string>& scenario,
+                 const std::map<std::string, double>& set, const std::optional<Array>& design,
+                 double tolerance) {
+  const AnalysisSetup setup = m.SetupAt(scenario, set, design);
+  const Model& model = *setup.model;
+  const RunUpSpec spec{from_rpm, to_rpm, seconds, 64};
+  if (const std::string problem = spec.Problem(); !problem.empty())
+    throw py::value_error("runup: " + problem);
+  const std::vector<std::string> names = SignalNames(model, signals);
+  const Network net = model.Assemble(setup.parameters.data(), SignalIndices(model, names));
+  std::vector<double> order_list;
+  if (orders) {
+    order_list = *orders;
+  } else {
+    for (const auto& h : net.harmonics) order_list.push_back(h.order);
+  }
+  RunUpHistory history;
+  std::vector<OrderCuts> cuts;
+  {
+    py::gil_scoped_release release;
+    history = SimulateRunUp(net, model.FrameInertia(setup.parameters.data()), spec, tolerance);
+    for (std::size_t o = 0; o < names.size(); ++o)
+      cuts.push_back(TrackOrders(history, static_cast<int>(o), order_list, 64));
+  }
+  py::dict out, order_cuts;
+  out["time_s"] = ToArray(history.time_s);
+  out["speed_rpm"] = ToArray(history.speed_rpm);
+  for (std::size_t o = 0; o < names.size(); ++o) {
+    out[py::str(names[o])] = ToArray(history.outputs[o]);
+    py::dict per_order;
+    for (std::size_t q = 0; q < order_list.size(); ++q)
+      per_order[py::float_(order_list[q])] = ToArray(cuts[o].amplitude[q]);
+    order_cuts[py::str(names[o])] = per_order;
+  }
+  order_cuts["speed_rpm"] = ToArray(cuts.empty() ? std::vector<double>{} : cuts[0].speed_rpm);
+  out["order_cuts"] = order_cuts;
   return out;
 }
 
@@ -193,6 +245,14 @@ PYBIND11_MODULE(_torsion, m) {
            "The time history from zero relative state at one engine speed: {'time_s': array, "
            "signal: array}, every coupling torque by default (torsion-sim --time). `end` "
            "defaults to the protocol's window end, `step` is the sampling interval [s].")
+      .def("runup", &RunUpOf, py::arg("from_rpm"), py::arg("to_rpm"), py::arg("seconds"),
+           py::kw_only(), py::arg("orders") = py::none(), py::arg("signals") = py::none(),
+           py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},
+           py::arg("design") = py::none(), py::arg("tolerance") = 1e-9,
+           "A run-up (or run-down) as torsion-sim --runup: {'time_s', 'speed_rpm', signal: "
+           "array (64 samples per engine revolution), 'order_cuts': {'speed_rpm': window "
+           "centres, signal: {order: amplitude}}}, every coupling torque and the model's "
+           "orders by default. Linear models only.")
       .def("pareto", &Pareto, py::kw_only(), py::arg("scenario") = py::none(),
            py::arg("set") = std::map<std::string, double>{}, py::arg("population") = py::none(),
            py::arg("generations") = py::none(), py::arg("seed") = py::none(),

@@ -51,7 +51,7 @@ Eigen::MatrixXd Network::RigidModes() const {
   // (Laws at their first slopes: a coupling with a gap still ties its nodes together.
   // Pendulums at some speed: the rigid modes, with every swing at 0, do not depend on it.)
   Eigen::MatrixXd k = ReferenceStiffness();
-  if (SpeedDependent()) k += 1e4 * K_speed;
+  if (K_speed.size() > 0) k += 1e4 * K_speed;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eigen(k, M);
   return eigen.eigenvectors().leftCols(rigid_modes);
 }
@@ -81,7 +81,7 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
   M = map.transpose() * M * map;
   C = map.transpose() * C * map;
   K = map.transpose() * K * map;
-  if (SpeedDependent()) K_speed = map.transpose() * K_speed * map;
+  if (K_speed.size() > 0) K_speed = map.transpose() * K_speed * map;
   mean_torque = map.transpose() * mean_torque;
   for (auto& h : harmonics) h.torque = map.transpose().cast<std::complex<double>>() * h.torque;
   for (auto& o : outputs) {

@@ -60,12 +60,17 @@ class Model:
                   protocol: Optional[str] = None, duration: Optional[float] = None,
                   speeds: Optional[Speeds] = None, solver: str = "auto",
                   tolerance: float = 1e-8) -> Evaluator: ...
-    def modes(self, *, scenario: Optional[str] = None, set: Dict[str, float] = ...,
+    def modes(self, *, rpm: Optional[float] = None, scenario: Optional[str] = None,
+              set: Dict[str, float] = ...,
               design: Optional[ArrayLike] = None) -> List[Dict[str, Any]]: ...
     def time_history(self, rpm: float, *, end: Optional[float] = None, step: float = 1e-3,
                      signals: Optional[Sequence[str]] = None, scenario: Optional[str] = None,
                      set: Dict[str, float] = ..., design: Optional[ArrayLike] = None,
                      tolerance: float = 1e-9) -> Dict[str, npt.NDArray[np.float64]]: ...
+    def runup(self, from_rpm: float, to_rpm: float, seconds: float, *,
+              orders: Optional[Sequence[float]] = None, signals: Optional[Sequence[str]] = None,
+              scenario: Optional[str] = None, set: Dict[str, float] = ...,
+              design: Optional[ArrayLike] = None, tolerance: float = 1e-9) -> Dict[str, Any]: ...
     def pareto(self, *, scenario: Optional[str] = None, set: Dict[str, float] = ...,
                population: Optional[int] = None, generations: Optional[int] = None,
                seed: Optional[int] = None, threads: int = 0,

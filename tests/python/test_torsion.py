@@ -118,6 +118,32 @@ def test_time_history_is_torsion_sim_time(tmp_path):
         assert np.array_equal(history[name], values[:, column]), name
 
 
+def test_modes_at_a_speed_are_torsion_sim_modes_at_it():
+    expected = sim_json("DMF_CPVA", "--modes", "--speed", "1500")
+    assert expected["speed_rpm"] == 1500
+    modes = torsion.load(model_path("DMF_CPVA")).modes(rpm=1500.0)
+    assert [m["frequency_hz"] for m in modes] == [m["frequency_hz"] for m in expected["modes"]]
+    low = torsion.load(model_path("DMF_CPVA")).modes()  # the grid's lowest speed, 600 rpm
+    assert low[2]["frequency_hz"] < modes[2]["frequency_hz"]
+
+
+def test_runup_is_torsion_sim_runup(tmp_path):
+    status, _, err = run(app("torsion-sim"), model_path("DMF_CPVA"), "--runup", "600:2000:3",
+                         "--out", str(tmp_path))
+    assert status == 0, err
+    lines = open(tmp_path / "runup_orders_600-2000rpm_3s_low.csv").read().split()
+    header = lines[0].split(",")
+    values = np.array([[float(v) if v else np.nan for v in line.split(",")] for line in lines[1:]])
+    result = torsion.load(model_path("DMF_CPVA")).runup(600.0, 2000.0, 3.0)
+    cuts = result["order_cuts"]
+    assert np.array_equal(cuts["speed_rpm"], values[:, 0])
+    for name in ("ps.torque", "g.torque"):
+        assert np.array_equal(cuts[name][3.0], values[:, header.index(name + "_order_3")]), name
+    assert result["speed_rpm"][0] == 600.0 and abs(result["speed_rpm"][-1] - 2000.0) < 1.0
+    with pytest.raises(ValueError, match="coupling laws"):
+        torsion.load(model_path("DMF_arc")).runup(600.0, 2000.0, 3.0)
+
+
 def test_pareto_is_torsion_opts_front_and_independent_of_threads(tmp_path):
     status, _, err = run(app("torsion-opt"), model_path("DMF"), "--scenario", "low",
                          "--population", "12", "--generations", "3", "--no-refine", "--quiet",
