@@ -162,7 +162,8 @@ void WriteLoops(const app::Setup& setup, const Network& net, const TimeHistory& 
   std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
 }
 
-int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const std::string& out) {
+int Time(const app::Setup& setup, double rpm, double end_s, double step_s, bool exact,
+         const std::string& out) {
   const Model& model = *setup.model;
   // (Evaluations and sweeps are refused by their Evaluator; a time history has none.)
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
@@ -175,7 +176,7 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, const
     for (const auto& node : model.dof_names()) signals.push_back(model.FindSignal(node + ".angle"));
   const Network net = model.Assemble(setup.parameters.data(), signals);
   const TimeHistory history =
-      SimulateAnyNetwork(net, rpm, end_s, step_s, setup.solver.integrator_tolerance);
+      SimulateAnyNetwork(net, rpm, end_s, step_s, setup.solver.integrator_tolerance, exact);
   std::ostringstream csv;
   csv << "time_s";
   for (int o = 0; o < torques; ++o) csv << "," << net.outputs[o].name;
@@ -341,10 +342,10 @@ int main(int argc, char** argv) {
                          "(or auto)");
     } else if (time_rpm > 0) {
       app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
-      if (options.solver != "integrator" && options.solver != "auto")
+      if (options.solver != "integrator" && options.solver != "auto" && options.solver != "exact")
         throw ModelError(SourceMark{}, "--solver",
-                         "a time history is always integrated: --time "
-                         "takes only --solver integrator (or auto)");
+                         "a time history is integrated (--solver integrator or auto) or, for a "
+                         "linear model, in closed form (--solver exact)");
     } else {
       app::RefuseOptions(cli, "an evaluation (no --modes, --sweep, --time, --runup or --law)",
                          {"--end", "--step", "--out"});
@@ -353,7 +354,8 @@ int main(int argc, char** argv) {
     if ((time_rpm > 0 || !runup.empty()) && !cli.count("--tolerance")) options.tolerance = 1e-9;
     const app::Setup setup = app::LoadSetup(options);
     const bool integrates =
-        time_rpm > 0 || !runup.empty() || options.solver == "integrator" ||
+        (time_rpm > 0 && options.solver != "exact") || !runup.empty() ||
+        options.solver == "integrator" ||
         (options.solver == "auto" && setup.model->physics() == NetworkPhysics::kSmooth &&
          setup.protocol.kind == Protocol::Kind::kTransient);
     if (cli.count("--tolerance") && (modes || !law.empty() || !integrates))
@@ -376,7 +378,11 @@ int main(int argc, char** argv) {
       if (end / time_step > 2e7)
         throw ModelError(SourceMark{}, "--step",
                          "more than 2e7 samples: raise --step or lower --end");
-      return Time(setup, time_rpm, end, time_step, out);
+      if (options.solver == "exact" && setup.model->physics() != NetworkPhysics::kLinear)
+        throw ModelError(SourceMark{}, "--solver",
+                         "the closed-form time history (--solver exact) needs a linear model; "
+                         "this one has coupling laws: --solver integrator");
+      return Time(setup, time_rpm, end, time_step, options.solver == "exact", out);
     }
     return Evaluate(setup, json);
   });

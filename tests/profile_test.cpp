@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "test_models.hpp"
+#include "torsion/exact_history.hpp"
 #include "torsion/quadrature.hpp"
 #include "torsion/time_history.hpp"
 #include "torsion/time_profile.hpp"
@@ -125,6 +126,40 @@ TEST(TimeProfile, ALinearCouplingLawGivesTheLinearHistory) {
             << worst / peak << " of the peak\n";
   EXPECT_GT(peak, 0.9 * 80 / kK);
   EXPECT_LT(worst, 1e-6 * peak);
+}
+
+// The closed form against Dormand–Prince at 1e-12: psptsTMF (harmonic, mean) with a profile
+// of ramps and a jump on its primary wheel, and with pendulums (DMF_CPVA), every coupling torque.
+TEST(TimeProfile, TheClosedFormIsTheIntegrators) {
+  for (const char* name : {"psptsTMF", "DMF_CPVA"}) {
+    ModelSpec spec = LoadModelSpec(std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml");
+    spec.torques[0].profile = TimeProfile{{0.1, 0.2, 0.2, 0.35}, {0, 200, -100, 50}};
+    const auto model = Model::Compile(spec);
+    const auto params = model->ScenarioParameters("low");
+    std::vector<int> signals;
+    for (const auto& c : model->spec().couplings)
+      signals.push_back(model->FindSignal(c.name + ".torque"));
+    const Network net = model->Assemble(params.data(), signals);
+    const auto exact = ExactTimeHistory(net, 1100, 0.6, 1e-3);
+    ASSERT_TRUE(exact.has_value());
+    const TimeHistory stepped = SimulateTimeHistory(net, 1100, 0.6, 1e-3, 1e-12);
+    ASSERT_EQ(exact->time_s.size(), stepped.time_s.size());
+    double worst = 0, peak = 0;
+    for (std::size_t o = 0; o < signals.size(); ++o)
+      for (std::size_t i = 0; i < stepped.time_s.size(); ++i) {
+        worst = std::max(worst, std::abs(exact->outputs[o][i] - stepped.outputs[o][i]));
+        peak = std::max(peak, std::abs(stepped.outputs[o][i]));
+      }
+    std::cout << "[ profile ] " << name << ": closed-form history against Dormand–Prince 1e-12, "
+              << "worst " << worst << " N·m of a " << peak << " N·m peak\n";
+    EXPECT_LT(worst, 1e-7 * peak) << name;
+  }
+  // Where modal sums cannot be trusted: coupling laws, a free driveline (a double zero).
+  for (const char* name : {"DMF_arc", "truck_driveline"}) {
+    const auto model = testing::ShippedModel(name);
+    const auto params = model->NominalParameters();
+    EXPECT_FALSE(ExactTimeHistory(model->Assemble(params.data(), {}), 1000, 0.1, 1e-3)) << name;
+  }
 }
 
 TEST(TimeProfile, ItActsInTimeHistoriesOnlyAndSaysSo) {

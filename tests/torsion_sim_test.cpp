@@ -149,6 +149,9 @@ TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
     EXPECT_EQ(bad.status, 2) << args;
     EXPECT_THAT(bad.err, HasSubstr("--")) << args;
   }
+  const CommandResult exact = Sim(Model("DMF_arc") + " --time 1200 --end 0.1 --solver exact");
+  EXPECT_EQ(exact.status, 2);
+  EXPECT_THAT(exact.err, HasSubstr("needs a linear model"));
   const CommandResult law = Sim(Model("DMF_arc") + " --runup 600:2000:3");
   EXPECT_EQ(law.status, 2);
   EXPECT_THAT(law.err, HasSubstr("coupling laws"));
@@ -207,9 +210,9 @@ TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
   const CommandResult tolerance = Sim(Model("DMF") + " --tolerance 1e-6");
   EXPECT_EQ(tolerance.status, 2);
   EXPECT_THAT(tolerance.err, HasSubstr("--tolerance"));
-  for (const char* args :
-       {" --modes --speeds 600:2000:5", " --modes --solver vanloan", " --time 1200 --solver exact",
-        " --time 1200 --speeds 600:2000:5", " --end 1", " --json --sweep"})
+  for (const char* args : {" --modes --speeds 600:2000:5", " --modes --solver vanloan",
+                           " --time 1200 --solver vanloan", " --time 1200 --speeds 600:2000:5",
+                           " --end 1", " --json --sweep"})
     EXPECT_EQ(Sim(Model("DMF") + args).status, 2) << args;
 }
 

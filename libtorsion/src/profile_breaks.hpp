@@ -49,12 +49,14 @@ void IntegrateTimesAcrossBreaks(const System& system, State& x, const std::vecto
     if (segment.size() == 1) {
       if (observed[0]) observe(x, t);
     } else {
-      odeint::integrate_times(odeint::make_dense_output(tolerance * 1e-6, tolerance,
-                                                        odeint::runge_kutta_dopri5<State>()),
-                              system, x, segment.begin(), segment.end(),
-                              (segment[1] - segment[0]) * 0.1, [&](const State& s, double time) {
-                                if (observed[k++]) observe(s, time);
-                              });
+      // A controlled stepper lands on every time, so none of its steps passes the segment's
+      // end (a dense-output stepper steps beyond it and interpolates back).
+      odeint::integrate_times(
+          odeint::make_controlled(tolerance * 1e-6, tolerance, odeint::runge_kutta_dopri5<State>()),
+          system, x, segment.begin(), segment.end(), (segment[1] - segment[0]) * 0.1,
+          [&](const State& s, double time) {
+            if (observed[k++]) observe(s, time);
+          });
     }
     t = end;
     if (end >= times.back()) break;

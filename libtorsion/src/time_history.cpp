@@ -4,12 +4,19 @@
 #include <utility>
 
 #include "torsion/error.hpp"
+#include "torsion/exact_history.hpp"
 #include "torsion/nonlinear_integrator.hpp"
 
 namespace torsion {
 
 TimeHistory SimulateAnyNetwork(const Network& net, double speed_rpm, double end_s, double step_s,
-                               double tolerance) {
+                               double tolerance, bool exact) {
+  if (exact) {
+    if (auto history = ExactTimeHistory(net, speed_rpm, end_s, step_s)) return *std::move(history);
+    throw std::invalid_argument(
+        "no closed-form time history for this network (coupling laws, a free part, or "
+        "ill-conditioned eigenvectors): integrate it (--solver integrator)");
+  }
   if (net.IsLinear()) return SimulateTimeHistory(net, speed_rpm, end_s, step_s, tolerance);
   NonlinearHistory nonlinear = SimulateNonlinear(net, speed_rpm, end_s, step_s, tolerance);
   if (!nonlinear.ok)

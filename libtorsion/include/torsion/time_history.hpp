@@ -1,6 +1,6 @@
 // The time history of any network, as torsion-sim --time and the Python module give it: the
 // linear integrator (integrator.hpp), or CVODES with events when the network has coupling laws
-// (nonlinear_integrator.hpp).
+// (nonlinear_integrator.hpp), or for linear networks the closed form (exact_history.hpp).
 #pragma once
 
 #include "torsion/integrator.hpp"
@@ -8,8 +8,9 @@
 namespace torsion {
 
 // Outputs sampled every `step_s` over [0, end_s], from zero relative state. Throws
-// std::runtime_error naming the time where an integration with coupling laws failed.
+// std::runtime_error naming the time where an integration with coupling laws failed. `exact`:
+// the closed form instead (exact_history.hpp); std::invalid_argument where it does not apply.
 TimeHistory SimulateAnyNetwork(const Network& net, double speed_rpm, double end_s, double step_s,
-                               double tolerance);
+                               double tolerance, bool exact = false);
 
 }  // namespace torsion
