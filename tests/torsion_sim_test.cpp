@@ -143,7 +143,7 @@ TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
   EXPECT_THAT(header, HasSubstr("cpva.angle_order_3"));
   fs::remove_all(dir);
   for (const char* args :
-       {" --runup 600:600:3", " --runup 600:2000", " --runup fast",
+       {" --runup 600:600:3", " --runup 600:2000", " --runup fast", " --runup 600:700:0.5",
         " --runup 600:2000:3 --speeds 600:2000:5", " --runup 600:2000:3 --json"}) {
     const CommandResult bad = Sim(Model("DMF") + args);
     EXPECT_EQ(bad.status, 2) << args;
