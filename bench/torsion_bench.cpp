@@ -11,6 +11,7 @@
 #include "torsion/evaluator.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
+#include "torsion/problem.hpp"
 #include "torsion/transient.hpp"
 
 namespace {
@@ -125,6 +126,31 @@ void BM_Part_SpeedLoop_psptsTMF(benchmark::State& state) {
   }
 }
 
+// The Jacobian of F1's 141 terms in the 9 design parameters (what each refinement step needs):
+// exact (Evaluator::EvaluateTermsJacobian), and central differences of the terms for comparison.
+void Jacobian(benchmark::State& state, bool exact) {
+  const Evaluator evaluator = MakeEvaluator("psptsTMF", TransientMethod::kExact);
+  const int terms = evaluator.TermCount(0), d = evaluator.dimension();
+  std::vector<double> t(terms), jacobian(static_cast<std::size_t>(terms) * d);
+  auto workspace = evaluator.MakeWorkspace();
+  for (auto _ : state) {
+    if (exact) {
+      evaluator.EvaluateTermsJacobian(kPsptsDesign.data(), 0, t.data(), jacobian.data(),
+                                      *workspace);
+    } else {
+      CentralDifferenceJacobian(
+          d, terms, kPsptsDesign.data(),
+          [&](const double* x, double* f) {
+            return evaluator.EvaluateTerms(x, 0, f, *workspace) == EvalStatus::kOk;
+          },
+          jacobian.data());
+    }
+    benchmark::DoNotOptimize(jacobian.data());
+  }
+}
+void BM_Jacobian_Exact_psptsTMF(benchmark::State& state) { Jacobian(state, true); }
+void BM_Jacobian_CentralDifferences_psptsTMF(benchmark::State& state) { Jacobian(state, false); }
+
 // Random designs within the bounds, evaluated as one batch over state.range(0) threads.
 void BM_Batch_psptsTMF(benchmark::State& state) {
   const Evaluator evaluator = MakeEvaluator("psptsTMF", TransientMethod::kExact);
@@ -227,6 +253,8 @@ BENCHMARK(BM_Part_EigenStep_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_EigenvaluesOnly_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_Prepare_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Part_SpeedLoop_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Jacobian_Exact_psptsTMF)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Jacobian_CentralDifferences_psptsTMF)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_VanLoan_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Integrator1e8_psptsTMF)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Batch_psptsTMF)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

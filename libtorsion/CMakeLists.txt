@@ -39,6 +39,7 @@ add_library(torsion
   src/steady_grid.cpp
   src/state_modes.cpp
   src/transient.cpp
+  src/transient_derivatives.cpp
   src/transient_grid.cpp
   src/van_loan.cpp
   src/response_solver.cpp
@@ -61,7 +62,7 @@ target_link_libraries(torsion
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 # Complex products and quotients without the C99 NaN/inf recovery (__muldc3 calls): the hot
 # loop of the exact solver works on finite numbers only.
-set_source_files_properties(src/transient.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/transient.cpp src/transient_derivatives.cpp PROPERTIES COMPILE_OPTIONS
                             "$<$<CXX_COMPILER_ID:GNU>:-fcx-fortran-rules>")
 # The speed loops' AVX2 and AVX-512 variants must round as the baseline one does, so results do
 # not depend on the machine (or on the MPI rank's machine): no fused multiply-add contraction.

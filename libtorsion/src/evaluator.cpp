@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "torsion/parallel.hpp"
+#include "torsion/problem.hpp"
 
 namespace torsion {
 
@@ -145,6 +146,110 @@ EvalStatus Evaluator::EvaluateTerms(const double* design, int m, double* terms,
     terms[i] = trapezoid_weights_[i] * ws.grid[i * no + output].std / divisor;
     if (!std::isfinite(terms[i])) status = EvalStatus::kNonFinite;
   }
+  return status;
+}
+
+namespace {
+
+// (plus − minus)/width in the members the derivatives read; false if the two networks differ
+// in structure (then there is no tangent to take).
+bool TangentNetwork(const Network& plus, const Network& minus, double width, Network& tangent) {
+  if (plus.dofs() != minus.dofs() || plus.harmonics.size() != minus.harmonics.size() ||
+      plus.outputs.size() != minus.outputs.size() || plus.rigid_modes != minus.rigid_modes)
+    return false;
+  tangent.M = (plus.M - minus.M) / width;
+  tangent.C = (plus.C - minus.C) / width;
+  tangent.K = (plus.K - minus.K) / width;
+  tangent.mean_torque = (plus.mean_torque - minus.mean_torque) / width;
+  tangent.harmonics.resize(plus.harmonics.size());
+  for (std::size_t h = 0; h < plus.harmonics.size(); ++h)
+    tangent.harmonics[h].torque = (plus.harmonics[h].torque - minus.harmonics[h].torque) / width;
+  tangent.outputs.resize(plus.outputs.size());
+  for (std::size_t o = 0; o < plus.outputs.size(); ++o) {
+    tangent.outputs[o].angle = (plus.outputs[o].angle - minus.outputs[o].angle) / width;
+    tangent.outputs[o].speed = (plus.outputs[o].speed - minus.outputs[o].speed) / width;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool Evaluator::ExactStdJacobian(int m, double divisor, Workspace& ws, double* terms,
+                                 double* jacobian) const {
+  if (model_->physics() != NetworkPhysics::kLinear || model_->speed_dependent()) return false;
+  const int d = dimension();
+  const double* params = ws.params.data();
+  const Network net = model_->Assemble(params, signals_);
+  if (!net.MeanTorqueBalanced() || !ws.solver->Prepare(net)) return false;
+  // The network's derivative along each design parameter. Assembly is linear in inertias,
+  // stiffnesses and dampings, where this difference is exact; elsewhere (gear ratios) it is
+  // central, O(h²) with h = 1e-4 of the parameter's scale, and stays inside the bounds.
+  const DesignSpace& space = design_space();
+  ws.tangents.resize(d);
+  std::vector<double> at = ws.params;
+  for (int j = 0; j < d; ++j) {
+    const double x = params[j];
+    const double h = 1e-4 * std::max(std::abs(x), space.upper[j] - space.lower[j]);
+    if (!(h > 0)) return false;
+    const double up = x + h > space.upper[j] && x <= space.upper[j] ? x : x + h;
+    const double down = x - h < space.lower[j] && x >= space.lower[j] ? x : x - h;
+    at[j] = up;
+    const Network plus = model_->Assemble(at.data(), signals_);
+    at[j] = down;
+    const Network minus = model_->Assemble(at.data(), signals_);
+    at[j] = x;
+    if (!TangentNetwork(plus, minus, up - down, ws.tangents[j])) return false;
+  }
+  const int speeds = static_cast<int>(speeds_.size());
+  ws.grid.resize(speeds);
+  ws.std_derivatives.resize(static_cast<std::size_t>(speeds) * d);
+  if (!ws.solver->ComputeGridDerivatives(objective_output_[m], ws.tangents, speeds_, ws.grid.data(),
+                                         ws.std_derivatives.data()))
+    return false;
+  for (int i = 0; i < speeds; ++i) {
+    const double weight = trapezoid_weights_[i] / divisor;
+    terms[i] = weight * ws.grid[i].std;
+    for (int j = 0; j < d; ++j)
+      jacobian[static_cast<std::size_t>(i) * d + j] =
+          weight * ws.std_derivatives[static_cast<std::size_t>(i) * d + j];
+  }
+  return true;
+}
+
+EvalStatus Evaluator::EvaluateTermsJacobian(const double* design, int m, double* terms,
+                                            double* jacobian, Workspace& ws, bool* exact) const {
+  const int d = dimension(), count = TermCount(m);
+  std::copy(design, design + d, ws.params.begin());
+  const auto& objective = model_->objectives()[m];
+  const double divisor = objective.divide_by.Get(ws.params.data());
+  std::fill(jacobian, jacobian + static_cast<std::size_t>(count) * d, 0.0);
+  bool exact_here = true;
+  if (objective.kind == ObjectiveSpec::Kind::kSum) {
+    for (int i = 0; i < count; ++i) {
+      const int p = objective.sum_params[i];
+      terms[i] = ws.params[p] / divisor;
+      if (p < d) jacobian[static_cast<std::size_t>(i) * d + p] = 1.0 / divisor;
+    }
+  } else if (!ExactStdJacobian(m, divisor, ws, terms, jacobian)) {
+    exact_here = false;
+    if (const EvalStatus status = EvaluateTerms(design, m, terms, ws); status != EvalStatus::kOk)
+      return status;
+    const bool ok = CentralDifferenceJacobian(
+        d, count, design,
+        [&](const double* x, double* f) { return EvaluateTerms(x, m, f, ws) == EvalStatus::kOk; },
+        jacobian);
+    std::copy(design, design + d, ws.params.begin());
+    if (!ok) return EvalStatus::kSolverFailed;
+  }
+  // A term t = s/divisor with the divisor a design parameter: ∂t/∂divisor = −t/divisor.
+  const int by = objective.divide_by.parameter;
+  if (exact_here && by >= 0 && by < d)
+    for (int i = 0; i < count; ++i)
+      jacobian[static_cast<std::size_t>(i) * d + by] -= terms[i] / divisor;
+  if (exact) *exact = exact_here;
+  EvalStatus status = EvalStatus::kOk;
+  for (int i = 0; i < count; ++i)
+    if (!std::isfinite(terms[i])) status = EvalStatus::kNonFinite;
   return status;
 }
 

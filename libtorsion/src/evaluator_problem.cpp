@@ -42,6 +42,13 @@ bool EvaluatorProblem::EvaluateTerms(const double* x, int m, double* terms,
   return evaluator_.EvaluateTerms(x, objectives_[m], terms, *ws->evaluator) == EvalStatus::kOk;
 }
 
+bool EvaluatorProblem::EvaluateTermsJacobian(const double* x, int m, double* terms,
+                                             double* jacobian, Workspace* workspace) const {
+  auto* ws = static_cast<EvaluatorWorkspace*>(workspace);
+  return evaluator_.EvaluateTermsJacobian(x, objectives_[m], terms, jacobian, *ws->evaluator) ==
+         EvalStatus::kOk;
+}
+
 std::optional<std::vector<double>> EvaluatorProblem::LinearCoefficients(int m) const {
   return evaluator_.LinearCoefficients(objectives_[m]);
 }

@@ -31,7 +31,7 @@ std::string ParetoResult::BriefReport() const {
 std::string RefineResult::BriefReport() const {
   std::ostringstream out;
   out << improved << " of " << front.size() << " points improved, " << evaluations
-      << " evaluations, " << seconds << " s";
+      << " evaluations and " << jacobians << " Jacobians, " << seconds << " s";
   return out.str();
 }
 

@@ -1,6 +1,7 @@
 #include "torsion/problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "torsion/distributed.hpp"
 #include "torsion/parallel.hpp"
@@ -35,7 +36,34 @@ bool Problem::EvaluateTerms(const double* x, int m, double* terms, Workspace* wo
   return ok;
 }
 
+bool Problem::EvaluateTermsJacobian(const double* x, int m, double* terms, double* jacobian,
+                                    Workspace* workspace) const {
+  if (!EvaluateTerms(x, m, terms, workspace)) return false;
+  return CentralDifferenceJacobian(
+      dimension(), term_count(m), x,
+      [&](const double* at, double* f) { return EvaluateTerms(at, m, f, workspace); }, jacobian);
+}
+
 std::optional<std::vector<double>> Problem::LinearCoefficients(int) const { return std::nullopt; }
+
+bool CentralDifferenceJacobian(int dimension, int count, const double* x,
+                               const std::function<bool(const double* x, double* f)>& f,
+                               double* jacobian) {
+  std::vector<double> at(x, x + dimension), plus(count), minus(count);
+  for (int j = 0; j < dimension; ++j) {
+    const double h = x[j] == 0.0 ? 1e-6 : 1e-6 * std::abs(x[j]);
+    at[j] = x[j] + h;
+    const double up = at[j];
+    if (!f(at.data(), plus.data())) return false;
+    at[j] = x[j] - h;
+    const double down = at[j];
+    if (!f(at.data(), minus.data())) return false;
+    at[j] = x[j];
+    for (int i = 0; i < count; ++i)
+      jacobian[static_cast<std::size_t>(i) * dimension + j] = (plus[i] - minus[i]) / (up - down);
+  }
+  return true;
+}
 
 std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double>& designs,
                                 std::vector<double>& objectives, int threads) {

@@ -4,6 +4,7 @@
 
 #include "state_modes.hpp"
 #include "torsion/van_loan.hpp"
+#include "transient_derivatives.hpp"
 #include "transient_grid.hpp"
 
 namespace torsion {
@@ -39,6 +40,8 @@ struct ExactTransientSolver::Impl {
   bool use_fallback_ = false;
   double rcond_ = 1.0;
   std::unique_ptr<VanLoanSolver> fallback_;
+  const Network* net_ = nullptr;  // the prepared network and its modes, for the derivatives
+  StateModes modes_;
 
   int reps_ = 0, outputs_ = 0, harmonics_ = 0;
   std::vector<Complex> lambda_;                  // representative eigenvalues (Im ≥ 0)
@@ -74,6 +77,12 @@ struct ExactTransientSolver::Impl {
   TransientModalForm form_;
   std::vector<double> speeds_;  // the grid the table was made for
   TransientSpeedTable table_;
+  // A new grid, or a network with other harmonics: tabulate the grid again.
+  void UpdateTable(const std::vector<double>& speeds_rpm) {
+    if (speeds_rpm == speeds_ && table_.orders == order_) return;
+    speeds_ = speeds_rpm;
+    table_.Build(speeds_rpm, order_, t0_, duration_);
+  }
   std::vector<double> grid_scratch_;
 };
 
@@ -91,18 +100,26 @@ void ExactTransientSolver::Compute(double speed_rpm, SignalStats* stats) {
 void ExactTransientSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
   Impl& m = *impl_;
   if (m.use_fallback_) return m.fallback_->ComputeGrid(speeds_rpm, stats);
-  // A new grid, or a network with other harmonics: tabulate the grid again.
-  if (speeds_rpm != m.speeds_ || m.table_.orders != m.order_) {
-    m.speeds_ = speeds_rpm;
-    m.table_.Build(speeds_rpm, m.order_, m.t0_, m.duration_);
-  }
+  m.UpdateTable(speeds_rpm);
   ComputeTransientGrid(m.form_, m.table_, m.grid_scratch_, stats);
+}
+
+bool ExactTransientSolver::ComputeGridDerivatives(int output, const std::vector<Network>& tangents,
+                                                  const std::vector<double>& speeds_rpm,
+                                                  SignalStats* stats, double* std_derivatives) {
+  Impl& m = *impl_;
+  if (m.use_fallback_ || !m.net_) return false;
+  m.UpdateTable(speeds_rpm);
+  ExactTransientDerivatives(*m.net_, m.modes_, m.t0_, m.duration_, output, tangents, m.table_,
+                            stats, std_derivatives);
+  return true;
 }
 
 bool ExactTransientSolver::used_fallback() const { return impl_->use_fallback_; }
 
 bool ExactTransientSolver::Impl::Prepare(const Network& net) {
   const int n_states = net.states();
+  net_ = nullptr;
   const Eigen::MatrixXd a = net.StateMatrix();
   if (!a.allFinite()) return false;
   use_fallback_ = false;
@@ -114,7 +131,8 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
     return fallback_->Prepare(net);
   }
 
-  StateModes modes;
+  net_ = &net;
+  StateModes& modes = modes_;
   bool well_conditioned = DecomposeState(net, a, modes);
   rcond_ = well_conditioned ? modes.rcond : 0.0;
   well_conditioned = well_conditioned && rcond_ > kMinEigenvectorRcond;

@@ -4,7 +4,8 @@
 //
 // Residual formulation: F̃1 = Σ_i t_i with one non-negative term per speed (trapezoid weight ×
 // std / T_m), so r_i = √(2 t_i) gives ½‖r‖² = F̃1 exactly, and Gauss–Newton sees 141 residuals
-// instead of one. Derivatives: central differences (DynamicNumericDiffCostFunction).
+// instead of one. Derivatives: the problem's Jacobian of the terms (exact for linear models
+// under the transient protocol, Evaluator::EvaluateTermsJacobian; central differences else).
 //
 // The constraint is handled exactly: F̃2 is linear, a·x = S, so one variable e (the one with the
 // most room inside its bounds) is eliminated, x_e = (S − Σ_{i≠e} a_i x_i)/a_e, and the others

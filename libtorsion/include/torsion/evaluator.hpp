@@ -46,7 +46,9 @@ class Evaluator {
   struct Workspace {
     std::vector<double> params;
     std::unique_ptr<ResponseSolver> solver;
-    std::vector<SignalStats> grid;  // [speed][output]
+    std::vector<SignalStats> grid;        // [speed][output]
+    std::vector<Network> tangents;        // ∂network/∂design_j (EvaluateTermsJacobian)
+    std::vector<double> std_derivatives;  // [speed][design parameter]
   };
   std::unique_ptr<Workspace> MakeWorkspace() const;
 
@@ -58,6 +60,11 @@ class Evaluator {
   // std integral, one per parameter for a sum. Σ terms equals the objective.
   int TermCount(int m) const;
   EvalStatus EvaluateTerms(const double* design, int m, double* terms, Workspace& workspace) const;
+  // The terms and jacobian[i·dimension() + j] = ∂term_i/∂design_j. Exact where the solver has
+  // exact derivatives (the modal transient solver, ExactTransientSolver), else central
+  // differences of EvaluateTerms. `exact` (if given) tells which.
+  EvalStatus EvaluateTermsJacobian(const double* design, int m, double* terms, double* jacobian,
+                                   Workspace& workspace, bool* exact = nullptr) const;
   // a with objective m = a·design, if objective m is a sum of design parameters over a constant.
   std::optional<std::vector<double>> LinearCoefficients(int m) const;
 
@@ -74,6 +81,10 @@ class Evaluator {
   // Assembles the network of `params` and fills ws.grid with the stats of every objective
   // signal at every speed; false if the design cannot be solved.
   bool SolveGrid(const double* params, Workspace& ws) const;
+  // The std terms of objective m over `divisor` and their exact Jacobian (without the
+  // divisor's own derivative); false if the solver or the design has none.
+  bool ExactStdJacobian(int m, double divisor, Workspace& ws, double* terms,
+                        double* jacobian) const;
 
   std::shared_ptr<const Model> model_;
   std::vector<double> parameters_;

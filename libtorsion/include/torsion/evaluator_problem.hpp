@@ -34,6 +34,8 @@ class EvaluatorProblem final : public Problem {
   bool Evaluate(const double* x, double* f, Workspace* workspace) const override;
   int term_count(int m) const override;
   bool EvaluateTerms(const double* x, int m, double* terms, Workspace* workspace) const override;
+  bool EvaluateTermsJacobian(const double* x, int m, double* terms, double* jacobian,
+                             Workspace* workspace) const override;
   std::optional<std::vector<double>> LinearCoefficients(int m) const override;
 
   const Evaluator& evaluator() const { return evaluator_; }

@@ -69,7 +69,8 @@ class ParetoSearch {
 struct RefineResult {
   std::vector<ParetoPoint> front;  // the refined front, non-dominated, sorted
   int improved = 0;                // points replaced by a better one
-  long evaluations = 0;
+  long evaluations = 0;            // of the objective (its terms) alone
+  long jacobians = 0;              // of the terms with their Jacobian
   double seconds = 0;
   std::string BriefReport() const;
 };

@@ -4,6 +4,7 @@
 // (ZDT, Ishigami) directly.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,9 +38,20 @@ class Problem {
   // by default the objective itself is the one term.
   virtual int term_count(int m) const;
   virtual bool EvaluateTerms(const double* x, int m, double* terms, Workspace* workspace) const;
+  // The terms and their Jacobian, jacobian[i·dimension() + j] = ∂term_i/∂x_j. By default
+  // central differences of EvaluateTerms (CentralDifferenceJacobian); problems with exact
+  // derivatives override it.
+  virtual bool EvaluateTermsJacobian(const double* x, int m, double* terms, double* jacobian,
+                                     Workspace* workspace) const;
   // The coefficients a with f_m(x) = a·x when objective m is linear in x.
   virtual std::optional<std::vector<double>> LinearCoefficients(int m) const;
 };
+
+// ∂f_i/∂x_j of f: R^dimension → R^count by central differences with Ceres' step,
+// 1e-6·|x_j| (1e-6 at 0): jacobian[i·dimension + j]. false if an evaluation failed.
+bool CentralDifferenceJacobian(int dimension, int count, const double* x,
+                               const std::function<bool(const double* x, double* f)>& f,
+                               double* jacobian);
 
 // Row-major designs (count × dimension) → objectives (count × objective_count), split over
 // threads by index so the result does not depend on the thread count. ok[i] false: failed.

@@ -25,6 +25,15 @@ class ResponseSolver {
   // stats[i * outputs + o] at every speed i of the grid. An evaluator gives the same grid for
   // every design, so what depends on the grid alone may be tabulated on the first call.
   virtual void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) = 0;
+  // Output `output`'s stats at every speed (stats[i]) and the exact derivatives of its std
+  // along tangent networks (std_derivatives[i·P + j]; tangents[j] is ∂network/∂p_j at the
+  // prepared design: only its M, C, K, torques and output rows are read). false: this solver,
+  // or this design, has no exact derivatives (the caller then differentiates numerically).
+  virtual bool ComputeGridDerivatives(int /*output*/, const std::vector<Network>& /*tangents*/,
+                                      const std::vector<double>& /*speeds_rpm*/,
+                                      SignalStats* /*stats*/, double* /*std_derivatives*/) {
+    return false;
+  }
 };
 
 // ComputeGrid() as Compute() at one speed after the other, for solvers with no faster way.

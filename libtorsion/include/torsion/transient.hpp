@@ -32,6 +32,11 @@ class ExactTransientSolver final : public ResponseSolver {
   void Compute(double speed_rpm, SignalStats* stats) override;
   // All speeds at once, structure-of-arrays over the speeds so the compiler vectorizes it.
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
+  // From the eigenpairs' perturbation (transient_derivatives.hpp); false after a Van Loan
+  // fallback.
+  bool ComputeGridDerivatives(int output, const std::vector<Network>& tangents,
+                              const std::vector<double>& speeds_rpm, SignalStats* stats,
+                              double* std_derivatives) override;
 
   // True if the last Prepare() fell back to the Van Loan method.
   bool used_fallback() const;
