@@ -26,15 +26,66 @@ TEST(CeresRefine, ImprovesAShortTorsionSearchAndNeverWorsens) {
   const auto refined = CeresRefiner().Refine(problem, search.front, refine);
   EXPECT_GT(refined.improved, 0);
   for (const auto& p : refined.front) {
-    // Every refined point is no worse than some original point in both objectives.
-    bool covered = false;
-    for (const auto& q : search.front) covered = covered || (p.f[0] <= q.f[0] && p.f[1] <= q.f[1]);
-    EXPECT_TRUE(covered);
+    // No point of the refined front is dominated by a point of the search's.
+    for (const auto& q : search.front) EXPECT_FALSE(Dominates(q.f.data(), p.f.data(), 2));
     const auto lo = problem.lower(), hi = problem.upper();
     for (int i = 0; i < problem.dimension(); ++i) EXPECT_TRUE(p.x[i] >= lo[i] && p.x[i] <= hi[i]);
   }
   EXPECT_GT(FrontHypervolume(refined.front, {400, 1.0}),
             FrontHypervolume(search.front, {400, 1.0}));
+}
+
+// f1 = |x − (0.8, 0.9)|², f2 = x0 + x1 on the unit square: on x0 + x1 = S the minimum of f1
+// is at x0 = (S − 0.1)/2 with f1 = (1.7 − S)²/2, and its unconstrained minimum is 0 at S = 1.7.
+class Quadratic final : public Problem {
+ public:
+  int dimension() const override { return 2; }
+  int objective_count() const override { return 2; }
+  std::vector<double> lower() const override { return {0, 0}; }
+  std::vector<double> upper() const override { return {1, 1}; }
+  bool Evaluate(const double* x, double* f, Workspace*) const override {
+    f[0] = (x[0] - 0.8) * (x[0] - 0.8) + (x[1] - 0.9) * (x[1] - 0.9);
+    f[1] = x[0] + x[1];
+    return true;
+  }
+  std::optional<std::vector<double>> LinearCoefficients(int m) const override {
+    if (m == 1) return std::vector<double>{1.0, 1.0};
+    return std::nullopt;
+  }
+  static ParetoPoint At(double level) {  // the ε-constrained optimum at x0 + x1 = level
+    const double x0 = (level - 0.1) / 2;
+    return {{x0, level - x0}, {0.5 * (1.7 - level) * (1.7 - level), level}, false};
+  }
+};
+
+TEST(CeresRefine, AddsTheAnchorAndFillsTheLargestGap) {
+  const Quadratic problem;
+  // A front that stops short of the anchor, with one gap much wider than the others.
+  const std::vector<ParetoPoint> front = {Quadratic::At(0.2), Quadratic::At(0.25),
+                                          Quadratic::At(0.3), Quadratic::At(1.0)};
+  RefineOptions options;
+  options.gap_points = 1;
+  const auto refined = CeresRefiner().Refine(problem, front, options);
+  EXPECT_EQ(refined.added, 2);
+  bool anchor = false, middle = false;
+  for (const auto& p : refined.front) {
+    // The anchor: f1's own minimum, at f2 = 1.7.
+    if (std::abs(p.f[1] - 1.7) < 1e-6 && p.f[0] < 1e-10) anchor = true;
+    // The gap (0.3, 1.0): its middle level 0.65, where f1 = (1.7 − 0.65)²/2.
+    if (std::abs(p.f[1] - 0.65) < 1e-12) {
+      middle = true;
+      EXPECT_NEAR(p.f[0], 0.5 * 1.05 * 1.05, 1e-9);
+      EXPECT_LT(p.optimality, 1e-5);
+    }
+  }
+  EXPECT_TRUE(anchor);
+  EXPECT_TRUE(middle);
+  // Without them, the front keeps its four points (each already at its ε-optimum).
+  options.anchor = false;
+  options.gap_points = 0;
+  const auto plain = CeresRefiner().Refine(problem, front, options);
+  EXPECT_EQ(plain.added, 0);
+  EXPECT_EQ(plain.front.size(), 4u);
 }
 
 TEST(CeresRefine, NeedsALinearConstraint) {

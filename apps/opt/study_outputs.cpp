@@ -155,6 +155,17 @@ void WriteSweepAndTime(StudyResult& r, double time_rpm) {
   WriteTimeFiles(r, signal, time_rpm);
 }
 
+// The first-order optimality residuals of the refined front points (ParetoPoint::optimality):
+// how many, their median and their largest.
+Json OptimalityReport(const std::vector<ParetoPoint>& front) {
+  std::vector<double> values;
+  for (const auto& p : front)
+    if (p.refined && std::isfinite(p.optimality)) values.push_back(p.optimality);
+  if (values.empty()) return {{"points", 0}};
+  std::sort(values.begin(), values.end());
+  return {{"points", values.size()}, {"median", values[values.size() / 2]}, {"max", values.back()}};
+}
+
 // The lowest value of each objective on the front: its design and all its objectives.
 Json BestPerObjective(const StudyResult& r) {
   Json best = Json::object();
@@ -200,6 +211,7 @@ void WriteSummary(const StudyResult& r) {
   s["evaluations"] = {
       {"search", r.search.evaluations},
       {"refine", r.refinement.evaluations},
+      {"refine_jacobians", r.refinement.jacobians},
       {"failed", r.search.failed_evaluations},
       {"per_second", (r.search.evaluations + r.refinement.evaluations) / std::max(total_s, 1e-9)}};
   s["fingerprint"] = plan.fingerprint;
@@ -207,6 +219,8 @@ void WriteSummary(const StudyResult& r) {
   s["hypervolume"] = {{"search", r.hypervolume_search}, {"refined", r.hypervolume_refined}};
   s["front_size"] = r.front.size();
   s["refined_points"] = r.refinement.improved;
+  s["added_points"] = r.refinement.added;
+  s["refined_optimality"] = OptimalityReport(r.front);
   s["best"] = BestPerObjective(r);
   s["partial"] = r.interrupted;
   s["generations_done"] = r.search.generations_done;

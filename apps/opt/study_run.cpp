@@ -96,10 +96,11 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   r.hypervolume_refined = FrontHypervolume(front, options.reference);
   if (!o.quiet && r.refined)
     std::cerr << label << ": refinement improved " << r.refinement.improved << " of "
-              << r.search.front.size() << " points, hypervolume " << std::setprecision(7)
-              << r.hypervolume_search << " → " << r.hypervolume_refined << " (+"
-              << std::setprecision(3) << 100 * (r.hypervolume_refined / r.hypervolume_search - 1)
-              << "%), " << r.refine_s << " s\n"
+              << r.search.front.size() << " points and added " << r.refinement.added
+              << ", hypervolume " << std::setprecision(7) << r.hypervolume_search << " → "
+              << r.hypervolume_refined << " (+" << std::setprecision(3)
+              << 100 * (r.hypervolume_refined / r.hypervolume_search - 1) << "%), " << r.refine_s
+              << " s\n"
               << std::setprecision(6);
 
   // Every objective of the model at each front point, for the table and for re-evaluation.

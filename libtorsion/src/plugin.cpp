@@ -30,7 +30,7 @@ std::string ParetoResult::BriefReport() const {
 
 std::string RefineResult::BriefReport() const {
   std::ostringstream out;
-  out << improved << " of " << front.size() << " points improved, " << evaluations
+  out << improved << " points improved, " << added << " added, " << evaluations
       << " evaluations and " << jacobians << " Jacobians, " << seconds << " s";
   return out.str();
 }

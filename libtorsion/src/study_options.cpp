@@ -39,6 +39,8 @@ std::optional<Violation> RefineOptions::Check() const {
   if (max_iterations < 1) return Violated("max_iterations", "max_iterations >= 1", max_iterations);
   if (!(function_tolerance > 0))
     return Violated("function_tolerance", "function_tolerance > 0", function_tolerance);
+  if (gap_points < 0 || gap_points > 1000)
+    return Violated("gap_points", "0 <= gap_points <= 1000", gap_points);
   if (threads < 1) return Violated("threads", "threads >= 1", threads);
   if (objective == constraint) return Violated("constraint", "constraint != objective", constraint);
   return std::nullopt;

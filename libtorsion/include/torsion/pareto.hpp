@@ -3,6 +3,7 @@
 // are minimized; objective vectors are rows of a row-major matrix with m columns.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace torsion {
@@ -11,6 +12,9 @@ struct ParetoPoint {
   std::vector<double> x;  // design
   std::vector<double> f;  // objectives
   bool refined = false;
+  // Refined points: the first-order optimality residual of the local solve that found them
+  // (projected gradient × range / objective, CeresRefiner); NaN otherwise.
+  double optimality = std::numeric_limits<double>::quiet_NaN();
 };
 
 // a is no worse than b in every objective and better in one.

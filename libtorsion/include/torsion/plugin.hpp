@@ -69,6 +69,7 @@ class ParetoSearch {
 struct RefineResult {
   std::vector<ParetoPoint> front;  // the refined front, non-dominated, sorted
   int improved = 0;                // points replaced by a better one
+  int added = 0;                   // new points (the anchor, the gaps' middles) kept
   long evaluations = 0;            // of the objective (its terms) alone
   long jacobians = 0;              // of the terms with their Jacobian
   double seconds = 0;

@@ -39,6 +39,10 @@ struct RefineOptions {
   int constraint = 1;       // kept from rising; must be linear in the design (F̃2)
   int max_iterations = 25;  // per point, >= 1
   double function_tolerance = 1e-7;
+  // New points where the search is weakest: the objective's unconstrained minimum (the
+  // anchor), and one at the middle level of each of the largest gaps of the front (0 … 1000).
+  bool anchor = true;
+  int gap_points = 10;
   int threads = 1;
   // Polled before each point (from any thread): once true, the points not yet begun are left
   // as they are (a stop request).
