@@ -63,5 +63,5 @@ study:
   pareto: {method: nsga2, objectives: [F1, F2], population: 100, generations: 100,
            pareto_fraction: 1.0, elite_count: 4, seed: 1,
            reference: [400, 1.0]}
-  refine: {method: ceres}
+  refine: {method: slsqp}
   report: {colour: "#2060c0", baseline: DMF.yaml}

@@ -71,5 +71,5 @@ study:
   sensitivity: {method: mdrm, distribution: normal, cov: 0.1, points: 5}
   pareto: {method: nsga2, objectives: [F1, F2], population: 100, generations: 100,
            pareto_fraction: 1.0, elite_count: 4, seed: 1, reference: [400, 1.0]}
-  refine: {method: ceres}
+  refine: {method: slsqp}
   report: {colour: "#b03060", baseline: DMF.yaml}

@@ -56,5 +56,5 @@ study:
   pareto: {method: nsga2, objectives: [F1, F2], population: 100, generations: 100,
            pareto_fraction: 1.0, elite_count: 4, seed: 1,
            reference: [400, 1.0]}        # hypervolume reference point (F1, F2)
-  refine: {method: ceres}
+  refine: {method: slsqp}
   report: {colour: '#e6b800', baseline: DMF.yaml}   # Figure 3's colour; Figures 4-6 against the nominal DMF

@@ -1,8 +1,9 @@
 #include "register_plugins.hpp"
 
-#include "ceres_refine/ceres_refine.hpp"
 #include "mdrm/mdrm.hpp"
 #include "nsga2/nsga2.hpp"
+#include "refine/ceres_refine.hpp"
+#include "refine/slsqp_refine.hpp"
 #include "sobol/sobol.hpp"
 
 namespace torsion {
@@ -10,6 +11,7 @@ namespace torsion {
 void RegisterAllPlugins(PluginRegistry& registry) {
   RegisterNsga2(registry);
   RegisterCeresRefine(registry);
+  RegisterSlsqpRefine(registry);
   RegisterMdrm(registry);
   RegisterSobol(registry);
 }

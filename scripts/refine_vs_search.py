@@ -8,7 +8,7 @@ with G = 100 x (search + refinement time of a) / (search time of a), so that (b)
 as (a) searched and refined. Both on one thread, the model's seed. Prints a Markdown table of the
 hypervolumes (w.r.t. the model's reference point) and the lowest F1 of each front.
 
-Usage: scripts/refine_vs_search.py [BUILD_DIR]   (default: build)
+Usage: scripts/refine_vs_search.py [BUILD_DIR [MODELS_DIR]]   (default: build, models)
 """
 import json
 import pathlib
@@ -21,8 +21,8 @@ MODELS = ["psptsTMF", "psptTMF", "pstsTMF", "ptsTMF", "DMF"]
 SCENARIOS = ["low", "high"]
 
 
-def run(opt, model, scenario, out, extra):
-    subprocess.run([str(opt), str(ROOT / "models" / f"{model}.yaml"), "--scenario", scenario,
+def run(opt, models, model, scenario, out, extra):
+    subprocess.run([str(opt), str(models / f"{model}.yaml"), "--scenario", scenario,
                     "--out", str(out), "--threads", "1", "--quiet", "--force", *extra],
                    check=True, stderr=subprocess.DEVNULL)
     return json.loads((out / scenario / "summary.json").read_text())
@@ -31,14 +31,15 @@ def run(opt, model, scenario, out, extra):
 def main():
     build = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ROOT / "build")
     opt = build / "apps" / "torsion-opt"
+    models = pathlib.Path(sys.argv[2] if len(sys.argv) > 2 else ROOT / "models")
     rows, wins = [], 0
     with tempfile.TemporaryDirectory() as tmp:
         for model in MODELS:
             for scenario in SCENARIOS:
-                a = run(opt, model, scenario, pathlib.Path(tmp) / "a", [])
+                a = run(opt, models, model, scenario, pathlib.Path(tmp) / "a", [])
                 t = a["timings_s"]
                 generations = round(100 * (t["search"] + t["refine"]) / t["search"])
-                b = run(opt, model, scenario, pathlib.Path(tmp) / "b",
+                b = run(opt, models, model, scenario, pathlib.Path(tmp) / "b",
                         ["--no-refine", "--generations", str(generations)])
                 hv_a, hv_b = a["hypervolume"]["refined"], b["hypervolume"]["search"]
                 f1_a = a["best"]["F1"]["objectives"]["F1"]

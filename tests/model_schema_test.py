@@ -50,7 +50,7 @@ cases = [
     ("bad protocol", "kind: transient", "kind: periodic", "protocol.kind"),
     ("bad name", "p: {inertia: J_p}", "p: [J_p]", "nodes.p"),
     ("bounds of three", "bounds: [0.2, 2.4]", "bounds: [0.2, 1, 2.4]", "design.J_p.bounds"),
-    ("unknown study key", "refine: {method: ceres}", "refine: {method: ceres, steps: 3}", "study.refine"),
+    ("unknown study key", "refine: {method: slsqp}", "refine: {method: slsqp, steps: 3}", "study.refine"),
     ("bad colour", "colour: '#d62728'", "colour: '#d6272'", "study.report.colour"),
 ]
 for what, old, new, where in cases:

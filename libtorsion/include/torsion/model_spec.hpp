@@ -189,7 +189,7 @@ struct StudySpec {
     bool given = false;     // the file has a study.pareto section
   } pareto;
   struct Refine {
-    std::string method = "ceres";
+    std::string method = "slsqp";
     bool enabled = true;
   } refine;
   // How torsion-opt draws this model beside others (data of the comparison, not of the program).

@@ -1,9 +1,10 @@
-// Ceres refinement of Pareto points: never worse, better where the search left room.
-#include "ceres_refine/ceres_refine.hpp"
-
+// Front refinement with either local solver (Ceres' Levenberg–Marquardt, NLopt's SLSQP): never
+// worse, better where the search left room, the anchor and the gaps' middles where they belong.
 #include <gtest/gtest.h>
 
 #include "nsga2/nsga2.hpp"
+#include "refine/ceres_refine.hpp"
+#include "refine/slsqp_refine.hpp"
 #include "test_models.hpp"
 #include "torsion/evaluator_problem.hpp"
 #include "torsion/pareto.hpp"
@@ -11,7 +12,14 @@
 namespace torsion {
 namespace {
 
-TEST(CeresRefine, ImprovesAShortTorsionSearchAndNeverWorsens) {
+std::unique_ptr<LocalRefiner> MakeRefiner(const std::string& name) {
+  if (name == "ceres") return std::make_unique<CeresRefiner>();
+  return std::make_unique<SlsqpRefiner>();
+}
+
+class Refine : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Refine, ImprovesAShortTorsionSearchAndNeverWorsens) {
   const auto model = testing::ShippedModel("ptsTMF");
   const Evaluator evaluator(model, model->ScenarioParameters("low"), model->protocol(),
                             SpeedGrid{600, 2000, 29});
@@ -23,7 +31,7 @@ TEST(CeresRefine, ImprovesAShortTorsionSearchAndNeverWorsens) {
   const auto search = Nsga2().Optimize(problem, options);
   RefineOptions refine;
   refine.max_iterations = 10;
-  const auto refined = CeresRefiner().Refine(problem, search.front, refine);
+  const auto refined = MakeRefiner(GetParam())->Refine(problem, search.front, refine);
   EXPECT_GT(refined.improved, 0);
   for (const auto& p : refined.front) {
     // No point of the refined front is dominated by a point of the search's.
@@ -58,14 +66,14 @@ class Quadratic final : public Problem {
   }
 };
 
-TEST(CeresRefine, AddsTheAnchorAndFillsTheLargestGap) {
+TEST_P(Refine, AddsTheAnchorAndFillsTheLargestGap) {
   const Quadratic problem;
   // A front that stops short of the anchor, with one gap much wider than the others.
   const std::vector<ParetoPoint> front = {Quadratic::At(0.2), Quadratic::At(0.25),
                                           Quadratic::At(0.3), Quadratic::At(1.0)};
   RefineOptions options;
   options.gap_points = 1;
-  const auto refined = CeresRefiner().Refine(problem, front, options);
+  const auto refined = MakeRefiner(GetParam())->Refine(problem, front, options);
   EXPECT_EQ(refined.added, 2);
   bool anchor = false, middle = false;
   for (const auto& p : refined.front) {
@@ -83,20 +91,22 @@ TEST(CeresRefine, AddsTheAnchorAndFillsTheLargestGap) {
   // Without them, the front keeps its four points (each already at its ε-optimum).
   options.anchor = false;
   options.gap_points = 0;
-  const auto plain = CeresRefiner().Refine(problem, front, options);
+  const auto plain = MakeRefiner(GetParam())->Refine(problem, front, options);
   EXPECT_EQ(plain.added, 0);
   EXPECT_EQ(plain.front.size(), 4u);
 }
 
-TEST(CeresRefine, NeedsALinearConstraint) {
+TEST_P(Refine, NeedsALinearConstraint) {
   const auto model = testing::ShippedModel("DMF");
   const Evaluator evaluator(model, model->NominalParameters(), model->protocol(),
                             SpeedGrid{600, 2000, 5});
   const EvaluatorProblem problem(evaluator, {0, 2});  // F1 against F3: F3 is not linear
   std::vector<ParetoPoint> front = {{model->design_space().nominal, {1, 1}, false}};
   RefineOptions options;
-  EXPECT_THROW(CeresRefiner().Refine(problem, front, options), std::invalid_argument);
+  EXPECT_THROW(MakeRefiner(GetParam())->Refine(problem, front, options), std::invalid_argument);
 }
+
+INSTANTIATE_TEST_SUITE_P(LocalSolvers, Refine, ::testing::Values("ceres", "slsqp"));
 
 }  // namespace
 }  // namespace torsion
