@@ -1,5 +1,5 @@
 // torsion-opt: the model's weight–vibration Pareto study (paper Problem WV-PO, eq. 16) for each
-// scenario — NSGA-II search, Ceres refinement of the front — with results, plots and, for
+// scenario — NSGA-II search, gradient refinement of the front — with results, plots and, for
 // several models at once, a comparison like the paper's Figure 3 and Tables 1–2.
 // Command-line contract: README.md ("torsion-opt"). The jobs live in opt/: planning and the
 // folder guard (study_plan), one study (study_run), its results (study_outputs), the comparison.
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   cli.add_option("--population", o.population, "Population size (default: the model's)");
   cli.add_option("--generations", o.generations, "Generations (default: the model's)");
   cli.add_option("--threads", threads, "Evaluation threads (default: all cores)");
-  cli.add_flag("--no-refine", o.no_refine, "Skip the Ceres refinement of the front");
+  cli.add_flag("--no-refine", o.no_refine, "Skip the refinement of the front (study.refine)");
   cli.add_flag("--quiet", o.quiet, "No progress on stderr");
   cli.add_flag("--resume", o.resume, "Continue from the checkpoints in the results folders");
   cli.add_flag("--force", o.force, "Overwrite results of another model or other settings");

@@ -40,7 +40,7 @@ void WriteFrontPlot(const StudyResult& r) {
   plot << "plot 'pareto.csv' using " << c1 << ":" << c2 << " skip 1 with linespoints pt 7 ps 0.6"
        << PlotColour(*r.model) << " title 'front', "
        << "'pareto.csv' using " << c1 << ":($" << refined << " > 0 ? $" << c2
-       << " : 1/0) skip 1 with points pt 6 ps 1.2 lc rgb '#9467bd' title 'refined by Ceres'\n";
+       << " : 1/0) skip 1 with points pt 6 ps 1.2 lc rgb '#9467bd' title 'refined'\n";
   app::RenderPlot(r.plan->dir, "front", plot.str());
 }
 

@@ -1,5 +1,5 @@
 """The weight–vibration Pareto front of the psptsTMF and the DMF (low scenario), found by the
-model files' own study (NSGA-II then the Ceres refinement), drawn with matplotlib.
+model files' own study (NSGA-II then the refinement), drawn with matplotlib.
 
     PYTHONPATH=build/python python3 examples/python/pareto_front_plot.py [OUT.png] [GENERATIONS]
 """
