@@ -67,7 +67,8 @@ ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
   if (!candidate || !(candidate->f[options.objective] < point.f[options.objective]) ||
       candidate->f[options.constraint] > point.f[options.constraint])
     return point;
-  candidate->optimality = Optimality(problem, *candidate, a, task.level, options, workspace, counts);
+  candidate->optimality =
+      Optimality(problem, *candidate, a, task.level, options, workspace, counts);
   return *candidate;
 }
 
@@ -84,8 +85,9 @@ std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<Par
   };
   std::vector<Job> jobs;
   if (options.anchor) {
-    const auto lowest = std::min_element(
-        front.begin(), front.end(), [&](const auto& p, const auto& q) { return p.f[obj] < q.f[obj]; });
+    const auto lowest =
+        std::min_element(front.begin(), front.end(),
+                         [&](const auto& p, const auto& q) { return p.f[obj] < q.f[obj]; });
     jobs.push_back({&*lowest, std::nullopt, lowest->f[obj]});
   }
   // Gaps between neighbours along the constraint, measured in both objectives normalized by

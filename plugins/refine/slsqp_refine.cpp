@@ -72,12 +72,18 @@ double Level(const std::vector<double>& u, std::vector<double>& grad, void* data
 std::optional<ParetoPoint> SlsqpLocalMinimum(const Problem& problem, const LocalTask& task,
                                              const std::vector<double>& a,
                                              const RefineOptions& options,
-                                             Problem::Workspace* workspace,
-                                             RefineCounts* counts) {
+                                             Problem::Workspace* workspace, RefineCounts* counts) {
   const int d = problem.dimension();
   const std::vector<double> lo = problem.lower(), hi = problem.upper();
-  Scaled scaled{&problem, workspace, &options, &a, lo, std::vector<double>(d),
-                task.level.value_or(0.0), std::max(task.start_objective, 1e-300), counts};
+  Scaled scaled{&problem,
+                workspace,
+                &options,
+                &a,
+                lo,
+                std::vector<double>(d),
+                task.level.value_or(0.0),
+                std::max(task.start_objective, 1e-300),
+                counts};
   std::vector<double> u(d), upper(d, 1.0);
   for (int j = 0; j < d; ++j) {
     scaled.range[j] = hi[j] > lo[j] ? hi[j] - lo[j] : 1.0;
