@@ -130,12 +130,7 @@ std::optional<ParetoPoint> CeresLocalMinimum(const Problem& problem, const Local
   elimination.a = a;
   if (task.level) {
     elimination.level = *task.level;
-    double best_room = -1;
-    for (int i = 0; i < d; ++i) {
-      if (a[i] == 0 || !(hi[i] > lo[i])) continue;
-      const double room = std::min(start[i] - lo[i], hi[i] - start[i]) / (hi[i] - lo[i]);
-      if (room > best_room) best_room = room, elimination.eliminated = i;
-    }
+    elimination.eliminated = LevelVariable(start, a, lo, hi);
     if (elimination.eliminated < 0) return std::nullopt;
   }
   const int e = elimination.eliminated;

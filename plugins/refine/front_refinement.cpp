@@ -12,20 +12,6 @@
 namespace torsion {
 namespace {
 
-// The free variable through which a·x = level is kept: the one with the most room inside its
-// bounds (relative to its range); −1 if none can carry it.
-int LevelVariable(const std::vector<double>& x, const std::vector<double>& a,
-                  const std::vector<double>& lo, const std::vector<double>& hi) {
-  int e = -1;
-  double best_room = -1;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (a[i] == 0 || !(hi[i] > lo[i])) continue;
-    const double room = std::min(x[i] - lo[i], hi[i] - x[i]) / (hi[i] - lo[i]);
-    if (room > best_room) best_room = room, e = static_cast<int>(i);
-  }
-  return e;
-}
-
 // First-order optimality of a refined point: the gradient of the objective, reduced onto
 // a·x = level when there is one (x_e carries the level: g_j − g_e·a_j/a_e), projected on the
 // box (at a bound only the part pointing into the box counts), as max_j |g_j|·range_j / F —
@@ -135,6 +121,18 @@ std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<Par
 }
 
 }  // namespace
+
+int LevelVariable(const std::vector<double>& x, const std::vector<double>& a,
+                  const std::vector<double>& lo, const std::vector<double>& hi) {
+  int e = -1;
+  double best_room = -1;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (a[i] == 0 || !(hi[i] > lo[i])) continue;
+    const double room = std::min(x[i] - lo[i], hi[i] - x[i]) / (hi[i] - lo[i]);
+    if (room > best_room) best_room = room, e = static_cast<int>(i);
+  }
+  return e;
+}
 
 std::optional<ParetoPoint> FinishOnLevel(const Problem& problem, std::vector<double> x,
                                          const std::vector<double>& a, std::optional<double> level,

@@ -39,6 +39,11 @@ using LocalSolver = std::function<std::optional<ParetoPoint>(
 RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>& front,
                          const RefineOptions& options, const LocalSolver& solve);
 
+// The variable through which a·x = level is kept: the one with the most room inside its bounds
+// (relative to its range); −1 if none can carry it.
+int LevelVariable(const std::vector<double>& x, const std::vector<double>& a,
+                  const std::vector<double>& lo, const std::vector<double>& hi);
+
 // The end of a local solve as a point: x put exactly on a·x = level (through the variable with
 // the most room), evaluated, and stepped down by ulps until the constraint objective is not
 // above the level; inside the box. nullopt if it leaves the box or an evaluation fails.
