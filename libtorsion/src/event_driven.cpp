@@ -9,6 +9,7 @@
 #include <numeric>
 #include <optional>
 #include <type_traits>
+#include <utility>
 
 #include "hybrid_system.hpp"
 #include "regime_bound.hpp"
@@ -37,11 +38,14 @@ constexpr int kStepsPerProof = 8;
 // periods — is below kPeriodicTolerance; or at once when the change is at rounding level.
 constexpr double kPeriodicTolerance = 1e-12;
 constexpr double kRoundingChange = 1e-14;
+// Until the change over a period falls below this, the periods' sums are not kept apart.
+constexpr double kTakeBelowChange = 1e-6;
 // Orders are whole multiples of 1/q for some q up to this (half orders: q = 2).
 constexpr int kMaxOrderDenominator = 120;
 
 // Per level j, the sums of the start states of the pieces of 2^j units a regime took inside the
-// window: Σ ζ and Σ ζ ζᵀ (the pieces' integrals are applied to them once, at the end).
+// window: Σ ζ and Σ ζ ζᵀ (the pieces' integrals are applied to them once, at the end), and the
+// levels that have any (a forcing period's end visits only those).
 template <int N>
 struct PieceSums {
   using Vec = Eigen::Matrix<double, N, 1>;
@@ -49,6 +53,7 @@ struct PieceSums {
   std::vector<Vec> sum;
   std::vector<Mat> outer;
   std::vector<bool> used;
+  std::vector<int> used_levels;
   void AddLevel(int size) {
     sum.push_back(Vec::Zero(size));
     outer.push_back(Mat::Zero(size, size));
@@ -57,19 +62,24 @@ struct PieceSums {
   void Add(int j, const Vec& z) {
     sum[j] += z;
     outer[j].noalias() += z * z.transpose();
+    Use(j);
+  }
+  void Use(int j) {
+    if (used[j]) return;
     used[j] = true;
+    used_levels.push_back(j);
   }
   // this += times·part, and part emptied.
   void Take(PieceSums& part, double times) {
-    for (std::size_t j = 0; j < part.used.size(); ++j) {
-      if (!part.used[j]) continue;
+    for (int j : part.used_levels) {
       sum[j] += times * part.sum[j];
       outer[j] += times * part.outer[j];
-      used[j] = true;
+      Use(j);
       part.sum[j].setZero();
       part.outer[j].setZero();
       part.used[j] = false;
     }
+    part.used_levels.clear();
   }
 };
 
@@ -91,6 +101,7 @@ struct Regime {
   std::vector<int> directions;
   std::vector<int> active;             // the root functions that are not constant
   std::vector<Mat> e;                  // e[j] = e^{a·2^j·δ} − I
+  std::vector<Rows> roots_after;       // roots_after[j] = roots·(I + e[j]), j ≤ kLevels
   std::vector<Rows> mean;              // mean[j] = outputs·∫ e^{as} ds over a piece
   std::vector<std::vector<Mat>> gram;  // gram[j][o] = ∫ e^{aᵀs} c_oᵀ c_o e^{as} ds
   PieceSums<N> part, total;
@@ -230,7 +241,9 @@ class Run {
         continue;
       }
       if (++events_ > kMaxEvents) return false;
-      zeta = Walk(*regime, zeta, event, inside ? regime : nullptr);
+      if (inside)
+        for (const auto& [j, z] : path_) regime->part.Add(j, z);
+      zeta = event_state_;
       t += static_cast<double>(event) * unit_;
       std::copy(zeta.data(), zeta.data() + states, y.data());
       system_.Switch(t, y.data(), found_.data());
@@ -269,6 +282,7 @@ class Run {
   // start or end, as copies of this one; t then moves past them. True if it did.
   bool AtPeriodEnd(double& t, Vec& zeta) {
     const int states = 2 * system_.dofs();
+    ++part_periods_;
     PeriodEnd now{zeta.head(states), system_.RegimeKey(), events_, t >= start_ - 0.5 * unit_,
                   std::numeric_limits<double>::infinity()};
     long copies = 0;
@@ -278,11 +292,17 @@ class Run {
       const bool converged =
           now.change <= kRoundingChange || (std::isfinite(last_end_->change) && ratio < 1.0 &&
                                             now.change / (1.0 - ratio) <= kPeriodicTolerance);
-      if (converged)
+      // Copies need the piece sums of this period alone.
+      if (converged && part_periods_ == 1)
         copies = static_cast<long>(
             std::floor(((now.inside ? end_ : start_) - t + 0.5 * unit_) / period_));
     }
-    for (auto& [key, r] : cache_) r.total.Take(r.part, 1.0 + static_cast<double>(copies));
+    // Far from repeating, the piece sums stay in `part` over several periods (moving them into
+    // the totals every period cost as much as the events).
+    if (copies > 0 || !(now.change > kTakeBelowChange)) {
+      for (auto& [key, r] : cache_) r.total.Take(r.part, 1.0 + static_cast<double>(copies));
+      part_periods_ = 0;
+    }
     ++periods_;
     if (copies > 0) {
       if (now.inside) settled_at_ = std::min(settled_at_, t);
@@ -389,6 +409,7 @@ class Run {
     r.part.AddLevel(size);
     r.total.AddLevel(size);
     while (static_cast<int>(r.e.size()) <= kLevels) AddLevel(r);
+    for (int j = 0; j <= kLevels; ++j) r.roots_after.push_back(r.roots + r.roots * r.e[j]);
     return r;
   }
 
@@ -417,6 +438,8 @@ class Run {
     const int roots = system_.roots();
     bool any = false;
     Units earliest = units + 1;
+    Units walked = -1;  // the interior point walked to last (the stage and gap edges of one
+                        // twist share their extremum)
     for (int k : r.active) {
       // Right after an event, a function at zero to rounding (the one of that event) starts at
       // zero: only a crossing after it has left zero counts.
@@ -432,7 +455,11 @@ class Run {
       double s_m = 0.0;
       if (!bracket && InteriorExtremum(start, d0(k), g1(k), d1(k), tau, &s_m)) {
         const Units m = std::clamp<Units>(std::llround(s_m / unit_), 1, units - 1);
-        const double gm = r.roots.row(k).dot(Walk(r, z0, m));
+        if (m != walked) {
+          interior_ = Walk(r, z0, m);
+          walked = m;
+        }
+        const double gm = r.roots.row(k).dot(interior_);
         if (Crosses(glo, gm, r.directions[k])) {
           hi = m, ghi = gm, bracket = true;
         } else if (Crosses(gm, ghi, r.directions[k])) {
@@ -443,7 +470,11 @@ class Run {
       if (!any) when_.assign(roots, -1);
       any = true;
       when_[k] = Root(r, k, z0, lo, hi, glo);
-      earliest = std::min(earliest, when_[k]);
+      if (when_[k] < earliest) {
+        earliest = when_[k];
+        path_.swap(root_path_);
+        event_state_ = root_state_;
+      }
     }
     if (!any || earliest > units) return false;
     *event = earliest;
@@ -455,20 +486,30 @@ class Run {
 
   // The first unit past the root of function k in (lo, hi] (a bracket: g(lo) before, g(hi)
   // past the crossing), by dyadic descent from lo: one piece of 2^j units after the other,
-  // taken while the function is still before the crossing — one matrix–vector product each.
+  // taken while the function is still before the crossing — a row product to test a piece, a
+  // matrix–vector product to take it. The pieces taken, with their start states, and the state
+  // one unit past the root are left in root_path_ and root_state_ (the walk to the event).
   Units Root(const R& r, int k, const Vec& z0, Units lo, Units hi, double glo) {
-    Vec z = lo == 0 ? z0 : Walk(r, z0, lo);
+    root_path_.clear();
+    Vec& z = root_state_;
+    z = z0;
+    for (int j = static_cast<int>(r.e.size()) - 1; j >= 0; --j) {
+      if (!((lo >> j) & 1)) continue;
+      root_path_.emplace_back(j, z);
+      Advance(r, j, z);
+    }
     for (int j = kLevels; j >= 0; --j) {
       const Units next = lo + (Units{1} << j);
       if (next >= hi) continue;
-      trial_ = z;
-      Advance(r, j, trial_);
-      const double g = r.roots.row(k).dot(trial_);
+      const double g = r.roots_after[j].row(k).dot(z);
       if ((g > 0) == (glo > 0) && g != 0) {
         lo = next;
-        z.swap(trial_);
+        root_path_.emplace_back(j, z);
+        Advance(r, j, z);
       }
     }
+    root_path_.emplace_back(0, z);
+    Advance(r, 0, z);
     return lo + 1;
   }
 
@@ -498,13 +539,17 @@ class Run {
   };
   double period_ = 0.0, next_period_end_;
   long periods_ = 0, periods_repeated_ = 0;
+  long part_periods_ = 0;  // forcing periods whose piece sums are in the regimes' `part`
   std::optional<PeriodEnd> last_end_;
   std::vector<double> big_omega_;
   std::map<std::vector<int>, R> cache_;
   VectorXd s1_, s2_;
   long events_ = 0;
   // Scratch of the step loop: the next state, root functions and slopes at both ends.
-  Vec next_, piece_, trial_;
+  Vec next_, piece_, interior_;
+  // The walk to the event found last: its pieces (level, start state) and the state after them.
+  std::vector<std::pair<int, Vec>> path_, root_path_;
+  Vec event_state_, root_state_;
   VectorXd g0_, g1_, d0_, d1_;
   std::vector<Units> when_;
   std::vector<int> found_;

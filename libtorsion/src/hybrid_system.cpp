@@ -100,17 +100,21 @@ void HybridSystem::ComputeForces(double t, const double* y, Forces& forces) cons
   forces.f = ExternalTorque(t) - net_.K * theta - net_.C * rate;
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l)
     AddTorque(l, ElasticTorque(l, y) + SlidingFriction(l, y), forces.f);
-  forces.acc.noalias() = acc_map_ * forces.f;
-  forces.lambda.noalias() = lambda_map_ * forces.f;
+  forces.acc.noalias() = Maps().acc * forces.f;
+  forces.lambda.noalias() = Maps().lambda * forces.f;
 }
 
 void HybridSystem::SetStuck(const std::vector<int>& stuck) {
   stuck_ = stuck;
+  auto [it, inserted] = stuck_index_.try_emplace(stuck, static_cast<int>(stuck_maps_.size()));
+  maps_ = it->second;
+  if (!inserted) return;  // met before: the maps depend on the set alone
+  StuckMaps& maps = stuck_maps_.emplace_back();
   const int s = static_cast<int>(stuck.size());
   if (s == 0) {
-    acc_map_ = m_inv_;
-    lambda_map_.resize(0, n_);
-    velocity_projection_ = Eigen::MatrixXd::Identity(n_, n_);
+    maps.acc = m_inv_;
+    maps.lambda.resize(0, n_);
+    maps.velocity_projection = Eigen::MatrixXd::Identity(n_, n_);
     return;
   }
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(s, n_);
@@ -118,16 +122,16 @@ void HybridSystem::SetStuck(const std::vector<int>& stuck) {
   // λ = (G M⁻¹ Gᵀ)⁻¹ G M⁻¹ f keeps G θ̈ = 0; θ̈ = M⁻¹ (f − Gᵀ λ).
   const Eigen::MatrixXd gm = g * m_inv_;
   const Eigen::MatrixXd schur = gm * g.transpose();
-  lambda_map_ = schur.ldlt().solve(gm);
-  acc_map_ = m_inv_ - m_inv_ * g.transpose() * lambda_map_;
+  maps.lambda = schur.ldlt().solve(gm);
+  maps.acc = m_inv_ - m_inv_ * g.transpose() * maps.lambda;
   // The velocity nearest in kinetic energy with G θ̇ = 0.
-  velocity_projection_ =
+  maps.velocity_projection =
       Eigen::MatrixXd::Identity(n_, n_) - m_inv_ * g.transpose() * schur.ldlt().solve(g);
 }
 
 void HybridSystem::ProjectVelocities(double* y) const {
   Eigen::Map<Eigen::VectorXd> rate(y + n_, n_);
-  const Eigen::VectorXd projected = velocity_projection_ * rate;
+  const Eigen::VectorXd projected = Maps().velocity_projection * rate;
   rate = projected;
 }
 
@@ -192,7 +196,7 @@ void HybridSystem::Rhs(double t, const double* y, double* dy) const {
 }
 
 void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd> jac) const {
-  // ∂f/∂θ, ∂f/∂θ̇ and ∂f/∂z, then θ̈ = acc_map_·f.
+  // ∂f/∂θ, ∂f/∂θ̇ and ∂f/∂z, then θ̈ = acc·f.
   Eigen::MatrixXd df_dtheta = -net_.K, df_drate = -net_.C;
   Eigen::MatrixXd df_dz = Eigen::MatrixXd::Zero(n_, lugre_count_);
   jac.setZero();
@@ -215,9 +219,9 @@ void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd>
     StampTwist(df_drate, law.twist, -dt_dv);
   }
   jac.block(0, n_, n_, n_).setIdentity();
-  jac.block(n_, 0, n_, n_) = acc_map_ * df_dtheta;
-  jac.block(n_, n_, n_, n_) = acc_map_ * df_drate;
-  if (lugre_count_ > 0) jac.block(n_, 2 * n_, n_, lugre_count_) = acc_map_ * df_dz;
+  jac.block(n_, 0, n_, n_) = Maps().acc * df_dtheta;
+  jac.block(n_, n_, n_, n_) = Maps().acc * df_drate;
+  if (lugre_count_ > 0) jac.block(n_, 2 * n_, n_, lugre_count_) = Maps().acc * df_dz;
 }
 
 void HybridSystem::Roots(double t, const double* y, double* g) const {
@@ -314,12 +318,12 @@ HybridSystem::AffineRegime HybridSystem::Affine() const {
     return row;
   };
   for (int l = 0; l < laws; ++l) forces -= g_row(l).transpose() * law_row(l);
-  const Eigen::MatrixXd lambda = lambda_map_ * forces;
+  const Eigen::MatrixXd lambda = Maps().lambda * forces;
 
   AffineRegime r;
   r.a = Eigen::MatrixXd::Zero(size, size);
   r.a.block(0, n_, n_, n_).setIdentity();
-  r.a.middleRows(n_, n_) = acc_map_ * forces;
+  r.a.middleRows(n_, n_) = Maps().acc * forces;
   for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
     const int c = one + 1 + 2 * static_cast<int>(h), s = c + 1;
     r.a(c, s) = -big_omega_[h];  // d/dt cos Ωt = −Ω sin Ωt

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <map>
 #include <vector>
 
 #include "torsion/network.hpp"
@@ -100,9 +101,16 @@ class HybridSystem {
   std::vector<int> region_;
   std::vector<int> slip_;  // Coulomb: +1/−1 sliding, 0 stuck
   std::vector<int> stuck_;
-  Eigen::MatrixXd acc_map_;     // θ̈ = acc_map_·f
-  Eigen::MatrixXd lambda_map_;  // λ = lambda_map_·f
-  Eigen::MatrixXd velocity_projection_;
+  // What G θ̈ = 0 for the stuck couplings' twists G gives, per stuck set met (SetStuck).
+  struct StuckMaps {
+    Eigen::MatrixXd acc;     // θ̈ = acc·f
+    Eigen::MatrixXd lambda;  // λ = lambda·f, the stuck couplings' holding torques
+    Eigen::MatrixXd velocity_projection;
+  };
+  std::vector<StuckMaps> stuck_maps_;
+  std::map<std::vector<int>, int> stuck_index_;
+  int maps_ = -1;
+  const StuckMaps& Maps() const { return stuck_maps_[maps_]; }
   mutable Forces scratch_;
 };
 
