@@ -3,7 +3,7 @@
 #include "mdrm/mdrm.hpp"
 #include "nsga2/nsga2.hpp"
 #include "refine/ceres_refine.hpp"
-#include "refine/slsqp_refine.hpp"
+#include "refine/nlopt_refine.hpp"
 #include "sobol/sobol.hpp"
 
 namespace torsion {
@@ -11,7 +11,7 @@ namespace torsion {
 void RegisterAllPlugins(PluginRegistry& registry) {
   RegisterNsga2(registry);
   RegisterCeresRefine(registry);
-  RegisterSlsqpRefine(registry);
+  RegisterNloptRefine(registry);
   RegisterMdrm(registry);
   RegisterSobol(registry);
 }

@@ -63,7 +63,7 @@ py::dict Pareto(const PyModel& pm, const std::optional<std::string>& scenario,
         Plugins().MakeParetoSearch(study.pareto.method)->Optimize(problem, options);
     front = search.front;
     if (refine.value_or(study.refine.enabled)) {
-      RefineOptions ro;
+      RefineOptions ro = study.refine.options;
       ro.threads = options.threads;
       front = Plugins().MakeRefiner(study.refine.method)->Refine(problem, front, ro).front;
     }

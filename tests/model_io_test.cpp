@@ -188,6 +188,10 @@ std::vector<BadCase> BadCases() {
       {"sensitivity_points", kGood + "study:\n  sensitivity: {points: 0}\n", "24:25",
        "study.sensitivity.points: must satisfy 1 <= points <= 64"},
       {"sensitivity_cov", kGood + "study:\n  sensitivity: {cov: 1.5}\n", "24:22", "0 < cov < 1"},
+      {"refine_iterations", kGood + "study:\n  refine: {method: cobyla, max_iterations: 0}\n",
+       "24:44", "study.refine.max_iterations: must satisfy 1 <= max_iterations <= 100000"},
+      {"refine_gap_points", kGood + "study:\n  refine: {gap_points: 2000}\n", "24:24",
+       "0 <= gap_points <= 1000"},
       {"long_window", Replace(kGood, "duration: 9.3", "duration: 2e5"), "19:39", "duration <= 1e5"},
       // Issue 13, bug 3: a grid of one speed, or of zero width, has no integral over speeds.
       {"one_speed_point", Replace(kGood, "points: 15", "points: 1"), "18:39", "2 <= points"},

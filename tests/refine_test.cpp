@@ -1,10 +1,13 @@
-// Front refinement with either local solver (Ceres' Levenberg–Marquardt, NLopt's SLSQP): never
+// Front refinement with each local solver (Ceres' Levenberg–Marquardt, NLopt's SLSQP and
+// COBYLA): never
 // worse, better where the search left room, the anchor and the gaps' middles where they belong.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "nsga2/nsga2.hpp"
 #include "refine/ceres_refine.hpp"
-#include "refine/slsqp_refine.hpp"
+#include "refine/nlopt_refine.hpp"
 #include "test_models.hpp"
 #include "torsion/evaluator_problem.hpp"
 #include "torsion/pareto.hpp"
@@ -14,7 +17,12 @@ namespace {
 
 std::unique_ptr<LocalRefiner> MakeRefiner(const std::string& name) {
   if (name == "ceres") return std::make_unique<CeresRefiner>();
-  return std::make_unique<SlsqpRefiner>();
+  return std::make_unique<NloptRefiner>(name == "slsqp" ? NloptRefiner::Method::kSlsqp
+                                                        : NloptRefiner::Method::kCobyla);
+}
+// Local iterations per point: COBYLA's take one evaluation each, the others' a gradient too.
+int Iterations(const std::string& name, int with_gradients) {
+  return name == "cobyla" ? 20 * with_gradients : with_gradients;
 }
 
 class Refine : public ::testing::TestWithParam<std::string> {};
@@ -30,7 +38,7 @@ TEST_P(Refine, ImprovesAShortTorsionSearchAndNeverWorsens) {
   options.reference = {400, 1.0};
   const auto search = Nsga2().Optimize(problem, options);
   RefineOptions refine;
-  refine.max_iterations = 10;
+  refine.max_iterations = Iterations(GetParam(), 10);
   const auto refined = MakeRefiner(GetParam())->Refine(problem, search.front, refine);
   EXPECT_GT(refined.improved, 0);
   for (const auto& p : refined.front) {
@@ -72,6 +80,7 @@ TEST_P(Refine, AddsTheAnchorAndFillsTheLargestGap) {
   const std::vector<ParetoPoint> front = {Quadratic::At(0.2), Quadratic::At(0.25),
                                           Quadratic::At(0.3), Quadratic::At(1.0)};
   RefineOptions options;
+  options.max_iterations = Iterations(GetParam(), 25);
   options.gap_points = 1;
   const auto refined = MakeRefiner(GetParam())->Refine(problem, front, options);
   EXPECT_EQ(refined.added, 2);
@@ -83,7 +92,10 @@ TEST_P(Refine, AddsTheAnchorAndFillsTheLargestGap) {
     if (std::abs(p.f[1] - 0.65) < 1e-12) {
       middle = true;
       EXPECT_NEAR(p.f[0], 0.5 * 1.05 * 1.05, 1e-9);
-      EXPECT_LT(p.optimality, 1e-5);
+      if (GetParam() == "cobyla")
+        EXPECT_TRUE(std::isnan(p.optimality));  // derivative-free: no Jacobian spent on it
+      else
+        EXPECT_LT(p.optimality, 1e-5);
     }
   }
   EXPECT_TRUE(anchor);
@@ -106,7 +118,7 @@ TEST_P(Refine, NeedsALinearConstraint) {
   EXPECT_THROW(MakeRefiner(GetParam())->Refine(problem, front, options), std::invalid_argument);
 }
 
-INSTANTIATE_TEST_SUITE_P(LocalSolvers, Refine, ::testing::Values("ceres", "slsqp"));
+INSTANTIATE_TEST_SUITE_P(LocalSolvers, Refine, ::testing::Values("ceres", "slsqp", "cobyla"));
 
 }  // namespace
 }  // namespace torsion

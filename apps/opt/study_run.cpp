@@ -85,7 +85,7 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   std::vector<ParetoPoint> front = r.search.front;
   r.refined = plan.refine && !r.search.interrupted;
   if (r.refined) {
-    RefineOptions ro;
+    RefineOptions ro = study.refine.options;
     ro.threads = o.threads;
     ro.stop = [&stop] { return stop.load(); };  // the points not begun stay as searched
     r.refinement = plugins.MakeRefiner(study.refine.method)->Refine(problem, front, ro);

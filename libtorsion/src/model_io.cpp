@@ -520,7 +520,15 @@ void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string
 const std::vector<Field<StudySpec::Refine>> kRefineSchema = {
     Member("method", false, ReadName, &StudySpec::Refine::method),
     Member("enabled", false, ReadBool, &StudySpec::Refine::enabled),
+    Member("max_iterations", false, ReadInt, &StudySpec::Refine::options,
+           &RefineOptions::max_iterations),
+    Member("anchor", false, ReadBool, &StudySpec::Refine::options, &RefineOptions::anchor),
+    Member("gap_points", false, ReadInt, &StudySpec::Refine::options, &RefineOptions::gap_points),
 };
+void FinishRefine(const Context& ctx, const YAML::Node& block, const std::string& path,
+                  StudySpec::Refine& r) {
+  FailIf(ctx, block, path, r.options.Check());
+}
 
 bool IsColour(const std::string& text) {
   if (text.size() == 7 && text[0] == '#')
@@ -550,7 +558,7 @@ const std::vector<Field<StudySpec::Report>> kReportSchema = {
 const std::vector<Field<StudySpec>> kStudySchema = {
     Block("sensitivity", false, kSensitivitySchema, &StudySpec::sensitivity, &FinishSensitivity),
     Block("pareto", false, kParetoSchema, &StudySpec::pareto, &FinishPareto),
-    Block("refine", false, kRefineSchema, &StudySpec::refine),
+    Block("refine", false, kRefineSchema, &StudySpec::refine, &FinishRefine),
     Block("report", false, kReportSchema, &StudySpec::report),
 };
 

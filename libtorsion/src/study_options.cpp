@@ -36,7 +36,8 @@ std::optional<Violation> ParetoOptions::Check() const {
 }
 
 std::optional<Violation> RefineOptions::Check() const {
-  if (max_iterations < 1) return Violated("max_iterations", "max_iterations >= 1", max_iterations);
+  if (max_iterations < 1 || max_iterations > 100000)
+    return Violated("max_iterations", "1 <= max_iterations <= 100000", max_iterations);
   if (!(function_tolerance > 0))
     return Violated("function_tolerance", "function_tolerance > 0", function_tolerance);
   if (gap_points < 0 || gap_points > 1000)

@@ -45,7 +45,7 @@ double Optimality(const Problem& problem, const ParetoPoint& p, const std::vecto
 // The ε-constraint refinement of one front point: kept only if no worse in both objectives.
 ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
                       const std::vector<double>& a, const RefineOptions& options,
-                      const LocalSolver& solve, Problem::Workspace* workspace,
+                      const LocalSolver& solve, bool residuals, Problem::Workspace* workspace,
                       RefineCounts* counts) {
   if (options.stop && options.stop()) return {point.x, point.f, false};
   const LocalTask task{&point.x, point.f[options.objective], point.f[options.constraint]};
@@ -53,15 +53,16 @@ ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
   if (!candidate || !(candidate->f[options.objective] < point.f[options.objective]) ||
       candidate->f[options.constraint] > point.f[options.constraint])
     return point;
-  candidate->optimality =
-      Optimality(problem, *candidate, a, task.level, options, workspace, counts);
+  if (residuals)
+    candidate->optimality =
+        Optimality(problem, *candidate, a, task.level, options, workspace, counts);
   return *candidate;
 }
 
 // The anchor and the gaps' middle points (front_refinement.hpp).
 std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<ParetoPoint>& front,
                                    const std::vector<double>& a, const RefineOptions& options,
-                                   const LocalSolver& solve, RefineCounts* counts) {
+                                   const LocalSolver& solve, bool residuals, RefineCounts* counts) {
   const int obj = options.objective, con = options.constraint;
   if (front.empty()) return {};
   struct Job {
@@ -109,7 +110,7 @@ std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<Par
       const LocalTask task{&job.start->x, job.start->f[obj], job.level};
       found[i] = solve(problem, task, a, options, workspace.get(), counts);
       if (found[i] && !(found[i]->f[obj] < job.bar)) found[i].reset();
-      if (found[i])
+      if (found[i] && residuals)
         found[i]->optimality =
             Optimality(problem, *found[i], a, job.level, options, workspace.get(), counts);
     }
@@ -171,7 +172,7 @@ std::optional<ParetoPoint> FinishOnLevel(const Problem& problem, std::vector<dou
 }
 
 RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>& front,
-                         const RefineOptions& options, const LocalSolver& solve) {
+                         const RefineOptions& options, const LocalSolver& solve, bool residuals) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const auto a = problem.LinearCoefficients(options.constraint);
@@ -186,7 +187,8 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
     ParallelRanges(count, options.threads, [&](int begin, int end) {
       auto workspace = problem.MakeWorkspace();
       for (int i = begin; i < end; ++i)
-        refined[i] = RefineOne(problem, front[i], *a, options, solve, workspace.get(), &counts);
+        refined[i] =
+            RefineOne(problem, front[i], *a, options, solve, residuals, workspace.get(), &counts);
     });
   } else {
     // Per point: x, f, refined, its optimality, its evaluation and Jacobian counts.
@@ -199,8 +201,8 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
             auto workspace = problem.MakeWorkspace();
             for (int i = from; i < to; ++i) {
               RefineCounts used;
-              const ParetoPoint p =
-                  RefineOne(problem, front[begin + i], *a, options, solve, workspace.get(), &used);
+              const ParetoPoint p = RefineOne(problem, front[begin + i], *a, options, solve,
+                                              residuals, workspace.get(), &used);
               double* row = out + static_cast<std::size_t>(i) * width;
               std::copy(p.x.begin(), p.x.end(), row);
               std::copy(p.f.begin(), p.f.end(), row + d);
@@ -226,7 +228,7 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
   RefineResult result;
   for (const auto& p : refined) result.improved += p.refined;
   std::vector<ParetoPoint> added =
-      NewPoints(problem, FinishedFront(refined), *a, options, solve, &counts);
+      NewPoints(problem, FinishedFront(refined), *a, options, solve, residuals, &counts);
   result.added = static_cast<int>(added.size());
   refined.insert(refined.end(), added.begin(), added.end());
   result.front = FinishedFront(refined);

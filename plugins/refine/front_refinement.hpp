@@ -1,5 +1,5 @@
 // Local refinement of a Pareto front by the ε-constraint method, whatever the local solver
-// (Ceres' Levenberg–Marquardt, ceres_refine.hpp; NLopt's SLSQP, slsqp_refine.hpp):
+// (Ceres' Levenberg–Marquardt, ceres_refine.hpp; NLopt's SLSQP and COBYLA, nlopt_refine.hpp):
 //  - every front point p: minimize the objective (F̃1) with the constraint objective (F̃2, linear
 //    in the design: a·x) held at p's own level and the box bounds; kept only if no worse in both;
 //  - the anchor: the objective's minimum with the constraint free (the ε-constraint at a point's
@@ -36,8 +36,11 @@ using LocalSolver = std::function<std::optional<ParetoPoint>(
     const Problem&, const LocalTask&, const std::vector<double>& a, const RefineOptions&,
     Problem::Workspace*, RefineCounts*)>;
 
+// residuals: give each refined point its first-order residual (ParetoPoint::optimality, one
+// Jacobian each); a derivative-free solver leaves them NaN.
 RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>& front,
-                         const RefineOptions& options, const LocalSolver& solve);
+                         const RefineOptions& options, const LocalSolver& solve,
+                         bool residuals = true);
 
 // The variable through which a·x = level is kept: the one with the most room inside its bounds
 // (relative to its range); −1 if none can carry it.

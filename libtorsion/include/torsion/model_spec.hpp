@@ -191,6 +191,7 @@ struct StudySpec {
   struct Refine {
     std::string method = "slsqp";
     bool enabled = true;
+    RefineOptions options;  // max_iterations, anchor and gap_points from the file
   } refine;
   // How torsion-opt draws this model beside others (data of the comparison, not of the program).
   struct Report {

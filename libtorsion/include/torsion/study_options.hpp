@@ -37,7 +37,7 @@ struct ParetoOptions {
 struct RefineOptions {
   int objective = 0;        // the objective to lower (F̃1)
   int constraint = 1;       // kept from rising; must be linear in the design (F̃2)
-  int max_iterations = 25;  // per point, >= 1
+  int max_iterations = 25;  // local iterations per point (COBYLA: evaluations); 1 … 100 000
   double function_tolerance = 1e-7;
   // New points where the search is weakest: the objective's unconstrained minimum (the
   // anchor), and one at the middle level of each of the largest gaps of the front (0 … 1000).

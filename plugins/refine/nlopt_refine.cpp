@@ -1,4 +1,4 @@
-#include "refine/slsqp_refine.hpp"
+#include "refine/nlopt_refine.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +8,10 @@
 
 namespace torsion {
 namespace {
+
+// COBYLA's first trust region: this fraction of each variable's range (a front point of the
+// search is near a local optimum already).
+constexpr double kCobylaStep = 0.05;
 
 // What NLopt's callbacks see: x = lo + range·u, F scaled by the start's value, the level by
 // its own size, so every quantity SLSQP compares is of order one.
@@ -69,10 +73,10 @@ double Level(const std::vector<double>& u, std::vector<double>& grad, void* data
   return value / scale;
 }
 
-std::optional<ParetoPoint> SlsqpLocalMinimum(const Problem& problem, const LocalTask& task,
-                                             const std::vector<double>& a,
-                                             const RefineOptions& options,
-                                             Problem::Workspace* workspace, RefineCounts* counts) {
+std::optional<ParetoPoint> LocalMinimum(NloptRefiner::Method method, const Problem& problem,
+                                        const LocalTask& task, const std::vector<double>& a,
+                                        const RefineOptions& options, Problem::Workspace* workspace,
+                                        RefineCounts* counts) {
   const int d = problem.dimension();
   const std::vector<double> lo = problem.lower(), hi = problem.upper();
   Scaled scaled{&problem,
@@ -90,15 +94,22 @@ std::optional<ParetoPoint> SlsqpLocalMinimum(const Problem& problem, const Local
     if (!(hi[j] > lo[j])) upper[j] = 0.0;  // a fixed variable
     u[j] = std::clamp(((*task.start)[j] - lo[j]) / scaled.range[j], 0.0, upper[j]);
   }
-  nlopt::opt solver(nlopt::LD_SLSQP, d);
+  const bool slsqp = method == NloptRefiner::Method::kSlsqp;
+  nlopt::opt solver(slsqp ? nlopt::LD_SLSQP : nlopt::LN_COBYLA, d);
   solver.set_lower_bounds(std::vector<double>(d, 0.0));
   solver.set_upper_bounds(upper);
   solver.set_min_objective(Objective, &scaled);
   if (task.level) solver.add_equality_constraint(Level, &scaled, 1e-12);
   solver.set_ftol_rel(options.function_tolerance);
   solver.set_xtol_rel(1e-10);
-  // A budget of objective calls: SLSQP's line searches take a few per iteration.
-  solver.set_maxeval(4 * options.max_iterations);
+  // A budget of objective calls: SLSQP's line searches take a few per iteration, COBYLA takes
+  // one (its first d + 1 build the linear model around the start).
+  if (slsqp) {
+    solver.set_maxeval(4 * options.max_iterations);
+  } else {
+    solver.set_maxeval(options.max_iterations);
+    solver.set_initial_step(std::vector<double>(d, kCobylaStep));
+  }
   double value = 0;
   try {
     solver.optimize(u, value);
@@ -114,13 +125,22 @@ std::optional<ParetoPoint> SlsqpLocalMinimum(const Problem& problem, const Local
 
 }  // namespace
 
-RefineResult SlsqpRefiner::Refine(const Problem& problem, const std::vector<ParetoPoint>& front,
+RefineResult NloptRefiner::Refine(const Problem& problem, const std::vector<ParetoPoint>& front,
                                   const RefineOptions& options) const {
-  return RefineFront(problem, front, options, SlsqpLocalMinimum);
+  const Method method = method_;
+  return RefineFront(
+      problem, front, options,
+      [method](const Problem& p, const LocalTask& task, const std::vector<double>& a,
+               const RefineOptions& o, Problem::Workspace* ws,
+               RefineCounts* c) { return LocalMinimum(method, p, task, a, o, ws, c); },
+      method == Method::kSlsqp);
 }
 
-void RegisterSlsqpRefine(PluginRegistry& registry) {
-  registry.AddRefiner("slsqp", [] { return std::make_unique<SlsqpRefiner>(); });
+void RegisterNloptRefine(PluginRegistry& registry) {
+  registry.AddRefiner("slsqp",
+                      [] { return std::make_unique<NloptRefiner>(NloptRefiner::Method::kSlsqp); });
+  registry.AddRefiner("cobyla",
+                      [] { return std::make_unique<NloptRefiner>(NloptRefiner::Method::kCobyla); });
 }
 
 }  // namespace torsion
