@@ -65,5 +65,8 @@ study:
   sensitivity: {method: mdrm, distribution: normal, cov: 0.1, points: 5}
   pareto: {method: nsga2, objectives: [F1, F2], population: 100, generations: 100,
            pareto_fraction: 1.0, elite_count: 4, seed: 1, reference: [400, 1.0]}
-  refine: {method: slsqp}
+  # Derivative-free refinement: the event-driven solver has no exact derivatives (a gradient
+  # would cost 2 evaluations per design parameter) and a rattling gap's statistics are not
+  # smooth in the design. 30 evaluations per front point: about a third of the search's.
+  refine: {method: cobyla, max_iterations: 30}
   report: {colour: "#1f77b4", baseline: DMF.yaml}
