@@ -83,6 +83,27 @@ struct PieceSums {
   }
 };
 
+// A walk of pieces: each piece's level and start state. Cleared and refilled at every event, so
+// its states are kept (no allocation when ζ has a dynamic size).
+template <int N>
+struct PiecePath {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  std::vector<int> level;
+  std::vector<Vec> start;
+  int size = 0;
+  void Clear() { size = 0; }
+  void Push(int j, const Vec& z) {
+    if (size == static_cast<int>(start.size())) {
+      level.push_back(j);
+      start.push_back(z);
+    } else {
+      level[size] = j;
+      start[size] = z;
+    }
+    ++size;
+  }
+};
+
 // A regime met at this speed: its linear system and, for every level j (a piece of 2^j units),
 // the propagator e^{a·2^j·δ} − I (kept apart from I, so that doubling keeps its digits), the
 // window integrals of the outputs over such a piece, and its piece sums: those since the last
@@ -242,7 +263,7 @@ class Run {
       }
       if (++events_ > kMaxEvents) return false;
       if (inside)
-        for (const auto& [j, z] : path_) regime->part.Add(j, z);
+        for (int i = 0; i < path_.size; ++i) regime->part.Add(path_.level[i], path_.start[i]);
       zeta = event_state_;
       t += static_cast<double>(event) * unit_;
       std::copy(zeta.data(), zeta.data() + states, y.data());
@@ -472,7 +493,7 @@ class Run {
       when_[k] = Root(r, k, z0, lo, hi, glo);
       if (when_[k] < earliest) {
         earliest = when_[k];
-        path_.swap(root_path_);
+        std::swap(path_, root_path_);
         event_state_ = root_state_;
       }
     }
@@ -490,12 +511,12 @@ class Run {
   // matrix–vector product to take it. The pieces taken, with their start states, and the state
   // one unit past the root are left in root_path_ and root_state_ (the walk to the event).
   Units Root(const R& r, int k, const Vec& z0, Units lo, Units hi, double glo) {
-    root_path_.clear();
+    root_path_.Clear();
     Vec& z = root_state_;
     z = z0;
     for (int j = static_cast<int>(r.e.size()) - 1; j >= 0; --j) {
       if (!((lo >> j) & 1)) continue;
-      root_path_.emplace_back(j, z);
+      root_path_.Push(j, z);
       Advance(r, j, z);
     }
     for (int j = kLevels; j >= 0; --j) {
@@ -504,11 +525,11 @@ class Run {
       const double g = r.roots_after[j].row(k).dot(z);
       if ((g > 0) == (glo > 0) && g != 0) {
         lo = next;
-        root_path_.emplace_back(j, z);
+        root_path_.Push(j, z);
         Advance(r, j, z);
       }
     }
-    root_path_.emplace_back(0, z);
+    root_path_.Push(0, z);
     Advance(r, 0, z);
     return lo + 1;
   }
@@ -548,7 +569,7 @@ class Run {
   // Scratch of the step loop: the next state, root functions and slopes at both ends.
   Vec next_, piece_, interior_;
   // The walk to the event found last: its pieces (level, start state) and the state after them.
-  std::vector<std::pair<int, Vec>> path_, root_path_;
+  PiecePath<N> path_, root_path_;
   Vec event_state_, root_state_;
   VectorXd g0_, g1_, d0_, d1_;
   std::vector<Units> when_;
