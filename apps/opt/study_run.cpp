@@ -88,7 +88,19 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
     RefineOptions ro = study.refine.options;
     ro.threads = o.threads;
     ro.stop = [&stop] { return stop.load(); };  // the points not begun stay as searched
+    // The search's progress line, for the points: a costly model refines for minutes.
+    bool shown = false;
+    ro.progress = [&](int done, int total) {
+      if (o.quiet) return;
+      shown = true;
+      const double seconds = r.Seconds() - r.search_s;
+      std::cerr << "\r" << label << ": refining, " << done << "/" << total << " points, "
+                << std::setprecision(2) << std::fixed << seconds << " s, ~"
+                << seconds / done * (total - done) << " s left   " << std::defaultfloat
+                << std::setprecision(6) << std::flush;
+    };
     r.refinement = plugins.MakeRefiner(study.refine.method)->Refine(problem, front, ro);
+    if (shown) std::cerr << "\n";
     front = r.refinement.front;
   }
   r.interrupted = r.search.interrupted || stopped();

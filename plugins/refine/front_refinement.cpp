@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <mutex>
 #include <stdexcept>
 
 #include "torsion/distributed.hpp"
@@ -59,10 +61,34 @@ ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
   return *candidate;
 }
 
+// RefineOptions::progress, called one point at a time; not over MPI ranks (each rank solves a
+// share of the front).
+class Progress {
+ public:
+  Progress(const RefineOptions& options, int total, bool enabled)
+      : report_(options.progress), enabled_(enabled && options.progress), total_(total) {}
+  void Grow(int more) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    total_ += more;
+  }
+  void Done() {
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    report_(++done_, total_);
+  }
+
+ private:
+  const std::function<void(int, int)>& report_;
+  bool enabled_;
+  std::mutex mutex_;
+  int done_ = 0, total_;
+};
+
 // The anchor and the gaps' middle points (front_refinement.hpp).
 std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<ParetoPoint>& front,
                                    const std::vector<double>& a, const RefineOptions& options,
-                                   const LocalSolver& solve, bool residuals, RefineCounts* counts) {
+                                   const LocalSolver& solve, bool residuals, RefineCounts* counts,
+                                   Progress* progress) {
   const int obj = options.objective, con = options.constraint;
   if (front.empty()) return {};
   struct Job {
@@ -102,6 +128,7 @@ std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<Par
     }
   }
   std::vector<std::optional<ParetoPoint>> found(jobs.size());
+  progress->Grow(static_cast<int>(jobs.size()));
   ParallelRanges(static_cast<int>(jobs.size()), options.threads, [&](int begin, int end) {
     auto workspace = problem.MakeWorkspace();
     for (int i = begin; i < end; ++i) {
@@ -113,6 +140,7 @@ std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<Par
       if (found[i] && residuals)
         found[i]->optimality =
             Optimality(problem, *found[i], a, job.level, options, workspace.get(), counts);
+      progress->Done();
     }
   });
   std::vector<ParetoPoint> points;
@@ -183,12 +211,16 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
   RefineCounts counts;
   const int count = static_cast<int>(front.size());
   Distributor* distributor = CurrentDistributor();
-  if (!distributor || distributor->ranks() == 1) {
+  const bool one_process = !distributor || distributor->ranks() == 1;
+  Progress progress(options, count, one_process);
+  if (one_process) {
     ParallelRanges(count, options.threads, [&](int begin, int end) {
       auto workspace = problem.MakeWorkspace();
-      for (int i = begin; i < end; ++i)
+      for (int i = begin; i < end; ++i) {
         refined[i] =
             RefineOne(problem, front[i], *a, options, solve, residuals, workspace.get(), &counts);
+        progress.Done();
+      }
     });
   } else {
     // Per point: x, f, refined, its optimality, its evaluation and Jacobian counts.
@@ -228,7 +260,7 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
   RefineResult result;
   for (const auto& p : refined) result.improved += p.refined;
   std::vector<ParetoPoint> added =
-      NewPoints(problem, FinishedFront(refined), *a, options, solve, residuals, &counts);
+      NewPoints(problem, FinishedFront(refined), *a, options, solve, residuals, &counts, &progress);
   result.added = static_cast<int>(added.size());
   refined.insert(refined.end(), added.begin(), added.end());
   result.front = FinishedFront(refined);

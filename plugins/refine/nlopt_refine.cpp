@@ -14,7 +14,7 @@ namespace {
 constexpr double kCobylaStep = 0.05;
 
 // What NLopt's callbacks see: x = lo + range·u, F scaled by the start's value, the level by
-// its own size, so every quantity SLSQP compares is of order one.
+// its own size, so every quantity the solver compares is of order one.
 struct Scaled {
   const Problem* problem;
   Problem::Workspace* workspace;

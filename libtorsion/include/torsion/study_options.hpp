@@ -47,6 +47,9 @@ struct RefineOptions {
   // Polled before each point (from any thread): once true, the points not yet begun are left
   // as they are (a stop request).
   std::function<bool()> stop;
+  // Called after each point is done: points done, points to do (the front's, then with the
+  // anchor and gap points). One call at a time, from the refinement's threads; not over MPI.
+  std::function<void(int done, int total)> progress;
 
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;
