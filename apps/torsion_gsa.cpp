@@ -12,6 +12,7 @@
 #include "register_plugins.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/evaluator_problem.hpp"
+#include "torsion/study.hpp"
 
 namespace {
 
@@ -56,6 +57,8 @@ int main(int argc, char** argv) {
   cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
   return app::Main(cli, argc, argv, [&]() {
     const app::Setup setup = app::LoadSetup(model_options);
+    setup.Require(AnalysisNeeds::Evaluation(), "torsion-gsa");
+    CheckStudy(*setup.model, Plugins(), {});
     if (!json) app::PrintWarnings(*setup.model);
     const auto& defaults = setup.model->spec().study.sensitivity;
     o.distribution = distribution.empty() ? defaults.options.distribution

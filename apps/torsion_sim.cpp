@@ -367,12 +367,33 @@ int main(int argc, char** argv) {
       throw ModelError(SourceMark{}, "--orders", "acts only with --campbell or --runup");
     if (cli.count("--speed") && !modes)
       throw ModelError(SourceMark{}, "--speed", "acts only with --modes");
-    if (modes) return app::Modes(setup, modes_rpm > 0 ? modes_rpm : setup.speeds.from_rpm, json);
-    if (campbell) return app::CampbellDiagram(setup, orders, json, out);
-    if (!runup.empty()) return app::RunUp(setup, runup, orders, out);
-    if (sweep) return Sweep(setup, out);
+    if (modes) {
+      if (setup.model->speed_dependent() && modes_rpm <= 0 && !setup.speeds_given)
+        throw ModelError(SourceMark{}, "--speed",
+                         "the modes of this model change with the engine speed (pendulums or "
+                         "tabled torques) and it has no speeds to take the first of: give "
+                         "--speed RPM");
+      return app::Modes(setup, modes_rpm > 0 ? modes_rpm : setup.speeds.from_rpm, json);
+    }
+    if (campbell) {
+      setup.Require(AnalysisNeeds::Campbell(), "--campbell");
+      return app::CampbellDiagram(setup, orders, json, out);
+    }
+    if (!runup.empty()) {
+      setup.Require(AnalysisNeeds::TimeHistory(), "--runup");
+      return app::RunUp(setup, runup, orders, out);
+    }
+    if (sweep) {
+      setup.Require(AnalysisNeeds::Sweep(), "--sweep");
+      return Sweep(setup, out);
+    }
     if (!law.empty()) return Law(setup, law, out);
     if (time_rpm > 0) {
+      setup.Require(AnalysisNeeds::TimeHistory(), "--time");
+      if (time_end <= 0 && !setup.protocol_given)
+        throw ModelError(SourceMark{}, "--end",
+                         "the model has no protocol whose window end --time could take: give "
+                         "--end SECONDS");
       const double end =
           time_end > 0 ? time_end : setup.protocol.start_s + setup.protocol.duration_s;
       if (end / time_step > 2e7)
@@ -384,6 +405,9 @@ int main(int argc, char** argv) {
                          "this one has coupling laws: --solver integrator");
       return Time(setup, time_rpm, end, time_step, options.solver == "exact", out);
     }
+    setup.Require(AnalysisNeeds::Evaluation(),
+                  "an evaluation (no --modes, --sweep, --time, "
+                  "--runup, --campbell or --law)");
     return Evaluate(setup, json);
   });
 }

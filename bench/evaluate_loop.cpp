@@ -5,9 +5,11 @@
 // low.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "published_designs.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/model_io.hpp"
 
@@ -20,10 +22,12 @@ int main(int argc, char** argv) {
   const int count = std::atoi(argv[2]);
   const torsion::Evaluator evaluator(model, model->ScenarioParameters("low"), model->protocol(),
                                      model->speeds());
+  const std::string models_dir = std::filesystem::path(argv[1]).parent_path().string();
+  const auto published =
+      torsion::testing::ReadPublishedDesigns(models_dir.empty() ? "." : models_dir);
+  const auto* entry = torsion::testing::FindPublished(published, model->name(), "low");
   const std::vector<double> design =
-      model->name() == "psptsTMF"
-          ? std::vector<double>{1.48, 0.11, 0.34, 2683, 18, 6216, 12, 2764, 12}
-          : model->design_space().nominal;
+      model->name() == "psptsTMF" && entry ? entry->design : model->design_space().nominal;
   std::vector<double> objectives(evaluator.objective_count());
   auto workspace = evaluator.MakeWorkspace();
   double sum = 0;

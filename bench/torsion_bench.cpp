@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "published_designs.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
@@ -30,13 +31,18 @@ Evaluator MakeEvaluator(const std::string& model_name, TransientMethod method,
 }
 
 // The published optimum of Table 1 for psptsTMF (a realistic, lightly damped design).
-const std::vector<double> kPsptsDesign = {1.48, 0.11, 0.34, 2683, 18, 6216, 12, 2764, 12};
+const std::vector<double>& PsptsDesign() {
+  static const std::vector<double> design =
+      testing::FindPublished(testing::ReadPublishedDesigns(TORSION_MODELS_DIR), "psptsTMF", "low")
+          ->design;
+  return design;
+}
 
 void Evaluate(benchmark::State& state, const std::string& model_name, TransientMethod method,
               double tolerance, bool steady = false) {
   const Evaluator evaluator = MakeEvaluator(model_name, method, tolerance, steady);
   std::vector<double> design = evaluator.design_space().nominal;
-  if (model_name == "psptsTMF") design = kPsptsDesign;
+  if (model_name == "psptsTMF") design = PsptsDesign();
   std::vector<double> objectives(evaluator.objective_count());
   auto workspace = evaluator.MakeWorkspace();
   for (auto _ : state) {
@@ -83,7 +89,7 @@ struct PsptsParts {
   std::vector<int> signals;
   std::vector<double> speeds = model->speeds().Speeds();
   PsptsParts() {
-    std::copy(kPsptsDesign.begin(), kPsptsDesign.end(), params.begin());
+    std::copy(PsptsDesign().begin(), PsptsDesign().end(), params.begin());
     for (const auto& objective : model->objectives())
       if (objective.signal >= 0) signals.push_back(objective.signal);
   }
@@ -135,11 +141,11 @@ void Jacobian(benchmark::State& state, bool exact) {
   auto workspace = evaluator.MakeWorkspace();
   for (auto _ : state) {
     if (exact) {
-      evaluator.EvaluateTermsJacobian(kPsptsDesign.data(), 0, t.data(), jacobian.data(),
+      evaluator.EvaluateTermsJacobian(PsptsDesign().data(), 0, t.data(), jacobian.data(),
                                       *workspace);
     } else {
       CentralDifferenceJacobian(
-          d, terms, kPsptsDesign.data(),
+          d, terms, PsptsDesign().data(),
           [&](const double* x, double* f) {
             return evaluator.EvaluateTerms(x, 0, f, *workspace) == EvalStatus::kOk;
           },

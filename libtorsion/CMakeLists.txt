@@ -54,6 +54,7 @@ add_library(torsion
   src/exact_history.cpp
   src/evaluator_problem.cpp
   src/analysis.cpp
+  src/study.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
 target_link_libraries(torsion

@@ -5,8 +5,8 @@
 
 namespace torsion {
 
-// nsga2 (Pareto search), ceres (refinement), mdrm and sobol (sensitivity); a further plugin
-// adds one line in the .cpp.
+// nsga2 (Pareto search), slsqp, cobyla and ceres (refinement), mdrm and sobol (sensitivity);
+// a further plugin adds one line in the .cpp.
 void RegisterAllPlugins(PluginRegistry& registry);
 
 // A registry with every plugin in it.

@@ -75,10 +75,13 @@ struct PyEvaluator {
   AnalysisSetup setup;
   std::shared_ptr<Evaluator> evaluator;
 
-  explicit PyEvaluator(AnalysisSetup s)
-      : setup(std::move(s)), evaluator(std::make_shared<Evaluator>(setup.MakeEvaluator())) {}
+  explicit PyEvaluator(AnalysisSetup s) : setup(std::move(s)) {
+    setup.Require(AnalysisNeeds::Sweep(), "evaluator()");
+    evaluator = std::make_shared<Evaluator>(setup.MakeEvaluator());
+  }
 
   py::object Evaluate(const Array& x, int threads, bool return_status) const {
+    setup.Require(AnalysisNeeds::Evaluation(), "evaluate()");
     const int d = evaluator->dimension(), m = evaluator->objective_count();
     const bool single = x.ndim() == 1;
     if (!(single ? x.shape(0) == d : x.ndim() == 2 && x.shape(1) == d))

@@ -35,6 +35,10 @@ py::list Modes(const PyModel& m, const std::optional<double>& rpm,
   const AnalysisSetup setup = m.SetupAt(scenario, set, design);
   const Model& model = *setup.model;
   if (rpm && !(*rpm > 0)) throw py::value_error("rpm: the engine speed must be positive");
+  if (!rpm && model.speed_dependent() && !setup.speeds_given)
+    throw py::value_error(
+        "rpm: the modes of this model change with the engine speed and it has no speeds to "
+        "take the first of: give rpm=");
   const Network net = model.Assemble(setup.parameters.data(), {})
                           .Linearized()
                           .AtSpeed(rpm ? *rpm : model.speeds().from_rpm);
@@ -84,6 +88,9 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
       !problem.empty())
     throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
+  setup.Require(AnalysisNeeds::TimeHistory(), "time_history()");
+  if (!end && !setup.protocol_given)
+    throw py::value_error("end: the model has no protocol whose window end to take: give end=");
   const std::vector<std::string> names = SignalNames(model, signals);
   const Network net = model.Assemble(setup.parameters.data(), SignalIndices(model, names));
   const double end_s = end ? *end : setup.protocol.start_s + setup.protocol.duration_s;
@@ -107,6 +114,7 @@ py::dict RunUpOf(const PyModel& m, double from_rpm, double to_rpm, double second
                  double tolerance) {
   const AnalysisSetup setup = m.SetupAt(scenario, set, design);
   const Model& model = *setup.model;
+  setup.Require(AnalysisNeeds::TimeHistory(), "runup()");
   const RunUpSpec spec{from_rpm, to_rpm, seconds, 64};
   if (const std::string problem = spec.Problem(); !problem.empty())
     throw py::value_error("runup: " + problem);

@@ -5,6 +5,7 @@
 #include "register_plugins.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/evaluator_problem.hpp"
+#include "torsion/study.hpp"
 
 namespace torsion::python {
 namespace {
@@ -39,6 +40,8 @@ py::dict Pareto(const PyModel& pm, const std::optional<std::string>& scenario,
   const AnalysisSetup setup = pm.SetupAt(scenario, set);
   const Model& model = *setup.model;
   const auto& study = model.spec().study;
+  setup.Require(AnalysisNeeds::Evaluation(), "pareto()");
+  CheckStudy(model, Plugins(), {true, refine.value_or(study.refine.enabled)});
   const Evaluator evaluator = setup.MakeEvaluator();
   ParetoOptions options = study.pareto.options;
   if (population) options.population = *population;
@@ -88,6 +91,8 @@ py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method
                      std::optional<int> bootstrap, std::optional<std::uint64_t> seed, int threads) {
   const AnalysisSetup setup = pm.SetupAt(scenario, set);
   const Model& model = *setup.model;
+  setup.Require(AnalysisNeeds::Evaluation(), "sensitivity()");
+  CheckStudy(model, Plugins(), {});
   const auto& defaults = model.spec().study.sensitivity;
   SensitivityOptions o = defaults.options;
   if (distribution) {

@@ -3,7 +3,7 @@ include(GoogleTest)
 # torsion_add_test(name [extra libraries...]): one GoogleTest program per concept.
 function(torsion_add_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE torsion::torsion GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE torsion::torsion yaml-cpp GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE
     TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     TORSION_SIM="$<TARGET_FILE:torsion-sim>"
@@ -38,6 +38,8 @@ torsion_add_test(pareto_test)
 torsion_add_test(study_options_test)
 torsion_add_test(nsga2_test torsion::plugins)
 torsion_add_test(refine_test torsion::plugins)
+torsion_add_test(study_test torsion::plugins)
+add_dependencies(study_test torsion-opt)
 torsion_add_test(torsion_opt_test nlohmann_json::nlohmann_json)
 add_dependencies(torsion_opt_test torsion-sim torsion-opt)
 torsion_add_test(quadrature_test)

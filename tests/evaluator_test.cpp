@@ -68,7 +68,7 @@ TEST(Evaluator, SteadyProtocolIsBelowTransient) {
   steady.kind = Protocol::Kind::kSteady;
   const Evaluator transient(model, model->NominalParameters(), model->protocol(), model->speeds());
   const Evaluator periodic(model, model->NominalParameters(), steady, model->speeds());
-  std::vector<double> a(3), b(3);
+  std::vector<double> a(transient.objective_count()), b(periodic.objective_count());
   transient.Evaluate(model->design_space().nominal.data(), a.data());
   periodic.Evaluate(model->design_space().nominal.data(), b.data());
   EXPECT_LT(b[0], a[0]);

@@ -69,6 +69,16 @@ TEST(ModelIo, GoodModelLoads) {
   EXPECT_TRUE(model->warnings().empty());
 }
 
+TEST(ModelIo, ACouplingWithoutDampingIsAnUndampedSpring) {
+  const auto without = testing::ModelFromText(Replace(kGood, ", damping: 0.1}", "}"));
+  const auto with_zero = testing::ModelFromText(Replace(kGood, "damping: 0.1}", "damping: 0}"));
+  const auto params = without->NominalParameters();
+  const Network a = without->Assemble(params.data(), {}),
+                b = with_zero->Assemble(params.data(), {});
+  EXPECT_EQ(a.C, b.C);
+  EXPECT_EQ(a.C(1, 1), 10.0);  // only the damper of ps is left on s
+}
+
 struct BadCase {
   const char* name;
   std::string yaml;
@@ -81,7 +91,7 @@ std::vector<BadCase> BadCases() {
       {"unknown_top_key", kGood + "colour: red\n", "23:1", "unknown key"},
       {"misspelled_key", Replace(kGood, "stiffness: k_ps", "stifness: k_ps"), "9:25",
        "did you mean 'stiffness'"},
-      {"missing_key", Replace(kGood, ", damping: 10}", "}"), "9:7", "missing key 'damping'"},
+      {"missing_key", Replace(kGood, "{between: [p, s], ", "{"), "9:7", "missing key 'between'"},
       {"wrong_type", Replace(kGood, "points: 15", "points: many"), "18:39",
        "expected a finite number"},
       {"fractional_count", Replace(kGood, "points: 15", "points: 1.5"), "18:39", "whole number"},
@@ -175,7 +185,7 @@ std::vector<BadCase> BadCases() {
       {"absurd_speed", Replace(kGood, "to: 2000", "to: 2e9"), "18:25", "to <= 1e5 rpm"},
       {"zero_divisor", Replace(kGood, "divide_by: 4.05", "divide_by: 0"), "22:34",
        "must be positive"},
-      // Issue 13, bug 1: every limit of a model file is checked at load, at its key.
+      // every limit of a model file is checked at load, at its key.
       {"odd_population", kGood + "study:\n  pareto: {population: 5}\n", "24:24",
        "study.pareto.population: must satisfy population even"},
       {"too_many_generations",
@@ -193,10 +203,10 @@ std::vector<BadCase> BadCases() {
       {"refine_gap_points", kGood + "study:\n  refine: {gap_points: 2000}\n", "24:24",
        "0 <= gap_points <= 1000"},
       {"long_window", Replace(kGood, "duration: 9.3", "duration: 2e5"), "19:39", "duration <= 1e5"},
-      // Issue 13, bug 3: a grid of one speed, or of zero width, has no integral over speeds.
+      // a grid of one speed, or of zero width, has no integral over speeds.
       {"one_speed_point", Replace(kGood, "points: 15", "points: 1"), "18:39", "2 <= points"},
       {"zero_width_speeds", Replace(kGood, "to: 2000", "to: 600"), "18:25", "to > from"},
-      // Issue 8: coupling laws — stages, backlash, friction.
+      // coupling laws — stages, backlash, friction.
       {"breaks_not_increasing",
        Replace(kGood, "stiffness: k_ps, damping: 10}",
                "spring: {breaks: [0.05, 0.02], stiffness: [k_ps, 2e4, 4e4]}, damping: 10}"),

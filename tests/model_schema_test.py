@@ -43,7 +43,7 @@ for name in shipped:
 base = open(f"{models_dir}/psptsTMF.yaml").read()
 cases = [
     ("misspelled key", "stiffness: k_ps", "stifness: k_ps", "couplings.ps"),
-    ("missing key", ", damping: c_ps}", "}", "couplings.ps"),
+    ("missing key", "{between: [p, s], ", "{", "couplings.ps"),
     ("unknown top-level key", "format: 1", "format: 1\ncolour: red", ""),
     ("wrong type", "points: 141", "points: many", "speeds.points"),
     ("fractional count", "points: 141", "points: 1.5", "speeds.points"),

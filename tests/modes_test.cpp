@@ -49,7 +49,7 @@ TEST(Modes, TwoInertiaFrequency) {
 // A grounded crankshaft chain whose flywheel is held to the shaft by a soft, heavily damped
 // coupling: an overdamped rigid-like mode (0.328 Hz) sits below a lightly damped one
 // (216.58 Hz) of similar shape. Pairing damped eigenvalues by shape alone gave the overdamped
-// mode its neighbour's pair (issue 13, bug 4).
+// mode its neighbour's pair.
 std::string CrankshaftChainYaml() {
   const double inertia[] = {0.017, 0.009, 0.0467, 0.0327, 0.0467, 0.0467, 0.0327, 0.0487, 2.075};
   const double stiffness[] = {1.106e6, 1.631e6, 1.253e6, 1.253e6,

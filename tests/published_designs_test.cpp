@@ -1,5 +1,5 @@
 // The shipped models reproduce the paper's Tables 1–2: the ten published optima give the
-// published F̃1 within 3% (measured: 1.6% at worst), and ptsTMF is the best concept in both
+// published F̃1 within 2% (measured: 1.6% at worst), and ptsTMF is the best concept in both
 // scenarios, as published.
 #include <gtest/gtest.h>
 
@@ -19,9 +19,9 @@ double F1(const testing::PublishedDesign& d) {
   return f[0];
 }
 
-TEST(PublishedDesigns, ReproduceTablesOneAndTwoWithinThreePercent) {
+TEST(PublishedDesigns, ReproduceTablesOneAndTwoWithinTwoPercent) {
   for (const auto& d : testing::PublishedDesigns())
-    EXPECT_NEAR(F1(d) / d.f1, 1.0, 0.03) << d.model << " " << d.scenario;
+    EXPECT_NEAR(F1(d) / d.f1, 1.0, 0.02) << d.model << " " << d.scenario;
 }
 
 TEST(PublishedDesigns, PtsTmfIsLowestInBothScenarios) {

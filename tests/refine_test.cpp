@@ -1,13 +1,12 @@
-// Front refinement with each local solver (Ceres' Levenberg–Marquardt, NLopt's SLSQP and
-// COBYLA): never
-// worse, better where the search left room, the anchor and the gaps' middles where they belong.
+// Front refinement with each local solver, taken from the plugin registry by the names model
+// files use (ceres: Levenberg–Marquardt; slsqp and cobyla: NLopt's): never worse, better where
+// the search left room, the anchor and the gaps' middles where they belong.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "nsga2/nsga2.hpp"
-#include "refine/ceres_refine.hpp"
-#include "refine/nlopt_refine.hpp"
+#include "register_plugins.hpp"
 #include "test_models.hpp"
 #include "torsion/evaluator_problem.hpp"
 #include "torsion/pareto.hpp"
@@ -16,9 +15,7 @@ namespace torsion {
 namespace {
 
 std::unique_ptr<LocalRefiner> MakeRefiner(const std::string& name) {
-  if (name == "ceres") return std::make_unique<CeresRefiner>();
-  return std::make_unique<NloptRefiner>(name == "slsqp" ? NloptRefiner::Method::kSlsqp
-                                                        : NloptRefiner::Method::kCobyla);
+  return Plugins().MakeRefiner(name);
 }
 // Local iterations per point: COBYLA's take one evaluation each, the others' a gradient too.
 int Iterations(const std::string& name, int with_gradients) {

@@ -154,7 +154,7 @@ TEST_F(Resume, ThrottledCheckpointsStillResumeExactly) {
   EXPECT_EQ(ReadFile(dir_ / "stopped/high/pareto.csv"), ReadFile(dir_ / "whole/high/pareto.csv"));
 }
 
-// Issue 13, bug 6: a second run into a folder that a running one holds is refused before it
+// a second run into a folder that a running one holds is refused before it
 // touches anything; a killed run leaves no stale lock.
 TEST_F(Resume, ConcurrentRunIntoTheSameFolderIsRefused) {
   const pid_t first = Spawn(OptArgs(dir_, {"--no-refine"}));

@@ -103,7 +103,7 @@ TEST_F(TorsionOpt, BadInputIsExitTwoBeforeAnyResult) {
   EXPECT_EQ(Shell(Opt("DMF", dir_.string(), "--population 3")), 2);
 }
 
-// Issue 13, bug 1: the limits of study.pareto are those of ParetoOptions, named by their flag.
+// the limits of study.pareto are those of ParetoOptions, named by their flag.
 TEST_F(TorsionOpt, InvalidSearchOptionsNameTheirFlag) {
   const auto run = torsion::testing::RunCommand(
       std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +

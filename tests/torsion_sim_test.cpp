@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
+#include "test_models.hpp"
 
 namespace {
 
@@ -36,7 +37,60 @@ TEST(TorsionSim, JsonEvaluationWithSet) {
   EXPECT_EQ(json["protocol"], "transient");
   EXPECT_EQ(json["design"]["J_p"], 1.44);
   EXPECT_NEAR(json["objectives"]["F2"].get<double>(), (1.44 + 0.11 + 0.3) / 4.05, 1e-12);
-  EXPECT_GT(json["objectives"]["F1"].get<double>(), 0);
+  // F1 is the library's, to the last bit (JSON numbers round-trip).
+  const auto model = torsion::testing::ShippedModel("psptsTMF");
+  std::vector<double> params = model->ScenarioParameters("high");
+  model->Override(params, "J_p", 1.44);
+  model->Override(params, "J_s", 0.11);
+  const torsion::Evaluator evaluator(model, params, model->protocol(), model->speeds());
+  std::vector<double> f(evaluator.objective_count());
+  ASSERT_EQ(evaluator.Evaluate(params.data(), f.data()), torsion::EvalStatus::kOk);
+  EXPECT_EQ(json["objectives"]["F1"].get<double>(), f[model->FindObjective("F1")]);
+}
+
+// A model for its modes alone: nodes and couplings, no damping, torques, speeds, protocol or
+// objectives. --modes works (undamped: every ζ prints as 0.0000, never −0.0000); each analysis
+// that needs more stops before any work and names what the model lacks.
+TEST(TorsionSim, AModalOnlyModelGivesModesAndEachOtherAnalysisNamesWhatItNeeds) {
+  const fs::path dir = fs::temp_directory_path() / ("modal_only_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string model = (dir / "chain.yaml").string();
+  std::ofstream(model) << "format: 1\nname: chain\n"
+                          "nodes: {a: {inertia: 0.3}, b: {inertia: 0.05}, c: {inertia: 0.7}}\n"
+                          "couplings:\n"
+                          "  ab: {between: [a, b], stiffness: 4000}\n"
+                          "  bc: {between: [b, c], stiffness: 9000}\n";
+  const CommandResult modes = Sim(model + " --modes");
+  ASSERT_EQ(modes.status, 0) << modes.err;
+  EXPECT_THAT(modes.out, HasSubstr("0.0000"));
+  EXPECT_THAT(modes.out, ::testing::Not(HasSubstr("-0.0000")));
+  const CommandResult json = Sim(model + " --modes --json");
+  ASSERT_EQ(json.status, 0) << json.err;
+  const auto doc = nlohmann::json::parse(json.out);
+  ASSERT_EQ(doc["modes"].size(), 3u);
+  EXPECT_TRUE(doc["modes"][0]["rigid_body"].get<bool>());  // free: nothing holds the chain
+  struct Refusal {
+    std::string args, says;
+  };
+  for (const Refusal& r : std::vector<Refusal>{
+           {"",
+            "torques: an evaluation (no --modes, --sweep, --time, --runup, --campbell or "
+            "--law) needs torques that drive the network, and the model has no 'torques'"},
+           {"--sweep", "torques: --sweep needs torques that drive the network"},
+           {"--time 1000 --end 1", "torques: --time needs torques"},
+           {"--runup 800:2000:20", "torques: --runup needs torques"},
+           {"--campbell --orders 2",
+            "speeds: --campbell needs a speed grid (the model's, or "
+            "--speeds), and the model has no 'speeds'"}}) {
+    const CommandResult run = Sim(model + " " + r.args);
+    EXPECT_EQ(run.status, 2) << r.args;
+    EXPECT_EQ(run.err.rfind("error: " + model + ": ", 0), 0u) << run.err;
+    EXPECT_THAT(run.err, HasSubstr(r.says)) << r.args;
+  }
+  const CommandResult campbell =
+      Sim(model + " --campbell --orders 2 --speeds 600:3000:5 --json --out " + dir.string());
+  EXPECT_EQ(campbell.status, 0) << campbell.err;
+  fs::remove_all(dir);
 }
 
 TEST(TorsionSim, ProtocolDurationAndSpeedsOptions) {
@@ -123,7 +177,7 @@ TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
   fs::remove_all(dir);
 }
 
-// Issue 14: a run-up writes its time history, order cuts and waterfalls; bad ramps are refused.
+// a run-up writes its time history, order cuts and waterfalls; bad ramps are refused.
 TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
   const fs::path dir =
       fs::temp_directory_path() / ("torsion_sim_runup_" + std::to_string(::getpid()));
@@ -167,7 +221,7 @@ struct TempModel {
   fs::path path;
 };
 
-// Issue 13, bug 2: stream formatting leaked from the mode table into the crossing lines
+// stream formatting leaked from the mode table into the crossing lines
 // ("order 3.0000", and order 1.5 printed as "order 2").
 TEST(TorsionSim, ModesNamesEveryEngineOrderExactly) {
   const TempModel model(
@@ -184,7 +238,7 @@ TEST(TorsionSim, ModesNamesEveryEngineOrderExactly) {
   EXPECT_THAT(run.out, HasSubstr("order 1.5 meets mode 1 at 900 rpm"));
 }
 
-// Issue 13, bug 5: --time ignored --tolerance. Every option acts, or is refused.
+// --time ignored --tolerance. Every option acts, or is refused.
 TEST(TorsionSim, TimeHistoryUsesTheTolerance) {
   const fs::path dir =
       fs::temp_directory_path() / ("torsion_sim_tol_" + std::to_string(::getpid()));
@@ -216,7 +270,7 @@ TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
     EXPECT_EQ(Sim(Model("DMF") + args).status, 2) << args;
 }
 
-// Issue 8: the loops of a time history and the static characteristic of a coupling law.
+// the loops of a time history and the static characteristic of a coupling law.
 TEST(TorsionSim, CouplingLawsGetHysteresisLoopsAndTheirCharacteristic) {
   const fs::path dir =
       fs::temp_directory_path() / ("torsion_sim_law_" + std::to_string(::getpid()));

@@ -6,8 +6,10 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "register_plugins.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/model_io.hpp"
+#include "torsion/study.hpp"
 
 namespace torsion::opt {
 namespace {
@@ -126,19 +128,16 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
   } else {
     scenarios.push_back(o.scenario);
   }
-  for (const auto& model : models)
+  for (const auto& model : models) {
+    CheckStudy(*model, Plugins(), {true, model->spec().study.refine.enabled && !o.no_refine});
     for (const auto& s : scenarios) model->ScenarioParameters(s);  // throws if unknown
+  }
   const bool several = models.size() > 1;
   Plan result;
   for (const auto& scenario : scenarios) {
     for (std::size_t k = 0; k < models.size(); ++k) {
       const Model& model = *models[k];
       const auto& study = model.spec().study.pareto;
-      for (const auto& name : study.objectives)
-        if (model.FindObjective(name) < 0)
-          throw ModelError(SourceMark{model.spec().file, 0, 0}, "study.pareto.objectives",
-                           "the model has no objective '" + name +
-                               "' to optimize; name the objectives in study.pareto");
       PlannedStudy plan;
       plan.model = k;
       plan.scenario = scenario;

@@ -14,6 +14,10 @@
 namespace torsion::app {
 namespace {
 
+// `value` as the table prints it with 4 decimals, without the sign of a value that rounds to
+// zero (a damping ratio of −1e-17 reads 0.0000, not −0.0000).
+double TableValue(double value) { return std::abs(value) < 5e-5 ? 0.0 : value; }
+
 // "J_veh 62%, J_w 30%": the shares of at least 5%, largest first.
 std::string Shares(const std::vector<std::string>& names, const std::vector<double>& shares) {
   std::vector<std::size_t> order(names.size());
@@ -116,8 +120,9 @@ int Modes(const Setup& setup, double speed_rpm, bool json) {
     std::ostringstream line;
     line << std::setw(4) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
          << m.frequency_hz << " " << std::setw(10) << m.damped_frequency_hz << " " << std::setw(8)
-         << std::setprecision(4) << m.damping_ratio << "  ";
-    for (std::size_t i = 0; i < dofs.size(); ++i) line << std::setw(8) << m.shape(i) << " ";
+         << std::setprecision(4) << TableValue(m.damping_ratio) << "  ";
+    for (std::size_t i = 0; i < dofs.size(); ++i)
+      line << std::setw(8) << TableValue(m.shape(i)) << " ";
     if (m.overdamped) line << " (overdamped)";
     if (m.rigid_body) line << " (rigid body)";
     std::cout << line.str() << "\n";

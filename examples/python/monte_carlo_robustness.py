@@ -9,6 +9,7 @@ import pathlib
 import sys
 
 import numpy as np
+import yaml
 
 import torsion
 
@@ -19,8 +20,9 @@ def main(samples):
     model = torsion.load(str(MODELS / "psptsTMF.yaml"))
     ev = model.evaluator(scenario="low")
     # The published optimum of Table 1 (low scenario), in the order of ev.design_names.
-    published = dict(J_p=1.48, J_s=0.11, J_t=0.34, k_ps=2683, c_ps=18, k_pt=6216, c_pt=12,
-                     k_ts=2764, c_ts=12)
+    with open(MODELS / "published" / "designs.yaml") as f:
+        published = next(d["design"] for d in yaml.safe_load(f)
+                         if d["model"] == "psptsTMF" and d["scenario"] == "low")
     centre = np.array([published[name] for name in ev.design_names])
     rng = np.random.default_rng(2024)
     draws = centre * (1 + 0.05 * rng.standard_normal((samples, len(centre))))

@@ -11,6 +11,19 @@ void FailIf(const std::optional<Violation>& violation, const std::string& key) {
 
 }  // namespace
 
+void Analysis::Require(const AnalysisNeeds& needs, const std::string& analysis) const {
+  const ModelSpec& spec = model->spec();
+  const auto lacks = [&](const std::string& key, const std::string& what) {
+    throw ModelError(SourceMark{spec.file, 0, 0}, key,
+                     analysis + " needs " + what + ", and the model has no '" + key + "'");
+  };
+  if (needs.torques && spec.torques.empty()) lacks("torques", "torques that drive the network");
+  if (needs.speeds && !speeds_given) lacks("speeds", "a speed grid (the model's, or --speeds)");
+  if (needs.protocol && !protocol_given)
+    lacks("protocol", "a protocol (the model's, or --protocol)");
+  if (needs.objectives && spec.objectives.empty()) lacks("objectives", "objectives");
+}
+
 Evaluator Analysis::MakeEvaluator() const {
   return Evaluator(model, parameters, protocol, speeds, solver);
 }
@@ -33,6 +46,8 @@ Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisReque
     if (!problem.empty()) throw ModelError(SourceMark{}, keys.set, problem);
   }
   a.protocol = m.protocol();
+  a.protocol_given = m.spec().protocol_given || request.protocol || request.duration_s;
+  a.speeds_given = m.spec().speeds_given || request.speeds;
   if (request.protocol) {
     // A steady model's protocol has no window; asked for a transient, it starts at 0.
     if (*request.protocol == Protocol::Kind::kTransient &&

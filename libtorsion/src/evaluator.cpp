@@ -254,16 +254,11 @@ EvalStatus Evaluator::EvaluateTermsJacobian(const double* design, int m, double*
 }
 
 std::optional<std::vector<double>> Evaluator::LinearCoefficients(int m) const {
+  if (!model_->WhyNotLinear(m).empty()) return std::nullopt;
   const auto& objective = model_->objectives()[m];
-  if (objective.kind != ObjectiveSpec::Kind::kSum) return std::nullopt;
-  if (objective.divide_by.parameter >= 0 && objective.divide_by.parameter < dimension())
-    return std::nullopt;  // divided by a design parameter: not linear
   const double divisor = objective.divide_by.Get(parameters_.data());
   std::vector<double> a(dimension(), 0.0);
-  for (int p : objective.sum_params) {
-    if (p >= dimension()) return std::nullopt;  // a fixed parameter: affine, not linear
-    a[p] += 1.0 / divisor;
-  }
+  for (int p : objective.sum_params) a[p] += 1.0 / divisor;
   return a;
 }
 

@@ -62,6 +62,21 @@ int Model::FindObjective(const std::string& name) const {
   return -1;
 }
 
+std::string Model::WhyNotLinear(int m) const {
+  const Objective& objective = objectives_[m];
+  if (objective.kind != ObjectiveSpec::Kind::kSum)
+    return "'" + objective.name + "' is the std of a signal, not a sum of design parameters";
+  const int d = design_.size();
+  if (objective.divide_by.parameter >= 0 && objective.divide_by.parameter < d)
+    return "'" + objective.name + "' is divided by the design parameter '" +
+           parameter_names_[objective.divide_by.parameter] + "'";
+  for (int p : objective.sum_params)
+    if (p >= d)
+      return "'" + objective.name + "' sums the fixed parameter '" + parameter_names_[p] +
+             "' (a constant offset, which the refinement cannot yet carry)";
+  return "";
+}
+
 std::vector<double> Model::NominalParameters() const { return nominal_; }
 
 std::vector<std::string> Model::ScenarioNames() const {
@@ -427,8 +442,6 @@ void Model::CompileObjectives() {
     obj.divide_by = ResolveValue(o.divide_by, true, false, "divisor of objective '" + o.name + "'");
     objectives_.push_back(obj);
   }
-  if (objectives_.empty())
-    throw ModelError(SourceMark{spec_.file, 0, 0}, "objectives", "the model has no objective");
 }
 
 // study.pareto names objectives of this model, and its reference point has one value each.
@@ -436,10 +449,11 @@ void Model::CheckStudy() const {
   const auto& pareto = spec_.study.pareto;
   std::vector<std::string> names;
   for (const auto& o : objectives_) names.push_back(o.name);
-  for (const auto& name : pareto.given ? pareto.objectives : std::vector<std::string>{})
-    if (FindObjective(name) < 0)
-      throw ModelError(spec_.study.mark, "study.pareto.objectives",
-                       "unknown objective '" + name + "'" + DidYouMean(name, names));
+  for (std::size_t i = 0; i < pareto.objective_marks.size(); ++i)
+    if (FindObjective(pareto.objectives[i]) < 0)
+      throw ModelError(pareto.objective_marks[i], "study.pareto.objectives",
+                       "unknown objective '" + pareto.objectives[i] + "'" +
+                           DidYouMean(pareto.objectives[i], names));
   if (physics_ != NetworkPhysics::kLinear && spec_.protocol.kind == Protocol::Kind::kSteady)
     throw ModelError(spec_.protocol_mark, "protocol.kind",
                      SolverMismatch(spec_.protocol, SolverOptions{}, physics_));

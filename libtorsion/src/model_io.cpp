@@ -217,7 +217,7 @@ const std::vector<Field<CouplingSpec>> kCouplingSchema = {
        ReadBlock(ctx, v, path, kShaftSchema, c.shaft);
      },
      ObjectJson(kShaftSchema)},
-    Member("damping", true, ReadValue, &CouplingSpec::damping),
+    Member("damping", false, ReadValue, &CouplingSpec::damping),
     {"backlash", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
        c.has_backlash = true;
@@ -469,8 +469,20 @@ void FinishObjective(const Context& ctx, const YAML::Node& block, const std::str
     ctx.Fail(block, Join(path, "over"), "'over' belongs to 'std_of'");
 }
 
+// `method:` of a study step: a plugin's name, kept with its place for the check against the
+// program's plugins (the loader does not know them).
+template <typename T>
+Field<T> MethodName() {
+  return {"method", false,
+          [](const Context& ctx, const YAML::Node& v, const std::string& path, T& step) {
+            step.method = ReadName(ctx, v, path);
+            step.method_mark = ctx.MarkOf(v);
+          },
+          kNameJson};
+}
+
 const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = {
-    Member("method", false, ReadName, &StudySpec::Sensitivity::method),
+    MethodName<StudySpec::Sensitivity>(),
     {"distribution", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path,
         StudySpec::Sensitivity& s) {
@@ -490,10 +502,17 @@ void FinishSensitivity(const Context& ctx, const YAML::Node& block, const std::s
 }
 
 const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
-    Member("method", false, ReadName, &StudySpec::Pareto::method),
+    MethodName<StudySpec::Pareto>(),
     {"objectives", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.objectives = ReadNames(ctx, v, path, 2);
+       p.objective_marks.clear();
+       p.objectives = ReadNames(ctx, v, path, 2, &p.objective_marks);
+       for (std::size_t i = 1; i < p.objectives.size(); ++i)
+         for (std::size_t j = 0; j < i; ++j)
+           if (p.objectives[i] == p.objectives[j])
+             ctx.Fail(v[i], path,
+                      "objective '" + p.objectives[i] +
+                          "' is named twice: a front of an objective against itself is one point");
      },
      ArrayJson(kNameJson, 2)},
     Member("population", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::population),
@@ -513,12 +532,11 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
 };
 void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string& path,
                   StudySpec::Pareto& p) {
-  p.given = true;
   FailIf(ctx, block, path, p.options.Check());
 }
 
 const std::vector<Field<StudySpec::Refine>> kRefineSchema = {
-    Member("method", false, ReadName, &StudySpec::Refine::method),
+    MethodName<StudySpec::Refine>(),
     Member("enabled", false, ReadBool, &StudySpec::Refine::enabled),
     Member("max_iterations", false, ReadInt, &StudySpec::Refine::options,
            &RefineOptions::max_iterations),
@@ -596,7 +614,7 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
        ReadBlock(ctx, v, path, kModalDampingSchema, m.damping);
      },
      ObjectJson(kModalDampingSchema)},
-    Entries("torques", true, kTorqueSchema, &ModelSpec::torques),
+    Entries("torques", false, kTorqueSchema, &ModelSpec::torques),
     Entries("design", false, kDesignSchema, &ModelSpec::design),
     {"scenarios", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
@@ -609,19 +627,19 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
                     });
      },
      MapJson(MapJson(kNumberJson))},
-    {"speeds", true,
+    {"speeds", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.speeds_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kSpeedsSchema, m.speeds, &FinishSpeeds);
      },
      ObjectJson(kSpeedsSchema)},
-    {"protocol", true,
+    {"protocol", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.protocol_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kProtocolSchema, m.protocol, &FinishProtocol);
      },
      ObjectJson(kProtocolSchema)},
-    Entries("objectives", true, kObjectiveSchema, &ModelSpec::objectives, &FinishObjective),
+    Entries("objectives", false, kObjectiveSchema, &ModelSpec::objectives, &FinishObjective),
     {"study", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.study.mark = ctx.MarkOf(v);
@@ -649,6 +667,8 @@ ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name) 
   ModelSpec spec;
   spec.file = file_name;
   ReadBlock(ctx, root, "", kModelSchema, spec);
+  spec.speeds_given = static_cast<bool>(root["speeds"]);
+  spec.protocol_given = static_cast<bool>(root["protocol"]);
   return spec;
 }
 

@@ -18,6 +18,13 @@ auto Make(const Map& map, const std::string& kind, const std::string& name) {
   return it->second();
 }
 
+template <typename Map>
+std::vector<std::string> KeysOf(const Map& map) {
+  std::vector<std::string> names;
+  for (const auto& entry : map) names.push_back(entry.first);
+  return names;
+}
+
 }  // namespace
 
 std::string ParetoResult::BriefReport() const {
@@ -73,10 +80,8 @@ std::unique_ptr<SensitivityMethod> PluginRegistry::MakeSensitivity(const std::st
   return Make(sensitivity_, "sensitivity method", name);
 }
 
-std::vector<std::string> PluginRegistry::SensitivityNames() const {
-  std::vector<std::string> names;
-  for (const auto& entry : sensitivity_) names.push_back(entry.first);
-  return names;
-}
+std::vector<std::string> PluginRegistry::ParetoNames() const { return KeysOf(pareto_); }
+std::vector<std::string> PluginRegistry::RefinerNames() const { return KeysOf(refiners_); }
+std::vector<std::string> PluginRegistry::SensitivityNames() const { return KeysOf(sensitivity_); }
 
 }  // namespace torsion

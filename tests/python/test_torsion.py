@@ -73,6 +73,22 @@ def test_errors_raise_model_error_with_torsion_sims_text(tmp_path):
         model.evaluator().evaluate(np.zeros((3, 3)))
 
 
+def test_a_modal_only_model_gives_modes_and_refuses_what_needs_more(tmp_path):
+    path = tmp_path / "chain.yaml"
+    path.write_text("format: 1\nname: chain\n"
+                    "nodes: {a: {inertia: 0.3}, b: {inertia: 0.05}, v: {shaft: engine}}\n"
+                    "couplings: {ab: {between: [a, b], stiffness: 4000},"
+                    " bv: {between: [b, v], stiffness: 9000}}\n")
+    model = torsion.load(str(path))
+    modes = model.modes()
+    assert len(modes) == 2
+    assert all(abs(m["damping_ratio"]) < 1e-6 for m in modes)  # undamped (to the eigensolver)
+    with pytest.raises(torsion.ModelError, match="evaluator\\(\\) needs torques"):
+        model.evaluator()
+    with pytest.raises(torsion.ModelError, match="time_history\\(\\) needs torques"):
+        model.time_history(1000.0, end=1.0)
+
+
 def test_threads_do_not_change_results():
     ev = torsion.load(model_path("psptsTMF")).evaluator(scenario="low")
     x = random_designs(ev, 300)

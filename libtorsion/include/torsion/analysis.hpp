@@ -30,6 +30,20 @@ struct AnalysisKeys {
   std::string set, protocol, duration, speeds, solver, tolerance;
 };
 
+// What an analysis takes from the model file beyond its network. A model for its modes alone
+// needs no torques, speeds, protocol or objectives; each analysis that does asks for them.
+struct AnalysisNeeds {
+  bool torques = false;     // something drives the network
+  bool speeds = false;      // the model's `speeds` (or the request's)
+  bool protocol = false;    // the model's `protocol` (or the request's)
+  bool objectives = false;  // the model's `objectives`
+
+  static AnalysisNeeds Evaluation() { return {true, true, true, true}; }  // and studies
+  static AnalysisNeeds Sweep() { return {true, true, true, false}; }
+  static AnalysisNeeds TimeHistory() { return {true, false, false, false}; }  // and run-ups
+  static AnalysisNeeds Campbell() { return {false, true, false, false}; }     // the speed range
+};
+
 struct Analysis {
   std::shared_ptr<const Model> model;
   std::string scenario;            // resolved name ("" if the model has none)
@@ -37,7 +51,10 @@ struct Analysis {
   Protocol protocol;
   SpeedGrid speeds;
   SolverOptions solver;
+  bool speeds_given = true, protocol_given = true;  // by the model file or the request
 
+  // Throws ModelError naming `analysis` (a flag, a function) and what the model lacks.
+  void Require(const AnalysisNeeds& needs, const std::string& analysis) const;
   Evaluator MakeEvaluator() const;
   std::vector<double> Design() const;  // the design part of `parameters`
 };

@@ -1,7 +1,7 @@
 // Time stepping with an adaptive Dormand–Prince 5(4) integrator (Boost.Odeint) with error
-// control. Used for time histories, as the independent check of the exact solver on linear
-// networks, and later for networks with nonlinear elements. The window statistics are
-// integrated as extra states (∫z, ∫z²), so the error control covers them too.
+// control. Used for time histories and as the independent check of the exact solver on linear
+// networks (coupling laws have their own, nonlinear_integrator.hpp). The window statistics
+// are integrated as extra states (∫z, ∫z²), so the error control covers them too.
 #pragma once
 
 #include <vector>

@@ -76,7 +76,6 @@ struct FrictionSpec {
   SourceMark mark;
 };
 
-// A coupling between two nodes: torque from `from` to `to`. Linear, T = k·x + c·ẋ with
 // A coupling given by its geometry: a uniform (hollow) circular shaft, stiffness G·J_p/L and its
 // own inertia ρ·J_p·L (J_p = π(D⁴ − d⁴)/32), split into `elements` finite elements with internal
 // nodes "<coupling>.1" … and per element the consistent inertia ρJ_pL_e/6·[[2, 1], [1, 2]]
@@ -88,6 +87,7 @@ struct ShaftSpec {
   SourceMark mark;
 };
 
+// A coupling between two nodes: torque from `from` to `to`. Linear, T = k·x + c·ẋ with
 // x = θ_from − θ_to (paper eq. 2 and 6), unless it has stages, a backlash gap or friction
 // (coupling_law.hpp).
 struct CouplingSpec {
@@ -99,7 +99,7 @@ struct CouplingSpec {
   StagesSpec spring;    // drive side (x > 0), and coast side unless `coast` is given
   bool has_coast = false;
   StagesSpec coast;
-  ValueSpec damping;  // N·m·s/rad
+  ValueSpec damping;  // N·m·s/rad; none given: undamped (0)
   bool has_backlash = false;
   ValueSpec backlash = ValueSpec::Number(0.0);  // total gap [rad]
   FrictionSpec friction;
@@ -180,16 +180,19 @@ struct ObjectiveSpec {
 struct StudySpec {
   struct Sensitivity {
     std::string method = "mdrm";
+    SourceMark method_mark;  // checked against the program's plugins (torsion/study.hpp)
     SensitivityOptions options;
   } sensitivity;
   struct Pareto {
     std::string method = "nsga2";
+    SourceMark method_mark;
     std::vector<std::string> objectives = {"F1", "F2"};
+    std::vector<SourceMark> objective_marks;  // none when the file has no study.pareto.objectives
     ParetoOptions options;  // options.reference empty: 1.5 × the nominal design's objectives
-    bool given = false;     // the file has a study.pareto section
   } pareto;
   struct Refine {
     std::string method = "slsqp";
+    SourceMark method_mark;
     bool enabled = true;
     RefineOptions options;  // max_iterations, anchor and gap_points from the file
   } refine;
@@ -225,10 +228,15 @@ struct ModelSpec {
   std::vector<TorqueSpec> torques;
   std::vector<DesignParameterSpec> design;
   std::vector<ScenarioSpec> scenarios;
+  // torques, speeds, protocol and objectives are needed only by the analyses that use them (a
+  // model for its modes has none); speeds and protocol have defaults, so *_given says whether
+  // the file gives them (a spec built in code has them).
   SpeedGrid speeds;
   SourceMark speeds_mark;
+  bool speeds_given = true;
   Protocol protocol;
   SourceMark protocol_mark;
+  bool protocol_given = true;
   std::vector<ObjectiveSpec> objectives;
   StudySpec study;
 };

@@ -1,7 +1,8 @@
 // The plugin layer: three small interfaces that take a Problem (an Evaluator of a model, or an
 // analytic test function) and return plain result structs, and a registry from the names used
-// in model files (`nsga2`, `ceres`, `mdrm`, `sobol`) to implementations. Each plugin lives in
-// its own folder under plugins/ and registers itself in one explicit Register function.
+// in model files (`nsga2`; `slsqp`, `cobyla`, `ceres`; `mdrm`, `sobol`) to implementations.
+// Each plugin lives in its own folder under plugins/ and registers itself in one explicit
+// Register function.
 #pragma once
 
 #include <functional>
@@ -123,7 +124,10 @@ class PluginRegistry {
   std::unique_ptr<ParetoSearch> MakeParetoSearch(const std::string& name) const;
   std::unique_ptr<LocalRefiner> MakeRefiner(const std::string& name) const;
   std::unique_ptr<SensitivityMethod> MakeSensitivity(const std::string& name) const;
-  std::vector<std::string> SensitivityNames() const;  // for command-line checks and messages
+  // The registered names, sorted: for the study check, command-line checks and messages.
+  std::vector<std::string> ParetoNames() const;
+  std::vector<std::string> RefinerNames() const;
+  std::vector<std::string> SensitivityNames() const;
 
  private:
   std::map<std::string, ParetoFactory> pareto_;

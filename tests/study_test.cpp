@@ -1,0 +1,199 @@
+// The study check: every study setting a program will use is checked before any work, at its
+// key's line and column — method names against the plugin registry, the Pareto objectives,
+// the refinement's linear constraint.
+#include "torsion/study.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "register_plugins.hpp"
+#include "run_command.hpp"
+#include "temp_dir.hpp"
+#include "test_models.hpp"
+#include "torsion/evaluator.hpp"
+#include "torsion/model_io.hpp"
+
+namespace torsion {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A model with a design (J_p, k_ps), a fixed parameter T_m, three objectives and `study`.
+std::string ModelWithStudy(const std::string& study) {
+  return R"(format: 1
+name: tiny
+parameters: {T_m: 300, m_f: 2.5}
+nodes:
+  p: {inertia: J_p}
+  s: {inertia: 0.5}
+  v: {shaft: engine}
+couplings:
+  ps: {between: [p, s], stiffness: k_ps, damping: 10}
+  g: {between: [s, v], stiffness: 1.0e5, damping: 0.1}
+torques:
+  engine: {on: p, mean: T_m, harmonics: [{order: 3, amplitude: 500}]}
+design:
+  J_p: {nominal: 1.0, bounds: [0.2, 2.0]}
+  k_ps: {nominal: 5000, bounds: [2000, 12000]}
+speeds: {from: 600, to: 2000, points: 15}
+protocol: {kind: steady}
+objectives:
+  F1: {std_of: g.torque, over: speeds, divide_by: T_m}
+  F2: {sum_of: [J_p], divide_by: 4.05}
+  F3: {std_of: ps.torque, over: speeds}
+  F4: {sum_of: [J_p, m_f]}
+  F5: {sum_of: [J_p], divide_by: k_ps}
+study:
+)" + study;
+}
+constexpr int kStudyLine = 24;  // the line of `study:`; its first entry is on the next line
+
+// The message of the ModelError CheckStudy throws, "" if none.
+std::string StudyError(const std::string& study, StudySteps steps = {true, true}) {
+  const auto model = testing::ModelFromText(ModelWithStudy(study));
+  try {
+    CheckStudy(*model, Plugins(), steps);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string At(int line, int column) {
+  return "test.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+}
+
+TEST(StudyCheck, MisspeltMethodsFailAtTheirKey) {
+  const int line = kStudyLine + 1;
+  EXPECT_EQ(StudyError("  refine: {method: slsqpp}\n"),
+            At(line, 20) +
+                "study.refine.method: unknown method 'slsqpp' (did you mean 'slsqp'?); known: "
+                "ceres, cobyla, slsqp");
+  EXPECT_THAT(StudyError("  refine: {method: SLSQP}\n"),
+              HasSubstr(At(line, 20) + "study.refine.method: unknown method 'SLSQP'"));
+  EXPECT_EQ(StudyError("  pareto: {method: nsga3}\n"),
+            At(line, 20) +
+                "study.pareto.method: unknown method 'nsga3' (did you mean 'nsga2'?); known: "
+                "nsga2");
+  EXPECT_EQ(StudyError("  sensitivity: {method: sobol2}\n"),
+            At(line, 25) +
+                "study.sensitivity.method: unknown method 'sobol2' (did you mean 'sobol'?); "
+                "known: mdrm, sobol");
+}
+
+TEST(StudyCheck, EveryMethodIsCheckedWhicheverStepsRun) {
+  // torsion-gsa runs no search, but a misspelt refine method is still the file's error.
+  EXPECT_THAT(StudyError("  refine: {method: cobila}\n", StudySteps{}),
+              HasSubstr("study.refine.method: unknown method 'cobila' (did you mean 'cobyla'?)"));
+}
+
+TEST(StudyCheck, RegisteredMethodsPass) {
+  for (const char* method : {"slsqp", "cobyla", "ceres"})
+    EXPECT_EQ(StudyError("  pareto: {objectives: [F1, F2]}\n  refine: {method: " +
+                         std::string(method) + "}\n"),
+              "")
+        << method;
+  EXPECT_EQ(StudyError("  sensitivity: {method: mdrm}\n  pareto: {method: nsga2}\n"), "");
+}
+
+TEST(StudyCheck, ParetoObjectivesMustExist) {
+  // Named in the file: at load, at the entry.
+  try {
+    testing::ModelFromText(ModelWithStudy("  pareto: {objectives: [F1, F9]}\n"));
+    FAIL() << "loaded";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              At(kStudyLine + 1, 29) +
+                  "study.pareto.objectives: unknown objective 'F9' (did you mean 'F1'?)");
+  }
+  // The default pair (F1, F2) on a model without F2: before a search, not before a sweep.
+  const auto model = testing::ModelFromText(testing::OneDofYaml(1.0, 1e4, 5.0, 100.0, 50.0) +
+                                            "study: {refine: {method: ceres}}\n");
+  EXPECT_NO_THROW(CheckStudy(*model, Plugins(), StudySteps{}));
+  try {
+    CheckStudy(*model, Plugins(), StudySteps{true, false});
+    FAIL() << "passed";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "test.yaml: study.pareto.objectives: the model has no objective 'F1' to optimize; "
+              "name the objectives in study.pareto");
+  }
+}
+
+TEST(StudyCheck, DuplicateObjectivesFailAtLoad) {
+  try {
+    testing::ModelFromText(ModelWithStudy("  pareto: {objectives: [F1, F1]}\n"));
+    FAIL() << "loaded";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              At(kStudyLine + 1, 29) +
+                  "study.pareto.objectives: objective 'F1' is named twice: a front of an "
+                  "objective against itself is one point");
+  }
+}
+
+TEST(StudyCheck, RefinementNeedsALinearConstraintNamedAtItsObjective) {
+  // F3 is a signal's std: the refinement cannot keep it on a level; named at its definition.
+  EXPECT_EQ(StudyError("  pareto: {objectives: [F1, F3]}\n"),
+            At(21, 3) +
+                "objectives.F3: the refinement keeps the study's objective 2 on levels a·x = S, "
+                "so it must be linear in the design, but 'F3' is the std of a signal, not a sum "
+                "of design parameters; refine without it (study.refine.enabled: false, or "
+                "torsion-opt --no-refine)");
+  EXPECT_THAT(StudyError("  pareto: {objectives: [F1, F4]}\n"),
+              HasSubstr("objectives.F4: the refinement keeps the study's objective 2 on levels "
+                        "a·x = S, so it must be linear in the design, but 'F4' sums the fixed "
+                        "parameter 'm_f'"));
+  EXPECT_THAT(StudyError("  pareto: {objectives: [F1, F5]}\n"),
+              HasSubstr("'F5' is divided by the design parameter 'k_ps'"));
+  // Without the refinement, or with the linear objective as constraint, they are fine.
+  EXPECT_EQ(StudyError("  pareto: {objectives: [F1, F3]}\n", StudySteps{true, false}), "");
+  EXPECT_EQ(StudyError("  pareto: {objectives: [F3, F2]}\n"), "");
+}
+
+TEST(StudyCheck, TheEvaluatorsLinearCoefficientsFollowTheSameRule) {
+  const auto model = testing::ModelFromText(ModelWithStudy("  refine: {enabled: false}\n"));
+  const Evaluator evaluator(model, model->NominalParameters(), model->protocol(), model->speeds());
+  for (int m = 0; m < evaluator.objective_count(); ++m)
+    EXPECT_EQ(evaluator.LinearCoefficients(m).has_value(), model->WhyNotLinear(m).empty()) << m;
+  const auto a = evaluator.LinearCoefficients(model->FindObjective("F2"));
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(*a, (std::vector<double>{1 / 4.05, 0.0}));
+}
+
+TEST(StudyCheck, EveryShippedModelPasses) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(TORSION_MODELS_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto model = LoadModel(entry.path().string());
+    EXPECT_NO_THROW(CheckStudy(*model, Plugins(), StudySteps{})) << entry.path();
+    // The drivelines are for sweeps and modes: they have no weight objective to optimize.
+    if (model->FindObjective("F2") < 0) continue;
+    EXPECT_NO_THROW(CheckStudy(*model, Plugins(), {true, model->spec().study.refine.enabled}))
+        << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 6);
+}
+
+// End to end: torsion-opt stops at the key with exit 2 before any search or any file.
+TEST(StudyCheck, TorsionOptRefusesAMisspeltRefinerBeforeAnyWork) {
+  testing::TempDir tmp("study_check");
+  std::filesystem::create_directories(tmp.path);
+  const auto model = tmp.path / "typo.yaml";
+  std::ofstream(model) << ModelWithStudy("  refine: {method: slsqpp}\n");
+  const auto out = tmp.path / "results";
+  const auto run = testing::RunCommand(std::string(TORSION_OPT) + " " + model.string() +
+                                       " --quiet --out " + out.string());
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(model.string() + ":" + std::to_string(kStudyLine + 1) +
+                                 ":20: study.refine.method: unknown method 'slsqpp' (did you mean "
+                                 "'slsqp'?)"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace torsion
