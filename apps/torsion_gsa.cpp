@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(Plugins().SensitivityNames()));
   cli.add_option("--distribution", distribution, "normal (nominal, cov) | uniform (bounds)")
       ->check(CLI::IsMember(Names<SensitivityOptions::Distribution>()));
-  cli.add_option("--cov", cov, "Coefficient of variation of normal inputs");
+  cli.add_option("--cov", cov, "Coefficient of variation of normal inputs")
+      ->check(app::FiniteNumber());
   cli.add_option("--points", points, "M-DRM quadrature points per parameter");
   cli.add_option("--samples", samples, "Sobol base sample size N (N·(k+2) evaluations)");
   cli.add_option("--bootstrap", o.bootstrap, "Sobol bootstrap resamples for 95% intervals");

@@ -281,6 +281,7 @@ int main(int argc, char** argv) {
   cli.add_option("--speed", modes_rpm,
                  "With --modes, for a model with centrifugal pendulums (whose modes change "
                  "with the speed): the engine speed [rpm] (default: the grid's lowest)")
+      ->check(app::FiniteNumber())
       ->check(CLI::Range(1e-3, 1e5));
   cli.add_option(
       "--orders", orders,
@@ -288,11 +289,14 @@ int main(int argc, char** argv) {
       "the orders of the model's torques)");
   auto* time_option =
       cli.add_option("--time", time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
+          ->check(app::FiniteNumber())
           ->check(CLI::Range(1e-3, 1e5));
   cli.add_option("--end", time_end,
                  "With --time: end time [s] (default: the protocol's window end)")
+      ->check(app::FiniteNumber())
       ->check(CLI::Range(1e-6, 1e4));
   cli.add_option("--step", time_step, "With --time: sampling step [s]")
+      ->check(app::FiniteNumber())
       ->check(CLI::Range(1e-7, 10.0));
   std::string runup;
   auto* runup_option = cli.add_option(

@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include "analysis_setup.hpp"
 #include "bindings.hpp"
 #include "torsion/error.hpp"
@@ -19,6 +21,14 @@ namespace py = pybind11;
 
 namespace torsion::python {
 namespace {
+
+// A keyword's number within torsion-sim's limits for its flag, or a ValueError naming it.
+double InRange(double value, double low, double high, const char* keyword) {
+  if (!(std::isfinite(value) && value >= low && value <= high))
+    throw py::value_error(std::string(keyword) + ": expected a number in [" + ShortestText(low) +
+                          ", " + ShortestText(high) + "], found " + ShortestText(value));
+  return value;
+}
 
 SetupKeywords Keywords(const std::optional<std::string>& scenario,
                        const std::map<std::string, double>& set,
@@ -34,7 +44,7 @@ py::list Modes(const PyModel& m, const std::optional<double>& rpm,
                const std::optional<Array>& design) {
   const AnalysisSetup setup = m.SetupAt(scenario, set, design);
   const Model& model = *setup.model;
-  if (rpm && !(*rpm > 0)) throw py::value_error("rpm: the engine speed must be positive");
+  if (rpm) InRange(*rpm, 1e-3, 1e5, "rpm");
   if (!rpm && model.speed_dependent() && !setup.speeds_given)
     throw py::value_error(
         "rpm: the modes of this model change with the engine speed and it has no speeds to "
@@ -88,12 +98,17 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
       !problem.empty())
     throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
+  InRange(rpm, 1e-3, 1e5, "rpm");
+  if (end) InRange(*end, 1e-6, 1e4, "end");
+  InRange(step, 1e-7, 10.0, "step");
   setup.Require(AnalysisNeeds::TimeHistory(), "time_history()");
   if (!end && !setup.protocol_given)
     throw py::value_error("end: the model has no protocol whose window end to take: give end=");
   const std::vector<std::string> names = SignalNames(model, signals);
   const Network net = model.Assemble(setup.parameters.data(), SignalIndices(model, names));
   const double end_s = end ? *end : setup.protocol.start_s + setup.protocol.duration_s;
+  if (end_s / step > 2e7)
+    throw py::value_error("step: more than 2e7 samples: raise step or lower end (as torsion-sim)");
   TimeHistory history;
   {
     py::gil_scoped_release release;

@@ -50,6 +50,8 @@ add_dependencies(sensitivity_psptstmf_test torsion-gsa)
 torsion_add_test(resume_test nlohmann_json::nlohmann_json)
 add_dependencies(resume_test torsion-opt)
 torsion_add_test(fuzz_regressions_test)
+torsion_add_test(flag_values_test)
+add_dependencies(flag_values_test torsion-sim torsion-opt torsion-gsa)
 
 # The installed CMake package, used by an out-of-tree project (examples/consumer). Not under
 # sanitizers: the consumer is built with plain flags.

@@ -58,7 +58,7 @@ TEST(FuzzRegressions, EveryKeptCrashLoadsOrFailsCleanly) {
 
 TEST(FuzzRegressions, TheFuzzersStartingCorpusLoads) {
   int count = 0;
-  for (const fs::path dir :
+  for (const fs::path& dir :
        {fs::path(TORSION_MODELS_DIR), fs::path(TORSION_SOURCE_DIR) / "tests/data/fuzz_seeds"}) {
     int in_dir = 0;
     for (const auto& file : InputsIn(dir)) {

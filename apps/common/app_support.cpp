@@ -24,15 +24,23 @@ namespace fs = std::filesystem;
 namespace {
 
 double ParseDouble(const std::string& text, const std::string& what) {
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+  const auto value = ParseNumberText(text);
+  if (!value)
     throw ModelError(SourceMark{}, what, "expected a finite number, found '" + text + "'");
-  return value;
+  return *value;
 }
 
 }  // namespace
+
+const CLI::Validator& FiniteNumber() {
+  static const CLI::Validator validator(
+      [](std::string& text) {
+        return ParseNumberText(text) ? std::string()
+                                     : "expected a finite number, found '" + text + "'";
+      },
+      "NUMBER");
+  return validator;
+}
 
 void ModelOptions::AddTo(CLI::App& app, bool model_required) {
   app.add_option("MODEL", model_path, "Model file (YAML)")->required(model_required);
@@ -40,14 +48,15 @@ void ModelOptions::AddTo(CLI::App& app, bool model_required) {
   app.add_option("--set", sets, "Override a parameter: NAME=VALUE (repeatable)");
   app.add_option("--protocol", protocol, "transient | steady (default: the model's)")
       ->check(CLI::IsMember(Names<Protocol::Kind>()));
-  app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)");
+  app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)")
+      ->check(FiniteNumber());
   app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
   app.add_option("--solver", solver,
                  "Transient solver: auto (exact where the physics allows: closed form for "
                  "linear models, event-driven for stages, backlash, Coulomb friction; else the "
                  "integrator) | exact | vanloan | integrator")
       ->check(CLI::IsMember(Names<TransientMethod>()));
-  app.add_option("--tolerance", tolerance, "Integrator relative tolerance");
+  app.add_option("--tolerance", tolerance, "Integrator relative tolerance")->check(FiniteNumber());
 }
 
 Setup LoadSetup(const ModelOptions& options) {

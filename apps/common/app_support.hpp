@@ -18,6 +18,10 @@
 
 namespace torsion::app {
 
+// Every numeric flag checks its text with this before CLI11 converts it: a finite decimal,
+// the rule of the model file's numbers (so `nan`, `inf` and `0x10` are refused, exit 2).
+const CLI::Validator& FiniteNumber();
+
 // Options every program takes after MODEL.
 struct ModelOptions {
   std::string model_path;

@@ -1,7 +1,10 @@
 #include "torsion/error.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace torsion {
 namespace {
@@ -54,6 +57,18 @@ ModelError::ModelError(const SourceMark& mark, const std::string& key_path,
 std::string ShortestText(double value) {
   char buffer[32];
   return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
+}
+
+std::optional<double> ParseNumberText(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    return std::nullopt;
+  // strtod also takes "inf", "nan" and hexadecimal; no user of ours means them.
+  if (text.find_first_of("xXnN") != std::string::npos) return std::nullopt;
+  return value;
 }
 
 std::string Violation::Message(const std::string& owner) const {

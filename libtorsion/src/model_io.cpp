@@ -250,8 +250,9 @@ void FinishCoupling(const Context& ctx, const YAML::Node& block, const std::stri
 const std::vector<Field<ModalDampingSpec>> kModalDampingSchema = {
     {"modal", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModalDampingSpec& d) {
-       d.ratios = v.IsSequence() ? ReadValues(ctx, v, path)
-                                 : std::vector<ValueSpec>{ReadValue(ctx, v, path)};
+       d.per_mode = v.IsSequence();
+       d.ratios =
+           d.per_mode ? ReadValues(ctx, v, path) : std::vector<ValueSpec>{ReadValue(ctx, v, path)};
      },
      R"({"oneOf":[)" + kValueJson + "," + kValuesJson + "]}"},
 };
@@ -655,13 +656,21 @@ ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name) 
   if (text.size() > kMaxModelFileBytes)
     throw ModelError(SourceMark{file_name, 0, 0}, "",
                      "file is larger than " + std::to_string(kMaxModelFileBytes) + " bytes");
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw ModelError(SourceMark{file_name, e.mark.line + 1, e.mark.column + 1}, "",
                      "invalid YAML: " + e.msg);
   }
+  // A second document would be ignored by the reader, and so by the user's next edit of it.
+  if (documents.size() > 1) {
+    const YAML::Mark mark = documents[1].Mark();
+    throw ModelError(mark.is_null() ? SourceMark{file_name, 0, 0}
+                                    : SourceMark{file_name, mark.line + 1, mark.column + 1},
+                     "", "a second YAML document ('---'): a model file holds one model");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
   if (!root || root.IsNull()) throw ModelError(SourceMark{file_name, 1, 1}, "", "file is empty");
 
   ModelSpec spec;

@@ -19,9 +19,10 @@ void Model::CompileModalDamping() {
     modal_damping_.push_back(ResolveValue(r, false, true, "modal damping ratio"));
 }
 
-// One ratio for all elastic modes, or exactly one per elastic mode.
+// One ratio for all elastic modes, or a list of exactly one per elastic mode (a list of one
+// for a network of two modes is as wrong as a list of two for three).
 void Model::CheckModalDamping() const {
-  if (modal_damping_.size() <= 1) return;
+  if (!spec_.damping.per_mode) return;
   const Network net = Assemble(nominal_.data(), {});
   const int elastic = net.dofs() - FindFreeParts(nominal_.data()).count;
   if (static_cast<int>(modal_damping_.size()) != elastic)

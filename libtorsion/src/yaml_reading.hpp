@@ -96,18 +96,6 @@ class MapReader {
 // values (stiffness × angle, ω² × inertia) could overflow.
 inline constexpr double kMaxMagnitude = 1e15;
 
-inline std::optional<double> ParseNumber(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-    return std::nullopt;
-  // strtod also takes "inf", "nan" and hex floats; a model file has no use for them.
-  if (text.find_first_of("xXnN") != std::string::npos) return std::nullopt;
-  return value;
-}
-
 inline bool IsIdentifier(const std::string& text) {
   if (text.empty() || !(std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_'))
     return false;
@@ -124,7 +112,7 @@ inline void CheckMagnitude(const Context& ctx, const YAML::Node& node, const std
 
 inline double ReadNumber(const Context& ctx, const YAML::Node& node, const std::string& path) {
   if (!node.IsScalar()) ctx.Fail(node, path, "expected a number, found " + Describe(node));
-  const auto value = ParseNumber(node.Scalar());
+  const auto value = ParseNumberText(node.Scalar());
   if (!value) ctx.Fail(node, path, "expected a finite number, found " + Describe(node));
   CheckMagnitude(ctx, node, path, *value);
   return *value;
@@ -171,7 +159,7 @@ inline ValueSpec ReadValue(const Context& ctx, const YAML::Node& node, const std
   ValueSpec value;
   value.mark = ctx.MarkOf(node);
   value.key_path = path;
-  if (const auto number = ParseNumber(node.Scalar())) {
+  if (const auto number = ParseNumberText(node.Scalar())) {
     CheckMagnitude(ctx, node, path, *number);
     value.number = *number;
   } else if (IsIdentifier(node.Scalar())) {

@@ -89,6 +89,21 @@ def test_a_modal_only_model_gives_modes_and_refuses_what_needs_more(tmp_path):
         model.time_history(1000.0, end=1.0)
 
 
+def test_keyword_numbers_are_finite_and_in_the_flags_limits():
+    model = torsion.load(model_path("DMF"))
+    for bad in (float("nan"), float("inf"), -1.0):
+        with pytest.raises(ValueError, match="rpm: expected a number in"):
+            model.time_history(bad, end=0.1)
+        with pytest.raises(ValueError, match="rpm: expected a number in"):
+            model.modes(rpm=bad)
+        with pytest.raises(ValueError, match="end: expected a number in"):
+            model.time_history(1000.0, end=bad)
+        with pytest.raises(ValueError, match="step: expected a number in"):
+            model.time_history(1000.0, end=0.1, step=bad)
+    with pytest.raises(ValueError, match="step: more than 2e7 samples"):
+        model.time_history(1000.0, end=1e4, step=1e-6)
+
+
 def test_threads_do_not_change_results():
     ev = torsion.load(model_path("psptsTMF")).evaluator(scenario="low")
     x = random_designs(ev, 300)

@@ -57,6 +57,10 @@ ModelError ViolationError(const Violation& violation, const SourceMark& mark,
 // The shortest text that reads back to the same double ("0.1", "1e+15", "inf").
 std::string ShortestText(double value);
 
+// The number `text` spells, read as model files and command-line values are: a finite decimal
+// ("2683", "-0.5", "1.2e-3"); none for hexadecimal, inf, nan, an overflow, trailing text or "".
+std::optional<double> ParseNumberText(const std::string& text);
+
 // " (did you mean 'x'?)" for the closest of `options` to a misspelled `name`, or "".
 std::string DidYouMean(const std::string& name, const std::vector<std::string>& options);
 

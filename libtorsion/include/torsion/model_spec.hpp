@@ -211,6 +211,7 @@ struct StudySpec {
 struct ModalDampingSpec {
   bool given = false;
   std::vector<ValueSpec> ratios;  // one for every elastic mode, or a list, lowest mode first
+  bool per_mode = false;          // given as a list: exactly one ratio per elastic mode
   SourceMark mark;
 };
 
