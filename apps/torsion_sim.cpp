@@ -371,14 +371,12 @@ int main(int argc, char** argv) {
       throw ModelError(SourceMark{}, "--orders", "acts only with --campbell or --runup");
     if (cli.count("--speed") && !modes)
       throw ModelError(SourceMark{}, "--speed", "acts only with --modes");
-    if (modes) {
-      if (setup.model->speed_dependent() && modes_rpm <= 0 && !setup.speeds_given)
-        throw ModelError(SourceMark{}, "--speed",
-                         "the modes of this model change with the engine speed (pendulums or "
-                         "tabled torques) and it has no speeds to take the first of: give "
-                         "--speed RPM");
-      return app::Modes(setup, modes_rpm > 0 ? modes_rpm : setup.speeds.from_rpm, json);
-    }
+    if (modes)
+      return app::Modes(
+          setup,
+          setup.ModesSpeed(modes_rpm > 0 ? std::optional<double>(modes_rpm) : std::nullopt,
+                           "--speed"),
+          json);
     if (campbell) {
       setup.Require(AnalysisNeeds::Campbell(), "--campbell");
       return app::CampbellDiagram(setup, orders, json, out);
@@ -394,12 +392,8 @@ int main(int argc, char** argv) {
     if (!law.empty()) return Law(setup, law, out);
     if (time_rpm > 0) {
       setup.Require(AnalysisNeeds::TimeHistory(), "--time");
-      if (time_end <= 0 && !setup.protocol_given)
-        throw ModelError(SourceMark{}, "--end",
-                         "the model has no protocol whose window end --time could take: give "
-                         "--end SECONDS");
       const double end =
-          time_end > 0 ? time_end : setup.protocol.start_s + setup.protocol.duration_s;
+          setup.HistoryEnd(time_end > 0 ? std::optional<double>(time_end) : std::nullopt, "--end");
       if (end / time_step > 2e7)
         throw ModelError(SourceMark{}, "--step",
                          "more than 2e7 samples: raise --step or lower --end");

@@ -45,13 +45,9 @@ py::list Modes(const PyModel& m, const std::optional<double>& rpm,
   const AnalysisSetup setup = m.SetupAt(scenario, set, design);
   const Model& model = *setup.model;
   if (rpm) InRange(*rpm, 1e-3, 1e5, "rpm");
-  if (!rpm && model.speed_dependent() && !setup.speeds_given)
-    throw py::value_error(
-        "rpm: the modes of this model change with the engine speed and it has no speeds to "
-        "take the first of: give rpm=");
   const Network net = model.Assemble(setup.parameters.data(), {})
                           .Linearized()
-                          .AtSpeed(rpm ? *rpm : model.speeds().from_rpm);
+                          .AtSpeed(setup.ModesSpeed(rpm, "rpm"));
   const auto modes = ComputeModes(net, net.rigid_modes);
   py::list out;
   for (const auto& mode : modes) {
@@ -102,11 +98,9 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
   if (end) InRange(*end, 1e-6, 1e4, "end");
   InRange(step, 1e-7, 10.0, "step");
   setup.Require(AnalysisNeeds::TimeHistory(), "time_history()");
-  if (!end && !setup.protocol_given)
-    throw py::value_error("end: the model has no protocol whose window end to take: give end=");
   const std::vector<std::string> names = SignalNames(model, signals);
   const Network net = model.Assemble(setup.parameters.data(), SignalIndices(model, names));
-  const double end_s = end ? *end : setup.protocol.start_s + setup.protocol.duration_s;
+  const double end_s = setup.HistoryEnd(end, "end");
   if (end_s / step > 2e7)
     throw py::value_error("step: more than 2e7 samples: raise step or lower end (as torsion-sim)");
   TimeHistory history;

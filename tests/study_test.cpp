@@ -52,14 +52,26 @@ study:
 constexpr int kStudyLine = 24;  // the line of `study:`; its first entry is on the next line
 
 // The message of the ModelError CheckStudy throws, "" if none.
-std::string StudyError(const std::string& study, StudySteps steps = {true, true}) {
-  const auto model = testing::ModelFromText(ModelWithStudy(study));
+std::string CheckError(const Model& model, StudySteps steps) {
   try {
-    CheckStudy(*model, Plugins(), steps);
+    CheckStudy(model, Plugins(), steps);
   } catch (const ModelError& e) {
     return e.what();
   }
   return "";
+}
+std::string StudyError(const std::string& study, StudySteps steps = {true, true}) {
+  return CheckError(*testing::ModelFromText(ModelWithStudy(study)), steps);
+}
+
+// The message of the ModelError loading `study` throws, "loaded" if none.
+std::string LoadError(const std::string& study) {
+  try {
+    testing::ModelFromText(ModelWithStudy(study));
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "loaded";
 }
 
 std::string At(int line, int column) {
@@ -101,38 +113,23 @@ TEST(StudyCheck, RegisteredMethodsPass) {
 
 TEST(StudyCheck, ParetoObjectivesMustExist) {
   // Named in the file: at load, at the entry.
-  try {
-    testing::ModelFromText(ModelWithStudy("  pareto: {objectives: [F1, F9]}\n"));
-    FAIL() << "loaded";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              At(kStudyLine + 1, 29) +
-                  "study.pareto.objectives: unknown objective 'F9' (did you mean 'F1'?)");
-  }
+  EXPECT_EQ(LoadError("  pareto: {objectives: [F1, F9]}\n"),
+            At(kStudyLine + 1, 29) +
+                "study.pareto.objectives: unknown objective 'F9' (did you mean 'F1'?)");
   // The default pair (F1, F2) on a model without F2: before a search, not before a sweep.
   const auto model = testing::ModelFromText(testing::OneDofYaml(1.0, 1e4, 5.0, 100.0, 50.0) +
                                             "study: {refine: {method: ceres}}\n");
-  EXPECT_NO_THROW(CheckStudy(*model, Plugins(), StudySteps{}));
-  try {
-    CheckStudy(*model, Plugins(), StudySteps{true, false});
-    FAIL() << "passed";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "test.yaml: study.pareto.objectives: the model has no objective 'F1' to optimize; "
-              "name the objectives in study.pareto");
-  }
+  EXPECT_EQ(CheckError(*model, StudySteps{}), "");
+  EXPECT_EQ(CheckError(*model, StudySteps{true, false}),
+            "test.yaml: study.pareto.objectives: the model has no objective 'F1' to optimize; "
+            "name the objectives in study.pareto");
 }
 
 TEST(StudyCheck, DuplicateObjectivesFailAtLoad) {
-  try {
-    testing::ModelFromText(ModelWithStudy("  pareto: {objectives: [F1, F1]}\n"));
-    FAIL() << "loaded";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              At(kStudyLine + 1, 29) +
-                  "study.pareto.objectives: objective 'F1' is named twice: a front of an "
-                  "objective against itself is one point");
-  }
+  EXPECT_EQ(LoadError("  pareto: {objectives: [F1, F1]}\n"),
+            At(kStudyLine + 1, 29) +
+                "study.pareto.objectives: objective 'F1' is named twice: a front of an "
+                "objective against itself is one point");
 }
 
 TEST(StudyCheck, RefinementNeedsALinearConstraintNamedAtItsObjective) {

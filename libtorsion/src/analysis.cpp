@@ -24,6 +24,26 @@ void Analysis::Require(const AnalysisNeeds& needs, const std::string& analysis) 
   if (needs.objectives && spec.objectives.empty()) lacks("objectives", "objectives");
 }
 
+double Analysis::ModesSpeed(std::optional<double> rpm, const std::string& key) const {
+  if (rpm) return *rpm;
+  if (model->speed_dependent() && !speeds_given)
+    throw ModelError(SourceMark{}, key,
+                     "the modes of this model change with the engine speed (pendulums or "
+                     "tabled torques) and it has no speeds to take the first of: give " +
+                         key);
+  return speeds.from_rpm;
+}
+
+double Analysis::HistoryEnd(std::optional<double> end_s, const std::string& key) const {
+  if (end_s) return *end_s;
+  if (!protocol_given)
+    throw ModelError(SourceMark{}, key,
+                     "the model has no protocol whose window end a time history could take: "
+                     "give " +
+                         key);
+  return protocol.start_s + protocol.duration_s;
+}
+
 Evaluator Analysis::MakeEvaluator() const {
   return Evaluator(model, parameters, protocol, speeds, solver);
 }

@@ -31,12 +31,11 @@ void CheckStudy(const Model& model, const PluginRegistry& plugins, StudySteps st
   if (!steps.pareto) return;
   const auto& names = study.pareto.objectives;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const SourceMark mark = i < study.pareto.objective_marks.size()
-                                ? study.pareto.objective_marks[i]
-                                : SourceMark{file, 0, 0};
     const int m = model.FindObjective(names[i]);
+    // Names the file gives are checked when the model compiles, at their entry; only the
+    // default pair (F1, F2) can be missing here, and it has no place in the file.
     if (m < 0)
-      throw ModelError(mark, "study.pareto.objectives",
+      throw ModelError(SourceMark{file, 0, 0}, "study.pareto.objectives",
                        "the model has no objective '" + names[i] +
                            "' to optimize; name the objectives in study.pareto");
     const int constraint = study.refine.options.constraint;

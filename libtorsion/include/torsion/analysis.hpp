@@ -55,6 +55,12 @@ struct Analysis {
 
   // Throws ModelError naming `analysis` (a flag, a function) and what the model lacks.
   void Require(const AnalysisNeeds& needs, const std::string& analysis) const;
+  // The engine speed of the modes: `rpm`, else the grid's lowest. Throws ModelError under `key`
+  // when the modes follow the speed (pendulums, tables) and there is neither.
+  double ModesSpeed(std::optional<double> rpm, const std::string& key) const;
+  // The end of a time history: `end_s`, else the protocol window's end. Throws ModelError under
+  // `key` when there is neither.
+  double HistoryEnd(std::optional<double> end_s, const std::string& key) const;
   Evaluator MakeEvaluator() const;
   std::vector<double> Design() const;  // the design part of `parameters`
 };
