@@ -46,12 +46,15 @@ std::vector<double> Evaluate(const Model& model, const std::shared_ptr<const Mod
 TEST(FuzzRegressions, EveryKeptCrashLoadsOrFailsCleanly) {
   const fs::path dir = fs::path(TORSION_SOURCE_DIR) / "tests/data/fuzz_regressions";
   ASSERT_TRUE(fs::is_directory(dir));
-  // None has been found yet (the folder's README): the loop is empty until the fuzzer finds one.
-  for (const auto& file : InputsIn(dir)) {
+  // A stall here (the folder's README) shows as this test running into ctest's timeout.
+  const auto inputs = InputsIn(dir);
+  EXPECT_FALSE(inputs.empty());
+  for (const auto& file : inputs) {
     try {
       const auto model = Load(file);
       Evaluate(*model, model);
-    } catch (const ModelError&) {
+    } catch (const ModelError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(file.string(), 0), 0u) << e.what();
     }
   }
 }

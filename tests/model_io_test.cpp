@@ -173,6 +173,10 @@ std::vector<BadCase> BadCases() {
        "did you mean 'k_ps'"},
       {"invalid_yaml", Replace(kGood, "nodes:\n", "nodes: [\n"), "", "invalid YAML"},
       {"empty_file", "", "1:1", "file is empty"},
+      {"only_comments", "# a model\n\n  # to come\n", "1:1", "file is empty"},
+      // yaml-cpp reads no document from a line starting with ',' (and its LoadAll never ended)
+      {"unreadable_start", "# a model\n ,ormat: 1\nname: x\n", "2:2",
+       "no model can be read from here"},
       {"unknown_signal", Replace(kGood, "std_of: g.torque", "std_of: g.torq"), "21:16",
        "unknown signal"},
       {"bad_protocol", Replace(kGood, "kind: transient", "kind: periodic"), "19:18",

@@ -1,11 +1,13 @@
 #include "torsion/model_io.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "key_table.hpp"
@@ -649,6 +651,51 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
      ObjectJson(kStudySchema)},
 };
 
+// The line and column (1-based) of the first character outside comments and blanks, if any.
+std::optional<std::pair<int, int>> FirstContent(const std::string& text) {
+  int line = 1, column = 1;
+  bool comment = false;
+  for (const char c : text) {
+    if (c == '\n') {
+      ++line, column = 1, comment = false;
+      continue;
+    }
+    if (c == '#' && !comment) comment = true;
+    if (!comment && !std::isspace(static_cast<unsigned char>(c))) return std::pair{line, column};
+    ++column;
+  }
+  return std::nullopt;
+}
+
+// Where a second YAML document starts, if the text holds one. Not YAML::LoadAll: on some
+// malformed text (a line starting with ',') its parser returns the same document again and
+// again without advancing, and LoadAll collects them until memory runs out. Two documents at
+// most are asked for here, and one that starts where the first did is that stall, not a
+// second document (the first document's own checks then report the text).
+std::optional<YAML::Mark> SecondDocumentStart(const std::string& text) {
+  struct DocumentStart : YAML::EventHandler {
+    YAML::Mark mark = YAML::Mark::null_mark();
+    void OnDocumentStart(const YAML::Mark& m) override { mark = m; }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  };
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentStart first, second;
+  if (!parser.HandleNextDocument(first) || !parser.HandleNextDocument(second)) return std::nullopt;
+  if (second.mark.pos <= first.mark.pos) return std::nullopt;
+  return second.mark;
+}
+
 }  // namespace
 
 ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name) {
@@ -656,22 +703,25 @@ ModelSpec ParseModelSpec(const std::string& text, const std::string& file_name) 
   if (text.size() > kMaxModelFileBytes)
     throw ModelError(SourceMark{file_name, 0, 0}, "",
                      "file is larger than " + std::to_string(kMaxModelFileBytes) + " bytes");
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  std::optional<YAML::Mark> second_document;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    second_document = SecondDocumentStart(text);
   } catch (const YAML::Exception& e) {
     throw ModelError(SourceMark{file_name, e.mark.line + 1, e.mark.column + 1}, "",
                      "invalid YAML: " + e.msg);
   }
   // A second document would be ignored by the reader, and so by the user's next edit of it.
-  if (documents.size() > 1) {
-    const YAML::Mark mark = documents[1].Mark();
-    throw ModelError(mark.is_null() ? SourceMark{file_name, 0, 0}
-                                    : SourceMark{file_name, mark.line + 1, mark.column + 1},
+  if (second_document)
+    throw ModelError(SourceMark{file_name, second_document->line + 1, second_document->column + 1},
                      "", "a second YAML document ('---'): a model file holds one model");
+  if (!root || root.IsNull()) {
+    if (const auto content = FirstContent(text))
+      throw ModelError(SourceMark{file_name, content->first, content->second}, "",
+                       "invalid YAML: no model can be read from here");
+    throw ModelError(SourceMark{file_name, 1, 1}, "", "file is empty");
   }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
-  if (!root || root.IsNull()) throw ModelError(SourceMark{file_name, 1, 1}, "", "file is empty");
 
   ModelSpec spec;
   spec.file = file_name;

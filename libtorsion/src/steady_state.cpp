@@ -31,7 +31,8 @@ void SteadyStateSolver::Compute(double speed_rpm, SignalStats* stats) {
   }
   for (std::size_t o = 0; o < net.outputs.size(); ++o) {
     stats[o].mean = static_outputs_(o);
-    stats[o].std = std::sqrt(0.5 * amplitudes_.row(o).squaredNorm());
+    // (No harmonic, as under a mean torque alone: no row to take — Eigen's empty block is UB.)
+    stats[o].std = net.harmonics.empty() ? 0.0 : std::sqrt(0.5 * amplitudes_.row(o).squaredNorm());
   }
 }
 

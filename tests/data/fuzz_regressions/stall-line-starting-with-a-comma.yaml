@@ -1,0 +1,2 @@
+,ormat: 1
+name: x
