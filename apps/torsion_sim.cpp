@@ -1,6 +1,7 @@
 // torsion-sim: evaluate one design of a model — objectives, modes, speed sweeps, time histories.
 // Command-line contract: README.md ("torsion-sim").
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "sim/runup_view.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/model_io.hpp"
+#include "torsion/periodic_orbit.hpp"
 #include "torsion/time_history.hpp"
 
 namespace {
@@ -85,17 +87,35 @@ int Sweep(const app::Setup& setup, const std::string& out) {
   std::vector<int> signals;
   for (int i = 0; i < static_cast<int>(setup.model->signal_names().size()); ++i)
     signals.push_back(i);
-  const auto stats = evaluator.Sweep(design.data(), signals);
+  std::vector<OrbitStatus> orbits;
+  const auto stats = evaluator.Sweep(design.data(), signals, &orbits);
   const auto& names = setup.model->signal_names();
   std::ostringstream csv;
   csv << "speed_rpm";
   for (int s : signals) csv << "," << names[s] << "_std," << names[s] << "_mean";
+  // The steady protocol on a network with coupling laws: how each speed's orbit was found.
+  if (!orbits.empty()) csv << ",orbit,floquet_max,newton_iterations";
   csv << "\n";
   for (std::size_t i = 0; i < evaluator.speeds().size(); ++i) {
     csv << FormatNumber(evaluator.speeds()[i]);
     for (std::size_t s = 0; s < signals.size(); ++s)
       csv << "," << FormatNumber(stats[s][i].std) << "," << FormatNumber(stats[s][i].mean);
+    if (!orbits.empty()) {
+      const OrbitStatus& o = orbits[i];
+      csv << "," << o.Name() << ","
+          << (std::isnan(o.floquet_max) ? "" : FormatNumber(o.floquet_max)) << ","
+          << o.newton_iterations;
+    }
     csv << "\n";
+  }
+  if (!orbits.empty()) {
+    int periodic = 0, subharmonic = 0, aperiodic = 0;
+    for (const auto& o : orbits)
+      ++(o.kind == OrbitStatus::Kind::kPeriodic      ? periodic
+         : o.kind == OrbitStatus::Kind::kSubharmonic ? subharmonic
+                                                     : aperiodic);
+    std::cerr << "steady state: " << periodic << " periodic, " << subharmonic << " subharmonic, "
+              << aperiodic << " aperiodic speeds\n";
   }
   const std::string dir = OutDir(out, setup);
   const std::string base = "sweep_" + app::ScenarioLabel(setup.scenario);

@@ -50,6 +50,7 @@ add_library(torsion
   src/nonlinear_integrator.cpp
   src/time_history.cpp
   src/event_driven.cpp
+  src/periodic_orbit.cpp
   src/evaluator.cpp
   src/exact_history.cpp
   src/evaluator_problem.cpp

@@ -143,7 +143,8 @@ std::vector<BadCase> BadCases() {
        "9:32", "missing key 'density'"},
       {"modal_damping_list_of_the_wrong_length", kGood + "damping: {modal: [0.02, 0.03, 0.04]}\n",
        "23:10", "the network has 2 elastic modes, the list 3 ratios"},
-      {"second_document", kGood + "---\nname: other\n", "24:1", "a second YAML document"},
+      // at its '---'
+      {"second_document", kGood + "---\nname: other\n", "23:1", "a second YAML document"},
       {"modal_damping_list_of_one_for_two_modes", kGood + "damping: {modal: [0.02]}\n", "23:10",
        "the network has 2 elastic modes, the list 1 ratios"},
       {"modal_damping_negative", kGood + "damping: {modal: -0.02}\n", "23:18",
@@ -321,11 +322,13 @@ std::vector<BadCase> BadCases() {
        "must not be negative"},
       {"profile_misspelled", WithProfile("{step: {at: 1, valu: 2}}"), "12:95",
        "did you mean 'value'"},
-      {"steady_nonlinear",
-       Replace(Replace(kGood, "stiffness: k_ps, damping: 10}",
-                       "stiffness: k_ps, damping: 10, backlash: 0.01}"),
-               "{kind: transient, duration: 9.3}", "{kind: steady}"),
-       "19:11", "the steady protocol needs a linear model"},
+      // (Piecewise-linear laws have their periodic orbit: periodic_orbit_test.)
+      {"steady_smooth_friction",
+       Replace(
+           Replace(kGood, "stiffness: k_ps, damping: 10}",
+                   "stiffness: k_ps, damping: 10, friction: {law: tanh, torque: 5, speed: 0.1}}"),
+           "{kind: transient, duration: 9.3}", "{kind: steady}"),
+       "19:11", "tanh or LuGre friction is not computed yet"},
   };
 }
 

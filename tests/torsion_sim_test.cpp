@@ -174,6 +174,38 @@ TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
   int rows = 0;
   for (std::string line; std::getline(sweep, line);) ++rows;
   EXPECT_EQ(rows, 15);
+  // A linear model's sweep has no orbit columns.
+  EXPECT_THAT(header, ::testing::Not(HasSubstr("orbit")));
+  fs::remove_all(dir);
+}
+
+// The steady protocol on a network with coupling laws: per speed, how its orbit was found.
+TEST(TorsionSim, SteadySweepOfCouplingLawsNamesEachSpeedsOrbit) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("torsion_sim_orbit_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const CommandResult run = Sim(
+      Model("DMF_arc") + " --protocol steady --sweep --speeds 600:2000:15 --out " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("steady state: "));
+  std::ifstream sweep(dir / "sweep_low.csv");
+  std::string header;
+  std::getline(sweep, header);
+  EXPECT_THAT(header, HasSubstr(",orbit,floquet_max,newton_iterations"));
+  int rows = 0;
+  for (std::string line; std::getline(sweep, line); ++rows) {
+    // The last three fields: the orbit's kind, max |μ| (stable: ≤ 1; empty if aperiodic) and
+    // the Newton iterations.
+    const auto last = line.rfind(','), middle = line.rfind(',', last - 1),
+               first = line.rfind(',', middle - 1);
+    const std::string kind = line.substr(first + 1, middle - first - 1);
+    const std::string mu = line.substr(middle + 1, last - middle - 1);
+    EXPECT_TRUE(kind == "periodic" || kind.rfind("subharmonic:", 0) == 0 || kind == "aperiodic")
+        << line;
+    if (kind != "aperiodic") EXPECT_LE(std::stod(mu), 1.0 + 1e-6) << line;
+    EXPECT_GE(std::stoi(line.substr(last + 1)), 0) << line;
+  }
+  EXPECT_EQ(rows, 15);
   fs::remove_all(dir);
 }
 
@@ -310,7 +342,7 @@ TEST(TorsionSim, CouplingLawsGetHysteresisLoopsAndTheirCharacteristic) {
   EXPECT_EQ(Sim(Model("DMF_arc") + " --law ps --json").status, 2);
   EXPECT_EQ(Sim(Model("DMF_arc") + " --tolerance 1e-6").status, 2)
       << "the event-driven solver has no tolerance";
-  EXPECT_EQ(Sim(Model("DMF_arc") + " --protocol steady").status, 2);
+  EXPECT_EQ(Sim(Model("DMF_arc") + " --protocol steady").status, 0) << "the periodic orbit";
   EXPECT_EQ(Sim(Model("DMF_arc") + " --solver vanloan").status, 2);
   fs::remove_all(dir);
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "torsion/parallel.hpp"
+#include "torsion/periodic_orbit.hpp"
 #include "torsion/problem.hpp"
 
 namespace torsion {
@@ -279,23 +280,27 @@ std::vector<EvalStatus> Evaluator::EvaluateBatch(const std::vector<double>& desi
 }
 
 std::vector<std::vector<SignalStats>> Evaluator::Sweep(const double* design,
-                                                       const std::vector<int>& signals) const {
+                                                       const std::vector<int>& signals,
+                                                       std::vector<OrbitStatus>* orbits) const {
   const std::vector<double> params = ParametersOf(design);
   const Network net = model_->Assemble(params.data(), signals);
   auto solver =
       MakeResponseSolver(protocol_, options_, model_->physics(), model_->speed_dependent());
   std::vector<std::vector<SignalStats>> result(signals.size(),
                                                std::vector<SignalStats>(speeds_.size()));
-  std::vector<SignalStats> stats(signals.size());
+  if (orbits) orbits->clear();
   if (!net.MeanTorqueBalanced() || !solver->Prepare(net)) {
     for (auto& row : result)
       for (auto& s : row) s = {std::nan(""), std::nan("")};
     return result;
   }
-  for (std::size_t i = 0; i < speeds_.size(); ++i) {
-    solver->Compute(speeds_[i], stats.data());
-    for (std::size_t s = 0; s < signals.size(); ++s) result[s][i] = stats[s];
-  }
+  // The whole grid in one call, as the objectives are: a periodic orbit continues from the
+  // previous speed's.
+  std::vector<SignalStats> grid(speeds_.size() * signals.size());
+  solver->ComputeGrid(speeds_, grid.data());
+  for (std::size_t i = 0; i < speeds_.size(); ++i)
+    for (std::size_t s = 0; s < signals.size(); ++s) result[s][i] = grid[i * signals.size() + s];
+  if (orbits && solver->speed_statuses()) *orbits = *solver->speed_statuses();
   return result;
 }
 

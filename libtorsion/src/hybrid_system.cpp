@@ -167,10 +167,19 @@ void HybridSystem::ResolveStuck(double t, double* y, std::vector<int> candidates
 }
 
 void HybridSystem::StartRegime(double t, double* y) {
+  // A Coulomb coupling whose twist rate is at zero (to rounding of the state's speeds) may
+  // stick; one that is sliding (a start on a periodic orbit) slides on the way it moves.
+  const double speeds = Eigen::Map<const Eigen::VectorXd>(y + n_, n_).cwiseAbs().maxCoeff();
   std::vector<int> coulomb;
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
     region_[l] = net_.laws[l].elastic.Region(Twist(l, y));
-    if (IsCoulomb(net_.laws[l])) coulomb.push_back(l);
+    if (!IsCoulomb(net_.laws[l])) continue;
+    const double rate = Twist(l, y + n_);
+    if (std::abs(rate) <= 1e-10 * speeds) {
+      coulomb.push_back(l);
+    } else {
+      slip_[l] = rate > 0 ? 1 : -1;
+    }
   }
   ResolveStuck(t, y, coulomb, {});
   // On an edge the twist leaves towards where it accelerates (its rate is zero at the start).

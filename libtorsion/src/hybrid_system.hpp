@@ -32,8 +32,12 @@ class HybridSystem {
   // Time histories: the network's time torques (profiles) act too; the protocols leave them out.
   void UseProfiles() { profiles_ = true; }
   // The regime of the state y at time t (the start): regions from the twists (on an edge, the
-  // side the twist accelerates to), and every Coulomb coupling stuck that can hold.
+  // side the twist accelerates to), every Coulomb coupling at zero twist rate stuck that can
+  // hold, the others sliding the way they move.
   void StartRegime(double t, double* y);
+  // The stuck couplings' projection of the node speeds (identity when none is stuck): what
+  // StartRegime() and a stick event do to θ̇.
+  const Eigen::MatrixXd& VelocityProjection() const { return Maps().velocity_projection; }
 
   void Rhs(double t, const double* y, double* dy) const;
   void Jacobian(double t, const double* y, Eigen::Ref<Eigen::MatrixXd> jac) const;

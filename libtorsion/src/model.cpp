@@ -454,9 +454,9 @@ void Model::CheckStudy() const {
       throw ModelError(pareto.objective_marks[i], "study.pareto.objectives",
                        "unknown objective '" + pareto.objectives[i] + "'" +
                            DidYouMean(pareto.objectives[i], names));
-  if (physics_ != NetworkPhysics::kLinear && spec_.protocol.kind == Protocol::Kind::kSteady)
-    throw ModelError(spec_.protocol_mark, "protocol.kind",
-                     SolverMismatch(spec_.protocol, SolverOptions{}, physics_));
+  if (const std::string mismatch = SolverMismatch(spec_.protocol, SolverOptions{}, physics_);
+      !mismatch.empty() && spec_.protocol.kind == Protocol::Kind::kSteady)
+    throw ModelError(spec_.protocol_mark, "protocol.kind", mismatch);
   if (!pareto.options.reference.empty() &&
       pareto.options.reference.size() != pareto.objectives.size())
     throw ModelError(spec_.study.mark, "study.pareto.reference",

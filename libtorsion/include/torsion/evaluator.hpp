@@ -73,9 +73,10 @@ class Evaluator {
                                         std::vector<double>& objectives, int threads) const;
 
   // Mean and std of the given signals (model signal indices) at every speed:
-  // result[signal][speed].
-  std::vector<std::vector<SignalStats>> Sweep(const double* design,
-                                              const std::vector<int>& signals) const;
+  // result[signal][speed]. `orbits` (if given): per speed, the periodic orbit the steady
+  // protocol found on a network with coupling laws (left empty otherwise).
+  std::vector<std::vector<SignalStats>> Sweep(const double* design, const std::vector<int>& signals,
+                                              std::vector<OrbitStatus>* orbits = nullptr) const;
 
  private:
   // Assembles the network of `params` and fills ws.grid with the stats of every objective

@@ -15,6 +15,8 @@
 
 namespace torsion {
 
+struct OrbitStatus;  // periodic_orbit.hpp
+
 class ResponseSolver {
  public:
   virtual ~ResponseSolver() = default;
@@ -34,6 +36,9 @@ class ResponseSolver {
                                       SignalStats* /*stats*/, double* /*std_derivatives*/) {
     return false;
   }
+  // Per speed of the last Compute() or ComputeGrid(), how the steady state was found (a
+  // periodic orbit, its stability); null for solvers that do not shoot.
+  virtual const std::vector<OrbitStatus>* speed_statuses() const { return nullptr; }
 };
 
 // ComputeGrid() as Compute() at one speed after the other, for solvers with no faster way.

@@ -1,0 +1,55 @@
+// The periodic steady state of a network with piecewise-linear laws (stages, backlash, Coulomb
+// friction), by shooting on the exact flow: the unknown is the state x₀ at a forcing period's
+// start, the residual Φ_P(x₀) − x₀ (Φ_P the exact march over the period P, event by event), and
+// Newton's matrix the monodromy ∂Φ_P/∂x₀ − I, carried exactly through the march (the pieces'
+// transition matrices and the saltation matrix at every event: piecewise_march.hpp). No
+// harmonic truncation: the orbit's statistics are those of the exact period.
+//
+// Per speed: Newton from the previous speed's orbit (from rest at the first), a step that does
+// not reduce the residual halved. The Floquet multipliers are the monodromy's eigenvalues; an
+// orbit with max |μ| > 1 is unstable and not the steady state. If Newton fails or the orbit is
+// unstable, the motion is marched forward from there (settling) and shot again with periods
+// 2P, 3P, 4P (subharmonic orbits). Where no stable orbit of period ≤ 4P exists (a chaotically
+// rattling gap), the statistics are those of the march over kAperiodicPeriods periods after the
+// settling, and the speed is marked aperiodic: never a number taken from an unstable or
+// unconverged orbit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "torsion/response_solver.hpp"
+
+namespace torsion {
+
+struct OrbitStatus {
+  enum class Kind { kPeriodic, kSubharmonic, kAperiodic };
+  Kind kind = Kind::kPeriodic;
+  int periods = 1;           // the orbit's period in forcing periods (subharmonic: 2 … 4)
+  double floquet_max = 0.0;  // max |μ| of the orbit used; NaN for aperiodic
+  int newton_iterations = 0;
+  // "periodic", "subharmonic:K", "aperiodic": the sweep's `orbit` column.
+  std::string Name() const;
+};
+
+class PeriodicOrbitSolver final : public ResponseSolver {
+ public:
+  static constexpr int kMaxPeriods = 4;  // subharmonic orbits tried up to 4P
+  static constexpr int kSettlePeriods = 200;
+  static constexpr int kAperiodicPeriods = 200;
+
+  bool Prepare(const Network& net) override;
+  void Compute(double speed_rpm, SignalStats* stats) override;
+  // Speed after speed, each orbit started from the previous speed's (continuation along the
+  // grid): the grid's order matters, its split over threads does not (one grid per call).
+  void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
+  // Per speed of the last Compute() (one) or ComputeGrid().
+  const std::vector<OrbitStatus>& statuses() const { return statuses_; }
+  const std::vector<OrbitStatus>* speed_statuses() const override { return &statuses_; }
+
+ private:
+  const Network* net_ = nullptr;
+  std::vector<OrbitStatus> statuses_;
+};
+
+}  // namespace torsion

@@ -1,0 +1,202 @@
+#include "torsion/periodic_orbit.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "piecewise_march.hpp"
+
+namespace torsion {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// Newton stops when the state repeats over the orbit's period to this fraction (of the largest
+// angle and of the largest speed); the exact march repeats to about 1e-14.
+constexpr double kOrbitTolerance = 1e-11;
+constexpr int kMaxNewtonIterations = 40;
+constexpr int kMaxHalvings = 8;
+// An orbit is stable when no Floquet multiplier leaves the unit circle by more than this
+// (a free network's rigid motion is a multiplier 1 to rounding).
+constexpr double kStableMargin = 1e-6;
+
+// The change from state a to b: of the angles as a fraction of the largest angle, of the
+// speeds as a fraction of the largest speed; the larger of the two (a state at rest: absolute).
+double Change(const VectorXd& a, const VectorXd& b) {
+  const int n = static_cast<int>(a.size()) / 2;
+  double change = 0.0;
+  for (int part = 0; part < 2; ++part) {
+    const auto x = a.segment(part * n, n), y = b.segment(part * n, n);
+    const double scale = std::max({x.cwiseAbs().maxCoeff(), y.cwiseAbs().maxCoeff(), 1e-300});
+    change = std::max(change, (x - y).cwiseAbs().maxCoeff() / scale);
+  }
+  return change;
+}
+
+template <int N>
+class Shooting {
+ public:
+  Shooting(const Network& net, double speed_rpm)
+      : march_(net, speed_rpm, 0.0, 1.0, /*finish=*/false, 1.0) {
+    period_ = internal::ForcingPeriod(net, AngularSpeed(speed_rpm));
+    // No harmonic (a mean load alone): the steady state is an equilibrium, of any period.
+    if (!(period_ > 0)) period_ = 2 * 3.14159265358979323846 / AngularSpeed(speed_rpm);
+  }
+
+  // The stable orbit from `start` (or the march's statistics if there is none); `start`
+  // becomes the orbit's state at t = 0, the next speed's start.
+  OrbitStatus Solve(VectorXd& start, SignalStats* stats) {
+    OrbitStatus status;
+    VectorXd x = start;
+    // Period P from the guess; if that fails, P again from the settled motion, then 2P … 4P.
+    VectorXd settled;
+    for (int attempt = 0; attempt <= PeriodicOrbitSolver::kMaxPeriods; ++attempt) {
+      const int k = std::max(attempt, 1);
+      if (attempt == 1) settled = Settle(start);
+      if (attempt >= 1) x = settled;  // not the unstable orbit Newton may have found
+      int iterations = 0;
+      std::optional<double> floquet = Newton(k, x, &iterations);
+      status.newton_iterations += iterations;
+      if (!floquet || *floquet > 1.0 + kStableMargin) continue;
+      // Newton on Φ_kP also converges to an orbit of a shorter period d·P (d dividing k): that
+      // orbit, with its own multipliers, is the answer then.
+      const int periods = ShortestPeriod(k, x);
+      if (periods < k) {
+        floquet = Newton(periods, x, &iterations);  // at once: x is on it
+        status.newton_iterations += iterations;
+        if (!floquet) continue;
+      } else if (k > 1) {  // the march again over the whole orbit, for its sums
+        march_.TrackMonodromy(false);
+        march_.Rewind(0.0, k * period_);
+        if (!march_.Solve(&x)) continue;
+      }
+      status.kind = periods == 1 ? OrbitStatus::Kind::kPeriodic : OrbitStatus::Kind::kSubharmonic;
+      status.periods = periods;
+      status.floquet_max = *floquet;
+      WriteStats(periods, stats);
+      start = x;
+      return status;
+    }
+    status.kind = OrbitStatus::Kind::kAperiodic;
+    status.periods = 0;
+    status.floquet_max = std::nan("");
+    march_.TrackMonodromy(false);
+    march_.Rewind(0.0, PeriodicOrbitSolver::kAperiodicPeriods * period_);
+    x = settled;
+    if (march_.Solve(&x)) {
+      WriteStats(PeriodicOrbitSolver::kAperiodicPeriods, stats);
+      start = march_.end_state();
+    } else {
+      for (int o = 0; o < march_.system().outputs(); ++o)
+        stats[o] = SignalStats{std::nan(""), std::nan("")};
+    }
+    return status;
+  }
+
+ private:
+  // Newton on Φ_kP(x) − x from x; on success x is the orbit's state and the march holds its
+  // period's sums; returns max |μ|.
+  std::optional<double> Newton(int k, VectorXd& x, int* iterations) {
+    march_.TrackMonodromy(true);
+    march_.Rewind(0.0, k * period_);
+    if (!march_.Solve(&x)) return std::nullopt;
+    VectorXd residual = march_.end_state() - x;
+    double change = Change(x, march_.end_state());
+    for (*iterations = 0; *iterations < kMaxNewtonIterations; ++*iterations) {
+      const MatrixXd jacobian = march_.monodromy();
+      if (change <= kOrbitTolerance) {
+        return jacobian.eigenvalues().cwiseAbs().maxCoeff();
+      }
+      // Minimum-norm step: a free network's rigid angle is no unknown (a multiplier of 1).
+      const MatrixXd lhs = jacobian - MatrixXd::Identity(x.size(), x.size());
+      const VectorXd step = lhs.completeOrthogonalDecomposition().solve(-residual);
+      if (!step.allFinite()) return std::nullopt;
+      bool reduced = false;
+      double alpha = 1.0;
+      for (int h = 0; h <= kMaxHalvings && !reduced; ++h, alpha /= 2) {
+        const VectorXd trial = x + alpha * step;
+        march_.Rewind(0.0, k * period_);
+        if (!march_.Solve(&trial)) continue;
+        const VectorXd trial_residual = march_.end_state() - trial;
+        reduced = trial_residual.norm() < residual.norm();
+        if (reduced) {  // the march now holds the accepted state's period
+          x = trial;
+          residual = trial_residual;
+          change = Change(x, march_.end_state());
+        }
+      }
+      if (!reduced) return std::nullopt;
+    }
+    return std::nullopt;
+  }
+
+  // The smallest d dividing k with Φ_dP(x) = x (to the orbit tolerance). Marches: the
+  // march's sums are then no longer those of the orbit.
+  int ShortestPeriod(int k, const VectorXd& x) {
+    for (int d = 1; d < k; ++d) {
+      if (k % d != 0) continue;
+      march_.TrackMonodromy(false);
+      march_.Rewind(0.0, d * period_);
+      if (march_.Solve(&x) && Change(x, march_.end_state()) <= 100 * kOrbitTolerance) return d;
+    }
+    return k;
+  }
+
+  // The state after kSettlePeriods periods marched from `from`.
+  VectorXd Settle(const VectorXd& from) {
+    march_.TrackMonodromy(false);
+    march_.Rewind(0.0, PeriodicOrbitSolver::kSettlePeriods * period_);
+    if (!march_.Solve(&from)) return from;
+    return march_.end_state();
+  }
+
+  // The statistics of the last march, over its k periods.
+  void WriteStats(int k, SignalStats* stats) const {
+    const double window = k * period_;
+    const auto& reference = march_.system().reference();
+    for (int o = 0; o < march_.system().outputs(); ++o)
+      stats[o] = StatsFromMoments(reference(o), march_.sum()(o) / window,
+                                  march_.sum_of_squares()(o) / window);
+  }
+
+  internal::PiecewiseMarch<N> march_;
+  double period_ = 0.0;
+};
+
+}  // namespace
+
+std::string OrbitStatus::Name() const {
+  switch (kind) {
+    case Kind::kPeriodic: return "periodic";
+    case Kind::kSubharmonic: return "subharmonic:" + std::to_string(periods);
+    case Kind::kAperiodic: return "aperiodic";
+  }
+  return "";
+}
+
+bool PeriodicOrbitSolver::Prepare(const Network& net) {
+  net_ = &net;
+  return net.Physics() != NetworkPhysics::kSmooth && net.M.allFinite() && net.K.allFinite() &&
+         net.C.allFinite();
+}
+
+void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
+  ComputeGrid({speed_rpm}, stats);
+}
+
+void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
+  const int outputs = static_cast<int>(net_->outputs.size());
+  statuses_.assign(speeds_rpm.size(), OrbitStatus{});
+  VectorXd start = VectorXd::Zero(2 * net_->dofs());
+  internal::DispatchOnStateSize(*net_, [&](auto size_tag) {
+    for (std::size_t i = 0; i < speeds_rpm.size(); ++i) {
+      Shooting<decltype(size_tag)::value> shooting(*net_, speeds_rpm[i]);
+      statuses_[i] = shooting.Solve(start, stats + i * outputs);
+    }
+  });
+}
+
+}  // namespace torsion

@@ -1,0 +1,213 @@
+// The periodic steady state by shooting on the exact flow (periodic_orbit.hpp) against
+// independent references: the closed-form steady state of linear networks (laws that are linear
+// in fact) with Floquet multipliers e^{λP}; marching from rest until the state repeats, for a
+// two-stage spring, an opening gap and Coulomb stick–slip at every speed of a 29-speed grid;
+// the exact monodromy matrix against finite differences of the period map.
+#include "torsion/periodic_orbit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <iostream>
+
+#include "../libtorsion/src/piecewise_march.hpp"  // the period map, internal
+#include "test_models.hpp"
+#include "torsion/event_driven.hpp"
+#include "torsion/steady_state.hpp"
+
+namespace torsion {
+namespace {
+
+using testing::ModelFromText;
+using testing::PublishedDesigns;
+using testing::ShippedModel;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Every coupling as a law that is linear in fact: three equal stages and a backlash of 0.
+ModelSpec LinearInFact(const ModelSpec& linear) {
+  ModelSpec spec = linear;
+  for (auto& c : spec.couplings) {
+    c.staged = true;
+    c.spring.breaks = {ValueSpec::Number(0.01), ValueSpec::Number(0.05)};
+    c.spring.stiffness = {c.stiffness, c.stiffness, c.stiffness};
+    c.has_backlash = true;
+  }
+  return spec;
+}
+
+double Relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+TEST(PeriodicOrbit, LinearInFactIsTheClosedFormSteadyState) {
+  double worst = 0.0, worst_floquet = 0.0;
+  int designs = 0;
+  for (const auto& d : PublishedDesigns()) {
+    const auto linear = ShippedModel(d.model);
+    const auto laws = Model::Compile(LinearInFact(linear->spec()));
+    ASSERT_EQ(laws->physics(), NetworkPhysics::kPiecewiseLinear);
+    const std::vector<double> params = linear->ScenarioParameters(d.scenario);
+    const std::vector<int> signals = {linear->FindSignal("g.torque")};
+    ASSERT_GE(signals[0], 0) << d.model;
+    // The design's network, once linear and once with its laws.
+    std::vector<double> p = params;
+    std::copy(d.design.begin(), d.design.end(), p.begin());
+    const Network a = linear->Assemble(p.data(), signals), b = laws->Assemble(p.data(), signals);
+    SteadyStateSolver closed;
+    PeriodicOrbitSolver shooting;
+    ASSERT_TRUE(closed.Prepare(a));
+    ASSERT_TRUE(shooting.Prepare(b));
+    const std::vector<double> speeds = linear->speeds().Speeds();
+    std::vector<SignalStats> x(speeds.size()), y(speeds.size());
+    closed.ComputeGrid(speeds, x.data());
+    shooting.ComputeGrid(speeds, y.data());
+    // The state matrix's eigenvalues λ: the multipliers are e^{λP}, P the forcing period.
+    const int n = a.dofs();
+    Eigen::MatrixXd state = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    state.topRightCorner(n, n).setIdentity();
+    state.bottomLeftCorner(n, n) = -a.M.ldlt().solve(a.K);
+    state.bottomRightCorner(n, n) = -a.M.ldlt().solve(a.C);
+    const double slowest = state.eigenvalues().real().maxCoeff();
+    for (std::size_t i = 0; i < speeds.size(); ++i) {
+      const OrbitStatus& s = shooting.statuses()[i];
+      ASSERT_EQ(s.kind, OrbitStatus::Kind::kPeriodic) << d.model << " at " << speeds[i];
+      worst = std::max({worst, Relative(y[i].std, x[i].std), Relative(y[i].mean, x[i].mean)});
+      // The common period of the orders (the paper's models: the 3rd order alone).
+      double period = 0.0;
+      for (const auto& h : b.harmonics)
+        period = std::max(period, 2 * kPi / (h.order * AngularSpeed(speeds[i])));
+      worst_floquet = std::max(worst_floquet, Relative(s.floquet_max, std::exp(slowest * period)));
+    }
+    ++designs;
+  }
+  std::cout << "[ linear limit ] " << designs << " published designs, g.torque at every speed: "
+            << "worst rel. std/mean " << worst << ", Floquet max |mu| against e^{lambda P} "
+            << worst_floquet << "\n";
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_LT(worst_floquet, 1e-9);
+}
+
+// The paper's DMF with a law on each coupling under a 3rd-order torque.
+std::string Dmf(const std::string& ps, const std::string& g, double mean, double ground_damping) {
+  return "format: 1\nname: dmf\n"
+         "nodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: engine}}\n"
+         "couplings:\n  ps: {between: [p, s], damping: 30, " +
+         ps + "}\n  g: {between: [s, v], damping: " + std::to_string(ground_damping) + ", " + g +
+         "}\n"
+         "torques: {e: {on: p, mean: " +
+         std::to_string(mean) +
+         ", harmonics: [{order: 3, amplitude: 500}]}}\n"
+         "speeds: {from: 600, to: 2000, points: 29}\n"
+         "protocol: {kind: steady}\n"
+         "objectives: {F1: {std_of: g.torque, over: speeds}}\n";
+}
+
+struct Case {
+  const char* name;
+  std::string yaml;
+};
+
+class AgainstMarching : public ::testing::TestWithParam<Case> {};
+
+// Marching from rest with the event-driven solver until the state repeats over a period (to
+// 1e-12, its repeated periods then copied), and the statistics over a whole number of periods
+// after that: the orbit the march settles on, found without Newton.
+TEST_P(AgainstMarching, EveryStdAtEverySpeed) {
+  const auto model = ModelFromText(GetParam().yaml);
+  const std::vector<int> signals = {model->FindSignal("ps.torque"), model->FindSignal("g.torque"),
+                                    model->FindSignal("s.speed")};
+  const Network net = model->Assemble(model->NominalParameters().data(), signals);
+  PeriodicOrbitSolver shooting;
+  ASSERT_TRUE(shooting.Prepare(net));
+  const std::vector<double> speeds = model->speeds().Speeds();
+  std::vector<SignalStats> orbit(3 * speeds.size());
+  shooting.ComputeGrid(speeds, orbit.data());
+  double worst = 0.0, worst_floquet = 0.0;
+  int iterations = 0;
+  std::string subharmonic;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const OrbitStatus& s = shooting.statuses()[i];
+    // A period-doubled orbit is the steady state where the period-1 orbit is unstable (the
+    // two-stage spring at 600 rpm: μ = −1.25); the march's 60 periods hold whole orbits.
+    ASSERT_NE(s.kind, OrbitStatus::Kind::kAperiodic) << speeds[i] << " rpm";
+    if (s.kind == OrbitStatus::Kind::kSubharmonic)
+      subharmonic += std::to_string(static_cast<int>(speeds[i])) + " rpm (" + s.Name() + ") ";
+    worst_floquet = std::max(worst_floquet, s.floquet_max);
+    iterations += s.newton_iterations;
+    const double period = 2 * kPi / (3 * AngularSpeed(speeds[i]));
+    // Long enough for the slowest orbits (max |μ| 0.995 per period at 1600 rpm) to be reached
+    // to rounding: the march copies the periods once they repeat.
+    EventDrivenSolver march(400.0, 60 * period);
+    ASSERT_TRUE(march.Prepare(net));
+    SignalStats marched[3];
+    march.Compute(speeds[i], marched);
+    for (int o = 0; o < 3; ++o) {
+      const double rel = Relative(orbit[3 * i + o].std, marched[o].std);
+      worst = std::max(worst, rel);
+      EXPECT_LT(rel, 1e-9) << net.outputs[o].name << " at " << speeds[i]
+                           << " rpm: " << orbit[3 * i + o].std << " vs " << marched[o].std;
+    }
+  }
+  std::cout << "[ " << GetParam().name << " ] 29 speeds: worst rel. std against the march " << worst
+            << "; " << iterations << " Newton iterations; max |mu| " << worst_floquet
+            << "; subharmonic at " << (subharmonic.empty() ? "none" : subharmonic) << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, AgainstMarching,
+    ::testing::Values(
+        Case{"two_stage_spring",
+             Dmf("spring: {breaks: [0.02], stiffness: [12732, 40000]}", "stiffness: 1e5", 300, 5)},
+        Case{"opening_gap", Dmf("stiffness: 12732", "stiffness: 1e5, backlash: 0.002", 300, 5)},
+        Case{"coulomb_stick_slip",
+             Dmf("stiffness: 12732, friction: {law: coulomb, torque: 20, static: 25}",
+                 "stiffness: 1e5", 300, 5)}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ∂Φ_P/∂x₀ as the march carries it (transition matrices and saltation at every event) against
+// central differences of the period map, at a state near the orbit where events happen.
+TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {
+  for (const char* law : {"spring: {breaks: [0.02], stiffness: [12732, 40000]}",
+                          "stiffness: 12732, friction: {law: coulomb, torque: 20, static: 25}"}) {
+    const auto model = ModelFromText(Dmf(law, "stiffness: 1e5, backlash: 0.002", 300, 5));
+    const Network net =
+        model->Assemble(model->NominalParameters().data(), {model->FindSignal("g.torque")});
+    for (double rpm : {600.0, 1300.0}) {
+      const double period = 2 * kPi / (3 * AngularSpeed(rpm));
+      internal::PiecewiseMarch<Eigen::Dynamic> march(net, rpm, 0.0, period, false, 1.0);
+      // A state off the orbit, where the regimes change within the period: the march from
+      // rest after a few periods.
+      march.Rewind(0.0, 7.3 * period);
+      ASSERT_TRUE(march.Solve());
+      const Eigen::VectorXd x = march.end_state();
+      march.TrackMonodromy(true);
+      march.Rewind(0.0, period);
+      ASSERT_TRUE(march.Solve(&x));
+      const long events = march.events();
+      const Eigen::MatrixXd exact = march.monodromy();
+      march.TrackMonodromy(false);
+      const int n = static_cast<int>(x.size()) / 2;
+      Eigen::MatrixXd differences(x.size(), x.size());
+      for (int j = 0; j < x.size(); ++j) {
+        const double h = 1e-7 * std::max(x.segment(j < n ? 0 : n, n).cwiseAbs().maxCoeff(), 1e-6);
+        Eigen::VectorXd plus = x, minus = x;
+        plus(j) += h, minus(j) -= h;
+        march.Rewind(0.0, period);
+        ASSERT_TRUE(march.Solve(&plus));
+        const Eigen::VectorXd up = march.end_state();
+        march.Rewind(0.0, period);
+        ASSERT_TRUE(march.Solve(&minus));
+        differences.col(j) = (up - march.end_state()) / (2 * h);
+      }
+      const double error = (exact - differences).norm() / differences.norm();
+      std::cout << "[ monodromy ] " << law << " at " << rpm << " rpm: " << events
+                << " events in the period; rel. difference to central differences " << error
+                << "\n";
+      EXPECT_GT(events, 0);
+      EXPECT_LT(error, 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace torsion
