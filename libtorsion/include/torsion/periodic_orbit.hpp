@@ -8,7 +8,7 @@
 // Per speed: Newton from the previous speed's orbit (from rest at the first), a step that does
 // not reduce the residual halved. The Floquet multipliers are the monodromy's eigenvalues; an
 // orbit with max |μ| > 1 is unstable and not the steady state. If Newton fails or the orbit is
-// unstable, the motion is marched forward from there (settling) and shot again with periods
+// unstable, the motion is marched forward from the start (settling) and shot again: P, then
 // 2P, 3P, 4P (subharmonic orbits). Where no stable orbit of period ≤ 4P exists (a chaotically
 // rattling gap), the statistics are those of the march over kAperiodicPeriods periods after the
 // settling, and the speed is marked aperiodic: never a number taken from an unstable or
