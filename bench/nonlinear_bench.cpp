@@ -2,7 +2,8 @@
 // event-locating integrator at a tolerance where the integrator agrees with it to ~1e-9
 // (1e-10), on a two-stage DMF and a DMF with a rattling backlash (15 speeds, the 9.3 s
 // window); the closed-form finish against walking to the window's end; the two-stage DMF and
-// models/DMF_arc.yaml per evaluation at 141 speeds; a LuGre DMF
+// models/DMF_arc.yaml per evaluation at 141 speeds, and DMF_arc and psptsTMF_arc under the
+// steady protocol (the periodic orbit) against their transients; a LuGre DMF
 // (integrator only). Read with
 //   nonlinear_bench --benchmark_filter=TwoStage
 #include <benchmark/benchmark.h>
@@ -42,15 +43,18 @@ const std::string kLuGre =
     "stiffness: 12732, friction: {law: lugre, sigma0: 1e5, sigma1: 300, sigma2: 0.4, "
     "coulomb: 20, static: 30, stribeck_speed: 0.1}";
 
+// `steady`: the periodic orbit at every speed instead of the model's transient protocol.
 void Evaluate(benchmark::State& state, const std::shared_ptr<const Model>& model,
-              TransientMethod method) {
+              TransientMethod method, bool steady = false) {
   SolverOptions options;
   options.method = method;
   options.integrator_tolerance = 1e-10;
+  Protocol protocol = model->protocol();
+  if (steady) protocol.kind = Protocol::Kind::kSteady;
   const Evaluator evaluator(
       model,
       model->ScenarioParameters(model->ScenarioNames().empty() ? "" : model->ScenarioNames()[0]),
-      model->protocol(), model->speeds(), options);
+      protocol, model->speeds(), options);
   std::vector<double> objectives(evaluator.objective_count());
   const std::vector<double> design = evaluator.design_space().nominal;
   auto workspace = evaluator.MakeWorkspace();
@@ -86,6 +90,19 @@ void BM_EventDriven_DMFArc141(benchmark::State& s) {
   Evaluate(s, LoadModel(std::string(TORSION_MODELS_DIR) + "/DMF_arc.yaml"),
            TransientMethod::kExact);
 }
+// The same designs' periodic orbits (periodic_orbit.hpp) against their 9.3 s transients.
+void BM_Steady_DMFArc141(benchmark::State& s) {
+  Evaluate(s, LoadModel(std::string(TORSION_MODELS_DIR) + "/DMF_arc.yaml"), TransientMethod::kExact,
+           true);
+}
+void BM_EventDriven_PsptsTmfArc141(benchmark::State& s) {
+  Evaluate(s, LoadModel(std::string(TORSION_MODELS_DIR) + "/psptsTMF_arc.yaml"),
+           TransientMethod::kExact);
+}
+void BM_Steady_PsptsTmfArc141(benchmark::State& s) {
+  Evaluate(s, LoadModel(std::string(TORSION_MODELS_DIR) + "/psptsTMF_arc.yaml"),
+           TransientMethod::kExact, true);
+}
 // The closed-form finish against walking every step to the window's end, on the solver itself
 // (the backlash DMF, 15 speeds): what the finish saves once the rattling has settled.
 void Backlash15Solver(benchmark::State& state, bool finish) {
@@ -116,6 +133,9 @@ BENCHMARK(BM_EventDriven_Backlash15)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Integrator_Backlash15)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_EventDriven_TwoStage141)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_EventDriven_DMFArc141)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Steady_DMFArc141)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EventDriven_PsptsTmfArc141)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Steady_PsptsTmfArc141)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EventDriven_Backlash15Finished)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EventDriven_Backlash15Walked)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Integrator_LuGre15)->Unit(benchmark::kMillisecond)->Iterations(1);

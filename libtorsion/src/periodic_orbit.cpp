@@ -189,11 +189,19 @@ void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
 void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
   const int outputs = static_cast<int>(net_->outputs.size());
   statuses_.assign(speeds_rpm.size(), OrbitStatus{});
-  VectorXd start = VectorXd::Zero(2 * net_->dofs());
+  VectorXd start = VectorXd::Zero(2 * net_->dofs()), before;
   internal::DispatchOnStateSize(*net_, [&](auto size_tag) {
     for (std::size_t i = 0; i < speeds_rpm.size(); ++i) {
+      // The start: the previous orbit, moved on along the line through the two before it when
+      // both were period-1 orbits (a secant predictor: fewer Newton iterations).
+      VectorXd guess = start;
+      if (i >= 2 && statuses_[i - 1].periods == 1 && statuses_[i - 2].periods == 1)
+        guess += (start - before) *
+                 ((speeds_rpm[i] - speeds_rpm[i - 1]) / (speeds_rpm[i - 1] - speeds_rpm[i - 2]));
+      before = start;
       Shooting<decltype(size_tag)::value> shooting(*net_, speeds_rpm[i]);
-      statuses_[i] = shooting.Solve(start, stats + i * outputs);
+      statuses_[i] = shooting.Solve(guess, stats + i * outputs);
+      start = guess;
     }
   });
 }
