@@ -14,7 +14,7 @@ target_link_libraries(torsion-sim PRIVATE torsion_app)
 
 # torsion-opt, by job: planning and the folder guard, running a study, writing its results, the
 # comparison of several models.
-add_executable(torsion-opt torsion_opt.cpp opt/study_plan.cpp opt/study_run.cpp
+add_executable(torsion-opt torsion_opt.cpp opt/study_model.cpp opt/study_plan.cpp opt/study_run.cpp
                opt/study_outputs.cpp opt/comparison.cpp)
 target_include_directories(torsion-opt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/opt)
 target_link_libraries(torsion-opt PRIVATE torsion_app torsion::plugins)

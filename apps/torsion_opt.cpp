@@ -14,6 +14,7 @@
 #include "study_outputs.hpp"
 #include "study_plan.hpp"
 #include "study_run.hpp"
+#include "torsion/enum_names.hpp"
 #include "torsion/model_io.hpp"
 
 namespace {
@@ -38,6 +39,12 @@ int main(int argc, char** argv) {
   cli.add_option("--seed", o.seed, "Random seed (default: the model's study.pareto.seed)");
   cli.add_option("--population", o.population, "Population size (default: the model's)");
   cli.add_option("--generations", o.generations, "Generations (default: the model's)");
+  cli.add_option("--protocol", o.overrides.protocol, "transient | steady (default: the model's)")
+      ->check(CLI::IsMember(Names<Protocol::Kind>()));
+  cli.add_option("--set", o.overrides.sets,
+                 "Override a fixed parameter: NAME=VALUE (repeatable; scenarios' values too)");
+  cli.add_option("--speeds", o.overrides.speeds,
+                 "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
   cli.add_option("--threads", threads, "Evaluation threads (default: all cores)");
   cli.add_flag("--no-refine", o.no_refine, "Skip the refinement of the front (study.refine)");
   cli.add_flag("--quiet", o.quiet, "No progress on stderr");
@@ -56,7 +63,7 @@ int main(int argc, char** argv) {
     // Load, plan and check everything before any result is written.
     std::vector<std::shared_ptr<const Model>> models;
     for (const auto& path : o.models) {
-      models.push_back(LoadModel(path));
+      models.push_back(LoadStudyModel(path, o.overrides));
       app::PrintWarnings(*models.back());
     }
     const Plan plan = PlanStudies(o, models);

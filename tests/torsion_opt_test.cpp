@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -104,6 +105,42 @@ TEST_F(TorsionOpt, BadInputIsExitTwoBeforeAnyResult) {
 }
 
 // the limits of study.pareto are those of ParetoOptions, named by their flag.
+// --protocol, --set and --speeds as torsion-sim takes them: they shape the study's model (its
+// points are torsion-sim's with the same flags), its summary and its fingerprint; a wrong one
+// stops the run before any result.
+TEST_F(TorsionOpt, ProtocolSetAndSpeedsShapeTheStudysModel) {
+  const std::string flags = " --protocol steady --set a_e=2000 --speeds 600:2000:15";
+  const fs::path out = dir_ / "steady";
+  ASSERT_EQ(Shell(Opt("DMF", out.string(), "--no-refine" + flags)), 0);
+  const auto summary = nlohmann::json::parse(ReadFile(out / "high/summary.json"));
+  EXPECT_EQ(summary["protocol"], "steady");
+  EXPECT_EQ(summary["speeds"], nlohmann::json::parse("[600.0, 2000.0, 15]"));
+  EXPECT_EQ(summary["overrides"]["set"], nlohmann::json::parse(R"(["a_e=2000"])"));
+  std::stringstream lines(ReadFile(out / "high/pareto.csv"));
+  std::string header, row;
+  std::getline(lines, header);
+  const auto names = Split(header);
+  const auto f1 = std::find(names.begin(), names.end(), "F1") - names.begin();
+  for (int checked = 0; checked < 2 && std::getline(lines, row); ++checked) {
+    const auto cells = Split(row);
+    std::string command = std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR +
+                          "/DMF.yaml --scenario high --json" + flags;
+    for (long i = 0; i < f1; ++i) command += " --set " + names[i] + "=" + cells[i];
+    std::string json;
+    ASSERT_EQ(Shell(command, &json), 0);
+    EXPECT_EQ(nlohmann::json::parse(json)["objectives"]["F1"].get<double>(), std::stod(cells[f1]));
+  }
+  // Without the flags the folder holds another study.
+  EXPECT_EQ(Shell(Opt("DMF", out.string(), "--no-refine --resume")), 2);
+  for (const char* bad : {" --set J_s=0.5", " --set a_f=1", " --set k_v=-1", " --speeds 600:2000",
+                          " --speeds 2000:600:5", " --protocol periodic"}) {
+    const auto run = torsion::testing::RunCommand(Opt("DMF", (dir_ / "bad").string(), bad));
+    EXPECT_EQ(run.status, 2) << bad;
+    EXPECT_THAT(run.err, ::testing::HasSubstr(std::string(bad).substr(1, 5))) << bad;
+    EXPECT_FALSE(fs::exists(dir_ / "bad/high/pareto.csv")) << bad;
+  }
+}
+
 TEST_F(TorsionOpt, InvalidSearchOptionsNameTheirFlag) {
   const auto run = torsion::testing::RunCommand(
       std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +

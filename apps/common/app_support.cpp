@@ -59,34 +59,41 @@ void ModelOptions::AddTo(CLI::App& app, bool model_required) {
   app.add_option("--tolerance", tolerance, "Integrator relative tolerance")->check(FiniteNumber());
 }
 
-Setup LoadSetup(const ModelOptions& options) {
-  AnalysisRequest request;
-  if (!options.scenario.empty()) request.scenario = options.scenario;
-  for (const auto& set : options.sets) {
+std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, double>> parsed;
+  for (const auto& set : sets) {
     const auto eq = set.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ModelError(SourceMark{}, "--set", "expected NAME=VALUE, found '" + set + "'");
     const std::string name = set.substr(0, eq);
-    request.set.emplace_back(name, ParseDouble(set.substr(eq + 1), "--set " + name));
+    parsed.emplace_back(name, ParseDouble(set.substr(eq + 1), "--set " + name));
   }
+  return parsed;
+}
+
+SpeedGrid ParseSpeeds(const std::string& text) {
+  const auto a = text.find(':'), b = text.rfind(':');
+  if (a == std::string::npos || a == b)
+    throw ModelError(SourceMark{}, "--speeds", "expected FROM:TO:POINTS, found '" + text + "'");
+  SpeedGrid grid;
+  grid.from_rpm = ParseDouble(text.substr(0, a), "--speeds");
+  grid.to_rpm = ParseDouble(text.substr(a + 1, b - a - 1), "--speeds");
+  const double points = ParseDouble(text.substr(b + 1), "--speeds");
+  if (points != std::floor(points) || std::abs(points) > 1e9)
+    throw ModelError(SourceMark{}, "--speeds",
+                     "POINTS must be a whole number, found '" + text.substr(b + 1) + "'");
+  grid.points = static_cast<int>(points);
+  FailIf(grid.Check(), {{"from", "--speeds"}, {"to", "--speeds"}, {"points", "--speeds"}});
+  return grid;
+}
+
+Setup LoadSetup(const ModelOptions& options) {
+  AnalysisRequest request;
+  if (!options.scenario.empty()) request.scenario = options.scenario;
+  request.set = ParseSets(options.sets);
   if (!options.protocol.empty()) request.protocol = *Parse<Protocol::Kind>(options.protocol);
   request.duration_s = options.duration_s;
-  if (!options.speeds.empty()) {
-    const auto a = options.speeds.find(':'), b = options.speeds.rfind(':');
-    if (a == std::string::npos || a == b)
-      throw ModelError(SourceMark{}, "--speeds",
-                       "expected FROM:TO:POINTS, found '" + options.speeds + "'");
-    SpeedGrid grid;
-    grid.from_rpm = ParseDouble(options.speeds.substr(0, a), "--speeds");
-    grid.to_rpm = ParseDouble(options.speeds.substr(a + 1, b - a - 1), "--speeds");
-    const double points = ParseDouble(options.speeds.substr(b + 1), "--speeds");
-    if (points != std::floor(points) || std::abs(points) > 1e9)
-      throw ModelError(
-          SourceMark{}, "--speeds",
-          "POINTS must be a whole number, found '" + options.speeds.substr(b + 1) + "'");
-    grid.points = static_cast<int>(points);
-    request.speeds = grid;
-  }
+  if (!options.speeds.empty()) request.speeds = ParseSpeeds(options.speeds);
   request.method = *Parse<TransientMethod>(options.solver);
   request.tolerance = options.tolerance;
   return ResolveAnalysis(

@@ -44,6 +44,10 @@ using Setup = Analysis;
 // Loads and applies the options. Throws ModelError on bad input (exit status 2).
 Setup LoadSetup(const ModelOptions& options);
 
+// --set NAME=VALUE entries, and a --speeds FROM:TO:POINTS grid (checked), as the flags say them.
+std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::string>& sets);
+SpeedGrid ParseSpeeds(const std::string& text);
+
 // A violated option constraint as a ModelError naming the flag (`flags`: field → flag).
 void FailIf(const std::optional<Violation>& violation,
             const std::map<std::string, std::string>& flags);

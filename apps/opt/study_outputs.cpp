@@ -198,6 +198,7 @@ void WriteSummary(const StudyResult& r) {
   s["window_s"] = {model.protocol().start_s,
                    model.protocol().start_s + model.protocol().duration_s};
   s["speeds"] = {model.speeds().from_rpm, model.speeds().to_rpm, model.speeds().points};
+  if (plan.fingerprint.contains("overrides")) s["overrides"] = plan.fingerprint["overrides"];
   s["settings"] = {{"method", study.pareto.method}, {"objectives", study.pareto.objectives}};
   s["settings"].update(SearchSettingsJson(options));
   s["settings"].update(Json{{"threads", options.threads},

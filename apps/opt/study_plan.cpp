@@ -157,6 +157,7 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
                                    {"refine", plan.refine},
                                    {"method", study.method},
                                    {"objectives", study.objectives}});
+      if (!o.overrides.empty()) plan.fingerprint["overrides"] = o.overrides.ToJson();
       // The lock first: a concurrent run's files are not read as if they were finished.
       result.locks.emplace_back(plan.dir);
       GuardFolder(o, plan);

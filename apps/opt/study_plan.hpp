@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "folder_lock.hpp"
+#include "study_model.hpp"
 #include "torsion/model.hpp"
 #include "torsion/plugin.hpp"
 
@@ -33,6 +34,7 @@ struct OptOptions {
   double time_rpm = 1200;  // Figure 6
   double checkpoint_every_s =
       1;  // at most one checkpoint per this many seconds (0: every generation)
+  ModelOverrides overrides;  // --protocol, --set, --speeds
 };
 
 // One model × scenario study as planned before anything runs.
