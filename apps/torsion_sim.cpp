@@ -1,6 +1,7 @@
 // torsion-sim: evaluate one design of a model — objectives, modes, speed sweeps, time histories.
 // Command-line contract: README.md ("torsion-sim").
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -28,6 +29,13 @@ nlohmann::ordered_json DesignJson(const app::Setup& setup) {
   return design;
 }
 
+// How many speeds' steady states are periodic, subharmonic and aperiodic orbits.
+std::array<int, 3> OrbitCounts(const std::vector<OrbitStatus>& orbits) {
+  std::array<int, 3> counts{0, 0, 0};
+  for (const auto& o : orbits) ++counts[static_cast<int>(o.kind)];
+  return counts;
+}
+
 int Evaluate(const app::Setup& setup, bool json) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
@@ -49,6 +57,17 @@ int Evaluate(const app::Setup& setup, bool json) {
     for (std::size_t i = 0; i < names.size(); ++i) objectives[names[i]] = values[i];
     out["objectives"] = objectives;
     out["status"] = ToString(status);
+    // Periodic orbits (the steady protocol with coupling laws): the speeds of each kind. The
+    // orbit is the network's, whatever the signal swept.
+    std::vector<OrbitStatus> orbits;
+    if (setup.protocol.kind == Protocol::Kind::kSteady &&
+        setup.model->physics() != NetworkPhysics::kLinear && status == EvalStatus::kOk)
+      evaluator.Sweep(design.data(), {0}, &orbits);
+    if (!orbits.empty()) {
+      const auto counts = OrbitCounts(orbits);
+      out["orbits"] = {
+          {"periodic", counts[0]}, {"subharmonic", counts[1]}, {"aperiodic", counts[2]}};
+    }
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << setup.model->name() << ", scenario " << app::ScenarioLabel(setup.scenario)
@@ -109,13 +128,9 @@ int Sweep(const app::Setup& setup, const std::string& out) {
     csv << "\n";
   }
   if (!orbits.empty()) {
-    int periodic = 0, subharmonic = 0, aperiodic = 0;
-    for (const auto& o : orbits)
-      ++(o.kind == OrbitStatus::Kind::kPeriodic      ? periodic
-         : o.kind == OrbitStatus::Kind::kSubharmonic ? subharmonic
-                                                     : aperiodic);
-    std::cerr << "steady state: " << periodic << " periodic, " << subharmonic << " subharmonic, "
-              << aperiodic << " aperiodic speeds\n";
+    const auto counts = OrbitCounts(orbits);
+    std::cerr << "steady state: " << counts[0] << " periodic, " << counts[1] << " subharmonic, "
+              << counts[2] << " aperiodic speeds\n";
   }
   const std::string dir = OutDir(out, setup);
   const std::string base = "sweep_" + app::ScenarioLabel(setup.scenario);

@@ -16,6 +16,7 @@
 
 #include "analysis_setup.hpp"
 #include "torsion/error.hpp"
+#include "torsion/periodic_orbit.hpp"
 
 namespace torsion::python {
 
@@ -116,9 +117,10 @@ struct PyEvaluator {
     }
     const std::vector<double> x = DesignOf(setup, design);
     std::vector<std::vector<SignalStats>> stats;
+    std::vector<OrbitStatus> orbits;
     {
       py::gil_scoped_release release;
-      stats = evaluator->Sweep(x.data(), indices);
+      stats = evaluator->Sweep(x.data(), indices, &orbits);
     }
     py::dict mean, std_dev;
     for (std::size_t s = 0; s < names.size(); ++s) {
@@ -131,6 +133,19 @@ struct PyEvaluator {
     out["speeds_rpm"] = ToArray(evaluator->speeds());
     out["mean"] = mean;
     out["std"] = std_dev;
+    // The steady protocol on a network with coupling laws: how each speed's orbit was found.
+    if (!orbits.empty()) {
+      std::vector<std::string> kind;
+      std::vector<double> floquet, iterations;
+      for (const auto& o : orbits) {
+        kind.push_back(o.Name());
+        floquet.push_back(o.floquet_max);
+        iterations.push_back(o.newton_iterations);
+      }
+      out["orbit"] = kind;
+      out["floquet_max"] = ToArray(floquet);
+      out["newton_iterations"] = ToArray(iterations);
+    }
     return out;
   }
 };

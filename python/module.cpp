@@ -213,7 +213,9 @@ PYBIND11_MODULE(_torsion, m) {
       .def("sweep", &PyEvaluator::Sweep, py::arg("design") = py::none(),
            py::arg("signals") = py::none(),
            "Mean and std of every signal (or the given ones) at every speed: {'speeds_rpm', "
-           "'mean': {signal: array}, 'std': {signal: array}}, as torsion-sim --sweep writes.");
+           "'mean': {signal: array}, 'std': {signal: array}}, as torsion-sim --sweep writes; "
+           "under the steady protocol with coupling laws also 'orbit' (periodic, "
+           "subharmonic:K, aperiodic), 'floquet_max' (NaN if aperiodic), 'newton_iterations'.");
 
   py::class_<PyModel>(m, "Model", "A model file, loaded and checked. Made by torsion.load().")
       .def_property_readonly("name", [](const PyModel& pm) { return pm.model->name(); })

@@ -206,6 +206,16 @@ TEST(TorsionSim, SteadySweepOfCouplingLawsNamesEachSpeedsOrbit) {
     EXPECT_GE(std::stoi(line.substr(last + 1)), 0) << line;
   }
   EXPECT_EQ(rows, 15);
+  // The evaluation's JSON counts the speeds of each kind.
+  const CommandResult json =
+      Sim(Model("DMF_arc") + " --protocol steady --speeds 600:2000:15 --json");
+  ASSERT_EQ(json.status, 0) << json.err;
+  const auto orbits = nlohmann::json::parse(json.out)["orbits"];
+  EXPECT_EQ(orbits["periodic"].get<int>() + orbits["subharmonic"].get<int>() +
+                orbits["aperiodic"].get<int>(),
+            15);
+  EXPECT_FALSE(nlohmann::json::parse(Sim(Model("DMF") + " --protocol steady --json").out)
+                   .contains("orbits"));
   fs::remove_all(dir);
 }
 

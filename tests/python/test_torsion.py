@@ -127,6 +127,26 @@ def test_sweep_is_torsion_sim_sweep(tmp_path):
                 assert np.array_equal(sweep[stat][signal], values[:, column]), name
 
 
+def test_steady_orbits_are_torsion_sim_steady_sweep(tmp_path):
+    # The periodic orbits of a model with coupling laws: statistics and per-speed statuses.
+    flags = ["--protocol", "steady", "--speeds", "600:2000:15"]
+    status, _, err = run(app("torsion-sim"), model_path("DMF_arc"), "--sweep", *flags,
+                         "--out", str(tmp_path))
+    assert status == 0, err
+    lines = open(tmp_path / "sweep_low.csv").read().split()
+    header, rows = lines[0].split(","), [line.split(",") for line in lines[1:]]
+    sweep = torsion.load(model_path("DMF_arc")).evaluator(
+        protocol="steady", speeds=(600, 2000, 15)).sweep()
+    column = header.index("g.torque_std")
+    assert np.array_equal(sweep["std"]["g.torque"], [float(r[column]) for r in rows])
+    assert sweep["orbit"] == [r[header.index("orbit")] for r in rows]
+    assert list(sweep["newton_iterations"]) == [float(r[-1]) for r in rows]
+    stable = [mu for mu, kind in zip(sweep["floquet_max"], sweep["orbit"]) if kind != "aperiodic"]
+    assert stable and max(stable) <= 1 + 1e-6
+    # A linear model's sweep has no orbits.
+    assert "orbit" not in torsion.load(model_path("DMF")).evaluator(protocol="steady").sweep()
+
+
 def test_modes_are_torsion_sim_modes():
     expected = sim_json("psptsTMF", "--modes")["modes"]
     modes = torsion.load(model_path("psptsTMF")).modes()

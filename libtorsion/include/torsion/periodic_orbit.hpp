@@ -23,7 +23,7 @@
 namespace torsion {
 
 struct OrbitStatus {
-  enum class Kind { kPeriodic, kSubharmonic, kAperiodic };
+  enum class Kind { kPeriodic, kSubharmonic, kAperiodic };  // in this order: counts index it
   Kind kind = Kind::kPeriodic;
   int periods = 1;           // the orbit's period in forcing periods (subharmonic: 2 … 4)
   double floquet_max = 0.0;  // max |μ| of the orbit used; NaN for aperiodic
