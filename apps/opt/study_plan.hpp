@@ -33,7 +33,7 @@ struct OptOptions {
   bool force = false;
   double time_rpm = 1200;  // Figure 6
   double checkpoint_every_s =
-      1;  // at most one checkpoint per this many seconds (0: every generation)
+      1;                     // at most one checkpoint per this many seconds (0: every generation)
   ModelOverrides overrides;  // --protocol, --set, --speeds
 };
 
