@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -25,10 +26,12 @@ using testing::ShippedModel;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Every coupling as a law that is linear in fact: three equal stages and a backlash of 0.
-ModelSpec LinearInFact(const ModelSpec& linear) {
+// Every coupling (or those named) as a law that is linear in fact: three equal stages and a
+// backlash of 0.
+ModelSpec LinearInFact(const ModelSpec& linear, const std::vector<std::string>& only = {}) {
   ModelSpec spec = linear;
   for (auto& c : spec.couplings) {
+    if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
     c.staged = true;
     c.spring.breaks = {ValueSpec::Number(0.01), ValueSpec::Number(0.05)};
     c.spring.stiffness = {c.stiffness, c.stiffness, c.stiffness};
@@ -85,6 +88,25 @@ TEST(PeriodicOrbit, LinearInFactIsTheClosedFormSteadyState) {
             << worst_floquet << "\n";
   EXPECT_LT(worst, 1e-10);
   EXPECT_LT(worst_floquet, 1e-9);
+}
+
+// A free network with coupling laws (the truck driveline rolls; a gap in its clutch damper):
+// its orbits' statistics lost digits to the free parts' angles (a tyre torque's std of 0.5 N·m
+// on a mean of 30 kN·m: up to 12% off the closed form with laws linear in fact), so the
+// steady protocol refuses it, at its key, before any work.
+TEST(PeriodicOrbit, FreeNetworksWithLawsAreRefusedNotGuessed) {
+  ModelSpec spec = ShippedModel("truck_driveline")->spec();
+  spec.protocol.kind = Protocol::Kind::kSteady;
+  EXPECT_NO_THROW(Model::Compile(spec)) << "linear: the closed form";
+  for (auto& c : spec.couplings)
+    if (c.name == "input") c.has_backlash = true;
+  try {
+    Model::Compile(spec);
+    ADD_FAILURE() << "a free network with a gap under the steady protocol loaded";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.key_path(), "protocol.kind");
+    EXPECT_NE(e.message().find("free part"), std::string::npos) << e.what();
+  }
 }
 
 // The paper's DMF with a law on each coupling under a 3rd-order torque.

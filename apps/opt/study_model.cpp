@@ -29,9 +29,9 @@ std::shared_ptr<const Model> LoadStudyModel(const std::string& path,
       spec.protocol.start_s = 0;
     spec.protocol.kind = kind;
     spec.protocol_given = true;
-    const std::string mismatch =
-        SolverMismatch(spec.protocol, SolverOptions{}, original->physics());
-    if (!mismatch.empty()) throw ModelError(SourceMark{}, "--protocol", mismatch);
+    if (kind == Protocol::Kind::kSteady)
+      if (const std::string mismatch = original->SteadyProtocolMismatch(); !mismatch.empty())
+        throw ModelError(SourceMark{}, "--protocol", mismatch);
   }
   if (!overrides.speeds.empty()) {
     spec.speeds = app::ParseSpeeds(overrides.speeds);

@@ -13,8 +13,8 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-// Newton stops when the state repeats over the orbit's period to this fraction (of the largest
-// angle and of the largest speed); the exact march repeats to about 1e-14.
+// Newton stops when its step is this fraction of the state (of the largest angle and of the
+// largest speed); the exact march repeats to about 1e-14.
 constexpr double kOrbitTolerance = 1e-11;
 constexpr int kMaxNewtonIterations = 40;
 constexpr int kMaxHalvings = 8;
@@ -103,16 +103,16 @@ class Shooting {
     march_.Rewind(0.0, k * period_);
     if (!march_.Solve(&x)) return std::nullopt;
     VectorXd residual = march_.end_state() - x;
-    double change = Change(x, march_.end_state());
     for (*iterations = 0; *iterations < kMaxNewtonIterations; ++*iterations) {
       const MatrixXd jacobian = march_.monodromy();
-      if (change <= kOrbitTolerance) {
-        return jacobian.eigenvalues().cwiseAbs().maxCoeff();
-      }
-      // Minimum-norm step: a free network's rigid angle is no unknown (a multiplier of 1).
+      // Minimum-norm step: a Coulomb coupling stuck all period has a family of orbits (μ = 1).
       const MatrixXd lhs = jacobian - MatrixXd::Identity(x.size(), x.size());
       const VectorXd step = lhs.completeOrthogonalDecomposition().solve(-residual);
       if (!step.allFinite()) return std::nullopt;
+      // Converged when the step, not the residual, is at the tolerance: a lightly damped mode
+      // (μ near 1) leaves the residual small far from the orbit.
+      if (Change(x, x + step) <= kOrbitTolerance)
+        return jacobian.eigenvalues().cwiseAbs().maxCoeff();
       bool reduced = false;
       double alpha = 1.0;
       for (int h = 0; h <= kMaxHalvings && !reduced; ++h, alpha /= 2) {
@@ -124,7 +124,6 @@ class Shooting {
         if (reduced) {  // the march now holds the accepted state's period
           x = trial;
           residual = trial_residual;
-          change = Change(x, march_.end_state());
         }
       }
       if (!reduced) return std::nullopt;
@@ -178,8 +177,9 @@ std::string OrbitStatus::Name() const {
 
 bool PeriodicOrbitSolver::Prepare(const Network& net) {
   net_ = &net;
-  return net.Physics() != NetworkPhysics::kSmooth && net.M.allFinite() && net.K.allFinite() &&
-         net.C.allFinite();
+  // (A free part: Model::SteadyProtocolMismatch refuses it before any work.)
+  return net.Physics() != NetworkPhysics::kSmooth && net.rigid_modes == 0 && net.M.allFinite() &&
+         net.K.allFinite() && net.C.allFinite();
 }
 
 void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
