@@ -40,7 +40,8 @@ int Evaluate(const app::Setup& setup, bool json) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
   std::vector<double> values(evaluator.objective_count());
-  const EvalStatus status = evaluator.Evaluate(design.data(), values.data());
+  const auto workspace = evaluator.MakeWorkspace();
+  const EvalStatus status = evaluator.Evaluate(design.data(), values.data(), *workspace);
   const auto names = evaluator.objective_names();
   if (json) {
     nlohmann::ordered_json out;
@@ -57,14 +58,11 @@ int Evaluate(const app::Setup& setup, bool json) {
     for (std::size_t i = 0; i < names.size(); ++i) objectives[names[i]] = values[i];
     out["objectives"] = objectives;
     out["status"] = ToString(status);
-    // Periodic orbits (the steady protocol with coupling laws): the speeds of each kind. The
-    // orbit is the network's, whatever the signal swept.
-    std::vector<OrbitStatus> orbits;
-    if (setup.protocol.kind == Protocol::Kind::kSteady &&
-        setup.model->physics() != NetworkPhysics::kLinear && status == EvalStatus::kOk)
-      evaluator.Sweep(design.data(), {0}, &orbits);
-    if (!orbits.empty()) {
-      const auto counts = OrbitCounts(orbits);
+    // Periodic orbits (the steady protocol with coupling laws): the speeds of each kind, as
+    // the evaluation found them.
+    const auto* orbits = workspace->solver->speed_statuses();
+    if (status == EvalStatus::kOk && orbits && !orbits->empty()) {
+      const auto counts = OrbitCounts(*orbits);
       out["orbits"] = {
           {"periodic", counts[0]}, {"subharmonic", counts[1]}, {"aperiodic", counts[2]}};
     }

@@ -72,7 +72,7 @@ TEST(PeriodicOrbit, LinearInFactIsTheClosedFormSteadyState) {
     state.bottomRightCorner(n, n) = -a.M.ldlt().solve(a.C);
     const double slowest = state.eigenvalues().real().maxCoeff();
     for (std::size_t i = 0; i < speeds.size(); ++i) {
-      const OrbitStatus& s = shooting.statuses()[i];
+      const OrbitStatus& s = (*shooting.speed_statuses())[i];
       ASSERT_EQ(s.kind, OrbitStatus::Kind::kPeriodic) << d.model << " at " << speeds[i];
       worst = std::max({worst, Relative(y[i].std, x[i].std), Relative(y[i].mean, x[i].mean)});
       // The common period of the orders (the paper's models: the 3rd order alone).
@@ -148,7 +148,7 @@ TEST_P(AgainstMarching, EveryStdAtEverySpeed) {
   int iterations = 0;
   std::string subharmonic;
   for (std::size_t i = 0; i < speeds.size(); ++i) {
-    const OrbitStatus& s = shooting.statuses()[i];
+    const OrbitStatus& s = (*shooting.speed_statuses())[i];
     // A period-doubled orbit is the steady state where the period-1 orbit is unstable (the
     // two-stage spring at 600 rpm: μ = −1.25); the march's 60 periods hold whole orbits.
     ASSERT_NE(s.kind, OrbitStatus::Kind::kAperiodic) << speeds[i] << " rpm";

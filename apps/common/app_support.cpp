@@ -83,7 +83,6 @@ SpeedGrid ParseSpeeds(const std::string& text) {
     throw ModelError(SourceMark{}, "--speeds",
                      "POINTS must be a whole number, found '" + text.substr(b + 1) + "'");
   grid.points = static_cast<int>(points);
-  FailIf(grid.Check(), {{"from", "--speeds"}, {"to", "--speeds"}, {"points", "--speeds"}});
   return grid;
 }
 

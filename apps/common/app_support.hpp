@@ -44,7 +44,8 @@ using Setup = Analysis;
 // Loads and applies the options. Throws ModelError on bad input (exit status 2).
 Setup LoadSetup(const ModelOptions& options);
 
-// --set NAME=VALUE entries, and a --speeds FROM:TO:POINTS grid (checked), as the flags say them.
+// --set NAME=VALUE entries, and a --speeds FROM:TO:POINTS grid (its limits not yet checked), as
+// the flags say them.
 std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::string>& sets);
 SpeedGrid ParseSpeeds(const std::string& text);
 

@@ -35,6 +35,8 @@ std::shared_ptr<const Model> LoadStudyModel(const std::string& path,
   }
   if (!overrides.speeds.empty()) {
     spec.speeds = app::ParseSpeeds(overrides.speeds);
+    app::FailIf(spec.speeds.Check(),
+                {{"from", "--speeds"}, {"to", "--speeds"}, {"points", "--speeds"}});
     spec.speeds_given = true;
   }
   std::vector<double> checked = original->NominalParameters();

@@ -19,21 +19,8 @@ constexpr double kOrbitTolerance = 1e-11;
 constexpr int kMaxNewtonIterations = 40;
 constexpr int kMaxHalvings = 8;
 // An orbit is stable when no Floquet multiplier leaves the unit circle by more than this
-// (a free network's rigid motion is a multiplier 1 to rounding).
+// (a coupling stuck all period has a multiplier of 1, to rounding).
 constexpr double kStableMargin = 1e-6;
-
-// The change from state a to b: of the angles as a fraction of the largest angle, of the
-// speeds as a fraction of the largest speed; the larger of the two (a state at rest: absolute).
-double Change(const VectorXd& a, const VectorXd& b) {
-  const int n = static_cast<int>(a.size()) / 2;
-  double change = 0.0;
-  for (int part = 0; part < 2; ++part) {
-    const auto x = a.segment(part * n, n), y = b.segment(part * n, n);
-    const double scale = std::max({x.cwiseAbs().maxCoeff(), y.cwiseAbs().maxCoeff(), 1e-300});
-    change = std::max(change, (x - y).cwiseAbs().maxCoeff() / scale);
-  }
-  return change;
-}
 
 template <int N>
 class Shooting {
@@ -41,8 +28,9 @@ class Shooting {
   Shooting(const Network& net, double speed_rpm)
       : march_(net, speed_rpm, 0.0, 1.0, /*finish=*/false, 1.0) {
     period_ = internal::ForcingPeriod(net, AngularSpeed(speed_rpm));
-    // No harmonic (a mean load alone): the steady state is an equilibrium, of any period.
-    if (!(period_ > 0)) period_ = 2 * 3.14159265358979323846 / AngularSpeed(speed_rpm);
+    // No common period (no harmonic: a mean load alone, whose steady state is an equilibrium;
+    // or orders with none up to q = 120): one revolution.
+    if (!(period_ > 0)) period_ = 60.0 / speed_rpm;
   }
 
   // The stable orbit from `start` (or the march's statistics if there is none); `start`
@@ -111,7 +99,7 @@ class Shooting {
       if (!step.allFinite()) return std::nullopt;
       // Converged when the step, not the residual, is at the tolerance: a lightly damped mode
       // (μ near 1) leaves the residual small far from the orbit.
-      if (Change(x, x + step) <= kOrbitTolerance)
+      if (internal::StateChange(x, x + step) <= kOrbitTolerance)
         return jacobian.eigenvalues().cwiseAbs().maxCoeff();
       bool reduced = false;
       double alpha = 1.0;
@@ -138,7 +126,8 @@ class Shooting {
       if (k % d != 0) continue;
       march_.TrackMonodromy(false);
       march_.Rewind(0.0, d * period_);
-      if (march_.Solve(&x) && Change(x, march_.end_state()) <= 100 * kOrbitTolerance) return d;
+      if (march_.Solve(&x) && internal::StateChange(x, march_.end_state()) <= 100 * kOrbitTolerance)
+        return d;
     }
     return k;
   }

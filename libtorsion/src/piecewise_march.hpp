@@ -146,6 +146,20 @@ struct Regime {
 };
 
 // Does g cross zero the way `direction` counts (−1 falling, +1 rising, 0 either) from a to b?
+// The change from state a to b ([θ; θ̇]): of the angles as a fraction of the largest angle,
+// of the speeds as a fraction of the largest speed; the larger of the two.
+inline double StateChange(const VectorXd& a, const VectorXd& b) {
+  const int n = static_cast<int>(a.size()) / 2;
+  double change = 0.0;
+  for (int part = 0; part < 2; ++part) {
+    const auto x = a.segment(part * n, n), y = b.segment(part * n, n);
+    const double diff = (x - y).cwiseAbs().maxCoeff();
+    if (diff > 0)
+      change = std::max(change, diff / std::max(x.cwiseAbs().maxCoeff(), y.cwiseAbs().maxCoeff()));
+  }
+  return change;
+}
+
 inline bool Crosses(double a, double b, int direction) {
   const bool falling = a > 0 && b <= 0, rising = a < 0 && b >= 0;
   return direction < 0 ? falling : direction > 0 ? rising : falling || rising;
@@ -327,7 +341,6 @@ class PiecewiseMarch {
   // [θ; θ̇] at the window's end, and its derivative with respect to the start state.
   const VectorXd& end_state() const { return end_state_; }
   MatrixXd monodromy() const { return jacobian_.topRows(2 * system_.dofs()); }
-  double step() const { return h_; }
 
   const VectorXd& sum() const { return s1_; }
   const VectorXd& sum_of_squares() const { return s2_; }
@@ -377,7 +390,7 @@ class PiecewiseMarch {
                   std::numeric_limits<double>::infinity()};
     long copies = 0;
     if (last_end_ && last_end_->key == now.key && last_end_->inside == now.inside) {
-      now.change = Change(last_end_->state, now.state);
+      now.change = StateChange(last_end_->state, now.state);
       const double ratio = now.change / last_end_->change;  // 0 if the last was the first
       const bool converged =
           now.change <= kRoundingChange || (std::isfinite(last_end_->change) && ratio < 1.0 &&
@@ -407,21 +420,6 @@ class PiecewiseMarch {
     }
     next_period_end_ = static_cast<double>(periods_ + 1) * period_;
     return copies > 0;
-  }
-
-  // The change from state a to b over a period: of the angles as a fraction of the largest
-  // angle, of the speeds as a fraction of the largest speed; the larger of the two.
-  double Change(const VectorXd& a, const VectorXd& b) const {
-    const int n = system_.dofs();
-    double change = 0.0;
-    for (int part = 0; part < 2; ++part) {
-      const auto x = a.segment(part * n, n), y = b.segment(part * n, n);
-      const double diff = (x - y).cwiseAbs().maxCoeff();
-      if (diff > 0)
-        change =
-            std::max(change, diff / std::max(x.cwiseAbs().maxCoeff(), y.cwiseAbs().maxCoeff()));
-    }
-    return change;
   }
 
   bool NeverLeaves(R& r, const Vec& zeta) {

@@ -44,7 +44,6 @@ class PeriodicOrbitSolver final : public ResponseSolver {
   // grid): the grid's order matters, its split over threads does not (one grid per call).
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
   // Per speed of the last Compute() (one) or ComputeGrid().
-  const std::vector<OrbitStatus>& statuses() const { return statuses_; }
   const std::vector<OrbitStatus>* speed_statuses() const override { return &statuses_; }
 
  private:
