@@ -67,22 +67,9 @@ TEST(EventDriven, LawsThatAreLinearGiveThePublishedDesignsExactly) {
   }
 }
 
-// The paper's DMF with a law on each coupling.
+// The paper's DMF with a law on each coupling, over a 1.5 s transient.
 std::string Dmf(const std::string& ps, const std::string& g, double mean) {
-  return "format: 1\nname: dmf\n"
-         "nodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: engine}}\n"
-         "couplings:\n  ps: {between: [p, s], damping: 30, " +
-         ps +
-         "}\n"
-         "  g: {between: [s, v], damping: 0.1, " +
-         g +
-         "}\n"
-         "torques: {e: {on: p, mean: " +
-         std::to_string(mean) +
-         ", harmonics: [{order: 3, amplitude: 500}]}}\n"
-         "speeds: {from: 600, to: 2000, points: 29}\n"
-         "protocol: {kind: transient, duration: 1.5}\n"
-         "objectives: {F1: {std_of: g.torque, over: speeds}}\n";
+  return testing::DmfWithLawsYaml(ps, g, mean, 0.1, "{kind: transient, duration: 1.5}");
 }
 
 struct Case {

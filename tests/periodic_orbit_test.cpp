@@ -109,19 +109,9 @@ TEST(PeriodicOrbit, FreeNetworksWithLawsAreRefusedNotGuessed) {
   }
 }
 
-// The paper's DMF with a law on each coupling under a 3rd-order torque.
+// The paper's DMF with a law on each coupling, under the steady protocol.
 std::string Dmf(const std::string& ps, const std::string& g, double mean, double ground_damping) {
-  return "format: 1\nname: dmf\n"
-         "nodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: engine}}\n"
-         "couplings:\n  ps: {between: [p, s], damping: 30, " +
-         ps + "}\n  g: {between: [s, v], damping: " + std::to_string(ground_damping) + ", " + g +
-         "}\n"
-         "torques: {e: {on: p, mean: " +
-         std::to_string(mean) +
-         ", harmonics: [{order: 3, amplitude: 500}]}}\n"
-         "speeds: {from: 600, to: 2000, points: 29}\n"
-         "protocol: {kind: steady}\n"
-         "objectives: {F1: {std_of: g.torque, over: speeds}}\n";
+  return testing::DmfWithLawsYaml(ps, g, mean, ground_damping, "{kind: steady}");
 }
 
 struct Case {

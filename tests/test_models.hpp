@@ -32,6 +32,25 @@ inline std::string OneDofYaml(double j, double k, double c, double mean, double 
          "objectives: {F: {std_of: g.torque, over: speeds}}\n";
 }
 
+// The paper's DMF with a law on each coupling (`ps`, `g`: their keys beside `between` and
+// `damping`), under T_m = `mean` and a 3rd order of 500 N·m, at 29 speeds 600–2000 rpm.
+inline std::string DmfWithLawsYaml(const std::string& ps, const std::string& g, double mean,
+                                   double ground_damping, const std::string& protocol) {
+  return "format: 1\nname: dmf\n"
+         "nodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: engine}}\n"
+         "couplings:\n  ps: {between: [p, s], damping: 30, " +
+         ps + "}\n  g: {between: [s, v], damping: " + std::to_string(ground_damping) + ", " + g +
+         "}\n"
+         "torques: {e: {on: p, mean: " +
+         std::to_string(mean) +
+         ", harmonics: [{order: 3, amplitude: 500}]}}\n"
+         "speeds: {from: 600, to: 2000, points: 29}\n"
+         "protocol: " +
+         protocol +
+         "\n"
+         "objectives: {F1: {std_of: g.torque, over: speeds}}\n";
+}
+
 // The published optima of the paper's Tables 1–2 (models/published/designs.yaml).
 inline const std::vector<PublishedDesign>& PublishedDesigns() {
   static const std::vector<PublishedDesign> designs = ReadPublishedDesigns(TORSION_MODELS_DIR);
