@@ -176,6 +176,30 @@ INSTANTIATE_TEST_SUITE_P(
                  "stiffness: 1e5", 300, 5)}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// Orders with no common period (3 and √2): the forcing never repeats, so no speed may come out
+// as a periodic orbit (shooting over a revolution would find a fixed point of a map that is no
+// period map); every speed is marched and marked aperiodic, with finite statistics.
+TEST(PeriodicOrbit, IncommensurateOrdersAreAperiodicNotShot) {
+  std::string yaml =
+      Dmf("spring: {breaks: [0.02], stiffness: [12732, 40000]}", "stiffness: 1e5", 300, 5);
+  const std::string one = "harmonics: [{order: 3, amplitude: 500}]";
+  yaml.replace(yaml.find(one), one.size(),
+               "harmonics: [{order: 3, amplitude: 500}, {order: 1.4142135623730951, amplitude: "
+               "100}]");
+  const auto model = ModelFromText(yaml);
+  const Network net =
+      model->Assemble(model->NominalParameters().data(), {model->FindSignal("g.torque")});
+  PeriodicOrbitSolver shooting;
+  ASSERT_TRUE(shooting.Prepare(net));
+  const std::vector<double> speeds = {800, 1500};
+  std::vector<SignalStats> stats(speeds.size());
+  shooting.ComputeGrid(speeds, stats.data());
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    EXPECT_EQ((*shooting.speed_statuses())[i].kind, OrbitStatus::Kind::kAperiodic) << speeds[i];
+    EXPECT_TRUE(std::isfinite(stats[i].std) && stats[i].std > 0) << speeds[i];
+  }
+}
+
 // ∂Φ_P/∂x₀ as the march carries it (transition matrices and saltation at every event) against
 // central differences of the period map, at a state near the orbit where events happen.
 TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {

@@ -28,8 +28,10 @@ class Shooting {
   Shooting(const Network& net, double speed_rpm)
       : march_(net, speed_rpm, 0.0, 1.0, /*finish=*/false, 1.0) {
     period_ = internal::ForcingPeriod(net, AngularSpeed(speed_rpm));
-    // No common period (no harmonic: a mean load alone, whose steady state is an equilibrium;
-    // or orders with none up to q = 120): one revolution.
+    // Orders with no common period (none up to q = 120): no periodic orbit to shoot for, the
+    // motion is marched (quasi-periodic: `aperiodic`). No harmonic at all: a mean load alone,
+    // whose steady state is an equilibrium, of any period — one revolution is taken.
+    commensurate_ = period_ > 0 || net.harmonics.empty();
     if (!(period_ > 0)) period_ = 60.0 / speed_rpm;
   }
 
@@ -40,7 +42,7 @@ class Shooting {
     VectorXd x = start;
     // Period P from the guess; if that fails, P again from the settled motion, then 2P … 4P.
     VectorXd settled;
-    for (int attempt = 0; attempt <= PeriodicOrbitSolver::kMaxPeriods; ++attempt) {
+    for (int attempt = 0; commensurate_ && attempt <= PeriodicOrbitSolver::kMaxPeriods; ++attempt) {
       const int k = std::max(attempt, 1);
       if (attempt == 1) settled = Settle(start);
       if (attempt >= 1) x = settled;  // not the unstable orbit Newton may have found
@@ -67,6 +69,7 @@ class Shooting {
       start = x;
       return status;
     }
+    if (!commensurate_) settled = Settle(start);
     status.kind = OrbitStatus::Kind::kAperiodic;
     status.periods = 0;
     status.floquet_max = std::nan("");
@@ -151,6 +154,7 @@ class Shooting {
 
   internal::PiecewiseMarch<N> march_;
   double period_ = 0.0;
+  bool commensurate_ = true;  // the forcing repeats after period_
 };
 
 }  // namespace
