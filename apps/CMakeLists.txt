@@ -9,7 +9,8 @@ if(TORSION_MPI)
   target_compile_definitions(torsion_app PRIVATE TORSION_WITH_MPI=1)
 endif()
 
-add_executable(torsion-sim torsion_sim.cpp sim/modal_views.cpp sim/runup_view.cpp)
+add_executable(torsion-sim torsion_sim.cpp sim/modal_views.cpp sim/runup_view.cpp
+               sim/frequency_response_view.cpp)
 target_link_libraries(torsion-sim PRIVATE torsion_app)
 
 # torsion-opt, by job: planning and the folder guard, running a study, writing its results, the

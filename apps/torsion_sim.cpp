@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "sim/frequency_response_view.hpp"
 #include "sim/modal_views.hpp"
 #include "sim/runup_view.hpp"
 #include "torsion/enum_names.hpp"
@@ -306,6 +307,12 @@ int main(int argc, char** argv) {
   auto* modes_flag =
       cli.add_flag("--modes", modes, "Natural frequencies, damping ratios, mode shapes");
   auto* sweep_flag = cli.add_flag("--sweep", sweep, "std of every signal per speed (CSV + plot)");
+  bool continuation = false;
+  cli.add_flag("--continuation", continuation,
+               "With --sweep and the steady protocol: trace the periodic orbit through the "
+               "speed range by pseudo-arclength continuation, around the folds of a resonance "
+               "that bends over (frequency_response.csv + plot)")
+      ->needs(sweep_flag);
   auto* campbell_flag = cli.add_flag(
       "--campbell", campbell,
       "Campbell diagram: natural frequencies, engine orders and their crossings in the speed "
@@ -420,6 +427,7 @@ int main(int argc, char** argv) {
     }
     if (sweep) {
       setup.Require(AnalysisNeeds::Sweep(), "--sweep");
+      if (continuation) return app::FrequencyResponseView(setup, OutDir(out, setup));
       return Sweep(setup, out);
     }
     if (!law.empty()) return Law(setup, law, out);

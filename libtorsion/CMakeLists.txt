@@ -51,6 +51,7 @@ add_library(torsion
   src/time_history.cpp
   src/event_driven.cpp
   src/periodic_orbit.cpp
+  src/frequency_response.cpp
   src/evaluator.cpp
   src/exact_history.cpp
   src/evaluator_problem.cpp

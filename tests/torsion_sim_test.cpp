@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
 
 #include "run_command.hpp"
 #include "test_models.hpp"
@@ -216,6 +218,49 @@ TEST(TorsionSim, SteadySweepOfCouplingLawsNamesEachSpeedsOrbit) {
             15);
   EXPECT_FALSE(nlohmann::json::parse(Sim(Model("DMF") + " --protocol steady --json").out)
                    .contains("orbits"));
+  fs::remove_all(dir);
+}
+
+// --continuation: the frequency response through the folds, its CSV columns and plot; what it
+// cannot follow refused by name before any work.
+TEST(TorsionSim, ContinuationWritesTheFrequencyResponse) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("torsion_sim_continuation_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string model = Model("hardening_spring");
+  const CommandResult run = Sim(model + " --sweep --continuation --out " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("2 fold(s) at 1585.21 rpm, 1000.52 rpm"));
+  std::ifstream csv(dir / "frequency_response.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "speed_rpm,g.torque_std,stable,fold,period_doubling,floquet_max,"
+            "newton_iterations");
+  int rows = 0, folds = 0, unstable = 0;
+  for (std::string line; std::getline(csv, line); ++rows) {
+    std::vector<std::string> fields;
+    std::stringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+    ASSERT_EQ(fields.size(), 7u) << line;
+    unstable += fields[2] == "0";
+    folds += fields[3] == "1";
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_EQ(folds, 2);
+  EXPECT_GT(unstable, 0);
+  EXPECT_TRUE(fs::exists(dir / "frequency_response.gp"));
+  // Needs --sweep, the steady protocol, a network that does not change with the speed.
+  EXPECT_EQ(Sim(model + " --continuation").status, 2);
+  const CommandResult transient =
+      Sim(model + " --sweep --continuation --protocol transient --out " + dir.string());
+  EXPECT_EQ(transient.status, 2);
+  EXPECT_THAT(transient.err, HasSubstr("--continuation"));
+  EXPECT_EQ(
+      Sim(Model("DMF_CPVA") + " --sweep --continuation --protocol steady --out " + dir.string())
+          .status,
+      2)
+      << "pendulums";
   fs::remove_all(dir);
 }
 
