@@ -400,12 +400,13 @@ int main(int argc, char** argv) {
     const bool integrates =
         (time_rpm > 0 && options.solver != "exact") || !runup.empty() ||
         options.solver == "integrator" ||
-        (options.solver == "auto" && setup.model->physics() == NetworkPhysics::kSmooth &&
-         setup.protocol.kind == Protocol::Kind::kTransient);
+        (options.solver == "auto" && setup.model->physics() == NetworkPhysics::kSmooth);
     if (cli.count("--tolerance") && (modes || !law.empty() || !integrates))
-      throw ModelError(SourceMark{}, "--tolerance",
-                       "is the integrator's tolerance: it acts only when the model is integrated "
-                       "(--solver integrator, --time, or auto on tanh or LuGre friction)");
+      throw ModelError(
+          SourceMark{}, "--tolerance",
+          "is the integrator's tolerance: it acts only when the model is integrated "
+          "(--solver integrator, --time, or auto on tanh or LuGre friction, whose periodic "
+          "orbits are integrated too)");
     app::PrintWarnings(*setup.model);
     if (!campbell && runup.empty() && cli.count("--orders"))
       throw ModelError(SourceMark{}, "--orders", "acts only with --campbell or --runup");

@@ -47,6 +47,7 @@ add_library(torsion
   src/integrator.cpp
   src/hybrid_system.cpp
   src/regime_bound.cpp
+  src/cvodes_integration.cpp
   src/nonlinear_integrator.cpp
   src/time_history.cpp
   src/event_driven.cpp

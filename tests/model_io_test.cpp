@@ -322,13 +322,6 @@ std::vector<BadCase> BadCases() {
        "must not be negative"},
       {"profile_misspelled", WithProfile("{step: {at: 1, valu: 2}}"), "12:95",
        "did you mean 'value'"},
-      // (Piecewise-linear laws have their periodic orbit: periodic_orbit_test.)
-      {"steady_smooth_friction",
-       Replace(
-           Replace(kGood, "stiffness: k_ps, damping: 10}",
-                   "stiffness: k_ps, damping: 10, friction: {law: tanh, torque: 5, speed: 0.1}}"),
-           "{kind: transient, duration: 9.3}", "{kind: steady}"),
-       "19:11", "tanh or LuGre friction is not computed yet"},
   };
 }
 

@@ -12,9 +12,11 @@
 #include <cmath>
 #include <iostream>
 
-#include "../libtorsion/src/piecewise_march.hpp"  // the period map, internal
+#include "../libtorsion/src/piecewise_march.hpp"  // the period maps, internal
+#include "../libtorsion/src/smooth_march.hpp"
 #include "test_models.hpp"
 #include "torsion/event_driven.hpp"
+#include "torsion/nonlinear_integrator.hpp"
 #include "torsion/steady_state.hpp"
 
 namespace torsion {
@@ -244,6 +246,99 @@ TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {
     }
   }
 }
+
+// Smooth laws: tanh friction, and LuGre with the gap beside it (events whose saltation the
+// sensitivities must carry).
+const char* const kTanh = "stiffness: 12732, friction: {law: tanh, torque: 20, speed: 0.05}";
+const char* const kLuGre =
+    "stiffness: 12732, friction: {law: lugre, sigma0: 1e5, sigma1: 50, sigma2: 0.2, coulomb: 20, "
+    "static: 30, stribeck_speed: 0.01}";
+
+// The CVODES period map's sensitivities (with the saltation at events) against central
+// differences of the same integration, tight enough that the differences keep 8 digits.
+TEST(PeriodicOrbit, SmoothMonodromyIsTheDerivativeOfThePeriodMap) {
+  for (const char* law : {kTanh, kLuGre}) {
+    const auto model = ModelFromText(Dmf(law, "stiffness: 1e5, backlash: 0.002", 300, 5));
+    const Network net =
+        model->Assemble(model->NominalParameters().data(), {model->FindSignal("g.torque")});
+    for (double rpm : {600.0, 1300.0}) {
+      const double period = 2 * kPi / (3 * AngularSpeed(rpm));
+      internal::SmoothMarch march(net, rpm, 1e-12);
+      march.Rewind(0.0, 7.3 * period);
+      ASSERT_TRUE(march.Solve(nullptr));
+      const Eigen::VectorXd x = march.end_state();
+      march.TrackMonodromy(true);
+      march.Rewind(0.0, period);
+      ASSERT_TRUE(march.Solve(&x));
+      const Eigen::MatrixXd exact = march.monodromy();
+      march.TrackMonodromy(false);
+      const int n = net.dofs();
+      Eigen::MatrixXd differences(x.size(), x.size());
+      for (int j = 0; j < x.size(); ++j) {
+        const int part = j < n ? 0 : j < 2 * n ? n : 2 * n;
+        const int size = part < 2 * n ? n : static_cast<int>(x.size()) - 2 * n;
+        const double h = 1e-4 * std::max(x.segment(part, size).cwiseAbs().maxCoeff(), 1e-6);
+        Eigen::VectorXd plus = x, minus = x;
+        plus(j) += h, minus(j) -= h;
+        march.Rewind(0.0, period);
+        ASSERT_TRUE(march.Solve(&plus));
+        const Eigen::VectorXd up = march.end_state();
+        march.Rewind(0.0, period);
+        ASSERT_TRUE(march.Solve(&minus));
+        differences.col(j) = (up - march.end_state()) / (2 * h);
+      }
+      const double error = (exact - differences).norm() / differences.norm();
+      std::cout << "[ smooth monodromy ] " << law << " at " << rpm
+                << " rpm: rel. difference to central differences " << error << "\n";
+      EXPECT_LT(error, 1e-5);
+    }
+  }
+}
+
+class SmoothAgainstMarching : public ::testing::TestWithParam<Case> {};
+
+// The shooting on the integrated period map (CVODES sensitivities for the monodromy) against
+// CVODES marching from rest for 30 s (every transient then below 1e-9) and the statistics over
+// 20 periods after that, both at tolerance 1e-10.
+TEST_P(SmoothAgainstMarching, EveryStdAtEverySpeed) {
+  const auto model = ModelFromText(GetParam().yaml);
+  const std::vector<int> signals = {model->FindSignal("ps.torque"), model->FindSignal("g.torque"),
+                                    model->FindSignal("s.speed")};
+  const Network net = model->Assemble(model->NominalParameters().data(), signals);
+  PeriodicOrbitSolver shooting(1e-10);
+  ASSERT_TRUE(shooting.Prepare(net));
+  const std::vector<double> speeds = {600, 900, 1200, 1600, 2000};
+  std::vector<SignalStats> orbit(3 * speeds.size());
+  shooting.ComputeGrid(speeds, orbit.data());
+  double worst = 0.0, worst_floquet = 0.0;
+  int iterations = 0;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const OrbitStatus& s = (*shooting.speed_statuses())[i];
+    EXPECT_EQ(s.kind, OrbitStatus::Kind::kPeriodic) << speeds[i] << " rpm";
+    worst_floquet = std::max(worst_floquet, s.floquet_max);
+    iterations += s.newton_iterations;
+    const double period = 2 * kPi / (3 * AngularSpeed(speeds[i]));
+    NonlinearIntegratorSolver march(std::ceil(8.0 / period) * period, 20 * period, 1e-10);
+    ASSERT_TRUE(march.Prepare(net));
+    SignalStats marched[3];
+    march.Compute(speeds[i], marched);
+    for (int o = 0; o < 3; ++o) {
+      const double rel = Relative(orbit[3 * i + o].std, marched[o].std);
+      worst = std::max(worst, rel);
+      EXPECT_LT(rel, 1e-7) << net.outputs[o].name << " at " << speeds[i]
+                           << " rpm: " << orbit[3 * i + o].std << " vs " << marched[o].std;
+    }
+  }
+  std::cout << "[ " << GetParam().name << " ] 5 speeds: worst rel. std against the march " << worst
+            << "; " << iterations << " Newton iterations; max |mu| " << worst_floquet << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, SmoothAgainstMarching,
+                         ::testing::Values(Case{"tanh", Dmf(kTanh, "stiffness: 1e5", 300, 20)},
+                                           Case{"lugre_with_gap",
+                                                Dmf(kLuGre, "stiffness: 1e5, backlash: 0.002", 300,
+                                                    20)}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace torsion

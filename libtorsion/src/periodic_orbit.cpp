@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 #include "piecewise_march.hpp"
+#include "smooth_march.hpp"
 
 namespace torsion {
 namespace {
@@ -14,19 +16,45 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 // Newton stops when its step is this fraction of the state (of the largest angle and of the
-// largest speed); the exact march repeats to about 1e-14.
+// largest speed); the exact march repeats to about 1e-14. An integrated period map (smooth
+// laws) is accurate to its tolerance only: Newton stops at 10× that.
 constexpr double kOrbitTolerance = 1e-11;
+constexpr double kIntegratedOrbitFactor = 10.0;
 constexpr int kMaxNewtonIterations = 40;
 constexpr int kMaxHalvings = 8;
 // An orbit is stable when no Floquet multiplier leaves the unit circle by more than this
 // (a coupling stuck all period has a multiplier of 1, to rounding).
 constexpr double kStableMargin = 1e-6;
 
+// The period map of either kind of network: the exact march of piecewise-linear laws, the
+// integration of smooth ones.
 template <int N>
+internal::PiecewiseMarch<N> MakeMarch(const Network& net, double speed_rpm, double,
+                                      std::integral_constant<int, N>) {
+  return internal::PiecewiseMarch<N>(net, speed_rpm, 0.0, 1.0, /*finish=*/false, 1.0);
+}
+inline internal::SmoothMarch MakeMarch(const Network& net, double speed_rpm, double tolerance,
+                                       internal::SmoothMarch*) {
+  return internal::SmoothMarch(net, speed_rpm, tolerance);
+}
+
+// Which march, and the tag MakeMarch picks it by.
+template <class M, class Tag>
+struct MarchKind {
+  using March = M;
+  Tag tag;
+};
+
+template <class March>
 class Shooting {
  public:
-  Shooting(const Network& net, double speed_rpm)
-      : march_(net, speed_rpm, 0.0, 1.0, /*finish=*/false, 1.0) {
+  template <class Kind>
+  Shooting(const Network& net, double speed_rpm, double tolerance, Kind kind)
+      : march_(MakeMarch(net, speed_rpm, tolerance, kind)),
+        dofs_(net.dofs()),
+        step_tolerance_(std::is_same_v<March, internal::SmoothMarch>
+                            ? std::max(kOrbitTolerance, kIntegratedOrbitFactor * tolerance)
+                            : kOrbitTolerance) {
     period_ = internal::ForcingPeriod(net, AngularSpeed(speed_rpm));
     // Orders with no common period (none up to q = 120): no periodic orbit to shoot for, the
     // motion is marched (quasi-periodic: `aperiodic`). No harmonic at all: a mean load alone,
@@ -102,7 +130,7 @@ class Shooting {
       if (!step.allFinite()) return std::nullopt;
       // Converged when the step, not the residual, is at the tolerance: a lightly damped mode
       // (μ near 1) leaves the residual small far from the orbit.
-      if (internal::StateChange(x, x + step) <= kOrbitTolerance)
+      if (internal::StateChange(x, x + step, dofs_) <= step_tolerance_)
         return jacobian.eigenvalues().cwiseAbs().maxCoeff();
       bool reduced = false;
       double alpha = 1.0;
@@ -129,7 +157,8 @@ class Shooting {
       if (k % d != 0) continue;
       march_.TrackMonodromy(false);
       march_.Rewind(0.0, d * period_);
-      if (march_.Solve(&x) && internal::StateChange(x, march_.end_state()) <= 100 * kOrbitTolerance)
+      if (march_.Solve(&x) &&
+          internal::StateChange(x, march_.end_state(), dofs_) <= 100 * step_tolerance_)
         return d;
     }
     return k;
@@ -152,7 +181,9 @@ class Shooting {
                                   march_.sum_of_squares()(o) / window);
   }
 
-  internal::PiecewiseMarch<N> march_;
+  March march_;
+  int dofs_;
+  double step_tolerance_;
   double period_ = 0.0;
   bool commensurate_ = true;  // the forcing repeats after period_
 };
@@ -168,11 +199,13 @@ std::string OrbitStatus::Name() const {
   return "";
 }
 
+PeriodicOrbitSolver::PeriodicOrbitSolver(double integrator_tolerance)
+    : tolerance_(integrator_tolerance) {}
+
 bool PeriodicOrbitSolver::Prepare(const Network& net) {
   net_ = &net;
   // (A free part: Model::SteadyProtocolMismatch refuses it before any work.)
-  return net.Physics() != NetworkPhysics::kSmooth && net.rigid_modes == 0 && net.M.allFinite() &&
-         net.K.allFinite() && net.C.allFinite();
+  return net.rigid_modes == 0 && net.M.allFinite() && net.K.allFinite() && net.C.allFinite();
 }
 
 void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
@@ -182,8 +215,10 @@ void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
 void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
   const int outputs = static_cast<int>(net_->outputs.size());
   statuses_.assign(speeds_rpm.size(), OrbitStatus{});
-  VectorXd start = VectorXd::Zero(2 * net_->dofs()), before;
-  internal::DispatchOnStateSize(*net_, [&](auto size_tag) {
+  // The orbit's state: [θ; θ̇], and the LuGre bristles' z.
+  VectorXd start = VectorXd::Zero(internal::HybridSystem(*net_).size()), before;
+  auto solve = [&](auto kind) {
+    using March = typename decltype(kind)::March;
     for (std::size_t i = 0; i < speeds_rpm.size(); ++i) {
       // The start: the previous orbit, moved on along the line through the two before it when
       // both were period-1 orbits (a secant predictor: fewer Newton iterations).
@@ -192,11 +227,19 @@ void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, Sig
         guess += (start - before) *
                  ((speeds_rpm[i] - speeds_rpm[i - 1]) / (speeds_rpm[i - 1] - speeds_rpm[i - 2]));
       before = start;
-      Shooting<decltype(size_tag)::value> shooting(*net_, speeds_rpm[i]);
+      Shooting<March> shooting(*net_, speeds_rpm[i], tolerance_, kind.tag);
       statuses_[i] = shooting.Solve(guess, stats + i * outputs);
       start = guess;
     }
-  });
+  };
+  if (net_->Physics() == NetworkPhysics::kSmooth) {
+    solve(MarchKind<internal::SmoothMarch, internal::SmoothMarch*>{nullptr});
+  } else {
+    internal::DispatchOnStateSize(*net_, [&](auto size_tag) {
+      using Tag = decltype(size_tag);
+      solve(MarchKind<internal::PiecewiseMarch<Tag::value>, Tag>{size_tag});
+    });
+  }
 }
 
 }  // namespace torsion

@@ -145,14 +145,16 @@ struct Regime {
   std::unique_ptr<RegimeBound> bound;  // built at the first attempt to finish in this regime
 };
 
-// Does g cross zero the way `direction` counts (−1 falling, +1 rising, 0 either) from a to b?
-// The change from state a to b ([θ; θ̇]): of the angles as a fraction of the largest angle,
-// of the speeds as a fraction of the largest speed; the larger of the two.
-inline double StateChange(const VectorXd& a, const VectorXd& b) {
-  const int n = static_cast<int>(a.size()) / 2;
+// The change from state a to b ([θ; θ̇], or [θ; θ̇; z] with `dofs` angles): of the angles as a
+// fraction of the largest angle, of the speeds as a fraction of the largest speed, of the LuGre
+// bristles likewise; the largest of these.
+inline double StateChange(const VectorXd& a, const VectorXd& b, int dofs = -1) {
+  const int n = dofs >= 0 ? dofs : static_cast<int>(a.size()) / 2;
   double change = 0.0;
-  for (int part = 0; part < 2; ++part) {
-    const auto x = a.segment(part * n, n), y = b.segment(part * n, n);
+  for (int part = 0; part < 3; ++part) {
+    const int size = part < 2 ? n : static_cast<int>(a.size()) - 2 * n;
+    if (size <= 0) continue;
+    const auto x = a.segment(part * n, size), y = b.segment(part * n, size);
     const double diff = (x - y).cwiseAbs().maxCoeff();
     if (diff > 0)
       change = std::max(change, diff / std::max(x.cwiseAbs().maxCoeff(), y.cwiseAbs().maxCoeff()));
@@ -160,6 +162,7 @@ inline double StateChange(const VectorXd& a, const VectorXd& b) {
   return change;
 }
 
+// Does g cross zero the way `direction` counts (−1 falling, +1 rising, 0 either) from a to b?
 inline bool Crosses(double a, double b, int direction) {
   const bool falling = a > 0 && b <= 0, rising = a < 0 && b >= 0;
   return direction < 0 ? falling : direction > 0 ? rising : falling || rising;

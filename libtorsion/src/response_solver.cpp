@@ -36,9 +36,6 @@ bool SolverOptions::IsValid(std::string* error) const {
 std::string SolverMismatch(const Protocol& protocol, const SolverOptions& options,
                            NetworkPhysics physics) {
   if (physics == NetworkPhysics::kLinear) return "";
-  if (protocol.kind == Protocol::Kind::kSteady && physics == NetworkPhysics::kSmooth)
-    return "the steady protocol needs linear or piecewise-linear laws (the periodic orbit of "
-           "tanh or LuGre friction is not computed yet): use a transient protocol";
   if (protocol.kind == Protocol::Kind::kSteady) return "";
   if (options.method == TransientMethod::kVanLoan)
     return "the vanloan solver needs a linear model; this one has coupling laws (stages, "
@@ -56,8 +53,8 @@ std::unique_ptr<ResponseSolver> MakeSolverOfOneNetwork(const Protocol& protocol,
                                                        NetworkPhysics physics) {
   if (const std::string mismatch = SolverMismatch(protocol, options, physics); !mismatch.empty())
     throw std::invalid_argument(mismatch);
-  if (protocol.kind == Protocol::Kind::kSteady && physics == NetworkPhysics::kPiecewiseLinear)
-    return std::make_unique<PeriodicOrbitSolver>();
+  if (protocol.kind == Protocol::Kind::kSteady && physics != NetworkPhysics::kLinear)
+    return std::make_unique<PeriodicOrbitSolver>(options.integrator_tolerance);
   if (protocol.kind == Protocol::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
   const bool integrate =
       options.method == TransientMethod::kIntegrator || physics == NetworkPhysics::kSmooth;

@@ -38,6 +38,9 @@ class PeriodicOrbitSolver final : public ResponseSolver {
   static constexpr int kSettlePeriods = 200;
   static constexpr int kAperiodicPeriods = 200;
 
+  // `integrator_tolerance`: CVODES's relative tolerance for smooth laws (tanh, LuGre), whose
+  // period map is integrated; piecewise-linear laws are marched exactly.
+  explicit PeriodicOrbitSolver(double integrator_tolerance = 1e-8);
   bool Prepare(const Network& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
   // Speed after speed, each orbit started from the previous speed's (continuation along the
@@ -47,6 +50,7 @@ class PeriodicOrbitSolver final : public ResponseSolver {
   const std::vector<OrbitStatus>* speed_statuses() const override { return &statuses_; }
 
  private:
+  double tolerance_;
   const Network* net_ = nullptr;
   std::vector<OrbitStatus> statuses_;
 };

@@ -1,0 +1,56 @@
+// SmoothMarch (internal): the period map of a network with smooth laws (tanh, LuGre friction;
+// stages, gaps and Coulomb friction beside them), integrated by CVODES from any state, with the
+// monodromy from its forward sensitivities and the saltation at every event
+// (cvodes_integration.hpp). The same interface as PiecewiseMarch, so the periodic-orbit
+// shooting (periodic_orbit.cpp) takes either.
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+
+#include "cvodes_integration.hpp"
+#include "hybrid_system.hpp"
+#include "torsion/network.hpp"
+
+namespace torsion::internal {
+
+class SmoothMarch {
+ public:
+  SmoothMarch(const Network& net, double speed_rpm, double tolerance) : system_(net) {
+    system_.SetSpeed(speed_rpm);
+    integration_ =
+        std::make_unique<CvodesIntegration>(system_, tolerance, system_.MaxStep(speed_rpm));
+  }
+
+  // A window [0, duration] (the shooting's windows all start at 0).
+  void Rewind(double /*start*/, double duration) { duration_ = duration; }
+  void TrackMonodromy(bool track) { track_ = track; }
+  // From y0 ([θ; θ̇; z], z the LuGre bristles) at t = 0 to the window's end.
+  bool Solve(const Eigen::VectorXd* y0) {
+    if (!integration_->Start(y0 ? y0->data() : nullptr, track_) ||
+        !integration_->AdvanceTo(duration_))
+      return false;
+    const int m = system_.size(), no = system_.outputs();
+    end_ = Eigen::Map<const Eigen::VectorXd>(integration_->state(), m);
+    const Eigen::Map<const Eigen::VectorXd> q(integration_->quadratures(), 2 * no);
+    sum_ = q.head(no);
+    sum_of_squares_ = q.tail(no);
+    if (track_) monodromy_ = integration_->sensitivities();
+    return end_.allFinite();
+  }
+  const Eigen::VectorXd& end_state() const { return end_; }
+  const Eigen::MatrixXd& monodromy() const { return monodromy_; }
+  const Eigen::VectorXd& sum() const { return sum_; }
+  const Eigen::VectorXd& sum_of_squares() const { return sum_of_squares_; }
+  const HybridSystem& system() const { return system_; }
+
+ private:
+  HybridSystem system_;  // before integration_, which holds a reference to it
+  std::unique_ptr<CvodesIntegration> integration_;
+  double duration_ = 0.0;
+  bool track_ = false;
+  Eigen::VectorXd end_, sum_, sum_of_squares_;
+  Eigen::MatrixXd monodromy_;
+};
+
+}  // namespace torsion::internal
