@@ -147,6 +147,22 @@ int Sweep(const app::Setup& setup, const std::string& out) {
          << " skip 1 with lines lw 2 title '" << names[s] << "' noenhanced";
     first = false;
   }
+  // The speeds whose steady state is no period-1 orbit, marked on every curve.
+  if (!orbits.empty()) {
+    const int kind = 2 + 2 * static_cast<int>(signals.size());
+    bool titled = false;
+    for (int s : CouplingSignals(*setup.model)) {
+      const int column = 2 + 2 * s;
+      plot << ", '" << base << ".csv' using 1:(strstrt(strcol(" << kind
+           << "),'subharmonic') ? column(" << column
+           << ") : NaN) skip 1 with points pt 8 ps 1.2 lc rgb 'black' "
+           << (titled ? "notitle" : "title 'subharmonic orbit'") << ", '" << base
+           << ".csv' using 1:(strcol(" << kind << ") eq 'aperiodic' ? column(" << column
+           << ") : NaN) skip 1 with points pt 2 ps 1.2 lc rgb 'red' "
+           << (titled ? "notitle" : "title 'aperiodic (marched)'");
+      titled = true;
+    }
+  }
   plot << "\n";
   app::RenderPlot(dir, base, plot.str());
   std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";

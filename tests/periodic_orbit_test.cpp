@@ -247,6 +247,51 @@ TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {
   }
 }
 
+// DMF_arc at a low mean torque (10 N·m): the transmission's gap rattles. Where no stable orbit
+// of period ≤ 4P exists the speed is `aperiodic`, its statistics those of the march; a
+// period-doubled orbit is `subharmonic:2`. Each against the event-driven march from rest over a
+// long window: the subharmonic orbit to 1e-9, the aperiodic (chaotic) motion's std to the
+// sampling noise of 200 periods.
+TEST(PeriodicOrbit, RattlingGapIsReportedAsAperiodicAndSubharmonic) {
+  ModelSpec spec = ShippedModel("DMF_arc")->spec();
+  spec.protocol.kind = Protocol::Kind::kSteady;
+  for (auto& scenario : spec.scenarios)
+    for (auto& p : scenario.values)
+      if (p.name == "T_m") p.value = 10;
+  const auto model = Model::Compile(spec);
+  const std::vector<double> params = model->ScenarioParameters("low");
+  const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+  PeriodicOrbitSolver shooting;
+  ASSERT_TRUE(shooting.Prepare(net));
+  const std::vector<double> speeds = model->speeds().Speeds();
+  std::vector<SignalStats> stats(speeds.size());
+  shooting.ComputeGrid(speeds, stats.data());
+  int aperiodic = -1, subharmonic = -1;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const auto kind = (*shooting.speed_statuses())[i].kind;
+    if (kind == OrbitStatus::Kind::kAperiodic && aperiodic < 0) aperiodic = static_cast<int>(i);
+    if (kind == OrbitStatus::Kind::kSubharmonic && subharmonic < 0)
+      subharmonic = static_cast<int>(i);
+  }
+  ASSERT_GE(aperiodic, 0);
+  ASSERT_GE(subharmonic, 0);
+  const auto& sub = (*shooting.speed_statuses())[subharmonic];
+  EXPECT_LE(sub.floquet_max, 1.0);
+  EXPECT_TRUE(std::isnan((*shooting.speed_statuses())[aperiodic].floquet_max));
+  for (int i : {subharmonic, aperiodic}) {
+    const double period = 2 * kPi / (3 * AngularSpeed(speeds[i]));
+    EventDrivenSolver march(200.0, 2000 * period);
+    ASSERT_TRUE(march.Prepare(net));
+    SignalStats marched;
+    march.Compute(speeds[i], &marched);
+    const double rel = Relative(stats[i].std, marched.std);
+    std::cout << "[ rattle ] " << speeds[i] << " rpm, " << (*shooting.speed_statuses())[i].Name()
+              << ": std " << stats[i].std << " N·m, the march over 2000 periods " << marched.std
+              << " (rel. " << rel << ")\n";
+    EXPECT_LT(rel, i == subharmonic ? 1e-9 : 0.05);
+  }
+}
+
 // Smooth laws: tanh friction, and LuGre with the gap beside it (events whose saltation the
 // sensitivities must carry).
 const char* const kTanh = "stiffness: 12732, friction: {law: tanh, torque: 20, speed: 0.05}";
