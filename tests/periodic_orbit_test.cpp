@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "../libtorsion/src/piecewise_march.hpp"  // the period maps, internal
 #include "../libtorsion/src/smooth_march.hpp"
@@ -92,23 +93,60 @@ TEST(PeriodicOrbit, LinearInFactIsTheClosedFormSteadyState) {
   EXPECT_LT(worst_floquet, 1e-9);
 }
 
-// A free network with coupling laws (the truck driveline rolls; a gap in its clutch damper):
-// its orbits' statistics lost digits to the free parts' angles (a tyre torque's std of 0.5 N·m
-// on a mean of 30 kN·m: up to 12% off the closed form with laws linear in fact), so the
-// steady protocol refuses it, at its key, before any work.
-TEST(PeriodicOrbit, FreeNetworksWithLawsAreRefusedNotGuessed) {
+// A free network with coupling laws linear in fact (the truck driveline rolls; its DMF, input
+// shaft and tyres laws), in every gear: every coupling torque at every speed against the closed
+// form, and the elastic motion's multipliers against e^{λP} of the state matrix's non-zero
+// eigenvalues. The march's states are deviations from the static state, so a tyre torque's std of
+// 0.5 N·m on a mean of 30 kN·m keeps its digits (it lost up to 12% in absolute angles).
+TEST(PeriodicOrbit, FreeNetworkLinearInFactIsTheClosedForm) {
   ModelSpec spec = ShippedModel("truck_driveline")->spec();
   spec.protocol.kind = Protocol::Kind::kSteady;
-  EXPECT_NO_THROW(Model::Compile(spec)) << "linear: the closed form";
-  for (auto& c : spec.couplings)
-    if (c.name == "input") c.has_backlash = true;
-  try {
-    Model::Compile(spec);
-    ADD_FAILURE() << "a free network with a gap under the steady protocol loaded";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.key_path(), "protocol.kind");
-    EXPECT_NE(e.message().find("free part"), std::string::npos) << e.what();
+  const auto linear = Model::Compile(spec);
+  // (The couplings at massless nodes stay linear: static condensation takes no laws.)
+  const auto laws = Model::Compile(LinearInFact(spec, {"dmf", "input", "tyre"}));
+  ASSERT_EQ(laws->physics(), NetworkPhysics::kPiecewiseLinear);
+  std::vector<int> signals;
+  for (const auto& c : spec.couplings) signals.push_back(linear->FindSignal(c.name + ".torque"));
+  double worst = 0.0, worst_floquet = 0.0;
+  for (const std::string& scenario : linear->ScenarioNames()) {
+    const std::vector<double> p = linear->ScenarioParameters(scenario);
+    const Network a = linear->Assemble(p.data(), signals), b = laws->Assemble(p.data(), signals);
+    ASSERT_GT(b.rigid_modes, 0);
+    SteadyStateSolver closed;
+    PeriodicOrbitSolver shooting;
+    ASSERT_TRUE(closed.Prepare(a));
+    ASSERT_TRUE(shooting.Prepare(b));
+    const std::vector<double> speeds = linear->speeds().Speeds();
+    const std::size_t no = signals.size();
+    std::vector<SignalStats> x(no * speeds.size()), y(no * speeds.size());
+    closed.ComputeGrid(speeds, x.data());
+    shooting.ComputeGrid(speeds, y.data());
+    const int n = a.dofs();
+    Eigen::MatrixXd state = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    state.topRightCorner(n, n).setIdentity();
+    state.bottomLeftCorner(n, n) = -a.M.ldlt().solve(a.K);
+    state.bottomRightCorner(n, n) = -a.M.ldlt().solve(a.C);
+    const Eigen::VectorXcd lambda = state.eigenvalues();
+    const double scale = lambda.cwiseAbs().maxCoeff();
+    double slowest = -std::numeric_limits<double>::infinity();
+    for (const auto& l : lambda)
+      if (std::abs(l) > 1e-9 * scale) slowest = std::max(slowest, l.real());
+    for (std::size_t i = 0; i < speeds.size(); ++i) {
+      const OrbitStatus& s = (*shooting.speed_statuses())[i];
+      ASSERT_EQ(s.kind, OrbitStatus::Kind::kPeriodic) << scenario << " at " << speeds[i];
+      for (std::size_t o = 0; o < no; ++o) {
+        const double rel = Relative(y[i * no + o].std, x[i * no + o].std);
+        worst = std::max(worst, rel);
+        EXPECT_LT(rel, 1e-8) << scenario << ", " << b.outputs[o].name << " at " << speeds[i];
+      }
+      const double period = 2 * kPi / (b.harmonics[0].order * AngularSpeed(speeds[i]));
+      worst_floquet = std::max(worst_floquet, Relative(s.floquet_max, std::exp(slowest * period)));
+    }
   }
+  std::cout << "[ free network ] truck driveline, every gear, every coupling torque: worst rel. "
+               "std "
+            << worst << "; elastic max |mu| against e^{lambda P} " << worst_floquet << "\n";
+  EXPECT_LT(worst_floquet, 1e-8);
 }
 
 // The paper's DMF with a law on each coupling, under the steady protocol.
@@ -227,7 +265,7 @@ TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {
       const int n = static_cast<int>(x.size()) / 2;
       Eigen::MatrixXd differences(x.size(), x.size());
       for (int j = 0; j < x.size(); ++j) {
-        const double h = 1e-7 * std::max(x.segment(j < n ? 0 : n, n).cwiseAbs().maxCoeff(), 1e-6);
+        const double h = 1e-6 * std::max(x.segment(j < n ? 0 : n, n).cwiseAbs().maxCoeff(), 1e-6);
         Eigen::VectorXd plus = x, minus = x;
         plus(j) += h, minus(j) -= h;
         march.Rewind(0.0, period);

@@ -29,9 +29,6 @@ std::shared_ptr<const Model> LoadStudyModel(const std::string& path,
       spec.protocol.start_s = 0;
     spec.protocol.kind = kind;
     spec.protocol_given = true;
-    if (kind == Protocol::Kind::kSteady)
-      if (const std::string mismatch = original->SteadyProtocolMismatch(); !mismatch.empty())
-        throw ModelError(SourceMark{}, "--protocol", mismatch);
   }
   if (!overrides.speeds.empty()) {
     spec.speeds = app::ParseSpeeds(overrides.speeds);

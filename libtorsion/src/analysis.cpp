@@ -85,13 +85,9 @@ Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisReque
   a.solver.method = request.method;
   a.solver.integrator_tolerance = request.tolerance;
   FailIf(a.solver.Check(), keys.tolerance);
-  const std::string mismatch = a.protocol.kind == Protocol::Kind::kSteady
-                                   ? m.SteadyProtocolMismatch()
-                                   : SolverMismatch(a.protocol, a.solver, m.physics());
-  if (!mismatch.empty())
-    throw ModelError(SourceMark{},
-                     a.protocol.kind == Protocol::Kind::kSteady ? keys.protocol : keys.solver,
-                     mismatch);
+  if (const std::string mismatch = SolverMismatch(a.protocol, a.solver, m.physics());
+      !mismatch.empty())
+    throw ModelError(SourceMark{}, keys.solver, mismatch);
   return a;
 }
 

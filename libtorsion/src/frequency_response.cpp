@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "floquet.hpp"
 #include "piecewise_march.hpp"
 
 namespace torsion {
@@ -115,7 +116,10 @@ template <int N>
 class Continuation {
  public:
   Continuation(const Network& net, const ContinuationOptions& options)
-      : map_(net), options_(options), n_(net.dofs()) {
+      : map_(net),
+        options_(options),
+        n_(net.dofs()),
+        rigid_(internal::RigidStates(net, 2 * net.dofs())) {
     scale_.n = n_;
     scale_.range = options.to_rpm - options.from_rpm;
   }
@@ -272,7 +276,7 @@ class Continuation {
     ResponsePoint p;
     p.speed_rpm = c.z(m);
     p.stats = c.stats;
-    p.floquet_max = mu.cwiseAbs().maxCoeff();
+    p.floquet_max = internal::ElasticFloquetMax(c.monodromy, rigid_);
     p.stable = p.floquet_max <= 1.0 + kStableMargin;
     p.newton_iterations = c.iterations;
     int below_minus_one = 0;
@@ -336,6 +340,7 @@ class Continuation {
   PeriodMap<N> map_;
   ContinuationOptions options_;
   int n_;
+  MatrixXd rigid_;  // the rigid states of free parts, left out of the multipliers
   Scale scale_;
   int below_minus_one_ = 0;  // real multipliers below −1 at the last point
 };
@@ -347,9 +352,6 @@ FrequencyResponse TraceFrequencyResponse(const Network& net, const ContinuationO
     throw std::invalid_argument(
         "continuation shoots on the exact flow of piecewise-linear laws (stages, backlash, "
         "Coulomb friction); tanh and LuGre friction have none");
-  if (net.rigid_modes > 0)
-    throw std::invalid_argument("continuation needs a network held to ground: this one has " +
-                                std::to_string(net.rigid_modes) + " free part(s)");
   if (!(internal::ForcingPeriod(net, AngularSpeed(options.from_rpm)) > 0))
     throw std::invalid_argument(
         "continuation follows a periodic orbit: the forcing orders have no common period");

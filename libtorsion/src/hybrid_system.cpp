@@ -27,6 +27,8 @@ HybridSystem::HybridSystem(const Network& net) : net_(net), n_(net.dofs()) {
       StaticSolve(net.ReferenceStiffness(), net.M, net.mean_torque, net.rigid_modes);
   std::vector<double> y(size(), 0.0);
   for (int i = 0; i < n_; ++i) y[i] = theta(i);
+  reference_state_ = Eigen::VectorXd::Zero(2 * n_);
+  reference_state_.head(n_) = theta;
   reference_.resize(outputs());
   for (int o = 0; o < outputs(); ++o) {
     const auto& out = net.outputs[o];

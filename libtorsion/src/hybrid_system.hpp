@@ -73,6 +73,8 @@ class HybridSystem {
   // Outputs at the reference state (static under the mean torque, with every law's spring at
   // its first slope): subtracted before squaring, so variances keep their digits.
   const Eigen::VectorXd& reference() const { return reference_; }
+  // That reference state as [θ; θ̇] (θ̇ = 0).
+  const Eigen::VectorXd& reference_state() const { return reference_state_; }
 
  private:
   // Everything a state gives in the current regime.
@@ -100,7 +102,7 @@ class HybridSystem {
   int lugre_count_ = 0;
   std::vector<double> big_omega_;
   bool profiles_ = false;
-  Eigen::VectorXd reference_;
+  Eigen::VectorXd reference_, reference_state_;
   // The regime.
   std::vector<int> region_;
   std::vector<int> slip_;  // Coulomb: +1/−1 sliding, 0 stuck

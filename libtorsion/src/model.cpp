@@ -445,17 +445,6 @@ void Model::CompileObjectives() {
 }
 
 // study.pareto names objectives of this model, and its reference point has one value each.
-std::string Model::SteadyProtocolMismatch() const {
-  Protocol steady;
-  steady.kind = Protocol::Kind::kSteady;
-  if (std::string mismatch = SolverMismatch(steady, SolverOptions{}, physics_); !mismatch.empty())
-    return mismatch;
-  if (physics_ != NetworkPhysics::kLinear && FindFreeParts(NominalParameters().data()).count > 0)
-    return "the periodic orbit of a network with coupling laws and a free part (nothing holds "
-           "it to a shaft) is not computed yet: use a transient protocol";
-  return "";
-}
-
 void Model::CheckStudy() const {
   const auto& pareto = spec_.study.pareto;
   std::vector<std::string> names;
@@ -465,9 +454,6 @@ void Model::CheckStudy() const {
       throw ModelError(pareto.objective_marks[i], "study.pareto.objectives",
                        "unknown objective '" + pareto.objectives[i] + "'" +
                            DidYouMean(pareto.objectives[i], names));
-  if (spec_.protocol.kind == Protocol::Kind::kSteady)
-    if (const std::string mismatch = SteadyProtocolMismatch(); !mismatch.empty())
-      throw ModelError(spec_.protocol_mark, "protocol.kind", mismatch);
   if (!pareto.options.reference.empty() &&
       pareto.options.reference.size() != pareto.objectives.size())
     throw ModelError(spec_.study.mark, "study.pareto.reference",

@@ -6,6 +6,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "floquet.hpp"
 #include "piecewise_march.hpp"
 #include "smooth_march.hpp"
 
@@ -48,9 +49,12 @@ struct MarchKind {
 template <class March>
 class Shooting {
  public:
+  // `rigid`: the rigid states of the network's free parts (floquet.hpp), left out of the
+  // multipliers.
   template <class Kind>
-  Shooting(const Network& net, double speed_rpm, double tolerance, Kind kind)
+  Shooting(const Network& net, double speed_rpm, double tolerance, Kind kind, const MatrixXd& rigid)
       : march_(MakeMarch(net, speed_rpm, tolerance, kind)),
+        rigid_(rigid),
         dofs_(net.dofs()),
         step_tolerance_(std::is_same_v<March, internal::SmoothMarch>
                             ? std::max(kOrbitTolerance, kIntegratedOrbitFactor * tolerance)
@@ -131,7 +135,7 @@ class Shooting {
       // Converged when the step, not the residual, is at the tolerance: a lightly damped mode
       // (μ near 1) leaves the residual small far from the orbit.
       if (internal::StateChange(x, x + step, dofs_) <= step_tolerance_)
-        return jacobian.eigenvalues().cwiseAbs().maxCoeff();
+        return internal::ElasticFloquetMax(jacobian, rigid_);
       bool reduced = false;
       double alpha = 1.0;
       for (int h = 0; h <= kMaxHalvings && !reduced; ++h, alpha /= 2) {
@@ -182,6 +186,7 @@ class Shooting {
   }
 
   March march_;
+  const MatrixXd& rigid_;
   int dofs_;
   double step_tolerance_;
   double period_ = 0.0;
@@ -204,8 +209,9 @@ PeriodicOrbitSolver::PeriodicOrbitSolver(double integrator_tolerance)
 
 bool PeriodicOrbitSolver::Prepare(const Network& net) {
   net_ = &net;
-  // (A free part: Model::SteadyProtocolMismatch refuses it before any work.)
-  return net.rigid_modes == 0 && net.M.allFinite() && net.K.allFinite() && net.C.allFinite();
+  if (!(net.M.allFinite() && net.K.allFinite() && net.C.allFinite())) return false;
+  rigid_ = internal::RigidStates(net, internal::HybridSystem(net).size());
+  return true;
 }
 
 void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
@@ -227,7 +233,7 @@ void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, Sig
         guess += (start - before) *
                  ((speeds_rpm[i] - speeds_rpm[i - 1]) / (speeds_rpm[i - 1] - speeds_rpm[i - 2]));
       before = start;
-      Shooting<March> shooting(*net_, speeds_rpm[i], tolerance_, kind.tag);
+      Shooting<March> shooting(*net_, speeds_rpm[i], tolerance_, kind.tag, rigid_);
       statuses_[i] = shooting.Solve(guess, stats + i * outputs);
       start = guess;
     }

@@ -226,6 +226,7 @@ class PiecewiseMarch {
                  double step_scale)
       : system_(net), start_(start), end_(start + duration), finish_(finish), settled_at_(end_) {
     system_.SetSpeed(speed_rpm);
+    origin_ = system_.reference_state();
     for (const auto& h : net.harmonics) big_omega_.push_back(h.order * AngularSpeed(speed_rpm));
     h_ = system_.MaxStep(speed_rpm) * step_scale;
     unit_ = h_ / static_cast<double>(kFullStep);
@@ -236,15 +237,22 @@ class PiecewiseMarch {
     s2_ = VectorXd::Zero(no);
   }
 
-  // From `y0` ([θ; θ̇], rest if null) at t = 0 to the window's end. With TrackMonodromy(),
-  // monodromy() is then ∂y(end)/∂y0.
-  bool Solve(const VectorXd* y0 = nullptr) {
+  // From `x0` at t = 0 (rest if null) to the window's end. States are deviations
+  // x = [θ; θ̇] − [θ_r; 0] from the reference state θ_r (static under the mean torque at the
+  // laws' first slopes): a large static twist and a small vibration keep their digits, in the
+  // march and in its sums. With TrackMonodromy(), monodromy() is then ∂x(end)/∂x0.
+  bool Solve(const VectorXd* x0 = nullptr) {
     const int size = system_.augmented_size(), states = 2 * system_.dofs();
     Vec zeta = Vec::Zero(size);
-    std::vector<double> y(states, 0.0);
-    if (y0) std::copy(y0->data(), y0->data() + states, y.begin());
+    if (x0) {
+      zeta.head(states) = *x0;
+    } else {
+      zeta.head(states) = -origin_;
+    }
+    std::vector<double> y(states);
+    ToSystem(zeta, y);
     system_.StartRegime(0.0, y.data());
-    std::copy(y.begin(), y.end(), zeta.data());
+    FromSystem(y, zeta);
     double t = 0.0;
     SetForcingStates(t, zeta);
     R* regime = &Find();
@@ -313,9 +321,9 @@ class PiecewiseMarch {
       if (track_)
         for (int i = 0; i < path_.size; ++i) jacobian_ += regime->e[path_.level[i]] * jacobian_;
       const R* before = regime;
-      std::copy(zeta.data(), zeta.data() + states, y.data());
+      ToSystem(zeta, y);
       system_.Switch(t, y.data(), found_.data());
-      std::copy(y.begin(), y.end(), zeta.data());
+      FromSystem(y, zeta);
       SetForcingStates(t, zeta);
       regime = &Find();
       if (track_) Saltation(*before, *regime, zeta);
@@ -341,7 +349,8 @@ class PiecewiseMarch {
   // Only for a march that walks every step (finish = false): the closed-form finish and the
   // copied periods do not carry it.
   void TrackMonodromy(bool track) { track_ = track; }
-  // [θ; θ̇] at the window's end, and its derivative with respect to the start state.
+  // The deviation from the origin at the window's end, and its derivative with respect to the
+  // start.
   const VectorXd& end_state() const { return end_state_; }
   MatrixXd monodromy() const { return jacobian_.topRows(2 * system_.dofs()); }
 
@@ -354,6 +363,17 @@ class PiecewiseMarch {
   const HybridSystem& system() const { return system_; }
 
  private:
+  // The system's state y = x + origin, and back: only what the system changed (a stick
+  // event's velocities) is taken back, so the deviations keep their digits.
+  void ToSystem(const Vec& zeta, std::vector<double>& y) {
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = zeta(i) + origin_(i);
+    handed_ = y;
+  }
+  void FromSystem(const std::vector<double>& y, Vec& zeta) const {
+    for (std::size_t i = 0; i < y.size(); ++i)
+      if (y[i] != handed_[i]) zeta(i) = y[i] - origin_(i);
+  }
+
   // J ← e^{a·units·δ} J, piece by piece (the pieces of one regime commute).
   void AdvanceJacobian(const R& r, Units units) {
     for (int j = static_cast<int>(r.e.size()) - 1; j >= 0; --j)
@@ -470,15 +490,22 @@ class PiecewiseMarch {
     R& r = it->second;
     if (!inserted) return r;
     const HybridSystem::AffineRegime affine = system_.Affine();
-    r.a = affine.a;
-    r.roots = affine.roots;
-    r.outputs = affine.outputs;
+    // In the deviation from the origin: ζ = T ζ', T = I but T[y, 1] = origin. The constant's
+    // row of a is zero, so a' = T⁻¹aT = aT: the origin moves into the constant's column.
+    const int one = 2 * system_.dofs();
+    auto shifted = [&](const Eigen::MatrixXd& m) {
+      Eigen::MatrixXd out = m;
+      out.col(one) += m.leftCols(one) * origin_;
+      return out;
+    };
+    r.a = shifted(affine.a);
+    r.roots = shifted(affine.roots);
+    r.outputs = shifted(affine.outputs);
     r.constraints = affine.constraints;
     const Mat& a = r.a;
     r.roots_rate = r.roots * a;
     r.directions.resize(system_.roots());
     system_.RootDirections(r.directions.data());
-    const int one = 2 * system_.dofs();
     for (int k = 0; k < system_.roots(); ++k) {
       Eigen::RowVectorXd row = r.roots.row(k);
       row(one) = 0.0;
@@ -639,6 +666,8 @@ class PiecewiseMarch {
   bool track_ = false;
   Eigen::Matrix<double, N, Eigen::Dynamic> jacobian_;  // ∂ζ/∂y0
   VectorXd end_state_;
+  VectorXd origin_;             // [θ_r; 0]: the states are deviations from it
+  std::vector<double> handed_;  // the system state last handed to the system (ToSystem)
   // Scratch of the step loop: the next state, root functions and slopes at both ends.
   Vec next_, piece_, interior_;
   // The walk to the event found last: its pieces (level, start state) and the state after them.

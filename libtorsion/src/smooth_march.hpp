@@ -22,16 +22,26 @@ class SmoothMarch {
         std::make_unique<CvodesIntegration>(system_, tolerance, system_.MaxStep(speed_rpm));
   }
 
+  // Not copied or moved: the integration holds a reference to system_.
+  SmoothMarch(const SmoothMarch&) = delete;
+  SmoothMarch& operator=(const SmoothMarch&) = delete;
+
   // A window [0, duration] (the shooting's windows all start at 0).
   void Rewind(double /*start*/, double duration) { duration_ = duration; }
   void TrackMonodromy(bool track) { track_ = track; }
-  // From y0 ([θ; θ̇; z], z the LuGre bristles) at t = 0 to the window's end.
-  bool Solve(const Eigen::VectorXd* y0) {
-    if (!integration_->Start(y0 ? y0->data() : nullptr, track_) ||
-        !integration_->AdvanceTo(duration_))
-      return false;
+  // From x0 at t = 0 (rest if null) to the window's end. States are deviations from the
+  // reference state, as PiecewiseMarch's: [θ − θ_r; θ̇; z], z the LuGre bristles.
+  bool Solve(const Eigen::VectorXd* x0) {
     const int m = system_.size(), no = system_.outputs();
+    const int states = static_cast<int>(system_.reference_state().size());
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
+    if (x0) {
+      y = *x0;
+      y.head(states) += system_.reference_state();
+    }
+    if (!integration_->Start(y.data(), track_) || !integration_->AdvanceTo(duration_)) return false;
     end_ = Eigen::Map<const Eigen::VectorXd>(integration_->state(), m);
+    end_.head(states) -= system_.reference_state();
     const Eigen::Map<const Eigen::VectorXd> q(integration_->quadratures(), 2 * no);
     sum_ = q.head(no);
     sum_of_squares_ = q.tail(no);

@@ -94,10 +94,6 @@ class Model {
     bool held_by_dampers = false;
   };
   FreeParts FindFreeParts(const double* params) const;
-  // Why the steady protocol cannot be computed for this model ("" if it can): tanh or LuGre
-  // friction, or coupling laws on a network with a free part (the periodic orbit's window
-  // integrals would lose digits to the free parts' angles: not computed yet).
-  std::string SteadyProtocolMismatch() const;
   // Why forced responses (objectives, sweeps, time histories) cannot be computed for these
   // values; "" if they can. Modes and Campbell diagrams need no grounding.
   std::string ForcedAnalysisProblem(const double* params) const;

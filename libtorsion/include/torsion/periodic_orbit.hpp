@@ -52,6 +52,7 @@ class PeriodicOrbitSolver final : public ResponseSolver {
  private:
   double tolerance_;
   const Network* net_ = nullptr;
+  Eigen::MatrixXd rigid_;  // the rigid states of its free parts (floquet.hpp)
   std::vector<OrbitStatus> statuses_;
 };
 
