@@ -3,8 +3,8 @@
 // (1e-10), on a two-stage DMF and a DMF with a rattling backlash (15 speeds, the 9.3 s
 // window); the closed-form finish against walking to the window's end; the two-stage DMF and
 // models/DMF_arc.yaml per evaluation at 141 speeds, and DMF_arc and psptsTMF_arc under the
-// steady protocol (the periodic orbit) against their transients; a LuGre DMF
-// (integrator only). Read with
+// steady protocol (the periodic orbit) against their transients; a LuGre DMF by the integrator,
+// as a transient and as periodic orbits. Read with
 //   nonlinear_bench --benchmark_filter=TwoStage
 #include <benchmark/benchmark.h>
 
@@ -124,6 +124,10 @@ void BM_EventDriven_Backlash15Walked(benchmark::State& s) { Backlash15Solver(s, 
 void BM_Integrator_LuGre15(benchmark::State& s) {
   Evaluate(s, FromText(Dmf(kLuGre, "stiffness: 1e5", 300, 15)), TransientMethod::kIntegrator);
 }
+// Its periodic orbits, shot on the integrated period map (CVODES sensitivities), against it.
+void BM_Steady_LuGre15(benchmark::State& s) {
+  Evaluate(s, FromText(Dmf(kLuGre, "stiffness: 1e5", 300, 15)), TransientMethod::kIntegrator, true);
+}
 
 }  // namespace
 
@@ -139,5 +143,6 @@ BENCHMARK(BM_Steady_PsptsTmfArc141)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EventDriven_Backlash15Finished)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EventDriven_Backlash15Walked)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Integrator_LuGre15)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Steady_LuGre15)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 BENCHMARK_MAIN();

@@ -149,6 +149,42 @@ TEST(PeriodicOrbit, FreeNetworkLinearInFactIsTheClosedForm) {
   EXPECT_LT(worst_floquet, 1e-8);
 }
 
+// A network that changes with the speed (a centrifugal pendulum on the DMF's secondary): solved
+// speed by speed, each speed's orbit status passed on; with the DMF spring a law linear in fact,
+// the closed form at every speed.
+TEST(PeriodicOrbit, PendulumNetworkSpeedBySpeedIsTheClosedForm) {
+  ModelSpec spec = ShippedModel("DMF_CPVA")->spec();
+  spec.protocol.kind = Protocol::Kind::kSteady;
+  const auto linear = Model::Compile(spec);
+  const auto laws = Model::Compile(LinearInFact(spec, {"ps"}));
+  ASSERT_TRUE(laws->speed_dependent());
+  const std::vector<int> signals = {linear->FindSignal("g.torque"),
+                                    linear->FindSignal("cpva.angle")};
+  const std::vector<double> p = linear->ScenarioParameters("low");
+  const Network a = linear->Assemble(p.data(), signals), b = laws->Assemble(p.data(), signals);
+  auto closed = MakeResponseSolver(spec.protocol, {}, NetworkPhysics::kLinear, true);
+  auto shooting = MakeResponseSolver(spec.protocol, {}, laws->physics(), true);
+  ASSERT_TRUE(closed->Prepare(a));
+  ASSERT_TRUE(shooting->Prepare(b));
+  const std::vector<double> speeds = {600, 1000, 1400, 2000};
+  std::vector<SignalStats> x(2 * speeds.size()), y(2 * speeds.size());
+  closed->ComputeGrid(speeds, x.data());
+  shooting->ComputeGrid(speeds, y.data());
+  EXPECT_EQ(closed->speed_statuses(), nullptr);
+  ASSERT_NE(shooting->speed_statuses(), nullptr);
+  ASSERT_EQ(shooting->speed_statuses()->size(), speeds.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    EXPECT_EQ((*shooting->speed_statuses())[i].kind, OrbitStatus::Kind::kPeriodic);
+    EXPECT_LE((*shooting->speed_statuses())[i].floquet_max, 1.0);
+    for (int o = 0; o < 2; ++o)
+      worst = std::max(worst, Relative(y[2 * i + o].std, x[2 * i + o].std));
+  }
+  std::cout << "[ pendulum ] DMF_CPVA, 4 speeds: worst rel. std against the closed form " << worst
+            << "\n";
+  EXPECT_LT(worst, 1e-9);
+}
+
 // The paper's DMF with a law on each coupling, under the steady protocol.
 std::string Dmf(const std::string& ps, const std::string& g, double mean, double ground_damping) {
   return testing::DmfWithLawsYaml(ps, g, mean, ground_damping, "{kind: steady}");

@@ -20,11 +20,15 @@ class SpeedBySpeedSolver final : public ResponseSolver {
   // part do not balance, gives NaN statistics.
   void Compute(double speed_rpm, SignalStats* stats) override;
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
+  // The inner solver's per-speed statuses (periodic orbits), one per speed of the grid.
+  const std::vector<OrbitStatus>* speed_statuses() const override;
 
  private:
   std::unique_ptr<ResponseSolver> inner_;
   const Network* net_ = nullptr;
   Network at_speed_;  // what inner_ was last prepared with
+  std::vector<OrbitStatus> statuses_;
+  bool shoots_ = false;  // the inner solver reports statuses
 };
 
 }  // namespace torsion::internal
