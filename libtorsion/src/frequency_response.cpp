@@ -183,7 +183,7 @@ class Continuation {
   }
 
  private:
-  // The orbit at the first speed: Newton from rest, or from the motion settled over 200
+  // The orbit at the first speed: Newton from the static state, or from the motion settled over 200
   // periods if that fails.
   std::optional<Converged> StartPoint(const VectorXd& along) {
     VectorXd x = VectorXd::Zero(2 * n_);

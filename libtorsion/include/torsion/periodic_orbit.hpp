@@ -1,18 +1,20 @@
-// The periodic steady state of a network with piecewise-linear laws (stages, backlash, Coulomb
-// friction), by shooting on the exact flow: the unknown is the state x₀ at a forcing period's
-// start, the residual Φ_P(x₀) − x₀ (Φ_P the exact march over the period P, event by event), and
-// Newton's matrix the monodromy ∂Φ_P/∂x₀ − I, carried exactly through the march (the pieces'
-// transition matrices and the saltation matrix at every event: piecewise_march.hpp). No
-// harmonic truncation: the orbit's statistics are those of the exact period.
+// The periodic steady state of a network with coupling laws, by shooting: the unknown is the
+// state x₀ at a forcing period's start, the residual Φ_P(x₀) − x₀, and Newton's matrix the
+// monodromy ∂Φ_P/∂x₀ − I. Piecewise-linear laws (stages, backlash, Coulomb friction): Φ_P is
+// the exact march, event by event, and the monodromy is carried exactly through it (the
+// pieces' transition matrices and the saltation matrix at every event: piecewise_march.hpp) —
+// no harmonic truncation. Smooth laws (tanh, LuGre): Φ_P is the CVODES integration and the
+// monodromy comes from its forward sensitivities (smooth_march.hpp). States are deviations from
+// the static state.
 //
-// Per speed: Newton from the previous speed's orbit (from rest at the first), a step that does
-// not reduce the residual halved. The Floquet multipliers are the monodromy's eigenvalues; an
-// orbit with max |μ| > 1 is unstable and not the steady state. If Newton fails or the orbit is
-// unstable, the motion is marched forward from the start (settling) and shot again: P, then
-// 2P, 3P, 4P (subharmonic orbits). Where no stable orbit of period ≤ 4P exists (a chaotically
-// rattling gap), the statistics are those of the march over kAperiodicPeriods periods after the
-// settling, and the speed is marked aperiodic: never a number taken from an unstable or
-// unconverged orbit.
+// Per speed: Newton from the previous speed's orbit (from the static state at the first), a
+// step that does not reduce the residual halved. The Floquet multipliers are the monodromy's
+// eigenvalues (a free part's rigid motion left out: floquet.hpp); an orbit with max |μ| > 1 is
+// unstable and not the steady state. If Newton fails or the orbit is unstable, the motion is
+// marched forward from the start (settling) and shot again: P, then 2P, 3P, 4P (subharmonic
+// orbits). Where no stable orbit of period ≤ 4P exists (a chaotically rattling gap), the
+// statistics are those of the march over kAperiodicPeriods periods after the settling, and the
+// speed is marked aperiodic: never a number taken from an unstable or unconverged orbit.
 #pragma once
 
 #include <string>
