@@ -220,6 +220,23 @@ struct Case {
   std::string yaml;
 };
 
+// The three outputs' std of the orbit at one speed against a march's (expected within
+// `tolerance`); the worst relative difference.
+double AgainstMarch(const Network& net, ResponseSolver& march, double rpm, const SignalStats* orbit,
+                    double tolerance) {
+  EXPECT_TRUE(march.Prepare(net));
+  SignalStats marched[3];
+  march.Compute(rpm, marched);
+  double worst = 0.0;
+  for (int o = 0; o < 3; ++o) {
+    const double rel = Relative(orbit[o].std, marched[o].std);
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, tolerance) << net.outputs[o].name << " at " << rpm << " rpm: " << orbit[o].std
+                              << " vs " << marched[o].std;
+  }
+  return worst;
+}
+
 class AgainstMarching : public ::testing::TestWithParam<Case> {};
 
 // Marching from rest with the event-driven solver until the state repeats over a period (to
@@ -251,15 +268,7 @@ TEST_P(AgainstMarching, EveryStdAtEverySpeed) {
     // Long enough for the slowest orbits (max |μ| 0.995 per period at 1600 rpm) to be reached
     // to rounding: the march copies the periods once they repeat.
     EventDrivenSolver march(400.0, 60 * period);
-    ASSERT_TRUE(march.Prepare(net));
-    SignalStats marched[3];
-    march.Compute(speeds[i], marched);
-    for (int o = 0; o < 3; ++o) {
-      const double rel = Relative(orbit[3 * i + o].std, marched[o].std);
-      worst = std::max(worst, rel);
-      EXPECT_LT(rel, 1e-9) << net.outputs[o].name << " at " << speeds[i]
-                           << " rpm: " << orbit[3 * i + o].std << " vs " << marched[o].std;
-    }
+    worst = std::max(worst, AgainstMarch(net, march, speeds[i], &orbit[3 * i], 1e-9));
   }
   std::cout << "[ " << GetParam().name << " ] 29 speeds: worst rel. std against the march " << worst
             << "; " << iterations << " Newton iterations; max |mu| " << worst_floquet
@@ -463,15 +472,7 @@ TEST_P(SmoothAgainstMarching, EveryStdAtEverySpeed) {
     iterations += s.newton_iterations;
     const double period = 2 * kPi / (3 * AngularSpeed(speeds[i]));
     NonlinearIntegratorSolver march(std::ceil(8.0 / period) * period, 20 * period, 1e-10);
-    ASSERT_TRUE(march.Prepare(net));
-    SignalStats marched[3];
-    march.Compute(speeds[i], marched);
-    for (int o = 0; o < 3; ++o) {
-      const double rel = Relative(orbit[3 * i + o].std, marched[o].std);
-      worst = std::max(worst, rel);
-      EXPECT_LT(rel, 1e-7) << net.outputs[o].name << " at " << speeds[i]
-                           << " rpm: " << orbit[3 * i + o].std << " vs " << marched[o].std;
-    }
+    worst = std::max(worst, AgainstMarch(net, march, speeds[i], &orbit[3 * i], 1e-7));
   }
   std::cout << "[ " << GetParam().name << " ] 5 speeds: worst rel. std against the march " << worst
             << "; " << iterations << " Newton iterations; max |mu| " << worst_floquet << "\n";
