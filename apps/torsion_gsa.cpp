@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
     Json doc;
     doc["model"] = setup.model->name();
     doc["scenario"] = setup.scenario;
+    // What the flags changed in the model, as torsion-opt's summary records it.
+    doc["protocol"] = ToString(setup.protocol.kind);
+    doc["speeds"] = {setup.speeds.from_rpm, setup.speeds.to_rpm, setup.speeds.points};
+    if (!model_options.sets.empty()) doc["set"] = model_options.sets;
     doc["method"] = name;
     doc["distribution"] = ToString(o.distribution);
     if (o.distribution == SensitivityOptions::Distribution::kNormal) doc["cov"] = o.cov;

@@ -1,9 +1,13 @@
 // Sensitivity of the nominal psptsTMF (paper section 3, Figure 2): M-DRM and Sobol agree, and
 // J_p and k_ps are the two most influential parameters of F1 and F3, as the paper finds.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "mdrm/mdrm.hpp"
 #include "run_command.hpp"
@@ -66,6 +70,22 @@ TEST(TorsionGsa, JsonContract) {
                                 "/DMF.yaml --method nope")
                 .status,
             2);
+}
+
+// --protocol, --set and --speeds act on the model and are recorded in gsa_<method>.json.
+TEST(TorsionGsa, RecordsTheFlagsThatChangeTheModel) {
+  const std::string dir = "/tmp/torsion_gsa_flags_" + std::to_string(::getpid());
+  const auto run = testing::RunCommand(std::string(TORSION_GSA) + " " + TORSION_MODELS_DIR +
+                                       "/DMF.yaml --protocol steady --set a_e=1000 --speeds "
+                                       "600:2000:15 --out " +
+                                       dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream file(dir + "/gsa_mdrm.json");
+  const auto json = nlohmann::json::parse(file);
+  EXPECT_EQ(json["protocol"], "steady");
+  EXPECT_EQ(json["speeds"], nlohmann::json({600.0, 2000.0, 15}));
+  EXPECT_EQ(json["set"], nlohmann::json({"a_e=1000"}));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

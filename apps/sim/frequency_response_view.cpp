@@ -40,9 +40,9 @@ void WriteBlocks(const FrequencyResponse& r, int output, const std::string& name
     plot << "$" << name << (stable ? "_stable" : "_unstable") << " << EOD\n";
     for (std::size_t i = 0; i < r.points.size(); ++i) {
       if (r.points[i].stable != stable) continue;
-      const std::size_t last = i;
+      const std::size_t first = i;
       while (i + 1 < r.points.size() && r.points[i + 1].stable == stable) ++i;
-      for (std::size_t k = last; k <= std::min(i + 1, r.points.size() - 1); ++k)
+      for (std::size_t k = first; k <= std::min(i + 1, r.points.size() - 1); ++k)
         plot << FormatNumber(r.points[k].speed_rpm) << ","
              << FormatNumber(r.points[k].stats[output].std) << "\n";
       plot << "\n";
