@@ -92,13 +92,6 @@ std::string OutDir(const std::string& out, const app::Setup& setup) {
   return out.empty() ? app::ResultsDir(*setup.model) : out;
 }
 
-std::vector<int> CouplingSignals(const Model& model) {
-  std::vector<int> signals;
-  for (const auto& c : model.spec().couplings)
-    signals.push_back(model.FindSignal(c.name + ".torque"));
-  return signals;
-}
-
 int Sweep(const app::Setup& setup, const std::string& out) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
@@ -141,7 +134,7 @@ int Sweep(const app::Setup& setup, const std::string& out) {
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset logscale y\n"
        << "plot ";
   bool first = true;
-  for (int s : CouplingSignals(*setup.model)) {
+  for (int s : app::CouplingSignals(*setup.model)) {
     const int column = 2 + 2 * s;
     plot << (first ? "" : ", ") << "'" << base << ".csv' using 1:" << column
          << " skip 1 with lines lw 2 title '" << names[s] << "' noenhanced";
@@ -151,7 +144,7 @@ int Sweep(const app::Setup& setup, const std::string& out) {
   if (!orbits.empty()) {
     const int kind = 2 + 2 * static_cast<int>(signals.size());
     bool titled = false;
-    for (int s : CouplingSignals(*setup.model)) {
+    for (int s : app::CouplingSignals(*setup.model)) {
       const int column = 2 + 2 * s;
       plot << ", '" << base << ".csv' using 1:(strstrt(strcol(" << kind
            << "),'subharmonic') ? column(" << column
@@ -216,10 +209,8 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, bool 
          const std::string& out) {
   const Model& model = *setup.model;
   // (Evaluations and sweeps are refused by their Evaluator; a time history has none.)
-  if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
-      !problem.empty())
-    throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
-  std::vector<int> signals = CouplingSignals(model);
+  app::RequireForcedAnalysis(setup);
+  std::vector<int> signals = app::CouplingSignals(model);
   const int torques = static_cast<int>(signals.size());
   const bool laws = model.physics() != NetworkPhysics::kLinear;
   if (laws)  // the node angles too, for the twists of the loops

@@ -30,7 +30,7 @@ AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& k
   request.method = *method;
   request.tolerance = keywords.tolerance;
   return ResolveAnalysis(std::move(model), request,
-                         {"set", "protocol", "duration", "speeds", "solver", "tolerance"});
+                         {"set", "duration", "speeds", "solver", "tolerance"});
 }
 
 }  // namespace torsion::python

@@ -310,6 +310,30 @@ TEST(PeriodicOrbit, IncommensurateOrdersAreAperiodicNotShot) {
   }
 }
 
+// ∂Φ_P/∂x₀ by central differences of a march's period map at x: each component's step a
+// fraction `relative` of its part's largest value (angles, speeds, LuGre bristles).
+template <class March>
+Eigen::MatrixXd PeriodMapDifferences(March& march, const Eigen::VectorXd& x, double period,
+                                     int dofs, double relative) {
+  march.TrackMonodromy(false);
+  const int m = static_cast<int>(x.size());
+  Eigen::MatrixXd differences(m, m);
+  for (int j = 0; j < m; ++j) {
+    const int part = j < dofs ? 0 : j < 2 * dofs ? dofs : 2 * dofs;
+    const int size = part < 2 * dofs ? dofs : m - 2 * dofs;
+    const double h = relative * std::max(x.segment(part, size).cwiseAbs().maxCoeff(), 1e-6);
+    Eigen::VectorXd plus = x, minus = x;
+    plus(j) += h, minus(j) -= h;
+    march.Rewind(0.0, period);
+    EXPECT_TRUE(march.Solve(&plus));
+    const Eigen::VectorXd up = march.end_state();
+    march.Rewind(0.0, period);
+    EXPECT_TRUE(march.Solve(&minus));
+    differences.col(j) = (up - march.end_state()) / (2 * h);
+  }
+  return differences;
+}
+
 // ∂Φ_P/∂x₀ as the march carries it (transition matrices and saltation at every event) against
 // central differences of the period map, at a state near the orbit where events happen.
 TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {
@@ -331,20 +355,7 @@ TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {
       ASSERT_TRUE(march.Solve(&x));
       const long events = march.events();
       const Eigen::MatrixXd exact = march.monodromy();
-      march.TrackMonodromy(false);
-      const int n = static_cast<int>(x.size()) / 2;
-      Eigen::MatrixXd differences(x.size(), x.size());
-      for (int j = 0; j < x.size(); ++j) {
-        const double h = 1e-6 * std::max(x.segment(j < n ? 0 : n, n).cwiseAbs().maxCoeff(), 1e-6);
-        Eigen::VectorXd plus = x, minus = x;
-        plus(j) += h, minus(j) -= h;
-        march.Rewind(0.0, period);
-        ASSERT_TRUE(march.Solve(&plus));
-        const Eigen::VectorXd up = march.end_state();
-        march.Rewind(0.0, period);
-        ASSERT_TRUE(march.Solve(&minus));
-        differences.col(j) = (up - march.end_state()) / (2 * h);
-      }
+      const Eigen::MatrixXd differences = PeriodMapDifferences(march, x, period, net.dofs(), 1e-6);
       const double error = (exact - differences).norm() / differences.norm();
       std::cout << "[ monodromy ] " << law << " at " << rpm << " rpm: " << events
                 << " events in the period; rel. difference to central differences " << error
@@ -424,22 +435,7 @@ TEST(PeriodicOrbit, SmoothMonodromyIsTheDerivativeOfThePeriodMap) {
       march.Rewind(0.0, period);
       ASSERT_TRUE(march.Solve(&x));
       const Eigen::MatrixXd exact = march.monodromy();
-      march.TrackMonodromy(false);
-      const int n = net.dofs();
-      Eigen::MatrixXd differences(x.size(), x.size());
-      for (int j = 0; j < x.size(); ++j) {
-        const int part = j < n ? 0 : j < 2 * n ? n : 2 * n;
-        const int size = part < 2 * n ? n : static_cast<int>(x.size()) - 2 * n;
-        const double h = 1e-4 * std::max(x.segment(part, size).cwiseAbs().maxCoeff(), 1e-6);
-        Eigen::VectorXd plus = x, minus = x;
-        plus(j) += h, minus(j) -= h;
-        march.Rewind(0.0, period);
-        ASSERT_TRUE(march.Solve(&plus));
-        const Eigen::VectorXd up = march.end_state();
-        march.Rewind(0.0, period);
-        ASSERT_TRUE(march.Solve(&minus));
-        differences.col(j) = (up - march.end_state()) / (2 * h);
-      }
+      const Eigen::MatrixXd differences = PeriodMapDifferences(march, x, period, net.dofs(), 1e-4);
       const double error = (exact - differences).norm() / differences.norm();
       std::cout << "[ smooth monodromy ] " << law << " at " << rpm
                 << " rpm: rel. difference to central differences " << error << "\n";
@@ -451,7 +447,7 @@ TEST(PeriodicOrbit, SmoothMonodromyIsTheDerivativeOfThePeriodMap) {
 class SmoothAgainstMarching : public ::testing::TestWithParam<Case> {};
 
 // The shooting on the integrated period map (CVODES sensitivities for the monodromy) against
-// CVODES marching from rest for 30 s (every transient then below 1e-9) and the statistics over
+// CVODES marching from rest for 8 s (every transient then below 1e-9) and the statistics over
 // 20 periods after that, both at tolerance 1e-10.
 TEST_P(SmoothAgainstMarching, EveryStdAtEverySpeed) {
   const auto model = ModelFromText(GetParam().yaml);

@@ -95,9 +95,8 @@ Setup LoadSetup(const ModelOptions& options) {
   if (!options.speeds.empty()) request.speeds = ParseSpeeds(options.speeds);
   request.method = *Parse<TransientMethod>(options.solver);
   request.tolerance = options.tolerance;
-  return ResolveAnalysis(
-      LoadModel(options.model_path), request,
-      {"--set", "--protocol", "--duration", "--speeds", "--solver", "--tolerance"});
+  return ResolveAnalysis(LoadModel(options.model_path), request,
+                         {"--set", "--duration", "--speeds", "--solver", "--tolerance"});
 }
 
 void FailIf(const std::optional<Violation>& violation,
@@ -110,6 +109,20 @@ void FailIf(const std::optional<Violation>& violation,
 int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 std::string ResultsDir(const Model& model) { return "results/" + model.name(); }
+
+std::vector<int> CouplingSignals(const Model& model) {
+  std::vector<int> signals;
+  for (const auto& c : model.spec().couplings)
+    signals.push_back(model.FindSignal(c.name + ".torque"));
+  return signals;
+}
+
+void RequireForcedAnalysis(const Setup& setup) {
+  const Model& model = *setup.model;
+  if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
+      !problem.empty())
+    throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
+}
 
 std::string ScenarioLabel(const std::string& scenario) {
   return scenario.empty() ? "nominal" : scenario;

@@ -59,6 +59,13 @@ int DefaultThreads();
 // The results folder of a model when --out is not given: results/<model>.
 std::string ResultsDir(const Model& model);
 
+// The torque signal of every coupling, in the model's order.
+std::vector<int> CouplingSignals(const Model& model);
+
+// Throws ModelError (at the model's couplings) when the setup's values leave nothing to force
+// a response (a network no spring holds, say): the check an analysis without an Evaluator makes.
+void RequireForcedAnalysis(const Setup& setup);
+
 // A scenario as folder and file names and titles show it: its name, or "nominal" for a model
 // without scenarios (its own parameter values).
 std::string ScenarioLabel(const std::string& scenario);

@@ -63,13 +63,8 @@ int FrequencyResponseView(const Setup& setup, const std::string& dir) {
     throw ModelError(SourceMark{}, "--continuation",
                      "a model with centrifugal pendulums or torque tables changes its network "
                      "with the speed, which the continuation does not follow: --sweep alone");
-  if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
-      !problem.empty())
-    throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
-  std::vector<int> signals;
-  for (const auto& c : model.spec().couplings)
-    signals.push_back(model.FindSignal(c.name + ".torque"));
-  const Network net = model.Assemble(setup.parameters.data(), signals);
+  RequireForcedAnalysis(setup);
+  const Network net = model.Assemble(setup.parameters.data(), CouplingSignals(model));
   ContinuationOptions options;
   options.from_rpm = setup.speeds.from_rpm;
   options.to_rpm = setup.speeds.to_rpm;

@@ -82,9 +82,7 @@ int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders
     throw ModelError(SourceMark{model.spec().file, 0, 0}, "--runup",
                      "a run-up of a model with coupling laws (stages, backlash, friction) is not "
                      "computed yet: only linear models");
-  std::vector<int> signals;
-  for (const auto& c : model.spec().couplings)
-    signals.push_back(model.FindSignal(c.name + ".torque"));
+  std::vector<int> signals = CouplingSignals(model);
   for (const auto& p : model.spec().pendulums)
     signals.push_back(model.FindSignal(p.name + ".angle"));
   const Network net = model.Assemble(setup.parameters.data(), signals);

@@ -13,6 +13,10 @@
 
 namespace torsion::internal {
 
+// An orbit is stable when no multiplier leaves the unit circle by more than this (a coupling
+// stuck all period has a multiplier of 1, to rounding).
+constexpr double kStableMargin = 1e-6;
+
 // Orthonormal columns spanning the rigid states among `states` ([θ; θ̇], then any LuGre
 // bristles): [φ; 0] for every rigid mode φ, and [0; φ] where no damper acts on it.
 inline Eigen::MatrixXd RigidStates(const Network& net, int states) {

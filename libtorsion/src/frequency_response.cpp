@@ -26,7 +26,6 @@ constexpr double kFirstStep = 0.005, kMaxStep = 0.01, kMinStep = 1e-7;
 constexpr double kMinTangentCosine = 0.8;
 // The speed's relative step for the period map's derivative by central differences.
 constexpr double kSpeedDifference = 1e-6;
-constexpr double kStableMargin = 1e-6;  // as the grid sweep's (periodic_orbit.cpp)
 // A fold is located to this fraction of the step that brackets it.
 constexpr double kFoldTolerance = 1e-10;
 constexpr int kMaxFoldIterations = 60;
@@ -277,7 +276,7 @@ class Continuation {
     p.speed_rpm = c.z(m);
     p.stats = c.stats;
     p.floquet_max = internal::ElasticFloquetMax(c.monodromy, rigid_);
-    p.stable = p.floquet_max <= 1.0 + kStableMargin;
+    p.stable = p.floquet_max <= 1.0 + internal::kStableMargin;
     p.newton_iterations = c.iterations;
     int below_minus_one = 0;
     for (const auto& v : mu) below_minus_one += std::abs(v.imag()) <= 1e-9 && v.real() < -1.0;

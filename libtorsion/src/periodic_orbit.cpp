@@ -23,9 +23,6 @@ constexpr double kOrbitTolerance = 1e-11;
 constexpr double kIntegratedOrbitFactor = 10.0;
 constexpr int kMaxNewtonIterations = 40;
 constexpr int kMaxHalvings = 8;
-// An orbit is stable when no Floquet multiplier leaves the unit circle by more than this
-// (a coupling stuck all period has a multiplier of 1, to rounding).
-constexpr double kStableMargin = 1e-6;
 
 // The period map of either kind of network: the exact march of piecewise-linear laws, the
 // integration of smooth ones.
@@ -81,7 +78,7 @@ class Shooting {
       int iterations = 0;
       std::optional<double> floquet = Newton(k, x, &iterations);
       status.newton_iterations += iterations;
-      if (!floquet || *floquet > 1.0 + kStableMargin) continue;
+      if (!floquet || *floquet > 1.0 + internal::kStableMargin) continue;
       // Newton on Φ_kP also converges to an orbit of a shorter period d·P (d dividing k): that
       // orbit, with its own multipliers, is the answer then.
       const int periods = ShortestPeriod(k, x);
@@ -210,7 +207,8 @@ PeriodicOrbitSolver::PeriodicOrbitSolver(double integrator_tolerance)
 bool PeriodicOrbitSolver::Prepare(const Network& net) {
   net_ = &net;
   if (!(net.M.allFinite() && net.K.allFinite() && net.C.allFinite())) return false;
-  rigid_ = internal::RigidStates(net, internal::HybridSystem(net).size());
+  states_ = internal::HybridSystem(net).size();  // [θ; θ̇], and the LuGre bristles' z
+  rigid_ = internal::RigidStates(net, states_);
   return true;
 }
 
@@ -221,8 +219,7 @@ void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
 void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
   const int outputs = static_cast<int>(net_->outputs.size());
   statuses_.assign(speeds_rpm.size(), OrbitStatus{});
-  // The orbit's state: [θ; θ̇], and the LuGre bristles' z.
-  VectorXd start = VectorXd::Zero(internal::HybridSystem(*net_).size()), before;
+  VectorXd start = VectorXd::Zero(states_), before;
   auto solve = [&](auto kind) {
     using March = typename decltype(kind)::March;
     for (std::size_t i = 0; i < speeds_rpm.size(); ++i) {

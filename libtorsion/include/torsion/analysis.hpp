@@ -27,7 +27,7 @@ struct AnalysisRequest {
 
 // How errors name each request field: command-line flags or Python keywords.
 struct AnalysisKeys {
-  std::string set, protocol, duration, speeds, solver, tolerance;
+  std::string set, duration, speeds, solver, tolerance;
 };
 
 // What an analysis takes from the model file beyond its network. A model for its modes alone

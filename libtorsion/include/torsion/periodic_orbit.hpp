@@ -54,6 +54,7 @@ class PeriodicOrbitSolver final : public ResponseSolver {
  private:
   double tolerance_;
   const Network* net_ = nullptr;
+  int states_ = 0;         // the orbit's unknowns
   Eigen::MatrixXd rigid_;  // the rigid states of its free parts (floquet.hpp)
   std::vector<OrbitStatus> statuses_;
 };
