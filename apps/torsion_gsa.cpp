@@ -38,21 +38,13 @@ int main(int argc, char** argv) {
   CLI::App cli{"torsion-gsa: global sensitivity indices of a model's objectives"};
   app::ModelOptions model_options;
   model_options.AddTo(cli);
-  std::string method, distribution, out;
-  std::optional<double> cov;
-  std::optional<int> points, samples, threads;
-  SensitivityOptions o;  // --bootstrap and --seed default to these; the rest to the model's
+  std::string method, out;
+  std::optional<int> threads;
+  GivenOptions given;  // over the model's study.sensitivity
   bool json = false;
   cli.add_option("--method", method, "mdrm | sobol (default: the model's study.sensitivity.method)")
       ->check(CLI::IsMember(Plugins().SensitivityNames()));
-  cli.add_option("--distribution", distribution, "normal (nominal, cov) | uniform (bounds)")
-      ->check(CLI::IsMember(Names<SensitivityOptions::Distribution>()));
-  cli.add_option("--cov", cov, "Coefficient of variation of normal inputs")
-      ->check(app::FiniteNumber());
-  cli.add_option("--points", points, "M-DRM quadrature points per parameter");
-  cli.add_option("--samples", samples, "Sobol base sample size N (N·(k+2) evaluations)");
-  cli.add_option("--bootstrap", o.bootstrap, "Sobol bootstrap resamples for 95% intervals");
-  cli.add_option("--seed", o.seed, "Bootstrap seed");
+  app::AddStudyFlags<SensitivityOptions>(cli, given, "sensitivity");
   cli.add_option("--threads", threads, "Evaluation threads (default: all cores)");
   cli.add_option("--out", out, "Results folder (default: results/<model>/<scenario>)");
   cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
@@ -61,20 +53,9 @@ int main(int argc, char** argv) {
     setup.Require(AnalysisNeeds::Evaluation(), "torsion-gsa");
     CheckStudy(*setup.model, Plugins(), {});
     if (!json) app::PrintWarnings(*setup.model);
-    const auto& defaults = setup.model->spec().study.sensitivity;
-    o.distribution = distribution.empty() ? defaults.options.distribution
-                                          : *Parse<SensitivityOptions::Distribution>(distribution);
-    o.cov = cov.value_or(defaults.options.cov);
-    o.points = points.value_or(defaults.options.points);
-    o.samples = samples.value_or(defaults.options.samples);
-    o.threads = threads.value_or(app::DefaultThreads());
-    app::FailIf(o.Check(), {{"cov", "--cov"},
-                            {"points", "--points"},
-                            {"samples", "--samples"},
-                            {"bootstrap", "--bootstrap"},
-                            {"seed", "--seed"},
-                            {"threads", "--threads"}});
-    const std::string name = method.empty() ? defaults.method : method;
+    const SensitivityOptions o = ResolveSensitivityOptions(*setup.model, given, Spelling::kFlag,
+                                                           threads.value_or(app::DefaultThreads()));
+    const std::string name = method.empty() ? setup.model->spec().study.sensitivity.method : method;
 
     const Evaluator evaluator = setup.MakeEvaluator();
     std::vector<int> all;

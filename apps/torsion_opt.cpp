@@ -36,9 +36,7 @@ int main(int argc, char** argv) {
   cli.add_option("MODEL", o.models, "Model file(s) (YAML)")->required();
   cli.add_option("--scenario", o.scenario, "A scenario of the model(s), or all (default)");
   cli.add_option("--out", o.out, "Results folder (default: results/<model>, results/comparison)");
-  cli.add_option("--seed", o.seed, "Random seed (default: the model's study.pareto.seed)");
-  cli.add_option("--population", o.population, "Population size (default: the model's)");
-  cli.add_option("--generations", o.generations, "Generations (default: the model's)");
+  app::AddStudyFlags<ParetoOptions>(cli, o.search, "pareto");
   cli.add_option("--protocol", o.overrides.protocol, "transient | steady (default: the model's)")
       ->check(CLI::IsMember(Names<Protocol::Kind>()));
   cli.add_option("--set", o.overrides.sets,

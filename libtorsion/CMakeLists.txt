@@ -4,6 +4,7 @@ add_library(torsion_core
   src/error.cpp
   src/problem.cpp
   src/plugin.cpp
+  src/option_fields.cpp
   src/study_options.cpp
   src/pareto.cpp
   src/hypervolume.cpp

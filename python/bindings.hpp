@@ -17,6 +17,7 @@
 #include "analysis_setup.hpp"
 #include "torsion/error.hpp"
 #include "torsion/periodic_orbit.hpp"
+#include "torsion/study.hpp"
 
 namespace torsion::python {
 
@@ -151,15 +152,22 @@ struct PyEvaluator {
 };
 
 // model.pareto(...) and model.sensitivity(...) (studies.cpp).
+// The studies' option keywords (population=, cov=, …) are those the options structs declare
+// (study_options.hpp), read and checked by the study layer as the programs' flags are.
 py::dict Pareto(const PyModel& model, const std::optional<std::string>& scenario,
-                const std::map<std::string, double>& set, std::optional<int> population,
-                std::optional<int> generations, std::optional<std::uint64_t> seed, int threads,
-                std::optional<bool> refine);
+                const std::map<std::string, double>& set, int threads, std::optional<bool> refine,
+                const py::kwargs& options);
 py::dict Sensitivity(const PyModel& model, const std::optional<std::string>& method,
                      const std::optional<std::string>& scenario,
-                     const std::map<std::string, double>& set,
-                     const std::optional<std::string>& distribution, std::optional<double> cov,
-                     std::optional<int> points, std::optional<int> samples,
-                     std::optional<int> bootstrap, std::optional<std::uint64_t> seed, int threads);
+                     const std::map<std::string, double>& set, int threads,
+                     const py::kwargs& options);
+// The keywords' help: "population: individuals per generation; …".
+template <typename Options>
+std::string OptionKeywordsDoc() {
+  std::string out;
+  for (const OptionInfo& info : DeclaredOptions<Options>())
+    if (!info.run_setting) out += std::string("\n  ") + info.key + ": " + info.doc;
+  return out;
+}
 
 }  // namespace torsion::python

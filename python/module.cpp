@@ -168,6 +168,8 @@ PYBIND11_MODULE(_torsion, m) {
       if (p) std::rethrow_exception(p);
     } catch (const ModelError& e) {
       model_error(e.what());
+    } catch (const UsageError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
 
@@ -273,24 +275,27 @@ PYBIND11_MODULE(_torsion, m) {
            "centres, signal: {order: amplitude}}}, every coupling torque and the model's "
            "orders by default. Linear models only.")
       .def("pareto", &Pareto, py::kw_only(), py::arg("scenario") = py::none(),
-           py::arg("set") = std::map<std::string, double>{}, py::arg("population") = py::none(),
-           py::arg("generations") = py::none(), py::arg("seed") = py::none(),
-           py::arg("threads") = 0, py::arg("refine") = py::none(),
-           "The model's Pareto study (study.pareto: NSGA-II on F1, F2 by default, then the "
-           "refinement unless refine=False), as torsion-opt runs it: {'design_names', "
-           "'objective_names', 'designs' (k × d), 'objectives' (k × m, the searched "
-           "objectives), 'hypervolume' per generation, 'evaluations'}. The same seed and "
-           "options give the same front on any thread count.")
+           py::arg("set") = std::map<std::string, double>{}, py::arg("threads") = 0,
+           py::arg("refine") = py::none(),
+           ("The model's Pareto study (study.pareto: NSGA-II on F1, F2 by default, then the "
+            "refinement unless refine=False), as torsion-opt runs it: {'design_names', "
+            "'objective_names', 'designs' (k × d), 'objectives' (k × m, the searched "
+            "objectives), 'hypervolume' per generation, 'evaluations'}. The same seed and "
+            "options give the same front on any thread count. Keywords over the model's "
+            "study.pareto:" +
+            OptionKeywordsDoc<ParetoOptions>())
+               .c_str())
       .def("sensitivity", &Sensitivity, py::kw_only(), py::arg("method") = py::none(),
            py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},
-           py::arg("distribution") = py::none(), py::arg("cov") = py::none(),
-           py::arg("points") = py::none(), py::arg("samples") = py::none(),
-           py::arg("bootstrap") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
-           "Global sensitivity indices of every objective to every design parameter (method "
-           "'mdrm' or 'sobol', default the model's study.sensitivity), the inputs about the "
-           "scenario's design as torsion-gsa takes them: {'method', 'parameters', "
-           "'objectives', 'total' and 'first' (objectives × parameters), bootstrap intervals "
-           "for Sobol, 'evaluations', 'warnings'}.");
+           py::arg("threads") = 0,
+           ("Global sensitivity indices of every objective to every design parameter (method "
+            "'mdrm' or 'sobol', default the model's study.sensitivity), the inputs about the "
+            "scenario's design as torsion-gsa takes them: {'method', 'parameters', "
+            "'objectives', 'total' and 'first' (objectives × parameters), bootstrap intervals "
+            "for Sobol, 'evaluations', 'warnings'}. Keywords over the model's "
+            "study.sensitivity:" +
+            OptionKeywordsDoc<SensitivityOptions>())
+               .c_str());
 
   m.def(
       "load",

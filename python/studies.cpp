@@ -31,49 +31,53 @@ Array Matrix(const std::vector<std::vector<double>>& rows) {
   return out;
 }
 
+// Keyword values as text, as Python prints them (repr of a float reads back to it).
+GivenOptions Given(const py::kwargs& options) {
+  GivenOptions given;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::str(key);
+    std::string text;
+    if (value.is_none()) continue;  // as not given
+    if (py::isinstance<py::bool_>(value))
+      text = value.cast<bool>() ? "true" : "false";
+    else if (py::isinstance<py::str>(value))
+      text = value.cast<std::string>();
+    else if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))
+      text = py::repr(value).cast<std::string>();
+    else
+      throw UsageError(name, "expected a number, true/false or a name, found " +
+                                 py::repr(value).cast<std::string>());
+    given.emplace_back(name, text);
+  }
+  return given;
+}
+
 }  // namespace
 
 py::dict Pareto(const PyModel& pm, const std::optional<std::string>& scenario,
-                const std::map<std::string, double>& set, std::optional<int> population,
-                std::optional<int> generations, std::optional<std::uint64_t> seed, int threads,
-                std::optional<bool> refine) {
+                const std::map<std::string, double>& set, int threads,
+                std::optional<bool> refine_keyword, const py::kwargs& keywords) {
   const AnalysisSetup setup = pm.SetupAt(scenario, set);
   const Model& model = *setup.model;
-  const auto& study = model.spec().study;
+  const bool refine = refine_keyword.value_or(model.spec().study.refine.enabled);
   setup.Require(AnalysisNeeds::Evaluation(), "pareto()");
-  CheckStudy(model, Plugins(), {true, refine.value_or(study.refine.enabled)});
+  CheckStudy(model, Plugins(), {true, refine});
+  ParetoOptions options =
+      ResolveParetoOptions(model, Given(keywords), Spelling::kKeyword, Threads(threads));
   const Evaluator evaluator = setup.MakeEvaluator();
-  ParetoOptions options = study.pareto.options;
-  if (population) options.population = *population;
-  if (generations) options.generations = *generations;
-  if (seed) options.seed = *seed;
-  options.threads = Threads(threads);
-  if (const auto violation = options.Check())
-    throw ViolationError(*violation, SourceMark{}, violation->field);
-  std::vector<int> objectives;
-  for (const auto& name : study.pareto.objectives) objectives.push_back(model.FindObjective(name));
-  if (options.reference.empty()) {  // as torsion-opt: 1.5 × the nominal design's objectives
-    std::vector<double> f(evaluator.objective_count());
-    evaluator.Evaluate(model.design_space().nominal.data(), f.data());
-    for (int k : objectives) options.reference.push_back(1.5 * f[k]);
-  }
+  options.reference = ReferencePoint(model, evaluator);
+  const std::vector<int> objectives = SearchObjectives(model);
   const EvaluatorProblem problem(evaluator, objectives);
   py::dict out;
-  std::vector<ParetoPoint> front;
+  ParetoStudyResult study;
   {
     py::gil_scoped_release release;
-    const ParetoResult search =
-        Plugins().MakeParetoSearch(study.pareto.method)->Optimize(problem, options);
-    front = search.front;
-    if (refine.value_or(study.refine.enabled)) {
-      RefineOptions ro = study.refine.options;
-      ro.threads = options.threads;
-      front = Plugins().MakeRefiner(study.refine.method)->Refine(problem, front, ro).front;
-    }
-    py::gil_scoped_acquire acquire;
-    out["hypervolume"] = ToArray(search.hypervolume);
-    out["evaluations"] = search.evaluations;
+    study = RunParetoStudy(Plugins(), model, problem, options, {},
+                           ResolveRefineOptions(model, options.threads), refine);
   }
+  out["hypervolume"] = ToArray(study.search.hypervolume);
+  out["evaluations"] = study.search.evaluations;
+  const std::vector<ParetoPoint>& front = study.front;
   std::vector<std::string> names;
   for (int k : objectives) names.push_back(evaluator.objective_names()[k]);
   out["design_names"] = model.design_space().names;
@@ -85,33 +89,15 @@ py::dict Pareto(const PyModel& pm, const std::optional<std::string>& scenario,
 
 py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method,
                      const std::optional<std::string>& scenario,
-                     const std::map<std::string, double>& set,
-                     const std::optional<std::string>& distribution, std::optional<double> cov,
-                     std::optional<int> points, std::optional<int> samples,
-                     std::optional<int> bootstrap, std::optional<std::uint64_t> seed, int threads) {
+                     const std::map<std::string, double>& set, int threads,
+                     const py::kwargs& keywords) {
   const AnalysisSetup setup = pm.SetupAt(scenario, set);
   const Model& model = *setup.model;
   setup.Require(AnalysisNeeds::Evaluation(), "sensitivity()");
   CheckStudy(model, Plugins(), {});
-  const auto& defaults = model.spec().study.sensitivity;
-  SensitivityOptions o = defaults.options;
-  if (distribution) {
-    const auto d = Parse<SensitivityOptions::Distribution>(*distribution);
-    if (!d)
-      throw ModelError(SourceMark{}, "distribution",
-                       "expected " + NameList<SensitivityOptions::Distribution>() + ", found '" +
-                           *distribution + "'");
-    o.distribution = *d;
-  }
-  if (cov) o.cov = *cov;
-  if (points) o.points = *points;
-  if (samples) o.samples = *samples;
-  if (bootstrap) o.bootstrap = *bootstrap;
-  if (seed) o.seed = *seed;
-  o.threads = Threads(threads);
-  if (const auto violation = o.Check())
-    throw ViolationError(*violation, SourceMark{}, violation->field);
-  const std::string name = method ? *method : defaults.method;
+  const SensitivityOptions o =
+      ResolveSensitivityOptions(model, Given(keywords), Spelling::kKeyword, Threads(threads));
+  const std::string name = method ? *method : model.spec().study.sensitivity.method;
   const Evaluator evaluator = setup.MakeEvaluator();
   std::vector<int> all(evaluator.objective_count());
   for (int k = 0; k < evaluator.objective_count(); ++k) all[k] = k;

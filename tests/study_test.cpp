@@ -192,5 +192,97 @@ TEST(StudyCheck, TorsionOptRefusesAMisspeltRefinerBeforeAnyWork) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// ---- The options: the model's study block, the given values over it -------------------------
+
+// The message of the UsageError resolving `given` throws, "" if none.
+std::string GivenError(const GivenOptions& given, Spelling spelling) {
+  const auto model = testing::ModelFromText(ModelWithStudy("  pareto: {population: 20}\n"));
+  try {
+    ResolveParetoOptions(*model, given, spelling, 1);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StudyOptions, GivenValuesOverTheModelsStudyBlock) {
+  const auto model = testing::ModelFromText(
+      ModelWithStudy("  pareto: {population: 20, generations: 7, crossover_eta: 15}\n"));
+  const ParetoOptions options =
+      ResolveParetoOptions(*model, {{"generations", "3"}, {"seed", "9"}}, Spelling::kFlag, 2);
+  EXPECT_EQ(options.population, 20);  // the file's
+  EXPECT_EQ(options.generations, 3);  // given over the file's 7
+  EXPECT_EQ(options.seed, 9u);
+  EXPECT_EQ(options.crossover_eta, 15.0);
+  EXPECT_EQ(options.threads, 2);
+  EXPECT_EQ(ResolveRefineOptions(*model, 2).threads, 2);
+}
+
+TEST(StudyOptions, ErrorsNameTheFlagOrTheKeyword) {
+  EXPECT_EQ(GivenError({{"population", "5"}}, Spelling::kFlag),
+            "--population: must satisfy population even and 4 <= population <= 100000, found 5");
+  EXPECT_EQ(GivenError({{"pareto_fraction", "0"}}, Spelling::kKeyword),
+            "pareto_fraction: must satisfy 0 < pareto_fraction <= 1, found 0");
+  EXPECT_EQ(GivenError({{"elite_count", "30"}}, Spelling::kKeyword),
+            "elite_count: must satisfy 0 <= elite_count <= population, found 30");
+  EXPECT_EQ(GivenError({{"populaton", "12"}}, Spelling::kKeyword),
+            "populaton: no such option (did you mean 'population'?)");
+  EXPECT_EQ(GivenError({{"seed", "2.5"}}, Spelling::kFlag),
+            "--seed: expected a whole number below 2^31, found '2.5'");
+  EXPECT_EQ(GivenError({{"seed", "-1"}}, Spelling::kFlag),
+            "--seed: expected a whole number >= 0, found '-1'");
+  EXPECT_EQ(GivenError({{"generations", "nan"}}, Spelling::kFlag),
+            "--generations: expected a finite number, found 'nan'");
+  // Only the fields declared as flags are flags; a keyword may give any but the run settings.
+  EXPECT_THAT(GivenError({{"crossover_eta", "10"}}, Spelling::kFlag), HasSubstr("no such option"));
+  EXPECT_EQ(GivenError({{"crossover_eta", "10"}}, Spelling::kKeyword), "");
+  EXPECT_THAT(GivenError({{"threads", "2"}}, Spelling::kKeyword), HasSubstr("no such option"));
+}
+
+TEST(StudyOptions, AFlagsTextIsCheckedAsItIsParsed) {
+  EXPECT_EQ(GivenProblem(ParetoOptions{}, "population", "60"), "");
+  EXPECT_EQ(GivenProblem(ParetoOptions{}, "population", "61"),
+            "must satisfy population even and 4 <= population <= 100000, found 61");
+  EXPECT_EQ(GivenProblem(SensitivityOptions{}, "cov", "1"), "must satisfy 0 < cov < 1, found 1");
+  EXPECT_EQ(GivenProblem(SensitivityOptions{}, "distribution", "gauss"),
+            "expected 'normal' or 'uniform', found 'gauss'");
+}
+
+// Every declared field but the run settings is a key of the model file, checked at its place.
+TEST(StudyOptions, EveryDeclaredFieldIsAModelFileKey) {
+  int keys = 0;
+  for (const OptionInfo& info : DeclaredOptions<ParetoOptions>()) {
+    if (info.run_setting) continue;
+    ++keys;
+    EXPECT_THAT(LoadError("  pareto: {" + std::string(info.key) + ": nan}\n"),
+                HasSubstr(At(kStudyLine + 1, 14 + static_cast<int>(std::string(info.key).size())) +
+                          "study.pareto." + info.key + ": expected"))
+        << info.key;
+  }
+  EXPECT_EQ(keys, 9);
+  // A run setting is the program's (--threads), not the model's.
+  EXPECT_THAT(LoadError("  pareto: {threads: 2}\n"),
+              HasSubstr(At(kStudyLine + 1, 12) + "study.pareto.threads: unknown key"));
+  EXPECT_EQ(LoadError("  sensitivity: {intervals: 65}\n"),
+            At(kStudyLine + 1, 28) +
+                "study.sensitivity.intervals: must satisfy 1 <= intervals <= 64, found 65");
+  EXPECT_EQ(LoadError("  refine: {function_tolerance: 0}\n"),
+            At(kStudyLine + 1, 32) +
+                "study.refine.function_tolerance: must satisfy function_tolerance > 0, found 0");
+}
+
+TEST(StudyOptions, TheReferencePointIsTheFilesElseOneAndAHalfTimesTheNominal) {
+  const auto given = testing::ModelFromText(ModelWithStudy("  pareto: {reference: [3, 4]}\n"));
+  const Evaluator at_given(given, given->ScenarioParameters(""), given->protocol(),
+                           given->speeds());
+  EXPECT_EQ(ReferencePoint(*given, at_given), (std::vector<double>{3, 4}));
+  const auto model = testing::ModelFromText(ModelWithStudy("  pareto: {population: 20}\n"));
+  const Evaluator evaluator(model, model->ScenarioParameters(""), model->protocol(),
+                            model->speeds());
+  std::vector<double> f(evaluator.objective_count());
+  evaluator.Evaluate(model->design_space().nominal.data(), f.data());
+  EXPECT_EQ(ReferencePoint(*model, evaluator), (std::vector<double>{1.5 * f[0], 1.5 * f[1]}));
+}
+
 }  // namespace
 }  // namespace torsion

@@ -103,7 +103,8 @@ void FailIf(const std::optional<Violation>& violation,
             const std::map<std::string, std::string>& flags) {
   if (!violation) return;
   const auto it = flags.find(violation->field);
-  throw ViolationError(*violation, SourceMark{}, it == flags.end() ? violation->field : it->second);
+  throw UsageError(it == flags.end() ? violation->field : it->second,
+                   "must satisfy " + violation->constraint + ", found " + violation->value);
 }
 
 int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
@@ -153,6 +154,9 @@ int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body)
   try {
     status = body();
   } catch (const ModelError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    status = 2;
+  } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\n";
     status = 2;
   } catch (const std::exception& e) {

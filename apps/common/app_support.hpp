@@ -13,8 +13,10 @@
 
 #include "plots.hpp"
 #include "torsion/analysis.hpp"
+#include "torsion/enum_names.hpp"
 #include "torsion/evaluator.hpp"
 #include "torsion/model.hpp"
+#include "torsion/study.hpp"
 
 namespace torsion::app {
 
@@ -49,7 +51,35 @@ Setup LoadSetup(const ModelOptions& options);
 std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::string>& sets);
 SpeedGrid ParseSpeeds(const std::string& text);
 
-// A violated option constraint as a ModelError naming the flag (`flags`: field → flag).
+// A flag for every field of Options declared as one (study_options.hpp), --key-with-dashes,
+// its text checked as it is parsed (its type and its own domain) and collected into `given`
+// for the study layer, which checks the rules joining fields. `block` names the
+// model file's block whose value a flag not given leaves ("pareto": study.pareto.<key>).
+template <typename Options>
+void AddStudyFlags(CLI::App& app, GivenOptions& given, const std::string& block) {
+  const Options defaults{};
+  Options::Fields(defaults, [&](const auto& value, const OptionInfo& info) {
+    if (!info.flag || info.run_setting) return;
+    using V = std::decay_t<decltype(value)>;
+    const std::string key = info.key;
+    std::string doc = info.doc;
+    doc[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(doc[0])));
+    std::string type = std::is_integral_v<V> ? "INT" : "NUMBER";
+    if constexpr (std::is_enum_v<V>) {
+      type.clear();
+      for (const auto& name : Names<V>()) type += (type.empty() ? "" : "|") + name;
+    }
+    app.add_option_function<std::string>(
+           Spell(key, Spelling::kFlag),
+           [&given, key](const std::string& text) { given.emplace_back(key, text); },
+           doc + " (default: the model's study." + block + "." + key + ")")
+        ->check(CLI::Validator(
+            [key](std::string& text) { return GivenProblem(Options{}, key, text); }, ""))
+        ->type_name(type);
+  });
+}
+
+// A violated option constraint as a UsageError naming the flag (`flags`: field → flag).
 void FailIf(const std::optional<Violation>& violation,
             const std::map<std::string, std::string>& flags);
 

@@ -44,27 +44,13 @@ std::string Difference(const Json& a, const Json& b) {
   return "";
 }
 
-// The model's study.pareto with the command line's overrides.
+// The model's study.pareto with the command line's flags over it, and its reference point.
 ParetoOptions SearchOptions(const OptOptions& o, const Model& model, const std::string& scenario,
                             const std::shared_ptr<const Model>& shared) {
-  const auto& study = model.spec().study.pareto;
-  ParetoOptions options = study.options;
-  if (o.population) options.population = *o.population;
-  if (o.generations) options.generations = *o.generations;
-  if (o.seed) options.seed = *o.seed;
-  options.threads = o.threads;
-  app::FailIf(options.Check(), {{"population", "--population"},
-                                {"generations", "--generations"},
-                                {"seed", "--seed"},
-                                {"threads", "--threads"}});
-  if (options.reference.empty()) {  // 1.5 × the objectives of the nominal design
-    const Evaluator evaluator(shared, model.ScenarioParameters(scenario), model.protocol(),
-                              model.speeds());
-    std::vector<double> f(evaluator.objective_count());
-    evaluator.Evaluate(model.design_space().nominal.data(), f.data());
-    for (const auto& name : study.objectives)
-      options.reference.push_back(1.5 * f[model.FindObjective(name)]);
-  }
+  ParetoOptions options = ResolveParetoOptions(model, o.search, Spelling::kFlag, o.threads);
+  const Evaluator evaluator(shared, model.ScenarioParameters(scenario), model.protocol(),
+                            model.speeds());
+  options.reference = ReferencePoint(model, evaluator);
   return options;
 }
 
@@ -169,11 +155,11 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
 }
 
 Json SearchSettingsJson(const ParetoOptions& options) {
-  return Json{{"population", options.population},
-              {"generations", options.generations},
-              {"pareto_fraction", options.pareto_fraction},
-              {"elite_count", options.elite_count},
-              {"seed", options.seed}};
+  Json out = Json::object();
+  ParetoOptions::Fields(options, [&](const auto& value, const OptionInfo& info) {
+    if (!info.run_setting) out[info.key] = value;
+  });
+  return out;
 }
 
 Json StateToJson(const ParetoState& s) {

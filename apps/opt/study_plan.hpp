@@ -14,6 +14,7 @@
 #include "study_model.hpp"
 #include "torsion/model.hpp"
 #include "torsion/plugin.hpp"
+#include "torsion/study.hpp"
 
 namespace torsion::opt {
 
@@ -23,10 +24,9 @@ using Json = nlohmann::ordered_json;
 struct OptOptions {
   std::vector<std::string> models;
   std::string scenario = "all";
-  std::string out;  // "": results/<model>
-  std::optional<std::uint64_t> seed;
-  std::optional<int> population, generations;
-  int threads = 0;  // resolved: all cores if not given
+  std::string out;      // "": results/<model>
+  GivenOptions search;  // --population, --generations, --seed: over the model's study.pareto
+  int threads = 0;      // resolved: all cores if not given
   bool no_refine = false;
   bool quiet = false;
   bool resume = false;
@@ -63,8 +63,8 @@ Plan PlanStudies(const OptOptions& options,
 // The comparison folder of one scenario when several models run.
 std::string ComparisonDir(const OptOptions& options, const std::string& scenario);
 
-// The search settings as the fingerprint and summary.json record them: population,
-// generations, pareto_fraction, elite_count, seed.
+// The search settings as the fingerprint and summary.json record them: every declared field
+// of the options but the run settings (threads).
 Json SearchSettingsJson(const ParetoOptions& options);
 
 // A search state in a checkpoint file, and back.

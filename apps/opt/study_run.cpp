@@ -9,6 +9,7 @@
 #include "register_plugins.hpp"
 #include "torsion/evaluator_problem.hpp"
 #include "torsion/pareto.hpp"
+#include "torsion/study.hpp"
 
 namespace torsion::opt {
 
@@ -28,9 +29,7 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   r.parameters = model->ScenarioParameters(plan.scenario);
   r.design_names = model->design_space().names;
   for (const auto& obj : model->objectives()) r.objective_names.push_back(obj.name);
-  const auto& study = model->spec().study;
-  for (const auto& name : study.pareto.objectives)
-    r.search_objectives.push_back(model->FindObjective(name));
+  r.search_objectives = SearchObjectives(*model);
 
   const Evaluator evaluator(model, r.parameters, model->protocol(), model->speeds());
   const EvaluatorProblem problem(evaluator, r.search_objectives);
@@ -76,33 +75,32 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   };
   if (plan.resume && !o.quiet)
     std::cerr << label << ": resuming after generation " << plan.resume->generation << "\n";
-  const auto& plugins = Plugins();
-  r.search = plugins.MakeParetoSearch(study.pareto.method)->Optimize(problem, options, hooks);
-  if (!o.quiet) std::cerr << "\n";
-  r.search_s = r.Seconds();
-  r.hypervolume_search = FrontHypervolume(r.search.front, options.reference);
-
-  std::vector<ParetoPoint> front = r.search.front;
-  r.refined = plan.refine && !r.search.interrupted;
-  if (r.refined) {
-    RefineOptions ro = study.refine.options;
-    ro.threads = o.threads;
-    ro.stop = [&stop] { return stop.load(); };  // the points not begun stay as searched
-    // The search's progress line, for the points: a costly model refines for minutes.
-    bool shown = false;
-    ro.progress = [&](int done, int total) {
-      if (o.quiet) return;
-      shown = true;
-      const double seconds = r.Seconds() - r.search_s;
-      std::cerr << "\r" << label << ": refining, " << done << "/" << total << " points, "
-                << std::setprecision(2) << std::fixed << seconds << " s, ~"
-                << seconds / done * (total - done) << " s left   " << std::defaultfloat
-                << std::setprecision(6) << std::flush;
-    };
-    r.refinement = plugins.MakeRefiner(study.refine.method)->Refine(problem, front, ro);
-    if (shown) std::cerr << "\n";
-    front = r.refinement.front;
-  }
+  // The refinement's hooks: the points not begun stay as searched when stopped, and the
+  // search's progress line goes on for the points (a costly model refines for minutes).
+  RefineOptions ro = ResolveRefineOptions(*model, o.threads);
+  ro.stop = [&stop] { return stop.load(); };
+  bool shown = false;
+  ro.progress = [&](int done, int total) {
+    if (o.quiet) return;
+    shown = true;
+    const double seconds = r.Seconds() - r.search_s;
+    std::cerr << "\r" << label << ": refining, " << done << "/" << total << " points, "
+              << std::setprecision(2) << std::fixed << seconds << " s, ~"
+              << seconds / done * (total - done) << " s left   " << std::defaultfloat
+              << std::setprecision(6) << std::flush;
+  };
+  const auto searched = [&](const ParetoResult& search) {
+    if (!o.quiet) std::cerr << "\n";
+    r.search_s = r.Seconds();
+    r.hypervolume_search = FrontHypervolume(search.front, options.reference);
+  };
+  ParetoStudyResult study =
+      RunParetoStudy(Plugins(), *model, problem, options, hooks, ro, plan.refine, searched);
+  if (shown) std::cerr << "\n";
+  r.search = std::move(study.search);
+  r.refined = study.refined;
+  r.refinement = std::move(study.refinement);
+  std::vector<ParetoPoint> front = std::move(study.front);
   r.interrupted = r.search.interrupted || stopped();
   r.refine_s = r.Seconds() - r.search_s;
   r.hypervolume_refined = FrontHypervolume(front, options.reference);

@@ -71,6 +71,9 @@ std::optional<double> ParseNumberText(const std::string& text) {
   return value;
 }
 
+UsageError::UsageError(const std::string& name, const std::string& message)
+    : std::invalid_argument(name + ": " + message), name_(name), message_(message) {}
+
 std::string Violation::Message(const std::string& owner) const {
   return owner + "::" + field + " = " + value + ". Violated constraint: " + constraint;
 }

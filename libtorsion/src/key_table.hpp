@@ -3,12 +3,14 @@
 // the schema for editors.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "torsion/enum_names.hpp"
+#include "torsion/option_fields.hpp"
 #include "yaml_reading.hpp"
 
 namespace torsion::internal {
@@ -150,6 +152,86 @@ Field<T> Entries(const char* key, bool required, const std::vector<Field<E>>& sc
             ReadNamedEntries(ctx, v, path, schema, out.*member, finish);
           },
           MapJson(ObjectJson(schema))};
+}
+
+// ---- Rows from an options struct's declarations (option_fields.hpp) --------------------------
+
+inline std::string JsonText(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
+// The JSON Schema of a declared field of type V: its type, its domain and its doc.
+template <typename V>
+std::string OptionJson(const OptionInfo& info) {
+  std::string type;
+  if constexpr (std::is_enum_v<V>) {
+    type = EnumJson<V>();
+  } else if constexpr (std::is_same_v<V, bool>) {
+    type = R"({"type":"boolean"})";
+  } else {
+    const Domain& d = info.domain;
+    type = std::is_integral_v<V> ? R"({"type":"integer")" : R"({"type":"number")";
+    if (std::isfinite(d.low))
+      type += std::string(d.low_open ? R"(,"exclusiveMinimum":)" : R"(,"minimum":)") +
+              ShortestText(d.low);
+    if (std::isfinite(d.high))
+      type += std::string(d.high_open ? R"(,"exclusiveMaximum":)" : R"(,"maximum":)") +
+              ShortestText(d.high);
+    if (d.even) type += R"(,"multipleOf":2)";
+    type += "}";
+  }
+  // {"description": …} beside the type, so an editor shows the doc on hover.
+  return R"({"description":)" + JsonText(info.doc) + R"(,"allOf":[)" + type + "]}";
+}
+
+// A declared field's value from the file; its domain is checked with the struct's Check().
+template <typename V>
+V ReadOption(const Context& ctx, const YAML::Node& v, const std::string& path) {
+  if constexpr (std::is_enum_v<V>) {
+    const auto value = Parse<V>(ReadString(ctx, v, path));
+    if (!value) ctx.Fail(v, path, "expected " + NameList<V>() + ", found " + Describe(v));
+    return *value;
+  } else if constexpr (std::is_same_v<V, bool>) {
+    return ReadBool(ctx, v, path);
+  } else if constexpr (std::is_same_v<V, std::uint64_t>) {
+    return ReadSeed(ctx, v, path);
+  } else if constexpr (std::is_integral_v<V>) {
+    return ReadInt(ctx, v, path);
+  } else {
+    return ReadNumber(ctx, v, path);
+  }
+}
+
+// One row per declared field of the options in `member` that a model file may hold (every one
+// but the run settings).
+template <typename T, typename Options>
+std::vector<Field<T>> OptionRows(Options T::*member) {
+  std::vector<Field<T>> rows;
+  const Options defaults{};
+  Options::Fields(defaults, [&](const auto& prototype, const OptionInfo& info) {
+    using V = std::decay_t<decltype(prototype)>;
+    if (info.run_setting) return;
+    const std::string key = info.key;
+    rows.push_back(
+        {info.key, false,
+         [member, key](const Context& ctx, const YAML::Node& v, const std::string& path, T& out) {
+           Options::Fields(out.*member, [&](auto& value, const OptionInfo& field) {
+             if constexpr (std::is_same_v<std::decay_t<decltype(value)>, V>)
+               if (key == field.key) value = ReadOption<V>(ctx, v, path);
+           });
+         },
+         OptionJson<V>(info)});
+  });
+  return rows;
+}
+
+// Rows of a block: its own, then those of its options.
+template <typename T>
+std::vector<Field<T>> Rows(std::vector<Field<T>> own, const std::vector<Field<T>>& options) {
+  own.insert(own.end(), options.begin(), options.end());
+  return own;
 }
 
 // A violated constraint of an options struct, reported at its key (or at the block when the

@@ -484,68 +484,50 @@ Field<T> MethodName() {
           kNameJson};
 }
 
-const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = {
-    MethodName<StudySpec::Sensitivity>(),
-    {"distribution", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path,
-        StudySpec::Sensitivity& s) {
-       const auto d = Parse<SensitivityOptions::Distribution>(ReadString(ctx, v, path));
-       if (!d) ctx.Fail(v, path, "expected " + NameList<SensitivityOptions::Distribution>());
-       s.options.distribution = *d;
-     },
-     EnumJson<SensitivityOptions::Distribution>()},
-    Member("cov", false, ReadNumber, &StudySpec::Sensitivity::options, &SensitivityOptions::cov),
-    Member("points", false, ReadInt, &StudySpec::Sensitivity::options, &SensitivityOptions::points),
-    Member("samples", false, ReadInt, &StudySpec::Sensitivity::options,
-           &SensitivityOptions::samples),
-};
+const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = Rows<StudySpec::Sensitivity>(
+    {MethodName<StudySpec::Sensitivity>()}, OptionRows(&StudySpec::Sensitivity::options));
 void FinishSensitivity(const Context& ctx, const YAML::Node& block, const std::string& path,
                        StudySpec::Sensitivity& s) {
   FailIf(ctx, block, path, s.options.Check());
 }
 
-const std::vector<Field<StudySpec::Pareto>> kParetoSchema = {
-    MethodName<StudySpec::Pareto>(),
-    {"objectives", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       p.objective_marks.clear();
-       p.objectives = ReadNames(ctx, v, path, 2, &p.objective_marks);
-       for (std::size_t i = 1; i < p.objectives.size(); ++i)
-         for (std::size_t j = 0; j < i; ++j)
-           if (p.objectives[i] == p.objectives[j])
-             ctx.Fail(v[i], path,
-                      "objective '" + p.objectives[i] +
-                          "' is named twice: a front of an objective against itself is one point");
-     },
-     ArrayJson(kNameJson, 2)},
-    Member("population", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::population),
-    Member("generations", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::generations),
-    Member("pareto_fraction", false, ReadNumber, &StudySpec::Pareto::options,
-           &ParetoOptions::pareto_fraction),
-    Member("elite_count", false, ReadInt, &StudySpec::Pareto::options, &ParetoOptions::elite_count),
-    Member("seed", false, ReadSeed, &StudySpec::Pareto::options, &ParetoOptions::seed),
-    {"reference", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Pareto& p) {
-       if (!v.IsSequence() || v.size() < 2)
-         ctx.Fail(v, path, "expected a list of numbers, one per objective");
-       for (std::size_t i = 0; i < v.size(); ++i)
-         p.options.reference.push_back(ReadNumber(ctx, v[i], path));
-     },
-     ArrayJson(kNumberJson, 2)},
-};
+const std::vector<Field<StudySpec::Pareto>> kParetoSchema = Rows<StudySpec::Pareto>(
+    {
+        MethodName<StudySpec::Pareto>(),
+        {"objectives", false,
+         [](const Context& ctx, const YAML::Node& v, const std::string& path,
+            StudySpec::Pareto& p) {
+           p.objective_marks.clear();
+           p.objectives = ReadNames(ctx, v, path, 2, &p.objective_marks);
+           for (std::size_t i = 1; i < p.objectives.size(); ++i)
+             for (std::size_t j = 0; j < i; ++j)
+               if (p.objectives[i] == p.objectives[j])
+                 ctx.Fail(
+                     v[i], path,
+                     "objective '" + p.objectives[i] +
+                         "' is named twice: a front of an objective against itself is one point");
+         },
+         ArrayJson(kNameJson, 2)},
+        {"reference", false,
+         [](const Context& ctx, const YAML::Node& v, const std::string& path,
+            StudySpec::Pareto& p) {
+           if (!v.IsSequence() || v.size() < 2)
+             ctx.Fail(v, path, "expected a list of numbers, one per objective");
+           for (std::size_t i = 0; i < v.size(); ++i)
+             p.options.reference.push_back(ReadNumber(ctx, v[i], path));
+         },
+         ArrayJson(kNumberJson, 2)},
+    },
+    OptionRows(&StudySpec::Pareto::options));
 void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string& path,
                   StudySpec::Pareto& p) {
   FailIf(ctx, block, path, p.options.Check());
 }
 
-const std::vector<Field<StudySpec::Refine>> kRefineSchema = {
-    MethodName<StudySpec::Refine>(),
-    Member("enabled", false, ReadBool, &StudySpec::Refine::enabled),
-    Member("max_iterations", false, ReadInt, &StudySpec::Refine::options,
-           &RefineOptions::max_iterations),
-    Member("anchor", false, ReadBool, &StudySpec::Refine::options, &RefineOptions::anchor),
-    Member("gap_points", false, ReadInt, &StudySpec::Refine::options, &RefineOptions::gap_points),
-};
+const std::vector<Field<StudySpec::Refine>> kRefineSchema =
+    Rows<StudySpec::Refine>({MethodName<StudySpec::Refine>(),
+                             Member("enabled", false, ReadBool, &StudySpec::Refine::enabled)},
+                            OptionRows(&StudySpec::Refine::options));
 void FinishRefine(const Context& ctx, const YAML::Node& block, const std::string& path,
                   StudySpec::Refine& r) {
   FailIf(ctx, block, path, r.options.Check());

@@ -213,6 +213,19 @@ def test_pareto_is_torsion_opts_front_and_independent_of_threads(tmp_path):
     assert np.array_equal(one["objectives"], objectives)
 
 
+def test_study_keywords_are_the_declared_options():
+    model = torsion.load(model_path("DMF"))
+    with pytest.raises(ValueError, match=r"populaton: no such option \(did you mean 'population'\?\)"):
+        model.pareto(populaton=12)
+    with pytest.raises(ValueError, match="population: must satisfy population even"):
+        model.pareto(population=13)
+    with pytest.raises(ValueError, match="cov: must satisfy 0 < cov < 1, found 1.5"):
+        model.sensitivity(method="mdrm", cov=1.5)
+    with pytest.raises(ValueError, match="distribution: expected 'normal' or 'uniform'"):
+        model.sensitivity(distribution="gauss")
+    assert "crossover_eta: SBX distribution index" in torsion.Model.pareto.__doc__
+
+
 def test_sensitivity_is_torsion_gsa():
     status, out, err = run(app("torsion-gsa"), model_path("DMF"), "--method", "mdrm", "--json")
     assert status == 0, err

@@ -1,6 +1,7 @@
-// Input errors. Every problem with a model file or a command-line value is reported as a
-// ModelError that names the place (file:line:col) and the key path that led there, so a user
-// can jump straight to it. The apps turn it into exit status 2.
+// Input errors, by kind. A problem with a model file is a ModelError that names the place
+// (file:line:col) and the key path that led there, so a user can jump straight to it; a bad
+// command-line flag or Python keyword is a UsageError that names the flag or keyword. The apps
+// turn both into exit status 2, the Python module into ValueErrors.
 #pragma once
 
 #include <optional>
@@ -30,6 +31,19 @@ class ModelError : public std::runtime_error {
  private:
   SourceMark mark_;
   std::string key_path_;
+  std::string message_;
+};
+
+class UsageError : public std::invalid_argument {
+ public:
+  // Formats "name: message"; `name` as the user spelt it ("--population", "population").
+  UsageError(const std::string& name, const std::string& message);
+
+  const std::string& name() const { return name_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string name_;
   std::string message_;
 };
 

@@ -1,8 +1,17 @@
 // The study layer: what a study (a Pareto search and its refinement, a sensitivity analysis)
-// takes from a model file, checked before any work against the plugins the program has and the
-// model's objectives, so a misspelt method fails at its key instead of after the whole search.
+// takes from a model file and from its caller's flags or keywords, resolved and checked once
+// for torsion-opt, torsion-gsa and the Python module: the methods against the plugins the
+// program has (a misspelt method fails at its key, not after the whole search), the options
+// (the model's study block, the given values over it), the hypervolume reference point, and
+// the search followed by its refinement.
 #pragma once
 
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "torsion/evaluator.hpp"
 #include "torsion/model.hpp"
 #include "torsion/plugin.hpp"
 
@@ -19,5 +28,62 @@ struct StudySteps {
 // did-you-mean), a Pareto objective the model lacks, a refinement constraint objective that is
 // not linear in the design.
 void CheckStudy(const Model& model, const PluginRegistry& plugins, StudySteps steps);
+
+// Option values a caller gives by key, as text ("population", "60"): flags as typed, Python
+// keywords as Python prints them. Read by the model file's number rule.
+using GivenOptions = std::vector<std::pair<std::string, std::string>>;
+
+// How the caller spells a key in its errors: a flag ("--pareto-fraction") or a keyword.
+enum class Spelling { kFlag, kKeyword };
+std::string Spell(const std::string& key, Spelling spelling);
+
+// Every field an options struct declares (option_fields.hpp), in order.
+template <typename Options>
+std::vector<OptionInfo> DeclaredOptions() {
+  std::vector<OptionInfo> out;
+  const Options defaults{};
+  Options::Fields(defaults, [&](const auto&, const OptionInfo& info) { out.push_back(info); });
+  return out;
+}
+
+// What is wrong with `text` as the value of the declared field `key` of Options: it does not
+// read as the field's type, or lies outside the field's own domain ("" if neither). For a
+// program's flags, checked as they are parsed; the rules joining fields wait for Resolve.
+std::string GivenProblem(const ParetoOptions& defaults, const std::string& key,
+                         const std::string& text);
+std::string GivenProblem(const SensitivityOptions& defaults, const std::string& key,
+                         const std::string& text);
+
+// The options of a study's steps: the model's study block, then `given` over it, checked.
+// Threads not given are `threads`. Throws UsageError naming the flag or keyword (an unknown
+// key, a value that does not read, a value outside its domain).
+ParetoOptions ResolveParetoOptions(const Model& model, const GivenOptions& given, Spelling spelling,
+                                   int threads);
+SensitivityOptions ResolveSensitivityOptions(const Model& model, const GivenOptions& given,
+                                             Spelling spelling, int threads);
+// The refinement runs on the search's threads.
+RefineOptions ResolveRefineOptions(const Model& model, int threads);
+
+// The search's hypervolume reference point: the model's study.pareto.reference, else 1.5 × the
+// objectives of the nominal design.
+std::vector<double> ReferencePoint(const Model& model, const Evaluator& evaluator);
+
+// The model's study.pareto.objectives as the Evaluator's indices.
+std::vector<int> SearchObjectives(const Model& model);
+
+// A Pareto study as every front end runs it: the search, then (when `refine` and the search
+// was not stopped) the refinement of its front by the model's study.refine.method. `searched`,
+// if given, is called between the two (a program's timing and progress line).
+struct ParetoStudyResult {
+  ParetoResult search;
+  bool refined = false;
+  RefineResult refinement;         // when refined
+  std::vector<ParetoPoint> front;  // the refined front, else the searched one
+};
+ParetoStudyResult RunParetoStudy(const PluginRegistry& plugins, const Model& model,
+                                 const Problem& problem, const ParetoOptions& options,
+                                 const ParetoHooks& hooks, const RefineOptions& refine_options,
+                                 bool refine,
+                                 const std::function<void(const ParetoResult&)>& searched = {});
 
 }  // namespace torsion

@@ -1,7 +1,8 @@
-// Options of the analyses: every default and every limit lives here, once. The model loader
-// fills them from a model file's `study` block (field names are the file's keys) and reports a
-// violation at the key's line and column; the apps fill them from their flags; the plugins
-// check them again before they run. Check() names the first violated constraint.
+// Options of the analyses: every default, limit and key lives here, once. Each struct declares
+// its fields in Fields() (option_fields.hpp): the model loader reads a `study` block's keys from
+// it and reports a violation at the key's line and column, the programs make their flags and
+// the Python module its keywords from it, and Check() tests its domains before the rules that
+// join two fields. The plugins check the options again before they run.
 #pragma once
 
 #include <cstdint>
@@ -11,36 +12,69 @@
 #include <vector>
 
 #include "torsion/error.hpp"
+#include "torsion/option_fields.hpp"
 
 namespace torsion {
 
+// Seeds are read as 31-bit numbers everywhere.
+inline constexpr double kMaxSeed = 2147483647;
+
 struct ParetoOptions {
-  int population = 100;          // individuals per generation; even, 4 … 100 000
-  int generations = 100;         // generations after the initial population; 0 … 1e6
-  double pareto_fraction = 1.0;  // at most this share of the population from the first front
-                                 // (controlled elitism, MATLAB gamultiobj's ParetoFraction)
-  // Accepted so that gamultiobj profiles load; NSGA-II does not read it: its (μ+λ) survival
-  // keeps the best designs of parents and children anyway.
-  int elite_count = 4;     // 0 … population
-  std::uint64_t seed = 1;  // same seed, same options → same result; 0 … 2^31 − 1
-  int threads = 1;         // evaluation threads; the result does not depend on it
+  int population = 100;
+  int generations = 100;
+  double pareto_fraction = 1.0;
+  int elite_count = 4;
+  std::uint64_t seed = 1;
+  int threads = 1;
   double crossover_probability = 0.9;
-  double crossover_eta = 20.0;         // SBX distribution index
-  double mutation_probability = -1.0;  // per variable; < 0 means 1/dimension
-  double mutation_eta = 20.0;          // polynomial mutation distribution index
-  std::vector<double> reference;       // hypervolume reference point; empty: no hypervolume
+  double crossover_eta = 20.0;
+  double mutation_probability = -1.0;
+  double mutation_eta = 20.0;
+  std::vector<double> reference;  // hypervolume reference point; empty: none (the study layer
+                                  // puts 1.5 × the nominal design's objectives)
+
+  template <typename Self, typename Visit>
+  static void Fields(Self& o, Visit&& visit) {
+    visit(o.population,
+          OptionInfo{"population", Domain::Closed(4, 100000).Even(), "individuals per generation"}
+              .Flag());
+    visit(o.generations, OptionInfo{"generations", Domain::Closed(0, 1000000),
+                                    "generations after the initial population"}
+                             .Flag());
+    // Controlled elitism, MATLAB gamultiobj's ParetoFraction.
+    visit(o.pareto_fraction, OptionInfo{"pareto_fraction", Domain::Closed(0, 1).OpenBelow(),
+                                        "at most this share of the population from the first "
+                                        "front"});
+    // Accepted so that gamultiobj profiles load; NSGA-II does not read it: its (μ+λ) survival
+    // keeps the best designs of parents and children anyway.
+    visit(o.elite_count, OptionInfo{"elite_count", Domain::AtLeast(0),
+                                    "gamultiobj's EliteCount, accepted and not read by NSGA-II"});
+    visit(o.seed, OptionInfo{"seed", Domain::Closed(0, kMaxSeed),
+                             "random seed: same seed, same options, same result"}
+                      .Flag());
+    visit(o.threads,
+          OptionInfo{"threads", Domain::AtLeast(1),
+                     "evaluation threads (default: all cores); the result does not depend on it"}
+              .RunSetting());
+    visit(o.crossover_probability, OptionInfo{"crossover_probability", Domain::Closed(0, 1),
+                                              "probability of SBX crossover per pair"});
+    visit(o.crossover_eta, OptionInfo{"crossover_eta", Domain::Above(0), "SBX distribution index"});
+    visit(o.mutation_probability,
+          OptionInfo{"mutation_probability", Domain::AtMost(1),
+                     "polynomial mutation probability per variable; < 0: 1/dimension"});
+    visit(o.mutation_eta,
+          OptionInfo{"mutation_eta", Domain::Above(0), "polynomial mutation distribution index"});
+  }
 
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;  // false with Check()'s message
 };
 
 struct RefineOptions {
-  int objective = 0;        // the objective to lower (F̃1)
-  int constraint = 1;       // kept from rising; must be linear in the design (F̃2)
-  int max_iterations = 25;  // local iterations per point (COBYLA: evaluations); 1 … 100 000
+  int objective = 0;   // the objective to lower (F̃1)
+  int constraint = 1;  // kept from rising; must be linear in the design (F̃2)
+  int max_iterations = 25;
   double function_tolerance = 1e-7;
-  // New points where the search is weakest: the objective's unconstrained minimum (the
-  // anchor), and one at the middle level of each of the largest gaps of the front (0 … 1000).
   bool anchor = true;
   int gap_points = 10;
   int threads = 1;
@@ -51,22 +85,69 @@ struct RefineOptions {
   // anchor and gap points). One call at a time, from the refinement's threads; not over MPI.
   std::function<void(int done, int total)> progress;
 
+  template <typename Self, typename Visit>
+  static void Fields(Self& o, Visit&& visit) {
+    visit(o.max_iterations, OptionInfo{"max_iterations", Domain::Closed(1, 100000),
+                                       "local iterations per front point (COBYLA: evaluations)"});
+    visit(o.function_tolerance, OptionInfo{"function_tolerance", Domain::Above(0),
+                                           "relative change of the objective that ends a "
+                                           "point's iterations"});
+    // New points where the search is weakest: the objective's unconstrained minimum.
+    visit(o.anchor, OptionInfo{"anchor", Domain::Any(),
+                               "add the objective's unconstrained minimum to the front"});
+    visit(o.gap_points,
+          OptionInfo{"gap_points", Domain::Closed(0, 1000),
+                     "new points at the middle level of each of the largest gaps of the front"});
+    // torsion-opt's --threads sets it with the search's.
+    visit(o.threads, OptionInfo{"threads", Domain::AtLeast(1),
+                                "evaluation threads; the result does not depend on it"}
+                         .RunSetting());
+  }
+
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;
 };
 
 struct SensitivityOptions {
   enum class Distribution { kNormal, kUniform };
-  Distribution distribution = Distribution::kNormal;  // normal: mean nominal, sd cov·|nominal|
-  double cov = 0.1;                                   // 0 < cov < 1
-  int points = 5;     // quadrature points per parameter (M-DRM); 1 … 64
-  int intervals = 1;  // uniform inputs: composite Gauss–Legendre over this many equal parts
-                      // (put a kink of the function on a part boundary); 1 … 64
+  Distribution distribution = Distribution::kNormal;
+  double cov = 0.1;
+  int points = 5;
+  int intervals = 1;
   std::vector<double> cut_point;  // M-DRM cut point; empty: the input means
-  int samples = 4096;             // base sample size (Sobol); 16 … 2^22
-  int bootstrap = 200;            // bootstrap resamples for confidence intervals (Sobol); 0 … 1e5
-  std::uint64_t seed = 1;         // 0 … 2^31 − 1
+  int samples = 4096;
+  int bootstrap = 200;
+  std::uint64_t seed = 1;
   int threads = 1;
+
+  template <typename Self, typename Visit>
+  static void Fields(Self& o, Visit&& visit) {
+    visit(o.distribution,
+          OptionInfo{"distribution", Domain::Any(),
+                     "inputs normal (mean nominal, sd cov·|nominal|) or uniform (the bounds)"}
+              .Flag());
+    visit(o.cov, OptionInfo{"cov", Domain::Closed(0, 1).OpenBelow().OpenAbove(),
+                            "coefficient of variation of normal inputs"}
+                     .Flag());
+    visit(o.points,
+          OptionInfo{"points", Domain::Closed(1, 64), "M-DRM quadrature points per parameter"}
+              .Flag());
+    // Put a kink of the function on a part boundary.
+    visit(o.intervals, OptionInfo{"intervals", Domain::Closed(1, 64),
+                                  "uniform inputs: composite Gauss–Legendre over this many equal "
+                                  "parts"});
+    visit(o.samples, OptionInfo{"samples", Domain::Closed(16, 1 << 22),
+                                "Sobol base sample size N (N·(k+2) evaluations)"}
+                         .Flag());
+    visit(o.bootstrap, OptionInfo{"bootstrap", Domain::Closed(0, 100000),
+                                  "Sobol bootstrap resamples for 95% intervals"}
+                           .Flag());
+    visit(o.seed, OptionInfo{"seed", Domain::Closed(0, kMaxSeed), "bootstrap seed"}.Flag());
+    visit(o.threads,
+          OptionInfo{"threads", Domain::AtLeast(1),
+                     "evaluation threads (default: all cores); the result does not depend on it"}
+              .RunSetting());
+  }
 
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;
