@@ -298,163 +298,195 @@ int Law(const app::Setup& setup, const std::string& coupling, const std::string&
   return 0;
 }
 
-}  // namespace
+// ---- The command line ------------------------------------------------------------------------
 
-int main(int argc, char** argv) {
-  CLI::App cli{"torsion-sim: evaluate one design of a torsional network model"};
-  app::ModelOptions options;
-  options.AddTo(cli, /*model_required=*/false);  // --schema needs none
-  bool json = false, modes = false, sweep = false, campbell = false;
-  std::string orders;
-  double time_rpm = 0, time_end = 0, time_step = 1e-3;
-  std::string out;
-  bool schema = false;
-  cli.add_flag("--schema", schema, "Print the JSON Schema of the model format and exit");
-  cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
-  auto* modes_flag =
-      cli.add_flag("--modes", modes, "Natural frequencies, damping ratios, mode shapes");
-  auto* sweep_flag = cli.add_flag("--sweep", sweep, "std of every signal per speed (CSV + plot)");
+// What torsion-sim does: one action per run, chosen by its flag (none: evaluate the design).
+enum class Action { kEvaluate, kModes, kCampbell, kSweep, kLaw, kRunUp, kTime };
+
+// Each action's flag and the flags it takes besides the model options every action takes
+// (MODEL, --scenario, --set): the one statement of which flag goes with which action. A flag
+// given to an action that does not take it is refused, not ignored.
+struct ActionFlags {
+  Action action;
+  const char* flag;  // "" for the evaluation
+  const char* name;  // in messages
+  std::vector<std::string> takes;
+};
+const std::vector<ActionFlags>& Actions() {
+  static const std::vector<ActionFlags> actions = {
+      {Action::kModes, "--modes", "--modes", {"--json", "--speed"}},
+      {Action::kCampbell, "--campbell", "--campbell", {"--speeds", "--orders", "--json", "--out"}},
+      {Action::kSweep,
+       "--sweep",
+       "--sweep",
+       {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--out",
+        "--continuation"}},
+      {Action::kLaw, "--law", "--law", {"--out"}},
+      {Action::kRunUp, "--runup", "--runup", {"--solver", "--tolerance", "--orders", "--out"}},
+      {Action::kTime,
+       "--time",
+       "--time",
+       {"--duration", "--solver", "--tolerance", "--end", "--step", "--out"}},
+      {Action::kEvaluate,
+       "",
+       "an evaluation (no --modes, --campbell, --sweep, --law, --runup or --time)",
+       {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--json"}},
+  };
+  return actions;
+}
+// The flags that act on some actions only (the rows' `takes`).
+const std::vector<std::string> kModifiers = {
+    "--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--json",
+    "--out",      "--end",      "--step",   "--orders", "--speed",     "--continuation"};
+
+struct SimFlags {
+  app::ModelOptions model;
+  bool schema = false, json = false, modes = false, sweep = false, campbell = false;
   bool continuation = false;
-  cli.add_flag("--continuation", continuation,
+  std::string orders, runup, law, out;
+  double modes_rpm = 0, time_rpm = 0, time_end = 0, time_step = 1e-3;
+};
+
+void AddFlags(CLI::App& cli, SimFlags& f) {
+  f.model.AddTo(cli, /*model_required=*/false);  // --schema needs none
+  cli.add_flag("--schema", f.schema, "Print the JSON Schema of the model format and exit");
+  cli.add_flag("--json", f.json, "Print JSON on stdout and nothing else");
+  cli.add_flag("--modes", f.modes, "Natural frequencies, damping ratios, mode shapes");
+  cli.add_flag("--sweep", f.sweep, "std of every signal per speed (CSV + plot)");
+  cli.add_flag("--continuation", f.continuation,
                "With --sweep and the steady protocol: trace the periodic orbit through the "
                "speed range by pseudo-arclength continuation, around the folds of a resonance "
-               "that bends over (frequency_response.csv + plot)")
-      ->needs(sweep_flag);
-  auto* campbell_flag = cli.add_flag(
-      "--campbell", campbell,
-      "Campbell diagram: natural frequencies, engine orders and their crossings in the speed "
-      "range, with each mode's energy per node and coupling (CSV + plot)");
-  double modes_rpm = 0;
-  cli.add_option("--speed", modes_rpm,
+               "that bends over (frequency_response.csv + plot)");
+  cli.add_flag("--campbell", f.campbell,
+               "Campbell diagram: natural frequencies, engine orders and their crossings in the "
+               "speed range, with each mode's energy per node and coupling (CSV + plot)");
+  cli.add_option("--speed", f.modes_rpm,
                  "With --modes, for a model with centrifugal pendulums (whose modes change "
                  "with the speed): the engine speed [rpm] (default: the grid's lowest)")
       ->check(app::FiniteNumber())
       ->check(CLI::Range(1e-3, 1e5));
   cli.add_option(
-      "--orders", orders,
+      "--orders", f.orders,
       "With --campbell or --runup: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
       "the orders of the model's torques)");
-  auto* time_option =
-      cli.add_option("--time", time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
-          ->check(app::FiniteNumber())
-          ->check(CLI::Range(1e-3, 1e5));
-  cli.add_option("--end", time_end,
+  cli.add_option("--time", f.time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
+      ->check(app::FiniteNumber())
+      ->check(CLI::Range(1e-3, 1e5));
+  cli.add_option("--end", f.time_end,
                  "With --time: end time [s] (default: the protocol's window end)")
       ->check(app::FiniteNumber())
       ->check(CLI::Range(1e-6, 1e4));
-  cli.add_option("--step", time_step, "With --time: sampling step [s]")
+  cli.add_option("--step", f.time_step, "With --time: sampling step [s]")
       ->check(app::FiniteNumber())
       ->check(CLI::Range(1e-7, 10.0));
-  std::string runup;
-  auto* runup_option = cli.add_option(
-      "--runup", runup,
+  cli.add_option(
+      "--runup", f.runup,
       "Run-up (or run-down) FROM:TO:SECONDS [rpm, rpm, s]: time history, order cuts against the "
       "steady state and a waterfall of every coupling torque (CSV + plots); --orders picks the "
       "orders");
-  cli.add_option("--out", out, "Results folder (default: results/<model>)");
-  std::string law;
-  auto* law_option = cli.add_option(
-      "--law", law, "The static characteristic of a coupling: torque against twist (CSV + plot)");
-  modes_flag->excludes(sweep_flag)->excludes(time_option)->excludes(law_option);
-  campbell_flag->excludes(modes_flag)->excludes(sweep_flag)->excludes(time_option);
-  campbell_flag->excludes(law_option);
-  sweep_flag->excludes(time_option)->excludes(law_option);
-  time_option->excludes(law_option);
-  for (auto* other : {modes_flag, sweep_flag, campbell_flag, time_option, law_option})
-    runup_option->excludes(other);
+  cli.add_option("--out", f.out, "Results folder (default: results/<model>)");
+  cli.add_option("--law", f.law,
+                 "The static characteristic of a coupling: torque against twist (CSV + plot)");
+}
+
+// The action the flags choose, after refusing two actions at once and every flag the action
+// does not take.
+const ActionFlags& ChooseAction(const CLI::App& cli) {
+  const ActionFlags* chosen = &Actions().back();
+  for (const auto& row : Actions()) {
+    if (!*row.flag || !cli.count(row.flag)) continue;
+    if (*chosen->flag)
+      throw UsageError(row.flag, std::string("choose one action: ") + chosen->flag + " and " +
+                                     row.flag + " were both given");
+    chosen = &row;
+  }
+  for (const auto& flag : kModifiers)
+    if (cli.count(flag) &&
+        std::find(chosen->takes.begin(), chosen->takes.end(), flag) == chosen->takes.end())
+      throw UsageError(flag, std::string("has no effect with ") + chosen->name);
+  return *chosen;
+}
+
+// The solvers each action can use, and --tolerance only where something is integrated.
+void CheckSolver(const CLI::App& cli, Action action, const SimFlags& f, const app::Setup& setup) {
+  const Model& model = *setup.model;
+  const std::string& solver = f.model.solver;
+  if (action == Action::kRunUp && solver != "integrator" && solver != "auto")
+    throw UsageError("--solver",
+                     "a run-up is always integrated: --runup takes only --solver integrator "
+                     "(or auto)");
+  if (action == Action::kTime && solver != "integrator" && solver != "auto" && solver != "exact")
+    throw UsageError("--solver",
+                     "a time history is integrated (--solver integrator or auto) or, for a "
+                     "linear model, in closed form (--solver exact)");
+  if (action == Action::kTime && solver == "exact" && model.physics() != NetworkPhysics::kLinear)
+    throw UsageError("--solver",
+                     "the closed-form time history (--solver exact) needs a linear model; this "
+                     "one has coupling laws: --solver integrator");
+  const bool integrates = (action == Action::kTime && solver != "exact") ||
+                          action == Action::kRunUp ||
+                          ((action == Action::kEvaluate || action == Action::kSweep) &&
+                           ReadsIntegratorTolerance(setup.protocol, setup.solver, model.physics()));
+  if (cli.count("--tolerance") && !integrates)
+    throw UsageError("--tolerance",
+                     "is the integrator's tolerance: it acts only when the model is integrated "
+                     "(--solver integrator, --time, or auto on tanh or LuGre friction, whose "
+                     "periodic orbits are integrated too)");
+}
+
+int Run(Action action, const SimFlags& f, const app::Setup& setup) {
+  switch (action) {
+    case Action::kModes:
+      return app::Modes(
+          setup,
+          setup.ModesSpeed(f.modes_rpm > 0 ? std::optional<double>(f.modes_rpm) : std::nullopt,
+                           "--speed"),
+          f.json);
+    case Action::kCampbell:
+      setup.Require(AnalysisNeeds::Campbell(), "--campbell");
+      return app::CampbellDiagram(setup, f.orders, f.json, f.out);
+    case Action::kRunUp:
+      setup.Require(AnalysisNeeds::TimeHistory(), "--runup");
+      return app::RunUp(setup, f.runup, f.orders, f.out);
+    case Action::kSweep:
+      setup.Require(AnalysisNeeds::Sweep(), "--sweep");
+      if (f.continuation) return app::FrequencyResponseView(setup, OutDir(f.out, setup));
+      return Sweep(setup, f.out);
+    case Action::kLaw: return Law(setup, f.law, f.out);
+    case Action::kTime: {
+      setup.Require(AnalysisNeeds::TimeHistory(), "--time");
+      const double end = setup.HistoryEnd(
+          f.time_end > 0 ? std::optional<double>(f.time_end) : std::nullopt, "--end");
+      if (end / f.time_step > 2e7)
+        throw UsageError("--step", "more than 2e7 samples: raise --step or lower --end");
+      return Time(setup, f.time_rpm, end, f.time_step, f.model.solver == "exact", f.out);
+    }
+    case Action::kEvaluate: break;
+  }
+  setup.Require(AnalysisNeeds::Evaluation(), Actions().back().name);
+  return Evaluate(setup, f.json);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"torsion-sim: evaluate one design of a torsional network model"};
+  SimFlags f;
+  AddFlags(cli, f);
   return app::Main(cli, argc, argv, [&]() {
-    if (schema) {
+    if (f.schema) {
       std::cout << ModelSchemaJson();
       return 0;
     }
-    if (options.model_path.empty())
-      throw ModelError(SourceMark{}, "MODEL", "a model file is required (or --schema)");
-    // An option that would not act on the chosen action is refused, not ignored.
-    if (modes) {
-      app::RefuseOptions(cli, "--modes",
-                         {"--protocol", "--duration", "--speeds", "--solver", "--tolerance",
-                          "--end", "--step", "--out"});
-    } else if (campbell) {
-      app::RefuseOptions(
-          cli, "--campbell",
-          {"--protocol", "--duration", "--solver", "--tolerance", "--end", "--step"});
-    } else if (sweep) {
-      app::RefuseOptions(cli, "--sweep", {"--json", "--end", "--step"});
-    } else if (!law.empty()) {
-      app::RefuseOptions(
-          cli, "--law",
-          {"--json", "--protocol", "--duration", "--speeds", "--solver", "--end", "--step"});
-    } else if (!runup.empty()) {
-      app::RefuseOptions(cli, "--runup",
-                         {"--json", "--protocol", "--duration", "--speeds", "--end", "--step"});
-      if (options.solver != "integrator" && options.solver != "auto")
-        throw ModelError(SourceMark{}, "--solver",
-                         "a run-up is always integrated: --runup takes only --solver integrator "
-                         "(or auto)");
-    } else if (time_rpm > 0) {
-      app::RefuseOptions(cli, "--time", {"--json", "--protocol", "--speeds"});
-      if (options.solver != "integrator" && options.solver != "auto" && options.solver != "exact")
-        throw ModelError(SourceMark{}, "--solver",
-                         "a time history is integrated (--solver integrator or auto) or, for a "
-                         "linear model, in closed form (--solver exact)");
-    } else {
-      app::RefuseOptions(cli, "an evaluation (no --modes, --sweep, --time, --runup or --law)",
-                         {"--end", "--step", "--out"});
-    }
+    if (f.model.model_path.empty())
+      throw UsageError("MODEL", "a model file is required (or --schema)");
+    const Action action = ChooseAction(cli).action;
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
-    if ((time_rpm > 0 || !runup.empty()) && !cli.count("--tolerance")) options.tolerance = 1e-9;
-    const app::Setup setup = app::LoadSetup(options);
-    const bool integrates =
-        (time_rpm > 0 && options.solver != "exact") || !runup.empty() ||
-        options.solver == "integrator" ||
-        (options.solver == "auto" && setup.model->physics() == NetworkPhysics::kSmooth);
-    if (cli.count("--tolerance") && (modes || !law.empty() || !integrates))
-      throw ModelError(
-          SourceMark{}, "--tolerance",
-          "is the integrator's tolerance: it acts only when the model is integrated "
-          "(--solver integrator, --time, or auto on tanh or LuGre friction, whose periodic "
-          "orbits are integrated too)");
+    if ((action == Action::kTime || action == Action::kRunUp) && !cli.count("--tolerance"))
+      f.model.tolerance = 1e-9;
+    const app::Setup setup = app::LoadSetup(f.model);
+    CheckSolver(cli, action, f, setup);
     app::PrintWarnings(*setup.model);
-    if (!campbell && runup.empty() && cli.count("--orders"))
-      throw ModelError(SourceMark{}, "--orders", "acts only with --campbell or --runup");
-    if (cli.count("--speed") && !modes)
-      throw ModelError(SourceMark{}, "--speed", "acts only with --modes");
-    if (modes)
-      return app::Modes(
-          setup,
-          setup.ModesSpeed(modes_rpm > 0 ? std::optional<double>(modes_rpm) : std::nullopt,
-                           "--speed"),
-          json);
-    if (campbell) {
-      setup.Require(AnalysisNeeds::Campbell(), "--campbell");
-      return app::CampbellDiagram(setup, orders, json, out);
-    }
-    if (!runup.empty()) {
-      setup.Require(AnalysisNeeds::TimeHistory(), "--runup");
-      return app::RunUp(setup, runup, orders, out);
-    }
-    if (sweep) {
-      setup.Require(AnalysisNeeds::Sweep(), "--sweep");
-      if (continuation) return app::FrequencyResponseView(setup, OutDir(out, setup));
-      return Sweep(setup, out);
-    }
-    if (!law.empty()) return Law(setup, law, out);
-    if (time_rpm > 0) {
-      setup.Require(AnalysisNeeds::TimeHistory(), "--time");
-      const double end =
-          setup.HistoryEnd(time_end > 0 ? std::optional<double>(time_end) : std::nullopt, "--end");
-      if (end / time_step > 2e7)
-        throw ModelError(SourceMark{}, "--step",
-                         "more than 2e7 samples: raise --step or lower --end");
-      if (options.solver == "exact" && setup.model->physics() != NetworkPhysics::kLinear)
-        throw ModelError(SourceMark{}, "--solver",
-                         "the closed-form time history (--solver exact) needs a linear model; "
-                         "this one has coupling laws: --solver integrator");
-      return Time(setup, time_rpm, end, time_step, options.solver == "exact", out);
-    }
-    setup.Require(AnalysisNeeds::Evaluation(),
-                  "an evaluation (no --modes, --sweep, --time, "
-                  "--runup, --campbell or --law)");
-    return Evaluate(setup, json);
+    return Run(action, f, setup);
   });
 }

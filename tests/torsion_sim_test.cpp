@@ -76,8 +76,8 @@ TEST(TorsionSim, AModalOnlyModelGivesModesAndEachOtherAnalysisNamesWhatItNeeds) 
   };
   for (const Refusal& r : std::vector<Refusal>{
            {"",
-            "torques: an evaluation (no --modes, --sweep, --time, --runup, --campbell or "
-            "--law) needs torques that drive the network, and the model has no 'torques'"},
+            "torques: an evaluation (no --modes, --campbell, --sweep, --law, --runup or "
+            "--time) needs torques that drive the network, and the model has no 'torques'"},
            {"--sweep", "torques: --sweep needs torques that drive the network"},
            {"--time 1000 --end 1", "torques: --time needs torques"},
            {"--runup 800:2000:20", "torques: --runup needs torques"},
@@ -355,6 +355,16 @@ TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
                            " --time 1200 --solver vanloan", " --time 1200 --speeds 600:2000:5",
                            " --end 1", " --json --sweep"})
     EXPECT_EQ(Sim(Model("DMF") + args).status, 2) << args;
+  // One action per run; each refusal names the flag and the action.
+  EXPECT_THAT(Sim(Model("DMF") + " --modes --sweep").err,
+              HasSubstr("--sweep: choose one action: --modes and --sweep were both given"));
+  EXPECT_THAT(Sim(Model("DMF") + " --continuation").err,
+              HasSubstr("--continuation: has no effect with an evaluation (no --modes"));
+  EXPECT_THAT(Sim(Model("DMF") + " --modes --orders 2").err,
+              HasSubstr("--orders: has no effect with --modes"));
+  // The steady state of a linear model is solved, not integrated: no tolerance acts on it.
+  EXPECT_THAT(Sim(Model("DMF") + " --protocol steady --solver integrator --tolerance 1e-6").err,
+              HasSubstr("--tolerance: is the integrator's tolerance"));
 }
 
 // the loops of a time history and the static characteristic of a coupling law.

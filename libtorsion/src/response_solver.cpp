@@ -46,6 +46,13 @@ std::string SolverMismatch(const Protocol& protocol, const SolverOptions& option
   return "";
 }
 
+bool ReadsIntegratorTolerance(const Protocol& protocol, const SolverOptions& options,
+                              NetworkPhysics physics) {
+  if (physics == NetworkPhysics::kSmooth) return true;
+  return protocol.kind == Protocol::Kind::kTransient &&
+         options.method == TransientMethod::kIntegrator;
+}
+
 namespace {
 
 std::unique_ptr<ResponseSolver> MakeSolverOfOneNetwork(const Protocol& protocol,
@@ -56,9 +63,7 @@ std::unique_ptr<ResponseSolver> MakeSolverOfOneNetwork(const Protocol& protocol,
   if (protocol.kind == Protocol::Kind::kSteady && physics != NetworkPhysics::kLinear)
     return std::make_unique<PeriodicOrbitSolver>(options.integrator_tolerance);
   if (protocol.kind == Protocol::Kind::kSteady) return std::make_unique<SteadyStateSolver>();
-  const bool integrate =
-      options.method == TransientMethod::kIntegrator || physics == NetworkPhysics::kSmooth;
-  if (physics != NetworkPhysics::kLinear && integrate)
+  if (physics != NetworkPhysics::kLinear && ReadsIntegratorTolerance(protocol, options, physics))
     return std::make_unique<NonlinearIntegratorSolver>(protocol.start_s, protocol.duration_s,
                                                        options.integrator_tolerance);
   if (physics == NetworkPhysics::kPiecewiseLinear)

@@ -67,6 +67,12 @@ struct SolverOptions {
 std::string SolverMismatch(const Protocol& protocol, const SolverOptions& options,
                            NetworkPhysics physics);
 
+// Whether the solver MakeResponseSolver picks for these reads the integrator tolerance (CVODES
+// for smooth laws, steady or transient; the integrators of --solver integrator), so a program
+// can refuse a tolerance that would act on nothing.
+bool ReadsIntegratorTolerance(const Protocol& protocol, const SolverOptions& options,
+                              NetworkPhysics physics);
+
 // The solver of a protocol: steady state, or transient statistics over the protocol's window.
 // `speed_dependent` (a model with centrifugal pendulums): one that prepares the network anew
 // at every speed. Throws std::invalid_argument with SolverMismatch's message if none fits.
