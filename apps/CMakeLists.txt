@@ -20,7 +20,8 @@ add_executable(torsion-opt torsion_opt.cpp opt/study_model.cpp opt/study_plan.cp
 target_include_directories(torsion-opt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/opt)
 target_link_libraries(torsion-opt PRIVATE torsion_app torsion::plugins)
 
-add_executable(torsion-gsa torsion_gsa.cpp)
+add_executable(torsion-gsa torsion_gsa.cpp gsa/gsa_outputs.cpp)
+target_include_directories(torsion-gsa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gsa)
 target_link_libraries(torsion-gsa PRIVATE torsion_app torsion::plugins)
 
 install(TARGETS torsion-sim torsion-opt torsion-gsa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -133,12 +133,6 @@ void PrintWarnings(const Model& model) {
   for (const auto& w : model.warnings()) std::cerr << "warning: " << w << "\n";
 }
 
-void RefuseOptions(const CLI::App& app, const std::string& action,
-                   const std::vector<std::string>& flags) {
-  for (const auto& flag : flags)
-    if (app.count(flag)) throw ModelError(SourceMark{}, flag, "has no effect with " + action);
-}
-
 int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   try {
     app.parse(argc, argv);

@@ -1,6 +1,6 @@
 // What the command-line programs share: the common model options (--scenario, --set, --protocol,
 // --duration, --speeds, --solver, --tolerance), the policies every program follows (results
-// folder, scenario label, thread count, warnings, refused options), atomic result files and
+// folder, scenario label, thread count, warnings, the study flags), atomic result files and
 // gnuplot plots.
 #pragma once
 
@@ -102,11 +102,6 @@ std::string ScenarioLabel(const std::string& scenario);
 
 // The model's warnings on stderr, one line each ("warning: ...").
 void PrintWarnings(const Model& model);
-
-// Throws ModelError (exit status 2) naming the first of `flags` given on the command line:
-// they have no effect on `action`.
-void RefuseOptions(const CLI::App& app, const std::string& action,
-                   const std::vector<std::string>& flags);
 
 // Runs `body` and maps errors to exit statuses: ModelError and bad options → 2 (message on
 // stderr), anything else → 1; then waits for the plots queued by RenderPlot.
