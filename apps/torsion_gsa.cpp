@@ -33,8 +33,9 @@ int main(int argc, char** argv) {
     setup.Require(AnalysisNeeds::Evaluation(), "torsion-gsa");
     CheckStudy(*setup.model, Plugins(), {});
     if (!json) app::PrintWarnings(*setup.model);
-    const SensitivityOptions o = ResolveSensitivityOptions(*setup.model, given, Spelling::kFlag,
-                                                           threads.value_or(app::DefaultThreads()));
+    SensitivityOptions o = ResolveSensitivityOptions(*setup.model, given, Spelling::kFlag,
+                                                     threads.value_or(app::DefaultThreads()));
+    o.ranks = mpi.distributor();
     const std::string name = method.empty() ? setup.model->spec().study.sensitivity.method : method;
 
     gsa::GsaRun run{&setup, model_options.sets, name, o, {}};

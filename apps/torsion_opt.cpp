@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.0, 1e5));
   return app::Main(cli, argc, argv, [&]() {
     o.threads = threads.value_or(app::DefaultThreads());
+    o.ranks = mpi.distributor();
     // Load, plan and check everything before any result is written.
     std::vector<std::shared_ptr<const Model>> models;
     for (const auto& path : o.models) {

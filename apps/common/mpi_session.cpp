@@ -131,7 +131,6 @@ MpiSession::MpiSession(int* argc, char*** argv) : impl_(std::make_unique<Impl>()
   MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
   if (ranks_ == 1) return;
   impl_->distributor = std::make_unique<MpiDistributor>(rank_, ranks_);
-  SetDistributor(impl_->distributor.get());
   if (rank_ != 0) {
     // Rank 0 speaks for all: the others compute, print nothing and write nothing.
     SetWritesResults(false);
@@ -140,8 +139,9 @@ MpiSession::MpiSession(int* argc, char*** argv) : impl_(std::make_unique<Impl>()
   }
 }
 
+Distributor* MpiSession::distributor() const { return impl_->distributor.get(); }
+
 MpiSession::~MpiSession() {
-  SetDistributor(nullptr);
   impl_->distributor.reset();
   if (impl_->initialized) MPI_Finalize();
 }
@@ -151,16 +151,15 @@ MpiSession::~MpiSession() {
 struct MpiSession::Impl {};
 MpiSession::MpiSession(int*, char***) {}
 MpiSession::~MpiSession() = default;
+Distributor* MpiSession::distributor() const { return nullptr; }
 
 #endif
 
-Distributor::Stats DistributionSnapshot() {
-  Distributor* d = CurrentDistributor();
+Distributor::Stats DistributionSnapshot(Distributor* d) {
   return d ? d->Gather() : Distributor::Stats{};
 }
 
-nlohmann::ordered_json ProcessReport(const Distributor::Stats& since) {
-  Distributor* d = CurrentDistributor();
+nlohmann::ordered_json ProcessReport(Distributor* d, const Distributor::Stats& since) {
   if (!d) return nullptr;
   const Distributor::Stats now = d->Gather();
   nlohmann::ordered_json items = nlohmann::ordered_json::array(),

@@ -22,6 +22,8 @@ class MpiSession {
 
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
+  // What the program hands the plugins (their options' `ranks`); null with one process.
+  Distributor* distributor() const;
 
   struct Impl;
 
@@ -31,10 +33,10 @@ class MpiSession {
 };
 
 // The distributor's counts so far (collective); empty without one.
-Distributor::Stats DistributionSnapshot();
+Distributor::Stats DistributionSnapshot(Distributor* ranks);
 // What the ranks did since `since`, for summary.json: {"ranks", "items_per_rank" (designs of
 // batches, points of refinements), "busy_s_per_rank", "communication_s", "idle_fraction"};
 // null without a distributor. Collective.
-nlohmann::ordered_json ProcessReport(const Distributor::Stats& since);
+nlohmann::ordered_json ProcessReport(Distributor* ranks, const Distributor::Stats& since);
 
 }  // namespace torsion::app

@@ -202,9 +202,6 @@ void WriteSummary(const StudyResult& r) {
   s["settings"] = {{"method", study.pareto.method}, {"objectives", study.pareto.objectives}};
   s["settings"].update(SearchSettingsJson(options));
   s["settings"].update(Json{{"threads", options.threads},
-                            {"crossover_probability", options.crossover_probability},
-                            {"crossover_eta", options.crossover_eta},
-                            {"mutation_eta", options.mutation_eta},
                             {"refine", plan.refine ? study.refine.method : "none"},
                             {"hypervolume_reference", options.reference}});
   const double total_s = r.Seconds();
@@ -225,7 +222,8 @@ void WriteSummary(const StudyResult& r) {
   s["best"] = BestPerObjective(r);
   s["partial"] = r.interrupted;
   s["generations_done"] = r.search.generations_done;
-  if (const Json processes = app::ProcessReport(r.processes_at_start); !processes.is_null())
+  if (const Json processes = app::ProcessReport(options.ranks, r.processes_at_start);
+      !processes.is_null())
     s["processes"] = processes;
   app::WriteFileAtomic(plan.dir + "/summary.json", s.dump(2) + "\n");
 }

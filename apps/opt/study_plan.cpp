@@ -48,6 +48,7 @@ std::string Difference(const Json& a, const Json& b) {
 ParetoOptions SearchOptions(const OptOptions& o, const Model& model, const std::string& scenario,
                             const std::shared_ptr<const Model>& shared) {
   ParetoOptions options = ResolveParetoOptions(model, o.search, Spelling::kFlag, o.threads);
+  options.ranks = o.ranks;
   const Evaluator evaluator(shared, model.ScenarioParameters(scenario), model.protocol(),
                             model.speeds());
   options.reference = ReferencePoint(model, evaluator);

@@ -27,6 +27,7 @@ struct OptOptions {
   std::string out;      // "": results/<model>
   GivenOptions search;  // --population, --generations, --seed: over the model's study.pareto
   int threads = 0;      // resolved: all cores if not given
+  Distributor* ranks = nullptr;  // the MPI ranks every batch is spread over (null: one process)
   bool no_refine = false;
   bool quiet = false;
   bool resume = false;

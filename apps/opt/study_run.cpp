@@ -21,7 +21,7 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
                      const PlannedStudy& plan, const std::atomic<bool>& stop) {
   StudyResult r;
   r.start = std::chrono::steady_clock::now();
-  r.processes_at_start = app::DistributionSnapshot();
+  r.processes_at_start = app::DistributionSnapshot(o.ranks);
   r.model = model;
   r.model_path = o.models[plan.model];
   r.plan = &plan;
@@ -49,8 +49,7 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
               << " s left   " << std::defaultfloat << std::setprecision(6) << std::flush;
   };
   // Across MPI ranks the stop is collective: every rank stops after the same generation.
-  const auto stopped = [&stop] {
-    Distributor* ranks = CurrentDistributor();
+  const auto stopped = [&stop, ranks = o.ranks] {
     return ranks ? ranks->Any(stop.load()) : stop.load();
   };
   hooks.stop = stopped;
@@ -78,6 +77,7 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   // The refinement's hooks: the points not begun stay as searched when stopped, and the
   // search's progress line goes on for the points (a costly model refines for minutes).
   RefineOptions ro = ResolveRefineOptions(*model, o.threads);
+  ro.ranks = o.ranks;
   ro.stop = [&stop] { return stop.load(); };
   bool shown = false;
   ro.progress = [&](int done, int total) {

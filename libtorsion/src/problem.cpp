@@ -66,7 +66,8 @@ bool CentralDifferenceJacobian(int dimension, int count, const double* x,
 }
 
 std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double>& designs,
-                                std::vector<double>& objectives, int threads) {
+                                std::vector<double>& objectives, int threads,
+                                Distributor* distributor) {
   const int d = problem.dimension(), m = problem.objective_count();
   const int count = static_cast<int>(designs.size() / d);
   objectives.assign(static_cast<std::size_t>(count) * m, 0.0);
@@ -80,7 +81,6 @@ std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double
                                     &f[static_cast<std::size_t>(i) * m], workspace.get());
     });
   };
-  Distributor* distributor = CurrentDistributor();
   if (!distributor || distributor->ranks() == 1) {
     evaluate(0, count, objectives.data(), ok.data());
     return ok;
@@ -107,12 +107,5 @@ std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double
   }
   return ok;
 }
-
-namespace {
-Distributor* current_distributor = nullptr;
-}  // namespace
-
-Distributor* CurrentDistributor() { return current_distributor; }
-void SetDistributor(Distributor* distributor) { current_distributor = distributor; }
 
 }  // namespace torsion

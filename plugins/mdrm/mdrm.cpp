@@ -47,7 +47,7 @@ SensitivityResult Mdrm::Analyze(const Problem& problem, const SensitivityOptions
       designs.insert(designs.end(), x.begin(), x.end());
     }
   std::vector<double> f;
-  const auto ok = EvaluateBatch(problem, designs, f, options.threads);
+  const auto ok = EvaluateBatch(problem, designs, f, options.threads, options.ranks);
 
   SensitivityResult result = SensitivityResult::Start(problem, ok);
   if (result.failed_evaluations > 0)

@@ -144,12 +144,12 @@ bool IsCopy(Population& p, int i) {
 }
 
 // Evaluates rows [begin, end) of p; failed designs get +inf objectives.
-long EvaluateRows(const Problem& problem, Population& p, int begin, int end, int threads,
-                  long* failed) {
+long EvaluateRows(const Problem& problem, Population& p, int begin, int end,
+                  const ParetoOptions& options, long* failed) {
   const std::vector<double> x(p.x.begin() + static_cast<std::ptrdiff_t>(begin) * p.d,
                               p.x.begin() + static_cast<std::ptrdiff_t>(end) * p.d);
   std::vector<double> f;
-  const auto ok = EvaluateBatch(problem, x, f, threads);
+  const auto ok = EvaluateBatch(problem, x, f, options.threads, options.ranks);
   for (std::size_t i = 0; i < ok.size(); ++i) {
     double* row = p.F(begin + static_cast<int>(i));
     bool finite = ok[i];
@@ -191,7 +191,7 @@ class Run {
     for (int i = 0; i < n_; ++i)
       for (int j = 0; j < d_; ++j) pool_.X(i)[j] = lo_[j] + rng_.Uniform() * (hi_[j] - lo_[j]);
     result_.evaluations +=
-        EvaluateRows(problem_, pool_, 0, n_, options_.threads, &result_.failed_evaluations);
+        EvaluateRows(problem_, pool_, 0, n_, options_, &result_.failed_evaluations);
     Report(0, RankParents());
     return 1;
   }
@@ -217,7 +217,7 @@ class Run {
   void Generation(int generation) {
     Breed();
     result_.evaluations +=
-        EvaluateRows(problem_, pool_, n_, 2 * n_, options_.threads, &result_.failed_evaluations);
+        EvaluateRows(problem_, pool_, n_, 2 * n_, options_, &result_.failed_evaluations);
     Survive();
     Report(generation, RankParents());
   }

@@ -210,7 +210,7 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
   std::vector<ParetoPoint> refined(front.size());
   RefineCounts counts;
   const int count = static_cast<int>(front.size());
-  Distributor* distributor = CurrentDistributor();
+  Distributor* distributor = options.ranks;
   const bool one_process = !distributor || distributor->ranks() == 1;
   Progress progress(options, count, one_process);
   if (one_process) {

@@ -86,7 +86,7 @@ SensitivityResult SobolIndices::Analyze(const Problem& problem,
       designs.insert(designs.end(), x.begin(), x.end());
     }
   std::vector<double> f;
-  const auto ok = EvaluateBatch(problem, designs, f, options.threads);
+  const auto ok = EvaluateBatch(problem, designs, f, options.threads, options.ranks);
 
   SensitivityResult result = SensitivityResult::Start(problem, ok);
   // A row of the scheme with any failed evaluation is left out of the estimates.

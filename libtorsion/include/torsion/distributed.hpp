@@ -2,8 +2,9 @@
 // Every process runs the same algorithm on the same data (the searches and samplers are
 // deterministic), so every process reaches the same loops in the same order; a Distributor
 // hands the items of each loop out and gives every process all the results. Which process
-// computed an item never changes it, so results do not depend on the process count. Without a
-// Distributor (the default) this process computes everything.
+// computed an item never changes it, so results do not depend on the process count. A program
+// hands its Distributor to the plugins in their options (`ranks`, beside `threads`, as pagmo2
+// hands an algorithm its batch evaluator); without one (null) this process computes everything.
 #pragma once
 
 #include <functional>
@@ -34,9 +35,5 @@ class Distributor {
   };
   virtual Stats Gather() = 0;
 };
-
-// The process-wide Distributor, nullptr if none. Set once, before any study starts.
-Distributor* CurrentDistributor();
-void SetDistributor(Distributor* distributor);
 
 }  // namespace torsion

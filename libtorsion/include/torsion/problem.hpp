@@ -12,6 +12,8 @@
 
 namespace torsion {
 
+class Distributor;  // distributed.hpp
+
 class Problem {
  public:
   // Per-thread scratch of a problem (an evaluator workspace, say); may be null.
@@ -54,8 +56,10 @@ bool CentralDifferenceJacobian(int dimension, int count, const double* x,
                                double* jacobian);
 
 // Row-major designs (count × dimension) → objectives (count × objective_count), split over
-// threads by index so the result does not depend on the thread count. ok[i] false: failed.
+// threads by index, and over the processes of `ranks` if given, so the result depends on
+// neither count. ok[i] false: failed.
 std::vector<char> EvaluateBatch(const Problem& problem, const std::vector<double>& designs,
-                                std::vector<double>& objectives, int threads);
+                                std::vector<double>& objectives, int threads,
+                                Distributor* ranks = nullptr);
 
 }  // namespace torsion

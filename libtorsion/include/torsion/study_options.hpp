@@ -16,6 +16,8 @@
 
 namespace torsion {
 
+class Distributor;  // distributed.hpp
+
 // Seeds are read as 31-bit numbers everywhere.
 inline constexpr double kMaxSeed = 2147483647;
 
@@ -26,6 +28,7 @@ struct ParetoOptions {
   int elite_count = 4;
   std::uint64_t seed = 1;
   int threads = 1;
+  Distributor* ranks = nullptr;  // the processes a batch is spread over; null: this one
   double crossover_probability = 0.9;
   double crossover_eta = 20.0;
   double mutation_probability = -1.0;
@@ -78,6 +81,7 @@ struct RefineOptions {
   bool anchor = true;
   int gap_points = 10;
   int threads = 1;
+  Distributor* ranks = nullptr;  // the processes the points are spread over; null: this one
   // Polled before each point (from any thread): once true, the points not yet begun are left
   // as they are (a stop request).
   std::function<bool()> stop;
@@ -119,6 +123,7 @@ struct SensitivityOptions {
   int bootstrap = 200;
   std::uint64_t seed = 1;
   int threads = 1;
+  Distributor* ranks = nullptr;  // the processes the samples are spread over; null: this one
 
   template <typename Self, typename Visit>
   static void Fields(Self& o, Visit&& visit) {
