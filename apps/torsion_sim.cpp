@@ -255,8 +255,7 @@ int Law(const app::Setup& setup, const std::string& coupling, const std::string&
   if (signal < 0) {
     std::vector<std::string> names;
     for (const auto& c : model.spec().couplings) names.push_back(c.name);
-    throw ModelError(SourceMark{}, "--law",
-                     "no coupling '" + coupling + "'" + DidYouMean(coupling, names));
+    throw UsageError("--law", "no coupling '" + coupling + "'" + DidYouMean(coupling, names));
   }
   const Network net = model.Assemble(setup.parameters.data(), {signal});
   CouplingLaw law;

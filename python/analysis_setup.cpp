@@ -12,9 +12,8 @@ AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& k
   if (keywords.protocol) {
     request.protocol = Parse<Protocol::Kind>(*keywords.protocol);
     if (!request.protocol)
-      throw ModelError(
-          SourceMark{}, "protocol",
-          "expected " + NameList<Protocol::Kind>() + ", found '" + *keywords.protocol + "'");
+      throw UsageError("protocol", "expected " + NameList<Protocol::Kind>() + ", found '" +
+                                       *keywords.protocol + "'");
   }
   request.duration_s = keywords.duration;
   if (keywords.speeds) {
@@ -24,9 +23,8 @@ AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& k
   }
   const auto method = Parse<TransientMethod>(keywords.solver);
   if (!method)
-    throw ModelError(
-        SourceMark{}, "solver",
-        "expected " + NameList<TransientMethod>() + ", found '" + keywords.solver + "'");
+    throw UsageError(
+        "solver", "expected " + NameList<TransientMethod>() + ", found '" + keywords.solver + "'");
   request.method = *method;
   request.tolerance = keywords.tolerance;
   return ResolveAnalysis(std::move(model), request,

@@ -43,9 +43,9 @@ inline std::vector<double> DesignOf(const AnalysisSetup& setup,
   const int d = setup.model->design_space().size();
   if (!design) return std::vector<double>(setup.parameters.begin(), setup.parameters.begin() + d);
   if (design->ndim() != 1 || design->shape(0) != d)
-    throw ModelError(SourceMark{}, "design",
-                     "expected " + std::to_string(d) + " values (" +
-                         std::to_string(design->size()) + " given), in the order of design_names");
+    throw UsageError("design", "expected " + std::to_string(d) + " values (" +
+                                   std::to_string(design->size()) +
+                                   " given), in the order of design_names");
   return std::vector<double>(design->data(), design->data() + d);
 }
 
@@ -87,9 +87,8 @@ struct PyEvaluator {
     const int d = evaluator->dimension(), m = evaluator->objective_count();
     const bool single = x.ndim() == 1;
     if (!(single ? x.shape(0) == d : x.ndim() == 2 && x.shape(1) == d))
-      throw ModelError(SourceMark{}, "X",
-                       "expected an array of shape (n, " + std::to_string(d) + ") or (" +
-                           std::to_string(d) + ",): one column per design parameter");
+      throw UsageError("X", "expected an array of shape (n, " + std::to_string(d) + ") or (" +
+                                std::to_string(d) + ",): one column per design parameter");
     const std::vector<double> designs(x.data(), x.data() + x.size());
     std::vector<double> objectives;
     std::vector<EvalStatus> status;
@@ -113,7 +112,7 @@ struct PyEvaluator {
     std::vector<int> indices;
     for (const auto& name : names) {
       const int index = model.FindSignal(name);
-      if (index < 0) throw ModelError(SourceMark{}, "signals", "no signal '" + name + "'");
+      if (index < 0) throw UsageError("signals", "no signal '" + name + "'");
       indices.push_back(index);
     }
     const std::vector<double> x = DesignOf(setup, design);

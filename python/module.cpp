@@ -78,7 +78,7 @@ std::vector<int> SignalIndices(const Model& model, const std::vector<std::string
   std::vector<int> indices;
   for (const auto& name : names) {
     const int index = model.FindSignal(name);
-    if (index < 0) throw ModelError(SourceMark{}, "signals", "no signal '" + name + "'");
+    if (index < 0) throw UsageError("signals", "no signal '" + name + "'");
     indices.push_back(index);
   }
   return indices;
@@ -163,13 +163,14 @@ py::dict RunUpOf(const PyModel& m, double from_rpm, double to_rpm, double second
 PYBIND11_MODULE(_torsion, m) {
   m.doc() = "libtorsion: torsional-vibration simulation and optimization of drivetrains.";
   static py::exception<ModelError> model_error(m, "ModelError", PyExc_ValueError);
+  static py::exception<UsageError> usage_error(m, "UsageError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ModelError& e) {
       model_error(e.what());
     } catch (const UsageError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      usage_error(e.what());
     }
   });
 

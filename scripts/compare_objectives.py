@@ -27,7 +27,7 @@ def objectives():
             for protocol in ["transient", "steady"]:
                 try:
                     ev = model.evaluator(scenario=scenario, protocol=protocol)
-                except torsion.ModelError:
+                except (torsion.ModelError, torsion.UsageError):
                     continue  # no such scenario, or a solver mismatch (coupling laws)
                 if not ev.design_names or "_arc" in path:
                     continue

@@ -51,7 +51,7 @@ TEST(Model, SetRejectsUnknownParameterWithSuggestion) {
   try {
     model->Override(params, "J_pp", 1.0);
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const UsageError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("no parameter 'J_pp'"));
     EXPECT_THAT(std::string(e.what()), HasSubstr("did you mean 'J_p'"));
   }
@@ -60,13 +60,13 @@ TEST(Model, SetRejectsUnknownParameterWithSuggestion) {
 TEST(Model, SetRejectsPhysicallyImpossibleValues) {
   const auto model = testing::ShippedModel("psptsTMF");
   auto params = model->NominalParameters();
-  EXPECT_THROW(model->Override(params, "J_s", 0.0), ModelError);
-  EXPECT_THROW(model->Override(params, "c_ps", -1.0), ModelError);
-  EXPECT_THROW(model->Override(params, "T_m", 0.0), ModelError);  // F1 divides by it
+  EXPECT_THROW(model->Override(params, "J_s", 0.0), UsageError);
+  EXPECT_THROW(model->Override(params, "c_ps", -1.0), UsageError);
+  EXPECT_THROW(model->Override(params, "T_m", 0.0), UsageError);  // F1 divides by it
   try {
     model->Override(params, "k_pt", -5.0);
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const UsageError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("stiffness of coupling 'pt'"));
   }
   model->Override(params, "k_ps", 20000.0);  // outside the bounds is allowed

@@ -25,8 +25,7 @@ namespace {
 
 double ParseDouble(const std::string& text, const std::string& what) {
   const auto value = ParseNumberText(text);
-  if (!value)
-    throw ModelError(SourceMark{}, what, "expected a finite number, found '" + text + "'");
+  if (!value) throw UsageError(what, "expected a finite number, found '" + text + "'");
   return *value;
 }
 
@@ -64,7 +63,7 @@ std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::str
   for (const auto& set : sets) {
     const auto eq = set.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw ModelError(SourceMark{}, "--set", "expected NAME=VALUE, found '" + set + "'");
+      throw UsageError("--set", "expected NAME=VALUE, found '" + set + "'");
     const std::string name = set.substr(0, eq);
     parsed.emplace_back(name, ParseDouble(set.substr(eq + 1), "--set " + name));
   }
@@ -74,13 +73,13 @@ std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::str
 SpeedGrid ParseSpeeds(const std::string& text) {
   const auto a = text.find(':'), b = text.rfind(':');
   if (a == std::string::npos || a == b)
-    throw ModelError(SourceMark{}, "--speeds", "expected FROM:TO:POINTS, found '" + text + "'");
+    throw UsageError("--speeds", "expected FROM:TO:POINTS, found '" + text + "'");
   SpeedGrid grid;
   grid.from_rpm = ParseDouble(text.substr(0, a), "--speeds");
   grid.to_rpm = ParseDouble(text.substr(a + 1, b - a - 1), "--speeds");
   const double points = ParseDouble(text.substr(b + 1), "--speeds");
   if (points != std::floor(points) || std::abs(points) > 1e9)
-    throw ModelError(SourceMark{}, "--speeds",
+    throw UsageError("--speeds",
                      "POINTS must be a whole number, found '" + text.substr(b + 1) + "'");
   grid.points = static_cast<int>(points);
   return grid;

@@ -41,7 +41,7 @@ std::shared_ptr<const Model> LoadStudyModel(const std::string& path,
     original->Override(checked, name, value);  // an unknown name, a value out of its domain
     const auto& design = original->design_space().names;
     if (std::find(design.begin(), design.end(), name) != design.end())
-      throw ModelError(SourceMark{}, "--set " + name,
+      throw UsageError("--set " + name,
                        "is a design parameter: the study varies it within its bounds");
     for (auto& p : spec.parameters)
       if (p.name == name) p.value = value;

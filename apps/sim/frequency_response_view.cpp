@@ -56,11 +56,11 @@ void WriteBlocks(const FrequencyResponse& r, int output, const std::string& name
 int FrequencyResponseView(const Setup& setup, const std::string& dir) {
   const Model& model = *setup.model;
   if (setup.protocol.kind != Protocol::Kind::kSteady)
-    throw ModelError(SourceMark{}, "--continuation",
+    throw UsageError("--continuation",
                      "traces the periodic steady state: it needs the steady protocol "
                      "(--protocol steady, or protocol: {kind: steady} in the model)");
   if (model.speed_dependent())
-    throw ModelError(SourceMark{}, "--continuation",
+    throw UsageError("--continuation",
                      "a model with centrifugal pendulums or torque tables changes its network "
                      "with the speed, which the continuation does not follow: --sweep alone");
   RequireForcedAnalysis(setup);
@@ -78,7 +78,7 @@ int FrequencyResponseView(const Setup& setup, const std::string& dir) {
   try {
     r = TraceFrequencyResponse(net, options);
   } catch (const std::invalid_argument& e) {
-    throw ModelError(SourceMark{}, "--continuation", e.what());
+    throw UsageError("--continuation", e.what());
   }
   if (traced >= 20) std::cerr << "\r" << std::string(48, ' ') << "\r";
 

@@ -51,7 +51,7 @@ std::vector<double> ParseOrders(const std::string& text, const Network& net) {
       if (used == s.size() && std::isfinite(v) && v > 0) return v;
     } catch (const std::exception&) {
     }
-    throw ModelError(SourceMark{}, "--orders",
+    throw UsageError("--orders",
                      "'" + s + "' is not a positive order: give a list (2,4,6) or FROM:TO:STEP");
   };
   if (text.empty()) {
@@ -73,7 +73,7 @@ std::vector<double> ParseOrders(const std::string& text, const Network& net) {
     for (std::string part; std::getline(in, part, ',');) orders.push_back(number(part));
   }
   if (orders.empty())
-    throw ModelError(SourceMark{}, "--orders",
+    throw UsageError("--orders",
                      "the model has no harmonic torque: give the engine orders to draw");
   return orders;
 }

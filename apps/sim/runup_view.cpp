@@ -34,15 +34,14 @@ RunUpSpec ParseRamp(const std::string& text) {
         "expected FROM:TO:SECONDS (rpm, rpm, s), e.g. 600:2000:10, found '" + text + "'");
   spec.from_rpm = parts[0], spec.to_rpm = parts[1], spec.duration_s = parts[2];
   if (const std::string problem = spec.Problem(); !problem.empty())
-    throw ModelError(SourceMark{}, "--runup", problem + ", found '" + text + "'");
+    throw UsageError("--runup", problem + ", found '" + text + "'");
   // The order analysis needs whole windows of OrderWindows::revolutions.
   const double revolutions = spec.EngineAngleAt(spec.duration_s) / (2 * 3.14159265358979323846);
   if (revolutions < OrderWindows{}.revolutions + 1)
-    throw ModelError(SourceMark{}, "--runup",
-                     "the ramp turns the engine " +
-                         FormatNumber(std::round(revolutions * 10) / 10) +
-                         " revolutions; its order analysis needs at least " +
-                         FormatNumber(OrderWindows{}.revolutions + 1) + ": ramp for longer");
+    throw UsageError(
+        "--runup", "the ramp turns the engine " + FormatNumber(std::round(revolutions * 10) / 10) +
+                       " revolutions; its order analysis needs at least " +
+                       FormatNumber(OrderWindows{}.revolutions + 1) + ": ramp for longer");
   return spec;
 }
 

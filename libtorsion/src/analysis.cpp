@@ -6,7 +6,8 @@ namespace torsion {
 namespace {
 
 void FailIf(const std::optional<Violation>& violation, const std::string& key) {
-  if (violation) throw ViolationError(*violation, SourceMark{}, key);
+  if (violation)
+    throw UsageError(key, "must satisfy " + violation->constraint + ", found " + violation->value);
 }
 
 }  // namespace
@@ -27,7 +28,7 @@ void Analysis::Require(const AnalysisNeeds& needs, const std::string& analysis) 
 double Analysis::ModesSpeed(std::optional<double> rpm, const std::string& key) const {
   if (rpm) return *rpm;
   if (model->speed_dependent() && !speeds_given)
-    throw ModelError(SourceMark{}, key,
+    throw UsageError(key,
                      "the modes of this model change with the engine speed (pendulums or "
                      "tabled torques) and it has no speeds to take the first of: give " +
                          key);
@@ -37,7 +38,7 @@ double Analysis::ModesSpeed(std::optional<double> rpm, const std::string& key) c
 double Analysis::HistoryEnd(std::optional<double> end_s, const std::string& key) const {
   if (end_s) return *end_s;
   if (!protocol_given)
-    throw ModelError(SourceMark{}, key,
+    throw UsageError(key,
                      "the model has no protocol whose window end a time history could take: "
                      "give " +
                          key);
@@ -63,7 +64,7 @@ Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisReque
   for (const auto& [name, value] : request.set) m.Override(a.parameters, name, value);
   if (!request.set.empty()) {
     const std::string problem = m.LawViolation(a.parameters.data());
-    if (!problem.empty()) throw ModelError(SourceMark{}, keys.set, problem);
+    if (!problem.empty()) throw UsageError(keys.set, problem);
   }
   a.protocol = m.protocol();
   a.protocol_given = m.spec().protocol_given || request.protocol || request.duration_s;
@@ -87,7 +88,7 @@ Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisReque
   FailIf(a.solver.Check(), keys.tolerance);
   if (const std::string mismatch = SolverMismatch(a.protocol, a.solver, m.physics());
       !mismatch.empty())
-    throw ModelError(SourceMark{}, keys.solver, mismatch);
+    throw UsageError(keys.solver, mismatch);
   return a;
 }
 

@@ -121,11 +121,15 @@ void Model::Override(std::vector<double>& params, const std::string& name, doubl
   if (index < 0) {
     std::string list;
     for (const auto& p : parameter_names_) list += (list.empty() ? "" : ", ") + p;
-    throw ModelError(SourceMark{}, "--set " + name,
-                     "model '" + spec_.name + "' has no parameter '" + name + "'" +
-                         DidYouMean(name, parameter_names_) + "; its parameters: " + list);
+    throw UsageError("--set " + name, "model '" + spec_.name + "' has no parameter '" + name + "'" +
+                                          DidYouMean(name, parameter_names_) +
+                                          "; its parameters: " + list);
   }
-  CheckValue(index, value, SourceMark{}, "--set " + name);
+  try {
+    CheckValue(index, value, SourceMark{}, "--set " + name);
+  } catch (const ModelError& e) {  // a value given by a flag or keyword, not by the file
+    throw UsageError(e.key_path(), e.message());
+  }
   params[index] = value;
 }
 

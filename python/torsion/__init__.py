@@ -7,6 +7,6 @@ the same numbers as torsion-sim, torsion-opt and torsion-gsa.
     ev = model.evaluator(scenario="low")
     F = ev.evaluate(X)          # X: (n, len(ev.design_names)) → (n, len(ev.objective_names))
 """
-from ._torsion import Evaluator, Model, ModelError, Status, load
+from ._torsion import Evaluator, Model, ModelError, Status, UsageError, load
 
-__all__ = ["Evaluator", "Model", "ModelError", "Status", "load"]
+__all__ = ["Evaluator", "Model", "ModelError", "Status", "UsageError", "load"]

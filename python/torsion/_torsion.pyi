@@ -9,7 +9,10 @@ ArrayLike = npt.ArrayLike
 Speeds = Tuple[float, float, int]
 
 class ModelError(ValueError):
-    """A model file or keyword that cannot be used: 'file:line:col: key: message'."""
+    """A model file that cannot be used: 'file:line:col: key: message'."""
+
+class UsageError(ValueError):
+    """A keyword argument that cannot be used: 'keyword: message'."""
 
 class Status(IntEnum):
     OK: int
@@ -71,15 +74,13 @@ class Model:
               orders: Optional[Sequence[float]] = None, signals: Optional[Sequence[str]] = None,
               scenario: Optional[str] = None, set: Dict[str, float] = ...,
               design: Optional[ArrayLike] = None, tolerance: float = 1e-9) -> Dict[str, Any]: ...
+    # The option keywords (population=, generations=, seed=, …; cov=, points=, samples=, …) are
+    # the fields study.pareto and study.sensitivity declare: see help(Model.pareto).
     def pareto(self, *, scenario: Optional[str] = None, set: Dict[str, float] = ...,
-               population: Optional[int] = None, generations: Optional[int] = None,
-               seed: Optional[int] = None, threads: int = 0,
-               refine: Optional[bool] = None) -> Dict[str, Any]: ...
+               threads: int = 0, refine: Optional[bool] = None,
+               **options: Union[int, float, bool, str, None]) -> Dict[str, Any]: ...
     def sensitivity(self, *, method: Optional[str] = None, scenario: Optional[str] = None,
-                    set: Dict[str, float] = ..., distribution: Optional[str] = None,
-                    cov: Optional[float] = None, points: Optional[int] = None,
-                    samples: Optional[int] = None, bootstrap: Optional[int] = None,
-                    seed: Optional[int] = None,
-                    threads: int = 0) -> Dict[str, Any]: ...
+                    set: Dict[str, float] = ..., threads: int = 0,
+                    **options: Union[int, float, bool, str, None]) -> Dict[str, Any]: ...
 
 def load(path: str, set: Dict[str, float] = ...) -> Model: ...

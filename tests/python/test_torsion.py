@@ -50,7 +50,7 @@ def test_set_at_load_is_the_same_as_set_at_the_evaluator():
     assert np.array_equal(a.evaluate(a.nominal), b.evaluate(b.nominal))
 
 
-def test_errors_raise_model_error_with_torsion_sims_text(tmp_path):
+def test_errors_raise_model_or_usage_errors_with_torsion_sims_text(tmp_path):
     bad = tmp_path / "bad.yaml"
     text = open(model_path("DMF")).read().replace("stiffness: k_ps", "stifness: k_ps", 1)
     bad.write_text(text)
@@ -63,14 +63,16 @@ def test_errors_raise_model_error_with_torsion_sims_text(tmp_path):
     assert err.strip() == "error: " + message
     assert isinstance(caught.value, ValueError)
     model = torsion.load(model_path("DMF"))
-    with pytest.raises(torsion.ModelError, match="did you mean 'J_p'"):
+    # A keyword that cannot be used is a UsageError, a ValueError as ModelError is.
+    with pytest.raises(torsion.UsageError, match="did you mean 'J_p'"):
         model.evaluator(set={"J_px": 1.0})
     with pytest.raises(torsion.ModelError, match="no scenario 'medium'"):
         model.evaluator(scenario="medium")
-    with pytest.raises(torsion.ModelError, match="speeds"):
+    with pytest.raises(torsion.UsageError, match="speeds"):
         model.evaluator(speeds=(2000.0, 600.0, 10))
-    with pytest.raises(torsion.ModelError, match=r"shape \(n, 4\)"):
+    with pytest.raises(torsion.UsageError, match=r"shape \(n, 4\)") as caught:
         model.evaluator().evaluate(np.zeros((3, 3)))
+    assert isinstance(caught.value, ValueError)
 
 
 def test_a_modal_only_model_gives_modes_and_refuses_what_needs_more(tmp_path):
