@@ -141,29 +141,47 @@ int Modes(const Setup& setup, double speed_rpm, bool json) {
   return 0;
 }
 
-int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool json,
-                    const std::string& out) {
-  const Model& model = *setup.model;
-  const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
-  const std::vector<double> orders = ParseOrders(orders_text, net);
-  const Campbell campbell = ComputeCampbell(net, setup.speeds.Speeds(), orders);
+namespace {
+
+// A Campbell diagram as the views write it: the diagram, each mode's and each crossing's
+// energy shares, and the names of the places energy lives.
+struct CampbellView {
+  const Setup& setup;
+  const Model& model;
+  std::vector<double> orders;
+  Campbell campbell;
   // With pendulums the table of modes is at the first speed, each crossing's shares at its own.
-  const std::vector<Mode>& modes = campbell.modes;
   std::vector<ModeEnergy> energy, crossing_energy;
-  for (const auto& m : modes)
-    energy.push_back(ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm));
-  for (const auto& x : campbell.crossings)
-    crossing_energy.push_back(
-        ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm));
   // Where strain energy lives: the couplings, and the pendulums' centrifugal stiffness.
   std::vector<std::string> springs;
-  for (const auto& c : model.spec().couplings) springs.push_back(c.name);
-  for (const auto& p : model.spec().pendulums) springs.push_back(p.name);
-  const auto& nodes = model.dof_names();
+  std::string label, base, cross;  // the scenario, the two CSV files' base names
+};
 
-  const std::string dir = out.empty() ? ResultsDir(model) : out;
-  const std::string label = ScenarioLabel(setup.scenario);
-  const std::string base = "campbell_" + label, cross = "campbell_crossings_" + label;
+CampbellView MakeCampbellView(const Setup& setup, const std::string& orders_text) {
+  const Model& model = *setup.model;
+  const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
+  CampbellView v{setup, model, ParseOrders(orders_text, net), {}, {}, {}, {}, {}, {}, {}};
+  v.campbell = ComputeCampbell(net, setup.speeds.Speeds(), v.orders);
+  for (const auto& m : v.campbell.modes)
+    v.energy.push_back(ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm));
+  for (const auto& x : v.campbell.crossings)
+    v.crossing_energy.push_back(
+        ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm));
+  for (const auto& c : model.spec().couplings) v.springs.push_back(c.name);
+  for (const auto& p : model.spec().pendulums) v.springs.push_back(p.name);
+  v.label = ScenarioLabel(setup.scenario);
+  v.base = "campbell_" + v.label;
+  v.cross = "campbell_crossings_" + v.label;
+  return v;
+}
+
+// campbell_<scenario>.csv (every line against speed) and campbell_crossings_<scenario>.csv
+// (the resonances and their energy shares).
+void WriteCampbellTables(const CampbellView& v, const std::string& dir) {
+  const Campbell& campbell = v.campbell;
+  const std::vector<double>& orders = v.orders;
+  const auto& modes = campbell.modes;
+  const auto& nodes = v.model.dof_names();
   std::ostringstream lines, points;
   lines << "speed_rpm";
   for (std::size_t k = 0; k < modes.size(); ++k) lines << ",mode_" << k + 1 << "_Hz";
@@ -177,19 +195,26 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
   }
   points << "order,mode,speed_rpm,frequency_hz";
   for (const auto& n : nodes) points << ",kinetic_" << n;
-  for (const auto& c : springs) points << ",strain_" << c;
+  for (const auto& c : v.springs) points << ",strain_" << c;
   points << "\n";
   for (std::size_t i = 0; i < campbell.crossings.size(); ++i) {
     const auto& x = campbell.crossings[i];
     points << FormatNumber(x.order) << "," << x.mode + 1 << "," << FormatNumber(x.speed_rpm) << ","
            << FormatNumber(x.frequency_hz);
-    for (double e : crossing_energy[i].kinetic) points << "," << FormatNumber(e);
-    for (double e : crossing_energy[i].strain) points << "," << FormatNumber(e);
+    for (double e : v.crossing_energy[i].kinetic) points << "," << FormatNumber(e);
+    for (double e : v.crossing_energy[i].strain) points << "," << FormatNumber(e);
     points << "\n";
   }
-  WriteFileAtomic(dir + "/" + base + ".csv", lines.str());
-  WriteFileAtomic(dir + "/" + cross + ".csv", points.str());
+  WriteFileAtomic(dir + "/" + v.base + ".csv", lines.str());
+  WriteFileAtomic(dir + "/" + v.cross + ".csv", points.str());
+}
 
+void PlotCampbell(const CampbellView& v, const std::string& dir) {
+  const Setup& setup = v.setup;
+  const Campbell& campbell = v.campbell;
+  const std::vector<double>& orders = v.orders;
+  const auto& modes = campbell.modes;
+  const std::string &base = v.base, &cross = v.cross, &label = v.label;
   // Orders as grey dashed rays, crossings as labelled points.
   // The frequency axis spans the elastic modes and the order lines; logarithmic when they span
   // more than a decade and a half (a driveline: shuffle below 1 Hz, input shaft near 300 Hz).
@@ -208,7 +233,7 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
   const bool log = low > 0 && high / low > 30;
   const double ymin = log ? 0.7 * low : 0.0, ymax = log ? 1.4 * high : 1.15 * high;
   std::ostringstream plot;
-  plot << "set title '" << model.name() << ": Campbell diagram (scenario " << label
+  plot << "set title '" << v.model.name() << ": Campbell diagram (scenario " << label
        << ")' noenhanced\n"
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'frequency [Hz]'\n"
        << "set xrange [" << setup.speeds.from_rpm << ":" << setup.speeds.to_rpm << "]\n"
@@ -241,62 +266,85 @@ int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool jso
          << " skip 1 with labels offset 0.8,0.8 left font ',8' notitle";
   plot << "\n";
   RenderPlot(dir, base, plot.str());
+}
 
-  if (json) {
-    nlohmann::ordered_json doc, list = nlohmann::ordered_json::array(),
-                                crossings = nlohmann::ordered_json::array();
-    doc["model"] = model.name();
-    doc["scenario"] = setup.scenario;
-    doc["speeds_rpm"] = {setup.speeds.from_rpm, setup.speeds.to_rpm};
-    doc["speed_dependent"] = campbell.speed_dependent;
-    doc["orders"] = orders;
-    for (std::size_t k = 0; k < modes.size(); ++k) {
-      nlohmann::ordered_json m, kinetic, strain;
-      m["mode"] = k + 1;
-      m["frequency_hz"] = modes[k].frequency_hz;
-      m["rigid_body"] = modes[k].rigid_body;
-      for (std::size_t i = 0; i < nodes.size(); ++i) kinetic[nodes[i]] = energy[k].kinetic[i];
-      for (std::size_t c = 0; c < springs.size(); ++c) strain[springs[c]] = energy[k].strain[c];
-      m["kinetic_energy"] = kinetic;
-      m["strain_energy"] = strain;
-      list.push_back(m);
-    }
-    for (const auto& x : campbell.crossings)
-      crossings.push_back({{"order", x.order},
-                           {"mode", x.mode + 1},
-                           {"speed_rpm", x.speed_rpm},
-                           {"frequency_hz", x.frequency_hz}});
-    doc["modes"] = list;
-    doc["crossings"] = crossings;
-    std::cout << doc.dump(2) << "\n";
-  } else {
-    std::cout << model.name() << ": Campbell diagram, scenario " << label << ", "
-              << setup.speeds.from_rpm << "–" << setup.speeds.to_rpm << " rpm\n";
-    if (campbell.speed_dependent)
-      std::cout << "(centrifugal pendulums: the modes change with the speed; listed at "
-                << setup.speeds.from_rpm << " rpm, each crossing's shares at its own speed)\n";
-    for (std::size_t k = 0; k < modes.size(); ++k) {
-      std::ostringstream line;
-      line << "mode " << std::setw(2) << k + 1 << std::fixed << std::setprecision(3)
-           << std::setw(10) << modes[k].frequency_hz << " Hz  ";
-      if (modes[k].rigid_body)
-        line << "(rigid body)";
-      else
-        line << "kinetic: " << Shares(nodes, energy[k].kinetic)
-             << "; strain: " << Shares(springs, energy[k].strain);
-      std::cout << line.str() << "\n";
-    }
-    for (const auto& x : campbell.crossings) {
-      std::ostringstream line;
-      line << "order " << FormatNumber(x.order) << " meets mode " << x.mode + 1 << " ("
-           << std::fixed << std::setprecision(2) << x.frequency_hz << " Hz) at "
-           << std::setprecision(0) << x.speed_rpm << " rpm";
-      std::cout << line.str() << "\n";
-    }
-    if (campbell.crossings.empty()) std::cout << "no crossing inside the speed range\n";
+nlohmann::ordered_json CampbellJson(const CampbellView& v) {
+  const Campbell& campbell = v.campbell;
+  const auto& modes = campbell.modes;
+  const auto& nodes = v.model.dof_names();
+  nlohmann::ordered_json doc, list = nlohmann::ordered_json::array(),
+                              crossings = nlohmann::ordered_json::array();
+  doc["model"] = v.model.name();
+  doc["scenario"] = v.setup.scenario;
+  doc["speeds_rpm"] = {v.setup.speeds.from_rpm, v.setup.speeds.to_rpm};
+  doc["speed_dependent"] = campbell.speed_dependent;
+  doc["orders"] = v.orders;
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    nlohmann::ordered_json m, kinetic, strain;
+    m["mode"] = k + 1;
+    m["frequency_hz"] = modes[k].frequency_hz;
+    m["rigid_body"] = modes[k].rigid_body;
+    for (std::size_t i = 0; i < nodes.size(); ++i) kinetic[nodes[i]] = v.energy[k].kinetic[i];
+    for (std::size_t c = 0; c < v.springs.size(); ++c) strain[v.springs[c]] = v.energy[k].strain[c];
+    m["kinetic_energy"] = kinetic;
+    m["strain_energy"] = strain;
+    list.push_back(m);
   }
-  std::cerr << "wrote " << dir << "/" << base << ".csv, " << cross << ".csv and " << base
-            << ".png\n";
+  for (const auto& x : campbell.crossings)
+    crossings.push_back({{"order", x.order},
+                         {"mode", x.mode + 1},
+                         {"speed_rpm", x.speed_rpm},
+                         {"frequency_hz", x.frequency_hz}});
+  doc["modes"] = list;
+  doc["crossings"] = crossings;
+  return doc;
+}
+
+void PrintCampbell(const CampbellView& v) {
+  const Setup& setup = v.setup;
+  const Campbell& campbell = v.campbell;
+  const auto& modes = campbell.modes;
+  const auto& nodes = v.model.dof_names();
+  std::cout << v.model.name() << ": Campbell diagram, scenario " << v.label << ", "
+            << setup.speeds.from_rpm << "–" << setup.speeds.to_rpm << " rpm\n";
+  if (campbell.speed_dependent)
+    std::cout << "(centrifugal pendulums: the modes change with the speed; listed at "
+              << setup.speeds.from_rpm << " rpm, each crossing's shares at its own speed)\n";
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    std::ostringstream line;
+    line << "mode " << std::setw(2) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
+         << modes[k].frequency_hz << " Hz  ";
+    if (modes[k].rigid_body)
+      line << "(rigid body)";
+    else
+      line << "kinetic: " << Shares(nodes, v.energy[k].kinetic)
+           << "; strain: " << Shares(v.springs, v.energy[k].strain);
+    std::cout << line.str() << "\n";
+  }
+  for (const auto& x : campbell.crossings) {
+    std::ostringstream line;
+    line << "order " << FormatNumber(x.order) << " meets mode " << x.mode + 1 << " (" << std::fixed
+         << std::setprecision(2) << x.frequency_hz << " Hz) at " << std::setprecision(0)
+         << x.speed_rpm << " rpm";
+    std::cout << line.str() << "\n";
+  }
+  if (campbell.crossings.empty()) std::cout << "no crossing inside the speed range\n";
+}
+
+}  // namespace
+
+int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool json,
+                    const std::string& out) {
+  const CampbellView view = MakeCampbellView(setup, orders_text);
+  const std::string dir = out.empty() ? ResultsDir(*setup.model) : out;
+  WriteCampbellTables(view, dir);
+  PlotCampbell(view, dir);
+  if (json)
+    std::cout << CampbellJson(view).dump(2) << "\n";
+  else
+    PrintCampbell(view);
+  std::cerr << "wrote " << dir << "/" << view.base << ".csv, " << view.cross << ".csv and "
+            << view.base << ".png\n";
   return 0;
 }
 
