@@ -71,39 +71,27 @@ std::vector<std::vector<std::vector<double>>> SteadyAmplitudes(const Network& ne
   return amplitude;
 }
 
-}  // namespace
+// A run-up as the view writes it: the ramp, the network it drove, its history and the orders to
+// cut, with the files' label and the plots' title.
+struct RunUpView {
+  RunUpSpec spec;
+  Network net;
+  std::vector<double> orders;
+  RunUpHistory history;
+  int torques = 0;  // the first outputs: every coupling's torque (then the pendulums' angles)
+  std::string dir, label, title;
+};
 
-int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders_text,
-          const std::string& out) {
-  const Model& model = *setup.model;
-  const RunUpSpec spec = ParseRamp(ramp);
-  if (model.physics() != NetworkPhysics::kLinear)
-    throw ModelError(SourceMark{model.spec().file, 0, 0}, "--runup",
-                     "a run-up of a model with coupling laws (stages, backlash, friction) is not "
-                     "computed yet: only linear models");
-  std::vector<int> signals = CouplingSignals(model);
-  for (const auto& p : model.spec().pendulums)
-    signals.push_back(model.FindSignal(p.name + ".angle"));
-  const Network net = model.Assemble(setup.parameters.data(), signals);
-  const std::vector<double> orders = ParseOrders(orders_text, net);
-  const RunUpHistory history = SimulateRunUp(net, model.FrameInertia(setup.parameters.data()), spec,
-                                             setup.solver.integrator_tolerance);
+// runup_<label>.csv: the time history, every 4th sample (the order analysis uses all of them),
+// and its plot.
+void WriteHistory(const RunUpView& v) {
+  const Network& net = v.net;
+  const RunUpSpec& spec = v.spec;
+  const RunUpHistory& history = v.history;
+  const std::string &dir = v.dir, &title = v.title;
   const int no = static_cast<int>(net.outputs.size());
-  for (double per_alpha : history.engine_torque_per_acceleration)
-    std::cerr << "(a free network: its engine torque grows by "
-              << FormatNumber(std::round(per_alpha * spec.Acceleration() * 10) / 10)
-              << " N·m to accelerate it along the ramp)\n";
-
-  const std::string dir = out.empty() ? ResultsDir(model) : out;
-  std::ostringstream label;
-  label << FormatNumber(spec.from_rpm) << "-" << FormatNumber(spec.to_rpm) << "rpm_"
-        << FormatNumber(spec.duration_s) << "s_" << ScenarioLabel(setup.scenario);
-  const std::string base = "runup_" + label.str();
-  const std::string title = model.name() + ": run-up " + FormatNumber(spec.from_rpm) + " → " +
-                            FormatNumber(spec.to_rpm) + " rpm in " + FormatNumber(spec.duration_s) +
-                            " s (scenario " + setup.scenario + ")";
-
-  // The time history, every 4th sample (the order analysis uses all of them).
+  const int torques = v.torques;
+  const std::string base = "runup_" + v.label;
   std::ostringstream csv;
   csv << "time_s,speed_rpm";
   for (const auto& o : net.outputs) csv << "," << o.name;
@@ -114,7 +102,6 @@ int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders
     csv << "\n";
   }
   WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
-  const int torques = static_cast<int>(model.spec().couplings.size());
   std::ostringstream plot;
   plot << "set title '" << title << "' noenhanced\nset xlabel 'time [s]'\n"
        << "set ylabel 'torque [N·m]'\nset x2label 'engine speed [rpm]'\n"
@@ -125,13 +112,23 @@ int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders
          << " skip 1 with lines lw 1 title '" << net.outputs[o].name << "' noenhanced";
   plot << "\n";
   RenderPlot(dir, base, plot.str());
+}
 
-  // Order cuts beside the steady state's amplitudes.
+// runup_orders_<label>.csv: the order cuts beside the steady state's amplitudes, and their plot.
+// Returns the cuts.
+std::vector<OrderCuts> WriteOrderCuts(const RunUpView& v) {
+  const Network& net = v.net;
+  const RunUpSpec& spec = v.spec;
+  const RunUpHistory& history = v.history;
+  const std::vector<double>& orders = v.orders;
+  const std::string &dir = v.dir, &title = v.title;
+  const int no = static_cast<int>(net.outputs.size());
+  const int torques = v.torques;
   std::vector<OrderCuts> cuts;
   for (int o = 0; o < no; ++o)
     cuts.push_back(TrackOrders(history, o, orders, spec.samples_per_revolution));
   const auto steady = SteadyAmplitudes(net, cuts[0].speed_rpm, orders);
-  const std::string order_base = "runup_orders_" + label.str();
+  const std::string order_base = "runup_orders_" + v.label;
   std::ostringstream order_csv;
   order_csv << "speed_rpm";
   for (int o = 0; o < no; ++o)
@@ -167,12 +164,22 @@ int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders
   order_plot << "\n";
   RenderPlot(dir, order_base, order_plot.str());
 
-  // A waterfall per coupling torque: up to 1.5 × the highest order at the top speed, with the
-  // natural frequencies (grey, from the Campbell diagram) where resonances sit.
+  return cuts;
+}
+
+// A waterfall per coupling torque: up to 1.5 × the highest order at the top speed, with the
+// natural frequencies (grey, from the Campbell diagram) where resonances sit.
+void WriteWaterfalls(const RunUpView& v, const std::vector<double>& cut_speeds_rpm) {
+  const Network& net = v.net;
+  const RunUpSpec& spec = v.spec;
+  const RunUpHistory& history = v.history;
+  const std::vector<double>& orders = v.orders;
+  const std::string &dir = v.dir, &title = v.title;
+  const int torques = v.torques;
   const double top = std::max(spec.from_rpm, spec.to_rpm);
   const double max_hz = 1.5 * *std::max_element(orders.begin(), orders.end()) * top / 60.0;
-  const Campbell campbell = ComputeCampbell(net, cuts[0].speed_rpm, orders);
-  const std::string modes_base = "runup_modes_" + label.str();
+  const Campbell campbell = ComputeCampbell(net, cut_speeds_rpm, orders);
+  const std::string modes_base = "runup_modes_" + v.label;
   std::ostringstream modes_csv;
   modes_csv << "speed_rpm";
   for (std::size_t k = 0; k < campbell.modes.size(); ++k) modes_csv << ",mode_" << k + 1 << "_Hz";
@@ -186,7 +193,7 @@ int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders
   for (int o = 0; o < torques; ++o) {
     const Spectrogram s = ComputeSpectrogram(history, o, max_hz, 241, spec.samples_per_revolution);
     const std::string name = net.outputs[o].name;
-    const std::string wbase = "runup_waterfall_" + name + "_" + label.str();
+    const std::string wbase = "runup_waterfall_" + name + "_" + v.label;
     std::ostringstream w;
     w << "speed_rpm,frequency_hz,amplitude\n";  // gnuplot's grid: one blank line per window
     double peak = 0;
@@ -224,8 +231,42 @@ int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders
     wp << "\n";
     RenderPlot(dir, wbase, wp.str());
   }
-  std::cerr << "wrote " << dir << "/" << base << ".csv, " << order_base
-            << ".csv and runup_waterfall_*_" << label.str() << ".csv, with their plots\n";
+}
+
+}  // namespace
+
+int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders_text,
+          const std::string& out) {
+  const Model& model = *setup.model;
+  RunUpView v;
+  v.spec = ParseRamp(ramp);
+  if (model.physics() != NetworkPhysics::kLinear)
+    throw ModelError(SourceMark{model.spec().file, 0, 0}, "--runup",
+                     "a run-up of a model with coupling laws (stages, backlash, friction) is not "
+                     "computed yet: only linear models");
+  std::vector<int> signals = CouplingSignals(model);
+  v.torques = static_cast<int>(signals.size());
+  for (const auto& p : model.spec().pendulums)
+    signals.push_back(model.FindSignal(p.name + ".angle"));
+  v.net = model.Assemble(setup.parameters.data(), signals);
+  v.orders = ParseOrders(orders_text, v.net);
+  v.history = SimulateRunUp(v.net, model.FrameInertia(setup.parameters.data()), v.spec,
+                            setup.solver.integrator_tolerance);
+  for (double per_alpha : v.history.engine_torque_per_acceleration)
+    std::cerr << "(a free network: its engine torque grows by "
+              << FormatNumber(std::round(per_alpha * v.spec.Acceleration() * 10) / 10)
+              << " N·m to accelerate it along the ramp)\n";
+  v.dir = out.empty() ? ResultsDir(model) : out;
+  v.label = FormatNumber(v.spec.from_rpm) + "-" + FormatNumber(v.spec.to_rpm) + "rpm_" +
+            FormatNumber(v.spec.duration_s) + "s_" + ScenarioLabel(setup.scenario);
+  v.title = model.name() + ": run-up " + FormatNumber(v.spec.from_rpm) + " → " +
+            FormatNumber(v.spec.to_rpm) + " rpm in " + FormatNumber(v.spec.duration_s) +
+            " s (scenario " + setup.scenario + ")";
+  WriteHistory(v);
+  const std::vector<OrderCuts> cuts = WriteOrderCuts(v);
+  WriteWaterfalls(v, cuts[0].speed_rpm);
+  std::cerr << "wrote " << v.dir << "/runup_" << v.label << ".csv, runup_orders_" << v.label
+            << ".csv and runup_waterfall_*_" << v.label << ".csv, with their plots\n";
   return 0;
 }
 
