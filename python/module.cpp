@@ -158,22 +158,7 @@ py::dict RunUpOf(const PyModel& m, double from_rpm, double to_rpm, double second
   return out;
 }
 
-}  // namespace
-
-PYBIND11_MODULE(_torsion, m) {
-  m.doc() = "libtorsion: torsional-vibration simulation and optimization of drivetrains.";
-  static py::exception<ModelError> model_error(m, "ModelError", PyExc_ValueError);
-  static py::exception<UsageError> usage_error(m, "UsageError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const ModelError& e) {
-      model_error(e.what());
-    } catch (const UsageError& e) {
-      usage_error(e.what());
-    }
-  });
-
+void BindEvaluator(py::module_& m) {
   py::enum_<EvalStatus>(m, "Status", "Outcome of one design's evaluation.", py::arithmetic())
       .value("OK", EvalStatus::kOk)
       .value("SOLVER_FAILED", EvalStatus::kSolverFailed)
@@ -219,7 +204,9 @@ PYBIND11_MODULE(_torsion, m) {
            "'mean': {signal: array}, 'std': {signal: array}}, as torsion-sim --sweep writes; "
            "under the steady protocol with coupling laws also 'orbit' (periodic, "
            "subharmonic:K, aperiodic), 'floquet_max' (NaN if aperiodic), 'newton_iterations'.");
+}
 
+void BindModel(py::module_& m) {
   py::class_<PyModel>(m, "Model", "A model file, loaded and checked. Made by torsion.load().")
       .def_property_readonly("name", [](const PyModel& pm) { return pm.model->name(); })
       .def_property_readonly("file", [](const PyModel& pm) { return pm.model->spec().file; })
@@ -297,7 +284,26 @@ PYBIND11_MODULE(_torsion, m) {
             "study.sensitivity:" +
             OptionKeywordsDoc<SensitivityOptions>())
                .c_str());
+}
 
+}  // namespace
+
+PYBIND11_MODULE(_torsion, m) {
+  m.doc() = "libtorsion: torsional-vibration simulation and optimization of drivetrains.";
+  static py::exception<ModelError> model_error(m, "ModelError", PyExc_ValueError);
+  static py::exception<UsageError> usage_error(m, "UsageError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ModelError& e) {
+      model_error(e.what());
+    } catch (const UsageError& e) {
+      usage_error(e.what());
+    }
+  });
+
+  BindEvaluator(m);
+  BindModel(m);
   m.def(
       "load",
       [](const std::string& path, const std::map<std::string, double>& set) {
