@@ -34,6 +34,13 @@ struct ExactTransientSolver::Impl {
   Impl(double start_s, double duration_s) : t0_(start_s), duration_(duration_s) {}
   bool Prepare(const Network& net);
   void Compute(double speed_rpm, SignalStats* stats);
+  // Prepare's steps: the fallback's, the representative modes (none: the fallback), the
+  // modes' window integrals and inputs, the outputs' rows, the homogeneous part's Gram matrix.
+  bool PrepareFallback(const Network& net);
+  bool RepresentativeModes(const Network& net, const Eigen::MatrixXd& a, std::vector<int>& reps);
+  void PrepareInputs(const Network& net, const std::vector<int>& reps);
+  void PrepareOutputs(const Network& net, const std::vector<int>& reps);
+  void PrepareGram();
 
   using Complex = std::complex<double>;
   double t0_, duration_;
@@ -117,49 +124,38 @@ bool ExactTransientSolver::ComputeGridDerivatives(int output, const std::vector<
 
 bool ExactTransientSolver::used_fallback() const { return impl_->use_fallback_; }
 
-bool ExactTransientSolver::Impl::Prepare(const Network& net) {
-  const int n_states = net.states();
-  net_ = nullptr;
-  const Eigen::MatrixXd a = net.StateMatrix();
-  if (!a.allFinite()) return false;
-  use_fallback_ = false;
-  // Rigid-body modes (free or damper-held parts): a zero eigenvalue, defective when no damper
-  // holds the part, which the modal form cannot take. Van Loan's exponentials can.
-  if (net.rigid_modes > 0) {
-    use_fallback_ = true;
-    if (!fallback_) fallback_ = std::make_unique<VanLoanSolver>(t0_, duration_);
-    return fallback_->Prepare(net);
-  }
+bool ExactTransientSolver::Impl::PrepareFallback(const Network& net) {
+  use_fallback_ = true;
+  if (!fallback_) fallback_ = std::make_unique<VanLoanSolver>(t0_, duration_);
+  return fallback_->Prepare(net);
+}
 
-  net_ = &net;
+// One representative per real eigenvalue and per conjugate pair (Eigen returns pairs as exact
+// conjugates; the one with Im > 0 is kept); false when V is ill-conditioned or a mode is missed.
+bool ExactTransientSolver::Impl::RepresentativeModes(const Network& net, const Eigen::MatrixXd& a,
+                                                     std::vector<int>& reps) {
+  const int n_states = net.states();
   StateModes& modes = modes_;
   bool well_conditioned = DecomposeState(net, a, modes);
   rcond_ = well_conditioned ? modes.rcond : 0.0;
   well_conditioned = well_conditioned && rcond_ > kMinEigenvectorRcond;
-  const Eigen::VectorXcd& eigenvalues = modes.lambda;
-  const Eigen::MatrixXcd &v = modes.v, &w = modes.w;
-  // Eigen returns conjugate pairs as exact conjugates; keep the one with Im > 0.
-  std::vector<int> reps;
-  if (well_conditioned) {
-    int covered = 0;
-    for (int k = 0; k < n_states; ++k) {
-      const Complex lambda = eigenvalues(k);
-      if (lambda.imag() > 0) reps.push_back(k), covered += 2;
-      if (lambda.imag() == 0) reps.push_back(k), covered += 1;
-    }
-    well_conditioned = covered == n_states;
+  reps.clear();
+  if (!well_conditioned) return false;
+  int covered = 0;
+  for (int k = 0; k < n_states; ++k) {
+    const Complex lambda = modes.lambda(k);
+    if (lambda.imag() > 0) reps.push_back(k), covered += 2;
+    if (lambda.imag() == 0) reps.push_back(k), covered += 1;
   }
-  if (!well_conditioned) {
-    use_fallback_ = true;
-    if (!fallback_) fallback_ = std::make_unique<VanLoanSolver>(t0_, duration_);
-    return fallback_->Prepare(net);
-  }
+  return covered == n_states;
+}
 
-  reps_ = static_cast<int>(reps.size());
-  outputs_ = static_cast<int>(net.outputs.size());
-  harmonics_ = static_cast<int>(net.harmonics.size());
-  const int r = reps_, nh = harmonics_, no = outputs_;
-
+// Per representative: λ, its weight, e^{λt0}, e^{λD}, ∫e^{λt}, (w·b0)/λ; per harmonic and
+// representative: β± = w·b_h, w·b̄_h.
+void ExactTransientSolver::Impl::PrepareInputs(const Network& net, const std::vector<int>& reps) {
+  const Eigen::VectorXcd& eigenvalues = modes_.lambda;
+  const Eigen::MatrixXcd& w = modes_.w;
+  const int r = reps_, nh = harmonics_;
   lambda_.resize(r);
   weight_.resize(r);
   exp_t0_.resize(r);
@@ -189,7 +185,12 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
       beta_minus_[h * r + i] = (w.row(reps[i]) * b_conj)(0);
     }
   }
+}
 
+// Per output: its static value, γ = c_o·v_k and the products γ·β±.
+void ExactTransientSolver::Impl::PrepareOutputs(const Network& net, const std::vector<int>& reps) {
+  const Eigen::MatrixXcd& v = modes_.v;
+  const int r = reps_, nh = harmonics_, no = outputs_;
   gamma_.resize(no * r);
   p_plus_.resize(no * nh * r);
   p_minus_.resize(no * nh * r);
@@ -206,13 +207,15 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
       }
     }
   }
+}
 
-  // Homogeneous part z(t) = Σ_all u_k e^{λ_k t}. Over representatives with u = a + ib:
-  //   ∫z² = Σ_kl (w_k w_l / 2)(Re[u_k u_l G⁺_kl] + Re[u_k ū_l G⁻_kl]),
-  //   G⁺ = ∫e^{(λ_k+λ_l)t}, G⁻ = ∫e^{(λ_k+λ̄_l)t},
-  // a real quadratic form in ξ = [a; b]: ξᵀ Φ ξ.
+// Homogeneous part z(t) = Σ_all u_k e^{λ_k t}. Over representatives with u = a + ib:
+//   ∫z² = Σ_kl (w_k w_l / 2)(Re[u_k u_l G⁺_kl] + Re[u_k ū_l G⁻_kl]),
+//   G⁺ = ∫e^{(λ_k+λ_l)t}, G⁻ = ∫e^{(λ_k+λ̄_l)t},
+// a real quadratic form in ξ = [a; b]: ξᵀ Φ ξ.
+void ExactTransientSolver::Impl::PrepareGram() {
+  const int r = reps_, m = 2 * r;
   phi_.assign(4 * r * r, 0.0);
-  const int m = 2 * r;
   for (int k = 0; k < r; ++k) {
     for (int l = 0; l < r; ++l) {
       const Complex gp = PairWindowIntegral(lambda_[k] + lambda_[l], exp_t0_[k] * exp_t0_[l],
@@ -233,7 +236,29 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
       const double s = 0.5 * (phi_[i * m + j] + phi_[j * m + i]);
       phi_[i * m + j] = phi_[j * m + i] = s;
     }
+}
 
+bool ExactTransientSolver::Impl::Prepare(const Network& net) {
+  net_ = nullptr;
+  const Eigen::MatrixXd a = net.StateMatrix();
+  if (!a.allFinite()) return false;
+  use_fallback_ = false;
+  // Rigid-body modes (free or damper-held parts): a zero eigenvalue, defective when no damper
+  // holds the part, which the modal form cannot take. Van Loan's exponentials can.
+  if (net.rigid_modes > 0) return PrepareFallback(net);
+  net_ = &net;
+  std::vector<int> reps;
+  if (!RepresentativeModes(net, a, reps)) return PrepareFallback(net);
+
+  reps_ = static_cast<int>(reps.size());
+  outputs_ = static_cast<int>(net.outputs.size());
+  harmonics_ = static_cast<int>(net.harmonics.size());
+  PrepareInputs(net, reps);
+  PrepareOutputs(net, reps);
+  PrepareGram();
+
+  // The per-speed scratch.
+  const int r = reps_, nh = harmonics_;
   d_plus_.resize(nh * r);
   d_minus_.resize(nh * r);
   e_plus_.resize(nh * r);
@@ -241,7 +266,7 @@ bool ExactTransientSolver::Impl::Prepare(const Network& net) {
   c_.resize(r);
   u_.resize(r);
   y_.resize(nh);
-  xi_.resize(m);
+  xi_.resize(2 * r);
   FillModalForm();
   return true;
 }
