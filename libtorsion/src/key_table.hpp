@@ -162,6 +162,13 @@ inline std::string JsonText(const std::string& text) {
   return out + "\"";
 }
 
+// A limit as JSON: whole numbers as integers ("100000", not "1e+05").
+inline std::string LimitJson(double value) {
+  return value == std::floor(value) && std::abs(value) < 1e15
+             ? std::to_string(static_cast<long long>(value))
+             : ShortestText(value);
+}
+
 // The JSON Schema of a declared field of type V: its type, its domain and its doc.
 template <typename V>
 std::string OptionJson(const OptionInfo& info) {
@@ -175,10 +182,10 @@ std::string OptionJson(const OptionInfo& info) {
     type = std::is_integral_v<V> ? R"({"type":"integer")" : R"({"type":"number")";
     if (std::isfinite(d.low))
       type += std::string(d.low_open ? R"(,"exclusiveMinimum":)" : R"(,"minimum":)") +
-              ShortestText(d.low);
+              LimitJson(d.low);
     if (std::isfinite(d.high))
       type += std::string(d.high_open ? R"(,"exclusiveMaximum":)" : R"(,"maximum":)") +
-              ShortestText(d.high);
+              LimitJson(d.high);
     if (d.even) type += R"(,"multipleOf":2)";
     type += "}";
   }
