@@ -181,8 +181,8 @@ std::string OptionJson(const OptionInfo& info) {
     const Domain& d = info.domain;
     type = std::is_integral_v<V> ? R"({"type":"integer")" : R"({"type":"number")";
     if (std::isfinite(d.low))
-      type += std::string(d.low_open ? R"(,"exclusiveMinimum":)" : R"(,"minimum":)") +
-              LimitJson(d.low);
+      type +=
+          std::string(d.low_open ? R"(,"exclusiveMinimum":)" : R"(,"minimum":)") + LimitJson(d.low);
     if (std::isfinite(d.high))
       type += std::string(d.high_open ? R"(,"exclusiveMaximum":)" : R"(,"maximum":)") +
               LimitJson(d.high);
