@@ -16,6 +16,7 @@
 #include "torsion/enum_names.hpp"
 #include "torsion/model_io.hpp"
 #include "torsion/periodic_orbit.hpp"
+#include "torsion/response_solver.hpp"
 #include "torsion/time_history.hpp"
 
 namespace {

@@ -43,6 +43,7 @@ add_library(torsion
   src/transient_derivatives.cpp
   src/transient_grid.cpp
   src/van_loan.cpp
+  src/solver.cpp
   src/response_solver.cpp
   src/runup.cpp
   src/integrator.cpp

@@ -17,6 +17,7 @@
 #include "torsion/evaluator.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/modes.hpp"
+#include "torsion/response_solver.hpp"
 #include "torsion/steady_state.hpp"
 #include "torsion/transient.hpp"
 

@@ -19,6 +19,7 @@
 #include "test_models.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/nonlinear_integrator.hpp"
+#include "torsion/response_solver.hpp"
 #include "torsion/steady_state.hpp"
 
 namespace torsion {

@@ -1,6 +1,7 @@
 #include "torsion/analysis.hpp"
 
 #include "torsion/error.hpp"
+#include "torsion/response_solver.hpp"
 
 namespace torsion {
 namespace {

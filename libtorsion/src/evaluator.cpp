@@ -7,6 +7,7 @@
 #include "torsion/parallel.hpp"
 #include "torsion/periodic_orbit.hpp"
 #include "torsion/problem.hpp"
+#include "torsion/response_solver.hpp"
 
 namespace torsion {
 

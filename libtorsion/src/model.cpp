@@ -4,8 +4,6 @@
 #include <sstream>
 #include <tuple>
 
-#include "torsion/response_solver.hpp"
-
 namespace torsion {
 namespace {
 

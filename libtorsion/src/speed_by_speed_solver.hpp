@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "torsion/response_solver.hpp"
+#include "torsion/solver.hpp"
 
 namespace torsion::internal {
 

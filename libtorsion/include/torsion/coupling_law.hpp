@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "torsion/enum_names.hpp"
 namespace torsion {
 
 // A spring characteristic: slope k_1 for 0 ≤ d ≤ x_1, k_2 for x_1 < d ≤ x_2, …, continuous.
@@ -87,6 +88,14 @@ struct CouplingLaw {
   bool IsPiecewiseLinear() const {
     return friction.law == FrictionLaw::kNone || friction.law == FrictionLaw::kCoulomb;
   }
+};
+
+template <>
+struct EnumNames<FrictionLaw> {
+  static constexpr std::pair<FrictionLaw, const char*> kTable[] = {
+      {FrictionLaw::kCoulomb, "coulomb"},
+      {FrictionLaw::kTanh, "tanh"},
+      {FrictionLaw::kLuGre, "lugre"}};
 };
 
 }  // namespace torsion

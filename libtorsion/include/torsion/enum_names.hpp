@@ -1,5 +1,6 @@
 // The names of the enumerations that model files and command lines spell out, in one table
-// each: ToString, Parse and the list of names all read the same table.
+// each, beside its enumeration (EnumNames<E> specialized in E's header): ToString, Parse and
+// the list of names all read that table.
 #pragma once
 
 #include <optional>
@@ -7,42 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include "torsion/coupling_law.hpp"
-#include "torsion/protocol.hpp"
-#include "torsion/response_solver.hpp"
-#include "torsion/study_options.hpp"
-
 namespace torsion {
 
 template <typename Enum>
 struct EnumNames;
-
-template <>
-struct EnumNames<Protocol::Kind> {
-  static constexpr std::pair<Protocol::Kind, const char*> kTable[] = {
-      {Protocol::Kind::kTransient, "transient"}, {Protocol::Kind::kSteady, "steady"}};
-};
-template <>
-struct EnumNames<TransientMethod> {
-  static constexpr std::pair<TransientMethod, const char*> kTable[] = {
-      {TransientMethod::kAuto, "auto"},
-      {TransientMethod::kExact, "exact"},
-      {TransientMethod::kVanLoan, "vanloan"},
-      {TransientMethod::kIntegrator, "integrator"}};
-};
-template <>
-struct EnumNames<FrictionLaw> {
-  static constexpr std::pair<FrictionLaw, const char*> kTable[] = {
-      {FrictionLaw::kCoulomb, "coulomb"},
-      {FrictionLaw::kTanh, "tanh"},
-      {FrictionLaw::kLuGre, "lugre"}};
-};
-template <>
-struct EnumNames<SensitivityOptions::Distribution> {
-  static constexpr std::pair<SensitivityOptions::Distribution, const char*> kTable[] = {
-      {SensitivityOptions::Distribution::kNormal, "normal"},
-      {SensitivityOptions::Distribution::kUniform, "uniform"}};
-};
 
 template <typename Enum>
 const char* ToString(Enum value) {

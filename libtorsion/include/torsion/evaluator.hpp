@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "torsion/model.hpp"
-#include "torsion/response_solver.hpp"
+#include "torsion/solver.hpp"
 
 namespace torsion {
 

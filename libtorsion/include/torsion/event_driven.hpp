@@ -19,7 +19,7 @@
 
 #include <vector>
 
-#include "torsion/response_solver.hpp"
+#include "torsion/solver.hpp"
 
 namespace torsion {
 

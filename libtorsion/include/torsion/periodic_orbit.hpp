@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "torsion/response_solver.hpp"
+#include "torsion/solver.hpp"
 
 namespace torsion {
 

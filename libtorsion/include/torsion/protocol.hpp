@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
 
 namespace torsion {
@@ -17,6 +18,12 @@ struct Protocol {
   double duration_s = 9.3;  // transient only; 0 < duration_s <= 1e5 s
 
   std::optional<Violation> Check() const;
+};
+
+template <>
+struct EnumNames<Protocol::Kind> {
+  static constexpr std::pair<Protocol::Kind, const char*> kTable[] = {
+      {Protocol::Kind::kTransient, "transient"}, {Protocol::Kind::kSteady, "steady"}};
 };
 
 }  // namespace torsion

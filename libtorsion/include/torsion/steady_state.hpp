@@ -3,7 +3,7 @@
 // about 0.58× the paper's published values (README, "Protocols").
 #pragma once
 
-#include "torsion/response_solver.hpp"
+#include "torsion/solver.hpp"
 
 namespace torsion {
 

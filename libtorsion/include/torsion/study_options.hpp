@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
 #include "torsion/option_fields.hpp"
 
@@ -156,6 +157,13 @@ struct SensitivityOptions {
 
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;
+};
+
+template <>
+struct EnumNames<SensitivityOptions::Distribution> {
+  static constexpr std::pair<SensitivityOptions::Distribution, const char*> kTable[] = {
+      {SensitivityOptions::Distribution::kNormal, "normal"},
+      {SensitivityOptions::Distribution::kUniform, "uniform"}};
 };
 
 }  // namespace torsion

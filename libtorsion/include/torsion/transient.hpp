@@ -18,7 +18,7 @@
 #include <memory>
 #include <vector>
 
-#include "torsion/response_solver.hpp"
+#include "torsion/solver.hpp"
 
 namespace torsion {
 

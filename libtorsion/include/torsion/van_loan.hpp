@@ -7,7 +7,7 @@
 // closed form. The exact solver's fallback and an independent check in the tests.
 #pragma once
 
-#include "torsion/response_solver.hpp"
+#include "torsion/solver.hpp"
 
 namespace torsion {
 
