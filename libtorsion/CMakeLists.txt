@@ -1,14 +1,14 @@
 # torsion_core: what the plugins see — Problem, the plugin interfaces and their options, Pareto
 # tools, quadrature, errors. No model, no solver, no Eigen in its headers.
 add_library(torsion_core
-  src/error.cpp
-  src/problem.cpp
-  src/plugin.cpp
-  src/option_fields.cpp
-  src/study_options.cpp
-  src/pareto.cpp
-  src/hypervolume.cpp
-  src/quadrature.cpp
+  src/core/error.cpp
+  src/core/problem.cpp
+  src/core/plugin.cpp
+  src/core/option_fields.cpp
+  src/core/study_options.cpp
+  src/core/pareto.cpp
+  src/core/hypervolume.cpp
+  src/core/quadrature.cpp
 )
 add_library(torsion::core ALIAS torsion_core)
 target_include_directories(torsion_core PUBLIC
@@ -20,59 +20,70 @@ target_link_libraries(torsion_core PUBLIC Threads::Threads PRIVATE Eigen3::Eigen
 
 # torsion: models, networks and solvers, the evaluator, and the Problem adapter over it.
 add_library(torsion
-  src/model_io.cpp
-  src/model.cpp
-  src/model_structure.cpp
-  src/model_pendulums.cpp
-  src/model_shafts.cpp
-  src/model_modal_damping.cpp
-  src/protocol.cpp
-  src/speed_by_speed_solver.cpp
-  src/speed_grid.cpp
-  src/speed_table.cpp
-  src/time_profile.cpp
-  src/network.cpp
-  src/order_analysis.cpp
-  src/coupling_law.cpp
-  src/modes.cpp
-  src/campbell.cpp
-  src/steady_state.cpp
-  src/steady_grid.cpp
-  src/state_modes.cpp
-  src/transient.cpp
-  src/transient_derivatives.cpp
-  src/transient_grid.cpp
-  src/van_loan.cpp
-  src/solver.cpp
-  src/response_solver.cpp
-  src/runup.cpp
-  src/integrator.cpp
-  src/hybrid_system.cpp
-  src/regime_bound.cpp
-  src/cvodes_integration.cpp
-  src/nonlinear_integrator.cpp
-  src/time_history.cpp
-  src/event_driven.cpp
-  src/periodic_orbit.cpp
-  src/frequency_response.cpp
-  src/evaluator.cpp
-  src/exact_history.cpp
-  src/evaluator_problem.cpp
-  src/analysis.cpp
-  src/study.cpp
+  # model: the loader, the compiler, the network
+  src/model/model_io.cpp
+  src/model/model.cpp
+  src/model/model_structure.cpp
+  src/model/model_pendulums.cpp
+  src/model/model_shafts.cpp
+  src/model/model_modal_damping.cpp
+  src/model/protocol.cpp
+  src/model/speed_grid.cpp
+  src/model/speed_table.cpp
+  src/model/time_profile.cpp
+  src/model/network.cpp
+  src/model/coupling_law.cpp
+  # solvers: their interface
+  src/solvers/solver.cpp
+  # solvers/linear: closed forms, Van Loan, Dormand–Prince
+  src/solvers/linear/modes.cpp
+  src/solvers/linear/steady_state.cpp
+  src/solvers/linear/steady_grid.cpp
+  src/solvers/linear/state_modes.cpp
+  src/solvers/linear/transient.cpp
+  src/solvers/linear/transient_derivatives.cpp
+  src/solvers/linear/transient_grid.cpp
+  src/solvers/linear/van_loan.cpp
+  src/solvers/linear/integrator.cpp
+  src/solvers/linear/exact_history.cpp
+  # solvers/nonlinear: coupling laws, the event-driven march, CVODES, periodic orbits
+  src/solvers/nonlinear/hybrid_system.cpp
+  src/solvers/nonlinear/regime_bound.cpp
+  src/solvers/nonlinear/cvodes_integration.cpp
+  src/solvers/nonlinear/nonlinear_integrator.cpp
+  src/solvers/nonlinear/event_driven.cpp
+  src/solvers/nonlinear/periodic_orbit.cpp
+  # analyses: the solver choice, sweeps, run-ups, the evaluator, the analysis and study layers
+  src/analyses/speed_by_speed_solver.cpp
+  src/analyses/order_analysis.cpp
+  src/analyses/campbell.cpp
+  src/analyses/response_solver.cpp
+  src/analyses/runup.cpp
+  src/analyses/time_history.cpp
+  src/analyses/frequency_response.cpp
+  src/analyses/evaluator.cpp
+  src/analyses/evaluator_problem.cpp
+  src/analyses/analysis.cpp
+  src/analyses/study.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
+# The rooms of src/ include each other's internal headers by room ("solvers/linear/state_modes.hpp");
+# they are not installed. Tests reach them through torsion::internal, the one declared way in.
+target_include_directories(torsion PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+add_library(torsion_internal INTERFACE)
+add_library(torsion::internal ALIAS torsion_internal)
+target_include_directories(torsion_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(torsion
   PUBLIC torsion::core Eigen3::Eigen Threads::Threads
   PRIVATE yaml-cpp Boost::headers SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 # Complex products and quotients without the C99 NaN/inf recovery (__muldc3 calls): the hot
 # loop of the exact solver works on finite numbers only.
-set_source_files_properties(src/transient.cpp src/transient_derivatives.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/solvers/linear/transient.cpp src/solvers/linear/transient_derivatives.cpp PROPERTIES COMPILE_OPTIONS
                             "$<$<CXX_COMPILER_ID:GNU>:-fcx-fortran-rules>")
 # The speed loops' AVX2 and AVX-512 variants must round as the baseline one does, so results do
 # not depend on the machine (or on the MPI rank's machine): no fused multiply-add contraction.
-set_source_files_properties(src/transient_grid.cpp src/steady_grid.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/solvers/linear/transient_grid.cpp src/solvers/linear/steady_grid.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 
 install(TARGETS torsion_core torsion EXPORT torsionTargets

@@ -3,7 +3,8 @@ include(GoogleTest)
 # torsion_add_test(name [extra libraries...]): one GoogleTest program per concept.
 function(torsion_add_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE torsion::torsion yaml-cpp GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE torsion::torsion torsion::internal yaml-cpp GTest::gtest_main
+                                        ${ARGN})
   target_compile_definitions(${name} PRIVATE
     TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     TORSION_SIM="$<TARGET_FILE:torsion-sim>"
@@ -65,6 +66,10 @@ endif()
 
 # The JSON Schema of the model format: current copy in docs/, shipped models valid, malformed
 # ones refused at their key (python3-jsonschema, python3-yaml from Debian).
+# The library's rooms (libtorsion/src/*/) include one way only: down.
+add_test(NAME Layers.IncludesGoDownOnly
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+
 add_test(NAME ModelSchema.ShippedModelsValidMalformedRefused
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/model_schema_test.py
                  $<TARGET_FILE:torsion-sim> ${PROJECT_SOURCE_DIR}/models

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "../libtorsion/src/state_modes.hpp"
+#include "solvers/linear/state_modes.hpp"
 #include "test_models.hpp"
 #include "torsion/transient.hpp"
 

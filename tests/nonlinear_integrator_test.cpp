@@ -9,7 +9,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "../libtorsion/src/hybrid_system.hpp"  // the regimes, internal
+#include "solvers/nonlinear/hybrid_system.hpp"  // the regimes, internal
 #include "test_models.hpp"
 
 namespace torsion {

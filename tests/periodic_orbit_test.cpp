@@ -14,8 +14,8 @@
 #include <limits>
 #include <random>
 
-#include "../libtorsion/src/piecewise_march.hpp"  // the period maps, internal
-#include "../libtorsion/src/smooth_march.hpp"
+#include "solvers/nonlinear/piecewise_march.hpp"  // the period maps, internal
+#include "solvers/nonlinear/smooth_march.hpp"
 #include "test_models.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/nonlinear_integrator.hpp"

@@ -19,7 +19,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "hybrid_system.hpp"
+#include "solvers/nonlinear/hybrid_system.hpp"
 
 namespace torsion::internal {
 

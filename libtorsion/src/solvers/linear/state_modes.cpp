@@ -1,4 +1,4 @@
-#include "state_modes.hpp"
+#include "solvers/linear/state_modes.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

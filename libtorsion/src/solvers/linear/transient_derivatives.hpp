@@ -14,9 +14,9 @@
 
 #include <vector>
 
-#include "state_modes.hpp"
+#include "solvers/linear/state_modes.hpp"
+#include "solvers/linear/transient_grid.hpp"
 #include "torsion/network.hpp"
-#include "transient_grid.hpp"
 
 namespace torsion {
 

@@ -8,8 +8,8 @@
 #include <Eigen/Dense>
 #include <memory>
 
-#include "cvodes_integration.hpp"
-#include "hybrid_system.hpp"
+#include "solvers/nonlinear/cvodes_integration.hpp"
+#include "solvers/nonlinear/hybrid_system.hpp"
 #include "torsion/network.hpp"
 
 namespace torsion::internal {

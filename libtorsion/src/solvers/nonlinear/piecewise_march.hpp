@@ -21,8 +21,8 @@
 #include <utility>
 #include <vector>
 
-#include "hybrid_system.hpp"
-#include "regime_bound.hpp"
+#include "solvers/nonlinear/hybrid_system.hpp"
+#include "solvers/nonlinear/regime_bound.hpp"
 #include "torsion/network.hpp"
 
 namespace torsion::internal {

@@ -1,10 +1,10 @@
-#include "transient_grid.hpp"
+#include "solvers/linear/transient_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "solvers/vector_variants.hpp"
 #include "torsion/transient.hpp"
-#include "vector_variants.hpp"
 
 namespace torsion {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "speed_by_speed_solver.hpp"
+#include "analyses/speed_by_speed_solver.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/integrator.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <complex>
 
-#include "state_modes.hpp"
+#include "solvers/linear/state_modes.hpp"
 #include "torsion/transient.hpp"
 
 namespace torsion {

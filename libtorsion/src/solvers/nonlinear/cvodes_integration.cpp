@@ -1,4 +1,4 @@
-#include "cvodes_integration.hpp"
+#include "solvers/nonlinear/cvodes_integration.hpp"
 
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "piecewise_march.hpp"
+#include "solvers/nonlinear/piecewise_march.hpp"
 
 namespace torsion {
 

@@ -1,4 +1,4 @@
-#include "speed_by_speed_solver.hpp"
+#include "analyses/speed_by_speed_solver.hpp"
 
 #include <cmath>
 #include <limits>

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "cvodes_integration.hpp"
-#include "hybrid_system.hpp"
-#include "profile_breaks.hpp"
+#include "solvers/nonlinear/cvodes_integration.hpp"
+#include "solvers/nonlinear/hybrid_system.hpp"
+#include "solvers/profile_breaks.hpp"
 
 namespace torsion {
 

@@ -1,4 +1,4 @@
-#include "hybrid_system.hpp"
+#include "solvers/nonlinear/hybrid_system.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

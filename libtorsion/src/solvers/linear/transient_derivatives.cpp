@@ -1,4 +1,4 @@
-#include "transient_derivatives.hpp"
+#include "solvers/linear/transient_derivatives.hpp"
 
 #include <cmath>
 

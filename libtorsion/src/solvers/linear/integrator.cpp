@@ -3,7 +3,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 
-#include "profile_breaks.hpp"
+#include "solvers/profile_breaks.hpp"
 
 namespace torsion {
 namespace {

@@ -1,4 +1,4 @@
-#include "regime_bound.hpp"
+#include "solvers/nonlinear/regime_bound.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "steady_grid.hpp"
+#include "solvers/linear/steady_grid.hpp"
 
 namespace torsion {
 

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "state_modes.hpp"
+#include "solvers/linear/state_modes.hpp"
+#include "solvers/linear/transient_derivatives.hpp"
+#include "solvers/linear/transient_grid.hpp"
 #include "torsion/van_loan.hpp"
-#include "transient_derivatives.hpp"
-#include "transient_grid.hpp"
 
 namespace torsion {
 namespace {

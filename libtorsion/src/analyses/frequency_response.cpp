@@ -6,8 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "floquet.hpp"
-#include "piecewise_march.hpp"
+#include "solvers/nonlinear/floquet.hpp"
+#include "solvers/nonlinear/piecewise_march.hpp"
 
 namespace torsion {
 namespace {

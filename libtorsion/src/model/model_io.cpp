@@ -10,9 +10,9 @@
 #include <optional>
 #include <sstream>
 
-#include "key_table.hpp"
+#include "model/key_table.hpp"
+#include "model/yaml_reading.hpp"
 #include "torsion/enum_names.hpp"
-#include "yaml_reading.hpp"
 
 namespace torsion {
 namespace {

@@ -6,9 +6,9 @@
 #include <optional>
 #include <type_traits>
 
-#include "floquet.hpp"
-#include "piecewise_march.hpp"
-#include "smooth_march.hpp"
+#include "solvers/nonlinear/floquet.hpp"
+#include "solvers/nonlinear/piecewise_march.hpp"
+#include "solvers/nonlinear/smooth_march.hpp"
 
 namespace torsion {
 namespace {

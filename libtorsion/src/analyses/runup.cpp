@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "profile_breaks.hpp"
+#include "solvers/profile_breaks.hpp"
 
 namespace torsion {
 namespace {

@@ -1,9 +1,9 @@
-#include "steady_grid.hpp"
+#include "solvers/linear/steady_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "vector_variants.hpp"
+#include "solvers/vector_variants.hpp"
 
 namespace torsion {
 namespace {
