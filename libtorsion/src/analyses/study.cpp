@@ -74,7 +74,9 @@ Options WithGiven(Options options, const GivenOptions& given, Spelling spelling,
     if (!info.run_setting && (info.flag || spelling == Spelling::kKeyword))
       keys.push_back(info.key);
   });
-  for (const auto& [key, text] : given) {
+  for (const auto& entry : given) {
+    // Named copies: C++17 lambdas cannot capture structured bindings (clang refuses).
+    const std::string &key = entry.first, &text = entry.second;
     const std::string name = Spell(key, spelling);
     if (std::find(keys.begin(), keys.end(), key) == keys.end())
       throw UsageError(name, "no such option" + DidYouMean(key, keys));
