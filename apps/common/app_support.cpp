@@ -102,8 +102,7 @@ void FailIf(const std::optional<Violation>& violation,
             const std::map<std::string, std::string>& flags) {
   if (!violation) return;
   const auto it = flags.find(violation->field);
-  throw UsageError(it == flags.end() ? violation->field : it->second,
-                   "must satisfy " + violation->constraint + ", found " + violation->value);
+  throw ViolationUsageError(*violation, it == flags.end() ? violation->field : it->second);
 }
 
 int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }

@@ -57,16 +57,20 @@ struct Violation {
   std::string value;
   // "Owner::field = value. Violated constraint: constraint"
   std::string Message(const std::string& owner) const;
+  // "must satisfy constraint, found value": what a ModelError or UsageError says of it.
+  std::string Requirement() const;
 };
 
 // For IsValid(error): true if there is no violation, else false with its message in *error.
 bool NoViolation(const std::optional<Violation>& violation, const std::string& owner,
                  std::string* error);
 
-// A violation in a ModelError: at `mark` (the key's place in a model file, or none for a
-// command-line value) under `key` (its key path, or its flag).
+// A violation in a ModelError: at `mark` (the key's place in a model file) under `key` (its
+// key path).
 ModelError ViolationError(const Violation& violation, const SourceMark& mark,
                           const std::string& key);
+// A violation in a UsageError under `name`, the flag or keyword as the user spelt it.
+UsageError ViolationUsageError(const Violation& violation, const std::string& name);
 
 // The shortest text that reads back to the same double ("0.1", "1e+15", "inf").
 std::string ShortestText(double value);

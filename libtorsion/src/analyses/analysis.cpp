@@ -7,8 +7,7 @@ namespace torsion {
 namespace {
 
 void FailIf(const std::optional<Violation>& violation, const std::string& key) {
-  if (violation)
-    throw UsageError(key, "must satisfy " + violation->constraint + ", found " + violation->value);
+  if (violation) throw ViolationUsageError(*violation, key);
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ std::string ProblemOf(Options options, const std::string& key, const std::string
     using V = std::decay_t<decltype(value)>;
     if constexpr (std::is_arithmetic_v<V> && !std::is_same_v<V, bool>)
       if (!info.domain.Contains(static_cast<double>(value)))
-        problem = "must satisfy " + info.domain.Constraint(key) + ", found " + text;
+        problem = Violation{key, info.domain.Constraint(key), text}.Requirement();
   });
   return problem;
 }
@@ -85,8 +85,7 @@ Options WithGiven(Options options, const GivenOptions& given, Spelling spelling,
     });
   }
   if (const auto violation = options.Check())
-    throw UsageError(Spell(violation->field, spelling),
-                     "must satisfy " + violation->constraint + ", found " + violation->value);
+    throw ViolationUsageError(*violation, Spell(violation->field, spelling));
   return options;
 }
 

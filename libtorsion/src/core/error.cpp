@@ -78,6 +78,10 @@ std::string Violation::Message(const std::string& owner) const {
   return owner + "::" + field + " = " + value + ". Violated constraint: " + constraint;
 }
 
+std::string Violation::Requirement() const {
+  return "must satisfy " + constraint + ", found " + value;
+}
+
 bool NoViolation(const std::optional<Violation>& violation, const std::string& owner,
                  std::string* error) {
   if (violation && error) *error = violation->Message(owner);
@@ -86,8 +90,11 @@ bool NoViolation(const std::optional<Violation>& violation, const std::string& o
 
 ModelError ViolationError(const Violation& violation, const SourceMark& mark,
                           const std::string& key) {
-  return ModelError(mark, key,
-                    "must satisfy " + violation.constraint + ", found " + violation.value);
+  return ModelError(mark, key, violation.Requirement());
+}
+
+UsageError ViolationUsageError(const Violation& violation, const std::string& name) {
+  return UsageError(name, violation.Requirement());
 }
 
 }  // namespace torsion
