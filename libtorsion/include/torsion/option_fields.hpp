@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "torsion/error.hpp"
 
@@ -37,6 +38,10 @@ struct Domain {
   std::string Constraint(const std::string& key) const;
 };
 
+// A limit as the messages and the JSON Schema write it: whole numbers as integers ("100000",
+// not "1e+05"), others by ShortestText.
+std::string LimitText(double value);
+
 // A field's declaration. `key` is the field's name, its model-file key and (with '_' as '-')
 // its flag; `doc` one line for --help, keyword help and the model reference.
 struct OptionInfo {
@@ -61,6 +66,15 @@ struct OptionInfo {
     return out;
   }
 };
+
+// Every field an options struct declares, in order.
+template <typename Options>
+std::vector<OptionInfo> DeclaredOptions() {
+  std::vector<OptionInfo> out;
+  const Options defaults{};
+  Options::Fields(defaults, [&](const auto&, const OptionInfo& info) { out.push_back(info); });
+  return out;
+}
 
 // The first field of `options` outside its declared domain (bool and enum fields have none).
 template <typename Options>

@@ -37,15 +37,6 @@ using GivenOptions = std::vector<std::pair<std::string, std::string>>;
 enum class Spelling { kFlag, kKeyword };
 std::string Spell(const std::string& key, Spelling spelling);
 
-// Every field an options struct declares (option_fields.hpp), in order.
-template <typename Options>
-std::vector<OptionInfo> DeclaredOptions() {
-  std::vector<OptionInfo> out;
-  const Options defaults{};
-  Options::Fields(defaults, [&](const auto&, const OptionInfo& info) { out.push_back(info); });
-  return out;
-}
-
 // What is wrong with `text` as the value of the declared field `key` of Options: it does not
 // read as the field's type, or lies outside the field's own domain ("" if neither). For a
 // program's flags, checked as they are parsed; the rules joining fields wait for Resolve.

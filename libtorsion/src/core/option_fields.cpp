@@ -1,18 +1,12 @@
 #include "torsion/option_fields.hpp"
 
 namespace torsion {
-namespace {
 
-// Limits are whole numbers mostly: "100000", not "1e+05".
 std::string LimitText(double value) {
-  if (value == std::floor(value) && std::abs(value) < 1e15) {
-    const long long whole = static_cast<long long>(value);
-    return std::to_string(whole);
-  }
+  if (value == std::floor(value) && std::abs(value) < 1e15)
+    return std::to_string(static_cast<long long>(value));
   return ShortestText(value);
 }
-
-}  // namespace
 
 Domain Domain::OpenBelow() const {
   Domain out = *this;

@@ -162,13 +162,6 @@ inline std::string JsonText(const std::string& text) {
   return out + "\"";
 }
 
-// A limit as JSON: whole numbers as integers ("100000", not "1e+05").
-inline std::string LimitJson(double value) {
-  return value == std::floor(value) && std::abs(value) < 1e15
-             ? std::to_string(static_cast<long long>(value))
-             : ShortestText(value);
-}
-
 // The JSON Schema of a declared field of type V: its type, its domain and its doc.
 template <typename V>
 std::string OptionJson(const OptionInfo& info) {
@@ -182,10 +175,10 @@ std::string OptionJson(const OptionInfo& info) {
     type = std::is_integral_v<V> ? R"({"type":"integer")" : R"({"type":"number")";
     if (std::isfinite(d.low))
       type +=
-          std::string(d.low_open ? R"(,"exclusiveMinimum":)" : R"(,"minimum":)") + LimitJson(d.low);
+          std::string(d.low_open ? R"(,"exclusiveMinimum":)" : R"(,"minimum":)") + LimitText(d.low);
     if (std::isfinite(d.high))
       type += std::string(d.high_open ? R"(,"exclusiveMaximum":)" : R"(,"maximum":)") +
-              LimitJson(d.high);
+              LimitText(d.high);
     if (d.even) type += R"(,"multipleOf":2)";
     type += "}";
   }
