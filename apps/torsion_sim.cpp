@@ -309,27 +309,27 @@ enum class Action { kEvaluate, kModes, kCampbell, kSweep, kLaw, kRunUp, kTime };
 struct ActionFlags {
   Action action;
   const char* flag;  // "" for the evaluation
-  const char* name;  // in messages
   std::vector<std::string> takes;
 };
+// The action as messages name it: its flag, or what the evaluation is.
+constexpr const char* kEvaluationName =
+    "an evaluation (no --modes, --campbell, --sweep, --law, --runup or --time)";
+std::string NameOf(const ActionFlags& row) { return *row.flag ? row.flag : kEvaluationName; }
 const std::vector<ActionFlags>& Actions() {
   static const std::vector<ActionFlags> actions = {
-      {Action::kModes, "--modes", "--modes", {"--json", "--speed"}},
-      {Action::kCampbell, "--campbell", "--campbell", {"--speeds", "--orders", "--json", "--out"}},
+      {Action::kModes, "--modes", {"--json", "--speed"}},
+      {Action::kCampbell, "--campbell", {"--speeds", "--orders", "--json", "--out"}},
       {Action::kSweep,
-       "--sweep",
        "--sweep",
        {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--out",
         "--continuation"}},
-      {Action::kLaw, "--law", "--law", {"--out"}},
-      {Action::kRunUp, "--runup", "--runup", {"--solver", "--tolerance", "--orders", "--out"}},
+      {Action::kLaw, "--law", {"--out"}},
+      {Action::kRunUp, "--runup", {"--solver", "--tolerance", "--orders", "--out"}},
       {Action::kTime,
-       "--time",
        "--time",
        {"--duration", "--solver", "--tolerance", "--end", "--step", "--out"}},
       {Action::kEvaluate,
        "",
-       "an evaluation (no --modes, --campbell, --sweep, --law, --runup or --time)",
        {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--json"}},
   };
   return actions;
@@ -403,7 +403,7 @@ const ActionFlags& ChooseAction(const CLI::App& cli) {
   for (const auto& flag : kModifiers)
     if (cli.count(flag) &&
         std::find(chosen->takes.begin(), chosen->takes.end(), flag) == chosen->takes.end())
-      throw UsageError(flag, std::string("has no effect with ") + chosen->name);
+      throw UsageError(flag, "has no effect with " + NameOf(*chosen));
   return *chosen;
 }
 
@@ -463,7 +463,7 @@ int Run(Action action, const SimFlags& f, const app::Setup& setup) {
     }
     case Action::kEvaluate: break;
   }
-  setup.Require(AnalysisNeeds::Evaluation(), Actions().back().name);
+  setup.Require(AnalysisNeeds::Evaluation(), kEvaluationName);
   return Evaluate(setup, f.json);
 }
 
