@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   cli.add_option("--out", out, "Results folder (default: results/<model>/<scenario>)");
   cli.add_flag("--json", json, "Print JSON on stdout and nothing else");
   return app::Main(cli, argc, argv, [&]() {
-    const app::Setup setup = app::LoadSetup(model_options);
+    const Analysis setup = app::LoadAnalysis(model_options);
     setup.Require(AnalysisNeeds::Evaluation(), "torsion-gsa");
     CheckStudy(*setup.model, Plugins(), {});
     if (!json) app::PrintWarnings(*setup.model);

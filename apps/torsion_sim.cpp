@@ -24,7 +24,7 @@ namespace {
 using namespace torsion;
 using app::FormatNumber;
 
-nlohmann::ordered_json DesignJson(const app::Setup& setup) {
+nlohmann::ordered_json DesignJson(const Analysis& setup) {
   nlohmann::ordered_json design;
   const auto& space = setup.model->design_space();
   for (int i = 0; i < space.size(); ++i) design[space.names[i]] = setup.parameters[i];
@@ -38,7 +38,7 @@ std::array<int, 3> OrbitCounts(const std::vector<OrbitStatus>& orbits) {
   return counts;
 }
 
-int Evaluate(const app::Setup& setup, bool json) {
+int Evaluate(const Analysis& setup, bool json) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
   std::vector<double> values(evaluator.objective_count());
@@ -89,11 +89,11 @@ int Evaluate(const app::Setup& setup, bool json) {
   return status == EvalStatus::kOk ? 0 : 1;
 }
 
-std::string OutDir(const std::string& out, const app::Setup& setup) {
+std::string OutDir(const std::string& out, const Analysis& setup) {
   return out.empty() ? app::ResultsDir(*setup.model) : out;
 }
 
-int Sweep(const app::Setup& setup, const std::string& out) {
+int Sweep(const Analysis& setup, const std::string& out) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
   std::vector<int> signals;
@@ -165,7 +165,7 @@ int Sweep(const app::Setup& setup, const std::string& out) {
 
 // The hysteresis loops of a time history: torque against twist for every coupling with a law
 // (the picture engineers look at first), twist from the angles of its two nodes.
-void WriteLoops(const app::Setup& setup, const Network& net, const TimeHistory& history,
+void WriteLoops(const Analysis& setup, const Network& net, const TimeHistory& history,
                 int angles_from, const std::string& dir, const std::string& base, double rpm) {
   std::ostringstream csv, plot;
   csv << "time_s";
@@ -206,7 +206,7 @@ void WriteLoops(const app::Setup& setup, const Network& net, const TimeHistory& 
   std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
 }
 
-int Time(const app::Setup& setup, double rpm, double end_s, double step_s, bool exact,
+int Time(const Analysis& setup, double rpm, double end_s, double step_s, bool exact,
          const std::string& out) {
   const Model& model = *setup.model;
   // (Evaluations and sweeps are refused by their Evaluator; a time history has none.)
@@ -250,7 +250,7 @@ int Time(const app::Setup& setup, double rpm, double end_s, double step_s, bool 
 
 // The static characteristic of one coupling: its spring (stages, gap) against twist at rest,
 // and with friction the band ± the sliding friction torque a slow cycle runs around.
-int Law(const app::Setup& setup, const std::string& coupling, const std::string& out) {
+int Law(const Analysis& setup, const std::string& coupling, const std::string& out) {
   const Model& model = *setup.model;
   const int signal = model.FindSignal(coupling + ".torque");
   if (signal < 0) {
@@ -269,7 +269,7 @@ int Law(const app::Setup& setup, const std::string& coupling, const std::string&
   }
   double reach = 0.05;
   for (double e : law.elastic.edges) reach = std::max(reach, 1.5 * std::abs(e));
-  const double friction = law.friction.law == FrictionLaw::kNone ? 0.0 : law.friction.coulomb;
+  const double friction = law.friction.sliding();
   std::ostringstream csv;
   csv << "twist_rad,torque_Nm" << (friction > 0 ? ",sliding_up_Nm,sliding_down_Nm" : "") << "\n";
   const int points = 801;
@@ -408,7 +408,7 @@ const ActionFlags& ChooseAction(const CLI::App& cli) {
 }
 
 // The solvers each action can use, and --tolerance only where something is integrated.
-void CheckSolver(const CLI::App& cli, Action action, const SimFlags& f, const app::Setup& setup) {
+void CheckSolver(const CLI::App& cli, Action action, const SimFlags& f, const Analysis& setup) {
   const Model& model = *setup.model;
   const std::string& solver = f.model.solver;
   if (action == Action::kRunUp && solver != "integrator" && solver != "auto")
@@ -434,7 +434,7 @@ void CheckSolver(const CLI::App& cli, Action action, const SimFlags& f, const ap
                      "periodic orbits are integrated too)");
 }
 
-int Run(Action action, const SimFlags& f, const app::Setup& setup) {
+int Run(Action action, const SimFlags& f, const Analysis& setup) {
   switch (action) {
     case Action::kModes:
       return app::Modes(
@@ -484,7 +484,7 @@ int main(int argc, char** argv) {
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
     if ((action == Action::kTime || action == Action::kRunUp) && !cli.count("--tolerance"))
       f.model.tolerance = 1e-9;
-    const app::Setup setup = app::LoadSetup(f.model);
+    const Analysis setup = app::LoadAnalysis(f.model);
     CheckSolver(cli, action, f, setup);
     app::PrintWarnings(*setup.model);
     return Run(action, f, setup);

@@ -16,13 +16,25 @@ target_include_directories(torsion_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(torsion_core PROPERTIES EXPORT_NAME core)
 target_compile_features(torsion_core PUBLIC cxx_std_17)
+target_include_directories(torsion_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(torsion_core PUBLIC Threads::Threads PRIVATE Eigen3::Eigen)
 
 # torsion: models, networks and solvers, the evaluator, and the Problem adapter over it.
 add_library(torsion
+  # laws: a coupling's elastic characteristic and the friction laws, one unit each
+  src/laws/coupling_law.cpp
+  src/laws/friction_law.cpp
+  src/laws/coulomb_friction.cpp
+  src/laws/tanh_friction.cpp
+  src/laws/lugre_friction.cpp
+  # objectives: the kinds of objective, one unit each
+  src/objectives/objective_kind.cpp
+  src/objectives/std_over_speeds.cpp
+  src/objectives/sum_of_parameters.cpp
   # model: the loader, the compiler, the network
   src/model/model_io.cpp
   src/model/model.cpp
+  src/model/model_compiler.cpp
   src/model/model_structure.cpp
   src/model/model_pendulums.cpp
   src/model/model_shafts.cpp
@@ -32,7 +44,6 @@ add_library(torsion
   src/model/speed_table.cpp
   src/model/time_profile.cpp
   src/model/network.cpp
-  src/model/coupling_law.cpp
   # solvers: their interface
   src/solvers/solver.cpp
   # solvers/linear: closed forms, Van Loan, Dormand–Prince

@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "analysis_setup.hpp"
+#include "analysis_keywords.hpp"
 #include "torsion/error.hpp"
 #include "torsion/periodic_orbit.hpp"
 #include "torsion/study.hpp"
@@ -38,8 +38,7 @@ inline Array ToArray(const std::vector<double>& values) {
 }
 
 // The design vector: the given one (checked against the design space), else the parameters'.
-inline std::vector<double> DesignOf(const AnalysisSetup& setup,
-                                    const std::optional<Array>& design) {
+inline std::vector<double> DesignOf(const Analysis& setup, const std::optional<Array>& design) {
   const int d = setup.model->design_space().size();
   if (!design) return std::vector<double>(setup.parameters.begin(), setup.parameters.begin() + d);
   if (design->ndim() != 1 || design->shape(0) != d)
@@ -55,18 +54,18 @@ struct PyModel {
   std::shared_ptr<const Model> model;
   std::map<std::string, double> set;
 
-  AnalysisSetup Setup(SetupKeywords keywords) const {
+  Analysis AnalysisFor(AnalysisKeywords keywords) const {
     for (const auto& [name, value] : set) keywords.set.try_emplace(name, value);
     return Resolve(model, keywords);
   }
   // The scenario's setup with `set`, its parameters at `design` (none: the scenario's design).
-  AnalysisSetup SetupAt(const std::optional<std::string>& scenario,
-                        const std::map<std::string, double>& call_set,
-                        const std::optional<Array>& design = std::nullopt) const {
-    SetupKeywords keywords;
+  Analysis AnalysisAt(const std::optional<std::string>& scenario,
+                      const std::map<std::string, double>& call_set,
+                      const std::optional<Array>& design = std::nullopt) const {
+    AnalysisKeywords keywords;
     keywords.scenario = scenario;
     keywords.set = call_set;
-    AnalysisSetup setup = Setup(keywords);
+    Analysis setup = AnalysisFor(keywords);
     const std::vector<double> x = DesignOf(setup, design);
     std::copy(x.begin(), x.end(), setup.parameters.begin());
     return setup;
@@ -74,10 +73,10 @@ struct PyModel {
 };
 
 struct PyEvaluator {
-  AnalysisSetup setup;
+  Analysis setup;
   std::shared_ptr<Evaluator> evaluator;
 
-  explicit PyEvaluator(AnalysisSetup s) : setup(std::move(s)) {
+  explicit PyEvaluator(Analysis s) : setup(std::move(s)) {
     setup.Require(AnalysisNeeds::Sweep(), "evaluator()");
     evaluator = std::make_shared<Evaluator>(setup.MakeEvaluator());
   }

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "analysis_setup.hpp"
+#include "analysis_keywords.hpp"
 #include "bindings.hpp"
 #include "torsion/error.hpp"
 #include "torsion/model_io.hpp"
@@ -30,19 +30,19 @@ double InRange(double value, double low, double high, const char* keyword) {
   return value;
 }
 
-SetupKeywords Keywords(const std::optional<std::string>& scenario,
-                       const std::map<std::string, double>& set,
-                       const std::optional<std::string>& protocol,
-                       const std::optional<double>& duration,
-                       const std::optional<std::tuple<double, double, int>>& speeds,
-                       const std::string& solver, double tolerance) {
-  return SetupKeywords{scenario, set, protocol, duration, speeds, solver, tolerance};
+AnalysisKeywords Keywords(const std::optional<std::string>& scenario,
+                          const std::map<std::string, double>& set,
+                          const std::optional<std::string>& protocol,
+                          const std::optional<double>& duration,
+                          const std::optional<std::tuple<double, double, int>>& speeds,
+                          const std::string& solver, double tolerance) {
+  return AnalysisKeywords{scenario, set, protocol, duration, speeds, solver, tolerance};
 }
 
 py::list Modes(const PyModel& m, const std::optional<double>& rpm,
                const std::optional<std::string>& scenario, const std::map<std::string, double>& set,
                const std::optional<Array>& design) {
-  const AnalysisSetup setup = m.SetupAt(scenario, set, design);
+  const Analysis setup = m.AnalysisAt(scenario, set, design);
   const Model& model = *setup.model;
   if (rpm) InRange(*rpm, 1e-3, 1e5, "rpm");
   const Network net = model.Assemble(setup.parameters.data(), {})
@@ -89,7 +89,7 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
                        const std::optional<std::string>& scenario,
                        const std::map<std::string, double>& set, const std::optional<Array>& design,
                        double tolerance) {
-  const AnalysisSetup setup = m.SetupAt(scenario, set, design);
+  const Analysis setup = m.AnalysisAt(scenario, set, design);
   const Model& model = *setup.model;
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
       !problem.empty())
@@ -121,7 +121,7 @@ py::dict RunUpOf(const PyModel& m, double from_rpm, double to_rpm, double second
                  const std::optional<std::string>& scenario,
                  const std::map<std::string, double>& set, const std::optional<Array>& design,
                  double tolerance) {
-  const AnalysisSetup setup = m.SetupAt(scenario, set, design);
+  const Analysis setup = m.AnalysisAt(scenario, set, design);
   const Model& model = *setup.model;
   setup.Require(AnalysisNeeds::TimeHistory(), "runup()");
   const RunUpSpec spec{from_rpm, to_rpm, seconds, 64};
@@ -229,8 +229,8 @@ void BindModel(py::module_& m) {
              const std::optional<double>& duration,
              const std::optional<std::tuple<double, double, int>>& speeds,
              const std::string& solver, double tolerance) {
-            return PyEvaluator(
-                pm.Setup(Keywords(scenario, set, protocol, duration, speeds, solver, tolerance)));
+            return PyEvaluator(pm.AnalysisFor(
+                Keywords(scenario, set, protocol, duration, speeds, solver, tolerance)));
           },
           py::kw_only(), py::arg("scenario") = py::none(),
           py::arg("set") = std::map<std::string, double>{}, py::arg("protocol") = py::none(),
@@ -308,7 +308,7 @@ PYBIND11_MODULE(_torsion, m) {
       "load",
       [](const std::string& path, const std::map<std::string, double>& set) {
         PyModel pm{LoadModel(path), set};
-        pm.Setup({});  // checks `set` now, so a bad override fails at load()
+        pm.AnalysisFor({});  // checks `set` now, so a bad override fails at load()
         return pm;
       },
       py::arg("path"), py::arg("set") = std::map<std::string, double>{},

@@ -57,7 +57,7 @@ GivenOptions Given(const py::kwargs& options) {
 py::dict Pareto(const PyModel& pm, const std::optional<std::string>& scenario,
                 const std::map<std::string, double>& set, int threads,
                 std::optional<bool> refine_keyword, const py::kwargs& keywords) {
-  const AnalysisSetup setup = pm.SetupAt(scenario, set);
+  const Analysis setup = pm.AnalysisAt(scenario, set);
   const Model& model = *setup.model;
   const bool refine = refine_keyword.value_or(model.spec().study.refine.enabled);
   setup.Require(AnalysisNeeds::Evaluation(), "pareto()");
@@ -91,7 +91,7 @@ py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method
                      const std::optional<std::string>& scenario,
                      const std::map<std::string, double>& set, int threads,
                      const py::kwargs& keywords) {
-  const AnalysisSetup setup = pm.SetupAt(scenario, set);
+  const Analysis setup = pm.AnalysisAt(scenario, set);
   const Model& model = *setup.model;
   setup.Require(AnalysisNeeds::Evaluation(), "sensitivity()");
   CheckStudy(model, Plugins(), {});

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
 namespace torsion {
 namespace {
 
@@ -55,27 +60,82 @@ TEST(ElasticLaw, EnergyIsTheIntegralOfTheSpringTorque) {
   }
 }
 
-TEST(Friction, LuGrePartialsMatchDifferences) {
-  Friction f;
-  f.law = FrictionLaw::kLuGre;
-  f.sigma0 = 1e5;
-  f.sigma1 = 300;
-  f.sigma2 = 0.4;
-  f.coulomb = 20;
-  f.static_torque = 30;
-  f.stribeck_speed = 0.1;
-  for (const auto& [v, z] : {std::pair{0.05, 1e-4}, {-0.2, -3e-4}, {0.3, 2e-4}}) {
-    const auto r = f.LuGre(v, z);
-    const double h = 1e-7;
-    EXPECT_NEAR(r.dz_rate_dv, (f.LuGre(v + h, z).z_rate - f.LuGre(v - h, z).z_rate) / (2 * h),
-                1e-6 * std::abs(r.dz_rate_dv) + 1e-6);
-    EXPECT_NEAR(r.dz_rate_dz, (f.LuGre(v, z + 1e-9).z_rate - f.LuGre(v, z - 1e-9).z_rate) / 2e-9,
-                1e-5 * std::abs(r.dz_rate_dz));
-    EXPECT_NEAR(r.torque, f.sigma0 * z + f.sigma1 * r.z_rate + f.sigma2 * v, 1e-12);
+// Values for every key a registered law declares; a new law's keys must be added here.
+std::vector<double> TestValues(const FrictionLaw& law) {
+  const std::map<std::string, double> values = {
+      {"torque", 20.0}, {"static", 30.0}, {"speed", 0.01},   {"sigma0", 1e5},
+      {"sigma1", 300},  {"sigma2", 0.4},  {"coulomb", 20.0}, {"stribeck_speed", 0.1}};
+  std::vector<double> out;
+  for (const auto& v : law.values) {
+    const auto it = values.find(v.key);
+    EXPECT_NE(it, values.end()) << law.name << "." << v.key << ": no test value";
+    out.push_back(it == values.end() ? 1.0 : it->second);
   }
-  f.speed = 0.01;
-  EXPECT_NEAR(f.TanhSlope(0.003), (f.TanhTorque(0.003 + 1e-8) - f.TanhTorque(0.003 - 1e-8)) / 2e-8,
-              1e-5);
+  return out;
+}
+
+TEST(FrictionLaws, EveryRegisteredLawIsOneTheHybridSystemCanRun) {
+  ASSERT_GE(FrictionLaws().size(), 3u);
+  for (const FrictionLaw* law : FrictionLaws()) {
+    SCOPED_TRACE(law->name);
+    EXPECT_EQ(FindFrictionLaw(law->name), law);
+    const int n = static_cast<int>(law->values.size());
+    ASSERT_TRUE(law->sliding >= 0 && law->sliding < n);
+    EXPECT_TRUE(law->holding >= -1 && law->holding < n && law->holding != law->sliding);
+    for (const auto& v : law->values)  // an absent value takes one resolved before it
+      EXPECT_TRUE(v.absent_as < 0 || v.absent_as == law->sliding);
+    // Either stick–slip (piecewise linear) or smooth with its rates; at most one state.
+    EXPECT_NE(law->sticks, law->rates != nullptr);
+    EXPECT_TRUE(law->states == 0 || (law->states == 1 && law->rates));
+  }
+  EXPECT_EQ(FindFrictionLaw("Coulomb"), nullptr);
+  EXPECT_EQ(FrictionLawNames(), "'coulomb', 'tanh' or 'lugre'");
+}
+
+TEST(FrictionLaws, SmoothLawsPartialsMatchDifferences) {
+  for (const FrictionLaw* law : FrictionLaws()) {
+    if (!law->rates) continue;
+    SCOPED_TRACE(law->name);
+    Friction f{law, TestValues(*law)};
+    for (const auto& [v, z] : {std::pair{0.05, 1e-4}, {-0.2, -3e-4}, {0.003, 2e-4}}) {
+      const FrictionRates r = f.Rates(v, z);
+      const double h = 1e-7, hz = 1e-9;
+      auto dv = [&](auto get) {
+        return (get(f.Rates(v + h, z)) - get(f.Rates(v - h, z))) / (2 * h);
+      };
+      auto dz = [&](auto get) {
+        return (get(f.Rates(v, z + hz)) - get(f.Rates(v, z - hz))) / (2 * hz);
+      };
+      const auto torque = [](const FrictionRates& x) { return x.torque; };
+      const auto z_rate = [](const FrictionRates& x) { return x.z_rate; };
+      EXPECT_NEAR(r.dtorque_dv, dv(torque), 1e-5 * std::abs(r.dtorque_dv) + 1e-4);
+      if (law->states == 0) continue;
+      EXPECT_NEAR(r.dtorque_dz, dz(torque), 1e-5 * std::abs(r.dtorque_dz));
+      EXPECT_NEAR(r.dz_rate_dv, dv(z_rate), 1e-6 * std::abs(r.dz_rate_dv) + 1e-6);
+      EXPECT_NEAR(r.dz_rate_dz, dz(z_rate), 1e-5 * std::abs(r.dz_rate_dz));
+    }
+  }
+}
+
+// Known answers: tanh saturates at T_c; LuGre sliding steadily (ż = 0, z = g(v)/σ0 for v > 0)
+// gives the Stribeck curve g(v) + σ2·v, T_s at rest and T_c far from it.
+TEST(FrictionLaws, SlidingTorquesAreTheLawsClosedForms) {
+  const Friction tanh{FindFrictionLaw("tanh"), {20.0, 0.01}};
+  EXPECT_DOUBLE_EQ(tanh.Rates(1.0, 0.0).torque, 20.0);  // tanh(100) = 1 in double
+  EXPECT_DOUBLE_EQ(tanh.Rates(-1.0, 0.0).torque, -20.0);
+  const Friction lugre{FindFrictionLaw("lugre"), {1e5, 300, 0.4, 20.0, 30.0, 0.1}};
+  for (double v : {1e-6, 0.05, 0.1, 1.0}) {
+    const double g = 20.0 + 10.0 * std::exp(-(v / 0.1) * (v / 0.1));
+    const FrictionRates r = lugre.Rates(v, g / 1e5);
+    EXPECT_NEAR(r.z_rate, 0.0, 1e-14);
+    EXPECT_NEAR(r.torque, g + 0.4 * v, 1e-10) << "v = " << v;
+  }
+  EXPECT_DOUBLE_EQ(lugre.holding(), 30.0);
+  EXPECT_DOUBLE_EQ(lugre.sliding(), 20.0);
+  const Friction coulomb{FindFrictionLaw("coulomb"), {20.0, 25.0}};
+  EXPECT_TRUE(coulomb.sticks());
+  EXPECT_FALSE(coulomb.smooth());
+  EXPECT_DOUBLE_EQ(coulomb.holding(), 25.0);
 }
 
 }  // namespace

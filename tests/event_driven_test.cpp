@@ -8,8 +8,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "solvers/nonlinear/nonlinear_integrator.hpp"
 #include "test_models.hpp"
-#include "torsion/nonlinear_integrator.hpp"
 #include "torsion/transient.hpp"
 
 namespace torsion {
@@ -30,8 +30,10 @@ ModelSpec LinearInFact(const ModelSpec& linear, bool friction) {
     c.has_backlash = true;
   }
   if (friction) {
-    spec.couplings[0].friction.law = FrictionLaw::kCoulomb;
-    spec.couplings[0].friction.coulomb = ValueSpec::Number(0.0);
+    spec.couplings[0].friction.law = FindFrictionLaw("coulomb");
+    spec.couplings[0].friction.values = {ValueSpec::Number(0.0),
+                                         ValueSpec()};  // torque, static (absent)
+    spec.couplings[0].friction.given = {true, false};
   }
   return spec;
 }

@@ -1,7 +1,7 @@
 // The integrator of networks with coupling laws against physics: a Coulomb stick–slip response
 // known in closed form, the energy balance, laws that reduce to linear, tanh → Coulomb as
 // ε → 0, LuGre's passivity and its linearization at stick, convergence with the tolerance.
-#include "torsion/nonlinear_integrator.hpp"
+#include "solvers/nonlinear/nonlinear_integrator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -128,8 +128,9 @@ TEST(NonlinearIntegrator, LawsThatAreLinearGiveTheLinearResult) {
   ps.spring.breaks = {ValueSpec::Number(0.01), ValueSpec::Number(0.05)};
   ps.spring.stiffness = {ps.stiffness, ps.stiffness, ps.stiffness};
   ps.has_backlash = true;
-  ps.friction.law = FrictionLaw::kCoulomb;
-  ps.friction.coulomb = ValueSpec::Number(0.0);
+  ps.friction.law = FindFrictionLaw("coulomb");
+  ps.friction.values = {ValueSpec::Number(0.0), ValueSpec()};  // torque, static (absent)
+  ps.friction.given = {true, false};
   spec.couplings[1].has_backlash = true;  // backlash: 0
   const auto nonlinear = Model::Compile(spec);
   ASSERT_EQ(nonlinear->physics(), NetworkPhysics::kPiecewiseLinear);

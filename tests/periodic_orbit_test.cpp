@@ -14,11 +14,11 @@
 #include <limits>
 #include <random>
 
+#include "solvers/nonlinear/nonlinear_integrator.hpp"
 #include "solvers/nonlinear/piecewise_march.hpp"  // the period maps, internal
 #include "solvers/nonlinear/smooth_march.hpp"
 #include "test_models.hpp"
 #include "torsion/event_driven.hpp"
-#include "torsion/nonlinear_integrator.hpp"
 #include "torsion/response_solver.hpp"
 #include "torsion/steady_state.hpp"
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "solvers/linear/exact_history.hpp"
 #include "test_models.hpp"
-#include "torsion/exact_history.hpp"
 #include "torsion/quadrature.hpp"
 #include "torsion/time_history.hpp"
 #include "torsion/time_profile.hpp"

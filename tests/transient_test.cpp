@@ -10,9 +10,9 @@
 #include <cmath>
 #include <complex>
 
+#include "solvers/linear/van_loan.hpp"
 #include "test_models.hpp"
 #include "torsion/steady_state.hpp"
-#include "torsion/van_loan.hpp"
 
 namespace torsion {
 namespace {

@@ -85,7 +85,7 @@ SpeedGrid ParseSpeeds(const std::string& text) {
   return grid;
 }
 
-Setup LoadSetup(const ModelOptions& options) {
+Analysis LoadAnalysis(const ModelOptions& options) {
   AnalysisRequest request;
   if (!options.scenario.empty()) request.scenario = options.scenario;
   request.set = ParseSets(options.sets);
@@ -116,7 +116,7 @@ std::vector<int> CouplingSignals(const Model& model) {
   return signals;
 }
 
-void RequireForcedAnalysis(const Setup& setup) {
+void RequireForcedAnalysis(const Analysis& setup) {
   const Model& model = *setup.model;
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
       !problem.empty())

@@ -40,11 +40,9 @@ struct ModelOptions {
   void AddTo(CLI::App& app, bool model_required = true);
 };
 
-// A loaded model with everything the options say applied.
-using Setup = Analysis;
-
-// Loads and applies the options. Throws ModelError on bad input (exit status 2).
-Setup LoadSetup(const ModelOptions& options);
+// Loads the model and applies the options (torsion::ResolveAnalysis). Throws ModelError on bad
+// input (exit status 2).
+Analysis LoadAnalysis(const ModelOptions& options);
 
 // --set NAME=VALUE entries, and a --speeds FROM:TO:POINTS grid (its limits not yet checked), as
 // the flags say them.
@@ -94,7 +92,7 @@ std::vector<int> CouplingSignals(const Model& model);
 
 // Throws ModelError (at the model's couplings) when the setup's values leave nothing to force
 // a response (a network no spring holds, say): the check an analysis without an Evaluator makes.
-void RequireForcedAnalysis(const Setup& setup);
+void RequireForcedAnalysis(const Analysis& setup);
 
 // A scenario as folder and file names and titles show it: its name, or "nominal" for a model
 // without scenarios (its own parameter values).

@@ -84,7 +84,7 @@ std::string TotalIndicesPlot(const GsaRun& run) {
 }  // namespace
 
 Json RunRecord(const GsaRun& run) {
-  const app::Setup& setup = *run.setup;
+  const Analysis& setup = *run.setup;
   const SensitivityResult& r = run.result;
   const SensitivityOptions& o = run.options;
   Json doc;

@@ -16,7 +16,7 @@ using Json = nlohmann::ordered_json;
 
 // What one run computed, and what of the model and the flags it was computed for.
 struct GsaRun {
-  const app::Setup* setup = nullptr;
+  const Analysis* setup = nullptr;
   std::vector<std::string> sets;  // the --set values given
   std::string method;
   SensitivityOptions options;

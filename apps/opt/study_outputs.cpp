@@ -129,7 +129,7 @@ void WriteTimeFiles(const StudyResult& r, const std::string& signal, double time
 void WriteSweepAndTime(StudyResult& r, double time_rpm) {
   const Model& model = *r.model;
   const auto& objective = model.objectives()[r.search_objectives[0]];
-  if (objective.kind != ObjectiveSpec::Kind::kStdIntegral) return;
+  if (!objective.kind->on_signal()) return;
   const std::string signal = model.signal_names()[objective.signal];
   std::vector<double> best_parameters = r.parameters;
   const auto& best_design = r.front[r.best_f1].x;

@@ -53,7 +53,7 @@ void WriteBlocks(const FrequencyResponse& r, int output, const std::string& name
 
 }  // namespace
 
-int FrequencyResponseView(const Setup& setup, const std::string& dir) {
+int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
   const Model& model = *setup.model;
   if (setup.protocol.kind != Protocol::Kind::kSteady)
     throw UsageError("--continuation",

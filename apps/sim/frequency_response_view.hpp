@@ -12,6 +12,6 @@ namespace torsion::app {
 
 // 0 when the branch reached the range's other end, 1 when it stopped before (what was traced
 // is written either way).
-int FrequencyResponseView(const Setup& setup, const std::string& dir);
+int FrequencyResponseView(const Analysis& setup, const std::string& dir);
 
 }  // namespace torsion::app

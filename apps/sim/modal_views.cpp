@@ -78,7 +78,7 @@ std::vector<double> ParseOrders(const std::string& text, const Network& net) {
   return orders;
 }
 
-int Modes(const Setup& setup, double speed_rpm, bool json) {
+int Modes(const Analysis& setup, double speed_rpm, bool json) {
   // A model with coupling laws: the modes of its linearization about the static state; with
   // centrifugal pendulums, at one engine speed.
   const Network net =
@@ -146,7 +146,7 @@ namespace {
 // A Campbell diagram as the views write it: the diagram, each mode's and each crossing's
 // energy shares, and the names of the places energy lives.
 struct CampbellView {
-  const Setup& setup;
+  const Analysis& setup;
   const Model& model;
   std::vector<double> orders;
   Campbell campbell;
@@ -157,7 +157,7 @@ struct CampbellView {
   std::string label, base, cross;  // the scenario, the two CSV files' base names
 };
 
-CampbellView MakeCampbellView(const Setup& setup, const std::string& orders_text) {
+CampbellView MakeCampbellView(const Analysis& setup, const std::string& orders_text) {
   const Model& model = *setup.model;
   const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
   CampbellView v{setup, model, ParseOrders(orders_text, net), {}, {}, {}, {}, {}, {}, {}};
@@ -210,7 +210,7 @@ void WriteCampbellTables(const CampbellView& v, const std::string& dir) {
 }
 
 void PlotCampbell(const CampbellView& v, const std::string& dir) {
-  const Setup& setup = v.setup;
+  const Analysis& setup = v.setup;
   const Campbell& campbell = v.campbell;
   const std::vector<double>& orders = v.orders;
   const auto& modes = campbell.modes;
@@ -301,7 +301,7 @@ nlohmann::ordered_json CampbellJson(const CampbellView& v) {
 }
 
 void PrintCampbell(const CampbellView& v) {
-  const Setup& setup = v.setup;
+  const Analysis& setup = v.setup;
   const Campbell& campbell = v.campbell;
   const auto& modes = campbell.modes;
   const auto& nodes = v.model.dof_names();
@@ -333,7 +333,7 @@ void PrintCampbell(const CampbellView& v) {
 
 }  // namespace
 
-int CampbellDiagram(const Setup& setup, const std::string& orders_text, bool json,
+int CampbellDiagram(const Analysis& setup, const std::string& orders_text, bool json,
                     const std::string& out) {
   const CampbellView view = MakeCampbellView(setup, orders_text);
   const std::string dir = out.empty() ? ResultsDir(*setup.model) : out;

@@ -14,9 +14,9 @@ namespace torsion::app {
 std::vector<double> ParseOrders(const std::string& text, const Network& net);
 
 // `speed_rpm`: where a model with centrifugal pendulums is linearized (others ignore it).
-int Modes(const Setup& setup, double speed_rpm, bool json);
+int Modes(const Analysis& setup, double speed_rpm, bool json);
 // orders: "" (the model's torque orders), a list "2,4,6" or a range "FROM:TO:STEP".
-int CampbellDiagram(const Setup& setup, const std::string& orders, bool json,
+int CampbellDiagram(const Analysis& setup, const std::string& orders, bool json,
                     const std::string& out);
 
 }  // namespace torsion::app

@@ -235,7 +235,7 @@ void WriteWaterfalls(const RunUpView& v, const std::vector<double>& cut_speeds_r
 
 }  // namespace
 
-int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders_text,
+int RunUp(const Analysis& setup, const std::string& ramp, const std::string& orders_text,
           const std::string& out) {
   const Model& model = *setup.model;
   RunUpView v;

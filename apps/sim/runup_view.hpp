@@ -10,7 +10,7 @@
 namespace torsion::app {
 
 // `ramp` is FROM:TO:SECONDS; `orders` as ParseOrders.
-int RunUp(const Setup& setup, const std::string& ramp, const std::string& orders,
+int RunUp(const Analysis& setup, const std::string& ramp, const std::string& orders,
           const std::string& out);
 
 }  // namespace torsion::app

@@ -6,12 +6,12 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "torsion/enum_names.hpp"
+#include "torsion/friction_law.hpp"
+
 namespace torsion {
 
 // A spring characteristic: slope k_1 for 0 ≤ d ≤ x_1, k_2 for x_1 < d ≤ x_2, …, continuous.
@@ -51,51 +51,13 @@ struct ElasticLaw {
   double Energy(double x) const;
 };
 
-enum class FrictionLaw { kNone, kCoulomb, kTanh, kLuGre };
-
-// A friction torque T_f in parallel with the elastic part.
-struct Friction {
-  FrictionLaw law = FrictionLaw::kNone;
-  double coulomb = 0.0;         // T_c: sliding torque [N·m] (coulomb, tanh, lugre)
-  double static_torque = 0.0;   // T_s ≥ T_c: the most a stuck coupling holds (coulomb, lugre)
-  double speed = 0.0;           // ε of tanh: T_f = T_c·tanh(v/ε) [rad/s]
-  double sigma0 = 0.0;          // LuGre bristle stiffness [N·m/rad]
-  double sigma1 = 0.0;          // LuGre bristle damping [N·m·s/rad]
-  double sigma2 = 0.0;          // LuGre viscous friction [N·m·s/rad]
-  double stribeck_speed = 0.0;  // LuGre v_s [rad/s]
-
-  // tanh: torque and ∂T/∂v.
-  double TanhTorque(double v) const { return coulomb * std::tanh(v / speed); }
-  double TanhSlope(double v) const {
-    const double c = std::cosh(v / speed);
-    return coulomb / (speed * c * c);
-  }
-  // LuGre: g(v) = T_c + (T_s − T_c)·exp(−(v/v_s)²), ż = v − σ0·|v|·z/g(v),
-  // T_f = σ0·z + σ1·ż + σ2·v, and the partial derivatives of ż.
-  struct LuGreRates {
-    double z_rate, torque;
-    double dz_rate_dz, dz_rate_dv;
-  };
-  LuGreRates LuGre(double v, double z) const;
-};
-
 struct CouplingLaw {
   Eigen::RowVectorXd twist;  // x = twist·q
   ElasticLaw elastic;
   Friction friction;
 
   // Piecewise linear (stages, gap, Coulomb friction): the event-driven exact solver's domain.
-  bool IsPiecewiseLinear() const {
-    return friction.law == FrictionLaw::kNone || friction.law == FrictionLaw::kCoulomb;
-  }
-};
-
-template <>
-struct EnumNames<FrictionLaw> {
-  static constexpr std::pair<FrictionLaw, const char*> kTable[] = {
-      {FrictionLaw::kCoulomb, "coulomb"},
-      {FrictionLaw::kTanh, "tanh"},
-      {FrictionLaw::kLuGre, "lugre"}};
+  bool IsPiecewiseLinear() const { return !friction.smooth(); }
 };
 
 }  // namespace torsion

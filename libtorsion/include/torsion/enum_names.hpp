@@ -35,13 +35,15 @@ std::vector<std::string> Names() {
 }
 
 // "'a' or 'b'", "'a', 'b' or 'c'": for messages.
-template <typename Enum>
-std::string NameList() {
-  const auto names = Names<Enum>();
+inline std::string QuotedList(const std::vector<std::string>& names) {
   std::string list;
   for (std::size_t i = 0; i < names.size(); ++i)
     list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("'" + names[i] + "'");
   return list;
+}
+template <typename Enum>
+std::string NameList() {
+  return QuotedList(Names<Enum>());
 }
 
 }  // namespace torsion

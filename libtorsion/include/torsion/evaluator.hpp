@@ -86,6 +86,9 @@ class Evaluator {
   // divisor's own derivative); false if the solver or the design has none.
   bool ExactStdJacobian(int m, double divisor, Workspace& ws, double* terms,
                         double* jacobian) const;
+  // What objective m's kind reads: the parameters, and its signal's column of a grid.
+  ObjectiveInputs Inputs(int m, const double* params, const SignalStats* grid, int stride) const;
+  ObjectiveInputs Inputs(int m, const double* params, const Workspace& ws) const;
 
   std::shared_ptr<const Model> model_;
   std::vector<double> parameters_;
@@ -94,7 +97,7 @@ class Evaluator {
   std::vector<double> trapezoid_weights_;  // ∫ f dn ≈ Σ w_i f(n_i)
   SolverOptions options_;
   std::vector<int> signals_;           // distinct signals the objectives need
-  std::vector<int> objective_output_;  // objective → output index (-1: sum objective)
+  std::vector<int> objective_output_;  // objective → output index (-1: a kind on parameters)
 };
 
 }  // namespace torsion

@@ -3,7 +3,6 @@
 // Immutable and shared by threads; Assemble() turns a parameter vector into a Network.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -32,9 +31,9 @@ class Model {
  public:
   struct Objective {
     std::string name;
-    ObjectiveSpec::Kind kind;
-    int signal = -1;              // kStdIntegral: index into signal_names()
-    std::vector<int> sum_params;  // kSum
+    const ObjectiveKind* kind = nullptr;
+    int signal = -1;              // a kind on a signal: index into signal_names()
+    std::vector<int> parameters;  // a kind on parameters
     ValueRef divide_by;
   };
 
@@ -116,7 +115,8 @@ class Model {
   // swing does not turn with its frame (σ = 0 there).
   Eigen::VectorXd FrameInertia(const double* params) const;
 
- private:
+ protected:
+  // The compiled parts; ModelCompiler's passes write them, nothing changes them after.
   // What a parameter may be, from where it is used ("inertia of node 'p'" must be > 0).
   struct Constraint {
     bool positive = false;
@@ -130,8 +130,8 @@ class Model {
     bool has_law = false;
     std::vector<ValueRef> breaks, stages, coast_breaks, coast_stages;  // coast empty: as drive
     ValueRef backlash;
-    FrictionLaw friction = FrictionLaw::kNone;
-    ValueRef coulomb, static_torque, speed, sigma0, sigma1, sigma2, stribeck_speed;
+    const FrictionLaw* friction = nullptr;  // none: no friction
+    std::vector<ValueRef> friction_values;  // in the law's order
     // A shaft from geometry (ShaftSpec): `stiffness` unused; its element chain from → to.
     bool has_shaft = false;
     ValueRef length, outer_diameter, inner_diameter, shear_modulus, density;
@@ -176,37 +176,17 @@ class Model {
     int index;
   };
 
-  Model() = default;
-  // The passes of Compile, in order.
-  void CompileParameters();
-  void CompileNodes();
-  void CompileCouplings();
-  void CompileLaw(const CouplingSpec& spec, Coupling& coupling);
-  void CompileShaft(const CouplingSpec& spec, Coupling& coupling);
-  void CompileModalDamping();
-  void CheckModalDamping() const;
+  Model() = default;  // made by ModelCompiler (model/model_compiler.hpp)
   void AddModalDamping(const double* params, Network& net) const;
   // A coupling's stiffness (a shaft's G·J_p/L as a whole); its elements into a node network.
   static double ShaftStiffness(const Coupling& coupling, const double* params);
   static void StampShaft(const Coupling& coupling, const double* params, Network& net);
   // The network over the inertia nodes, before gears and condensation.
   Network AssembleNodes(const double* params, const std::vector<int>& signals) const;
-  void CompilePendulums();
   // m·R·r·σ² per pendulum: its stiffness per (rad/s)² of engine speed (σ: its node's factor).
   std::vector<double> PendulumStiffnessPerSpeed(const double* params) const;
   void StampPendulums(const double* params, Network& net) const;
-  void CompileGears();
-  void CheckMassless() const;
   static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
-  void CompileTorques();
-  // A torque value: its ValueRef, or (a table) a constant 0 with the table checked.
-  ValueRef ResolveTabled(const ValueSpec& value);
-  void CheckScenarios() const;
-  void CompileSignals();
-  void CompileObjectives();
-  void CheckStudy() const;
-  void CheckValues();
-  void CheckGrounded();
   // The mean-speed factor of every node (1 at the shafts, divided by each gear ratio on the
   // way): a coupling joining nodes of different mean speeds would wind up. "" if none does.
   // `factors`, if given, receives the factor of every dof.
@@ -215,14 +195,6 @@ class Model {
   // Node angles = map·q; empty when every inertia node is a degree of freedom.
   Eigen::MatrixXd NodeMap(const double* params, const Eigen::MatrixXd& node_stiffness) const;
 
-  // A value as a constant or a parameter index; records what the parameter must satisfy.
-  ValueRef ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
-                        const std::string& used_as);
-  int NodeDof(const std::string& name, const SourceMark& mark, const std::string& path) const;
-  // The node indices of a coupling's or gear's `between` (kind "coupling" or "gear"), checked:
-  // a name of its own, two different nodes. Instantiated for CouplingSpec and GearSpec.
-  template <typename Spec>
-  std::pair<int, int> Ends(const Spec& spec, const std::string& kind) const;
   void CheckValue(int parameter, double value, const SourceMark& mark,
                   const std::string& key_path) const;
 
@@ -250,7 +222,6 @@ class Model {
   std::vector<Signal> signals_;
   std::vector<Objective> objectives_;
   std::vector<std::string> warnings_;
-  std::map<std::string, int> node_dof_;  // while compiling: node name → dof, −1 for a shaft
 };
 
 }  // namespace torsion

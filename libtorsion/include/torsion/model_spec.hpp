@@ -9,6 +9,8 @@
 
 #include "torsion/coupling_law.hpp"
 #include "torsion/error.hpp"
+#include "torsion/friction_law.hpp"
+#include "torsion/objective_kind.hpp"
 #include "torsion/protocol.hpp"
 #include "torsion/speed_grid.hpp"
 #include "torsion/speed_table.hpp"
@@ -65,14 +67,11 @@ struct StagesSpec {
   SourceMark mark;
 };
 
-// `friction:` of a coupling; the values a law does not take stay unset.
+// `friction:` of a coupling: its law (friction_law.hpp) and the law's values, in its order.
 struct FrictionSpec {
-  FrictionLaw law = FrictionLaw::kNone;
-  ValueSpec coulomb;        // T_c: `torque` (coulomb, tanh) or `coulomb` (lugre) [N·m]
-  ValueSpec static_torque;  // T_s: `static` (coulomb: defaults to T_c; lugre) [N·m]
-  bool has_static = false;
-  ValueSpec speed;                                   // tanh ε [rad/s]
-  ValueSpec sigma0, sigma1, sigma2, stribeck_speed;  // lugre
+  const FrictionLaw* law = nullptr;  // nullptr: no friction
+  std::vector<ValueSpec> values;
+  std::vector<bool> given;  // per value: in the block (an optional one may be left out)
   SourceMark mark;
 };
 
@@ -108,7 +107,7 @@ struct CouplingSpec {
   SourceMark mark;
 
   // Anything beyond a linear spring–damper (even with values that make it linear).
-  bool HasLaw() const { return staged || has_backlash || friction.law != FrictionLaw::kNone; }
+  bool HasLaw() const { return staged || has_backlash || friction.law != nullptr; }
 };
 
 // A rigid gear stage (as Modelica's IdealGear): θ_from = ratio·θ_to and T_to = ratio·T_from;
@@ -164,13 +163,12 @@ struct ScenarioSpec {
 };
 
 struct ObjectiveSpec {
-  enum class Kind { kStdIntegral, kSum };
   std::string name;
-  Kind kind = Kind::kStdIntegral;
-  std::string signal;  // kStdIntegral: "<coupling>.torque", "<node>.angle|speed"
+  const ObjectiveKind* kind = nullptr;  // objective_kind.hpp: std_of, sum_of, …
+  std::string signal;  // a kind on a signal: "<coupling>.torque", "<node>.angle|speed"
   SourceMark signal_mark;
-  std::vector<std::string> sum_of;  // kSum: parameter names
-  std::vector<SourceMark> sum_marks;
+  std::vector<std::string> parameters;  // a kind on parameters: their names
+  std::vector<SourceMark> parameter_marks;
   ValueSpec divide_by = ValueSpec::Number(1.0);
   SourceMark mark;
 };

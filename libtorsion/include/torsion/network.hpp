@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "torsion/coupling_law.hpp"
+#include "torsion/signal_stats.hpp"
 #include "torsion/speed_table.hpp"
 #include "torsion/time_profile.hpp"
 
@@ -133,12 +134,6 @@ struct Network {
 // M-orthogonal to the rigid modes (f's share along them is dropped: check it balances first).
 Eigen::VectorXd StaticSolve(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
                             const Eigen::VectorXd& f, int rigid);
-
-// Mean and standard deviation of one signal over a window (or over a period in steady state).
-struct SignalStats {
-  double mean = 0.0;
-  double std = 0.0;
-};
 
 // The stats of y = y_static + z from the window means of z and z² (what the transient solvers
 // integrate: z has no large static offset, so the variance keeps its digits). Rounding can

@@ -47,7 +47,7 @@ Evaluator::Evaluator(std::shared_ptr<const Model> model, std::vector<double> par
     trapezoid_weights_[i + 1] += half;
   }
   for (const auto& objective : model_->objectives()) {
-    if (objective.kind != ObjectiveSpec::Kind::kStdIntegral) {
+    if (!objective.kind->on_signal()) {
       objective_output_.push_back(-1);
       continue;
     }
@@ -100,33 +100,39 @@ EvalStatus Evaluator::Evaluate(const double* design, double* objectives, Workspa
   const int m = objective_count();
   std::fill(objectives, objectives + m, 0.0);
 
-  if (!signals_.empty()) {
-    if (!SolveGrid(params, ws)) {
-      std::fill(objectives, objectives + m, std::numeric_limits<double>::quiet_NaN());
-      return EvalStatus::kSolverFailed;
-    }
-    const std::size_t no = signals_.size();
-    for (std::size_t i = 0; i < speeds_.size(); ++i)
-      for (int k = 0; k < m; ++k)
-        if (objective_output_[k] >= 0)
-          objectives[k] += trapezoid_weights_[i] * ws.grid[i * no + objective_output_[k]].std;
+  if (!signals_.empty() && !SolveGrid(params, ws)) {
+    std::fill(objectives, objectives + m, std::numeric_limits<double>::quiet_NaN());
+    return EvalStatus::kSolverFailed;
   }
   EvalStatus status = EvalStatus::kOk;
   for (int k = 0; k < m; ++k) {
     const auto& objective = model_objectives[k];
-    if (objective.kind == ObjectiveSpec::Kind::kSum)
-      for (int p : objective.sum_params) objectives[k] += params[p];
-    objectives[k] /= objective.divide_by.Get(params);
+    objectives[k] = objective.kind->Value(Inputs(k, params, ws)) / objective.divide_by.Get(params);
     if (!std::isfinite(objectives[k])) status = EvalStatus::kNonFinite;
   }
   return status;
 }
 
+ObjectiveInputs Evaluator::Inputs(int m, const double* params, const SignalStats* grid,
+                                  int stride) const {
+  ObjectiveInputs in;
+  in.params = params;
+  in.design_size = dimension();
+  in.parameters = &model_->objectives()[m].parameters;
+  in.weights = &trapezoid_weights_;
+  in.grid = grid;
+  in.stride = stride;
+  return in;
+}
+
+ObjectiveInputs Evaluator::Inputs(int m, const double* params, const Workspace& ws) const {
+  const int output = objective_output_[m];
+  return output < 0 ? Inputs(m, params, nullptr, 1)
+                    : Inputs(m, params, ws.grid.data() + output, static_cast<int>(signals_.size()));
+}
+
 int Evaluator::TermCount(int m) const {
-  const auto& objective = model_->objectives()[m];
-  return objective.kind == ObjectiveSpec::Kind::kStdIntegral
-             ? static_cast<int>(speeds_.size())
-             : static_cast<int>(objective.sum_params.size());
+  return model_->objectives()[m].kind->TermCount(Inputs(m, nullptr, nullptr, 1));
 }
 
 EvalStatus Evaluator::EvaluateTerms(const double* design, int m, double* terms,
@@ -134,20 +140,12 @@ EvalStatus Evaluator::EvaluateTerms(const double* design, int m, double* terms,
   std::copy(design, design + dimension(), ws.params.begin());
   const double* params = ws.params.data();
   const auto& objective = model_->objectives()[m];
-  const double divisor = objective.divide_by.Get(params);
-  if (objective.kind == ObjectiveSpec::Kind::kSum) {
-    for (std::size_t i = 0; i < objective.sum_params.size(); ++i)
-      terms[i] = params[objective.sum_params[i]] / divisor;
-    return EvalStatus::kOk;
-  }
-  if (!SolveGrid(params, ws)) return EvalStatus::kSolverFailed;
-  const int output = objective_output_[m];
-  const std::size_t no = signals_.size();
+  if (objective.kind->on_signal() && !SolveGrid(params, ws)) return EvalStatus::kSolverFailed;
+  const ObjectiveInputs in = Inputs(m, params, ws);
+  objective.kind->Terms(in, objective.divide_by.Get(params), terms);
   EvalStatus status = EvalStatus::kOk;
-  for (std::size_t i = 0; i < speeds_.size(); ++i) {
-    terms[i] = trapezoid_weights_[i] * ws.grid[i * no + output].std / divisor;
+  for (int i = 0; i < objective.kind->TermCount(in); ++i)
     if (!std::isfinite(terms[i])) status = EvalStatus::kNonFinite;
-  }
   return status;
 }
 
@@ -208,13 +206,8 @@ bool Evaluator::ExactStdJacobian(int m, double divisor, Workspace& ws, double* t
   if (!ws.solver->ComputeGridDerivatives(objective_output_[m], ws.tangents, speeds_, ws.grid.data(),
                                          ws.std_derivatives.data()))
     return false;
-  for (int i = 0; i < speeds; ++i) {
-    const double weight = trapezoid_weights_[i] / divisor;
-    terms[i] = weight * ws.grid[i].std;
-    for (int j = 0; j < d; ++j)
-      jacobian[static_cast<std::size_t>(i) * d + j] =
-          weight * ws.std_derivatives[static_cast<std::size_t>(i) * d + j];
-  }
+  model_->objectives()[m].kind->TermsJacobian(Inputs(m, params, ws.grid.data(), 1), divisor,
+                                              ws.std_derivatives.data(), terms, jacobian);
   return true;
 }
 
@@ -226,12 +219,9 @@ EvalStatus Evaluator::EvaluateTermsJacobian(const double* design, int m, double*
   const double divisor = objective.divide_by.Get(ws.params.data());
   std::fill(jacobian, jacobian + static_cast<std::size_t>(count) * d, 0.0);
   bool exact_here = true;
-  if (objective.kind == ObjectiveSpec::Kind::kSum) {
-    for (int i = 0; i < count; ++i) {
-      const int p = objective.sum_params[i];
-      terms[i] = ws.params[p] / divisor;
-      if (p < d) jacobian[static_cast<std::size_t>(i) * d + p] = 1.0 / divisor;
-    }
+  if (!objective.kind->on_signal()) {
+    objective.kind->TermsJacobian(Inputs(m, ws.params.data(), nullptr, 1), divisor, nullptr, terms,
+                                  jacobian);
   } else if (!ExactStdJacobian(m, divisor, ws, terms, jacobian)) {
     exact_here = false;
     if (const EvalStatus status = EvaluateTerms(design, m, terms, ws); status != EvalStatus::kOk)
@@ -259,8 +249,14 @@ std::optional<std::vector<double>> Evaluator::LinearCoefficients(int m) const {
   if (!model_->WhyNotLinear(m).empty()) return std::nullopt;
   const auto& objective = model_->objectives()[m];
   const double divisor = objective.divide_by.Get(parameters_.data());
-  std::vector<double> a(dimension(), 0.0);
-  for (int p : objective.sum_params) a[p] += 1.0 / divisor;
+  const int d = dimension(), count = TermCount(m);
+  // The value's gradient: the terms' Jacobian summed over the terms.
+  std::vector<double> terms(count), jacobian(static_cast<std::size_t>(count) * d, 0.0);
+  objective.kind->TermsJacobian(Inputs(m, parameters_.data(), nullptr, 1), divisor, nullptr,
+                                terms.data(), jacobian.data());
+  std::vector<double> a(d, 0.0);
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < d; ++j) a[j] += jacobian[static_cast<std::size_t>(i) * d + j];
   return a;
 }
 

@@ -3,14 +3,14 @@
 #include <stdexcept>
 
 #include "analyses/speed_by_speed_solver.hpp"
+#include "solvers/linear/van_loan.hpp"
+#include "solvers/nonlinear/nonlinear_integrator.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/event_driven.hpp"
 #include "torsion/integrator.hpp"
-#include "torsion/nonlinear_integrator.hpp"
 #include "torsion/periodic_orbit.hpp"
 #include "torsion/steady_state.hpp"
 #include "torsion/transient.hpp"
-#include "torsion/van_loan.hpp"
 
 namespace torsion {
 

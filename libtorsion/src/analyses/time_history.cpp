@@ -3,9 +3,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "solvers/linear/exact_history.hpp"
+#include "solvers/nonlinear/nonlinear_integrator.hpp"
 #include "torsion/error.hpp"
-#include "torsion/exact_history.hpp"
-#include "torsion/nonlinear_integrator.hpp"
 
 namespace torsion {
 

@@ -1,4 +1,4 @@
-#include "torsion/hypervolume.hpp"
+#include "core/hypervolume.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "torsion/hypervolume.hpp"
+#include "core/hypervolume.hpp"
 
 namespace torsion {
 

@@ -113,57 +113,48 @@ void FinishSpring(const Context& ctx, const YAML::Node& block, const std::string
   FinishStages(ctx, block, path, c.spring);
 }
 
-// One table per friction law: `law` and the law's own parameters.
-Field<FrictionSpec> FrictionValue(const char* key, bool required, ValueSpec FrictionSpec::*member) {
-  return Member(key, required, ReadValue, member);
+// A friction law's table: `law`, then the law's values in its order (friction_law.hpp).
+std::vector<Field<FrictionSpec>> FrictionSchema(const FrictionLaw& law) {
+  std::vector<Field<FrictionSpec>> schema = {
+      {"law", true, [](const Context&, const YAML::Node&, const std::string&, FrictionSpec&) {},
+       std::string(R"({"const":")") + law.name + R"("})"}};  // read before the table is chosen
+  for (std::size_t i = 0; i < law.values.size(); ++i)
+    schema.push_back(
+        {law.values[i].key, law.values[i].absent_as < 0,
+         [i](const Context& ctx, const YAML::Node& v, const std::string& path, FrictionSpec& f) {
+           f.values[i] = ReadValue(ctx, v, path);
+           f.given[i] = true;
+         },
+         kValueJson});
+  return schema;
 }
-const Field<FrictionSpec> kLawField = {
-    "law", true, [](const Context&, const YAML::Node&, const std::string&, FrictionSpec&) {},
-    ""};  // read before the table is chosen
-const std::vector<Field<FrictionSpec>> kCoulombSchema = {
-    kLawField, FrictionValue("torque", true, &FrictionSpec::coulomb),
-    FrictionValue("static", false, &FrictionSpec::static_torque)};
-const std::vector<Field<FrictionSpec>> kTanhSchema = {
-    kLawField, FrictionValue("torque", true, &FrictionSpec::coulomb),
-    FrictionValue("speed", true, &FrictionSpec::speed)};
-const std::vector<Field<FrictionSpec>> kLuGreSchema = {
-    kLawField,
-    FrictionValue("sigma0", true, &FrictionSpec::sigma0),
-    FrictionValue("sigma1", true, &FrictionSpec::sigma1),
-    FrictionValue("sigma2", true, &FrictionSpec::sigma2),
-    FrictionValue("coulomb", true, &FrictionSpec::coulomb),
-    FrictionValue("static", true, &FrictionSpec::static_torque),
-    FrictionValue("stribeck_speed", true, &FrictionSpec::stribeck_speed)};
 
-const std::vector<Field<FrictionSpec>>& FrictionSchema(FrictionLaw law) {
-  switch (law) {
-    case FrictionLaw::kTanh: return kTanhSchema;
-    case FrictionLaw::kLuGre: return kLuGreSchema;
-    default: return kCoulombSchema;
+// The schema of `friction:`: one of the laws' blocks.
+std::string FrictionJson() {
+  std::string laws;
+  for (const FrictionLaw* law : FrictionLaws()) {
+    const std::string block = ObjectJson(FrictionSchema(*law));
+    if (!laws.empty()) laws += ",";
+    laws += R"({"description":)" + JsonText(law->doc) + "," + block.substr(1);
   }
-}
-
-// The schema of one law's block: `law` fixed to its name.
-std::string FrictionJson(FrictionLaw law) {
-  auto schema = FrictionSchema(law);
-  schema[0].json = std::string(R"({"const":")") + ToString(law) + R"("})";
-  return ObjectJson(schema);
+  return R"({"oneOf":[)" + laws + "]}";
 }
 
 void ReadFriction(const Context& ctx, const YAML::Node& v, const std::string& path,
                   CouplingSpec& c) {
   if (!v.IsMap()) ctx.Fail(v, path, "expected a mapping with 'law', found " + Describe(v));
   const YAML::Node law_node = v["law"];
-  if (!law_node) ctx.Fail(v, path, "missing key 'law' (" + NameList<FrictionLaw>() + ")");
-  const auto law = Parse<FrictionLaw>(ReadString(ctx, law_node, Join(path, "law")));
+  if (!law_node) ctx.Fail(v, path, "missing key 'law' (" + FrictionLawNames() + ")");
+  const FrictionLaw* law = FindFrictionLaw(ReadString(ctx, law_node, Join(path, "law")));
   if (!law)
     ctx.Fail(law_node, Join(path, "law"),
-             "expected " + NameList<FrictionLaw>() + ", found " + Describe(law_node));
+             "expected " + FrictionLawNames() + ", found " + Describe(law_node));
   FrictionSpec& f = c.friction;
-  f.law = *law;
+  f.law = law;
+  f.values.assign(law->values.size(), ValueSpec());
+  f.given.assign(law->values.size(), false);
   f.mark = ctx.MarkOf(v);
   ReadBlock(ctx, v, path, FrictionSchema(*law), f);
-  f.has_static = static_cast<bool>(v["static"]);
 }
 
 // `between: [a, b]` of a coupling or a gear.
@@ -226,9 +217,7 @@ const std::vector<Field<CouplingSpec>> kCouplingSchema = {
        c.backlash = ReadValue(ctx, v, path);
      },
      kValueJson},
-    {"friction", false, ReadFriction,
-     R"({"oneOf":[)" + FrictionJson(FrictionLaw::kCoulomb) + "," +
-         FrictionJson(FrictionLaw::kTanh) + "," + FrictionJson(FrictionLaw::kLuGre) + "]}"},
+    {"friction", false, ReadFriction, FrictionJson()},
 };
 void FinishCoupling(const Context& ctx, const YAML::Node& block, const std::string& path,
                     CouplingSpec&) {
@@ -441,35 +430,51 @@ void FinishProtocol(const Context& ctx, const YAML::Node& block, const std::stri
   FailIf(ctx, block, path, p.Check());
 }
 
-const std::vector<Field<ObjectiveSpec>> kObjectiveSchema = {
-    {"std_of", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec& o) {
-       o.kind = ObjectiveSpec::Kind::kStdIntegral;
-       o.signal = ReadString(ctx, v, path);
-       o.signal_mark = ctx.MarkOf(v);
-     },
-     R"({"type":"string"})"},
-    {"over", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec&) {
-       if (ReadString(ctx, v, path) != "speeds")
-         ctx.Fail(v, path, "the only integration domain is 'speeds'");
-     },
-     R"({"enum":["speeds"]})"},
-    {"sum_of", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec& o) {
-       o.kind = ObjectiveSpec::Kind::kSum;
-       o.sum_of = ReadNames(ctx, v, path, 1, &o.sum_marks);
-     },
-     ArrayJson(kNameJson, 1)},
-    Member("divide_by", false, ReadValue, &ObjectiveSpec::divide_by),
-};
+// An objective: one key per kind (objective_kind.hpp), `over` for a kind on a signal, the divisor.
+std::vector<Field<ObjectiveSpec>> ObjectiveRows() {
+  std::vector<Field<ObjectiveSpec>> rows;
+  for (const ObjectiveKind* kind : ObjectiveKinds()) {
+    if (kind->on_signal())
+      rows.push_back({kind->key(), false,
+                      [kind](const Context& ctx, const YAML::Node& v, const std::string& path,
+                             ObjectiveSpec& o) {
+                        o.kind = kind;
+                        o.signal = ReadString(ctx, v, path);
+                        o.signal_mark = ctx.MarkOf(v);
+                      },
+                      R"({"type":"string"})"});
+    else
+      rows.push_back({kind->key(), false,
+                      [kind](const Context& ctx, const YAML::Node& v, const std::string& path,
+                             ObjectiveSpec& o) {
+                        o.kind = kind;
+                        o.parameters = ReadNames(ctx, v, path, 1, &o.parameter_marks);
+                      },
+                      ArrayJson(kNameJson, 1)});
+  }
+  rows.push_back(
+      {"over", false,
+       [](const Context& ctx, const YAML::Node& v, const std::string& path, ObjectiveSpec&) {
+         if (ReadString(ctx, v, path) != "speeds")
+           ctx.Fail(v, path, "the only integration domain is 'speeds'");
+       },
+       R"({"enum":["speeds"]})"});
+  rows.push_back(Member("divide_by", false, ReadValue, &ObjectiveSpec::divide_by));
+  return rows;
+}
+const std::vector<Field<ObjectiveSpec>> kObjectiveSchema = ObjectiveRows();
 void FinishObjective(const Context& ctx, const YAML::Node& block, const std::string& path,
-                     ObjectiveSpec&) {
-  if (static_cast<bool>(block["std_of"]) == static_cast<bool>(block["sum_of"]))
-    ctx.Fail(block, path, "give exactly one of 'std_of' (a signal) or 'sum_of' (parameters)");
-  if (block["std_of"] && !block["over"]) ctx.Fail(block, path, "missing key 'over'");
-  if (block["sum_of"] && block["over"])
-    ctx.Fail(block, Join(path, "over"), "'over' belongs to 'std_of'");
+                     ObjectiveSpec& o) {
+  int given = 0;
+  std::vector<std::string> on_signal;
+  for (const ObjectiveKind* kind : ObjectiveKinds()) {
+    given += static_cast<bool>(block[kind->key()]);
+    if (kind->on_signal()) on_signal.push_back(kind->key());
+  }
+  if (given != 1) ctx.Fail(block, path, "give exactly one of " + ObjectiveKindList());
+  if (o.kind->on_signal() && !block["over"]) ctx.Fail(block, path, "missing key 'over'");
+  if (!o.kind->on_signal() && block["over"])
+    ctx.Fail(block["over"], Join(path, "over"), "'over' belongs to " + QuotedList(on_signal));
 }
 
 // `method:` of a study step: a plugin's name, kept with its place for the check against the

@@ -4,11 +4,11 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "torsion/model.hpp"
+#include "model/model_compiler.hpp"
 
 namespace torsion {
 
-void Model::CompileModalDamping() {
+void internal::ModelCompiler::CompileModalDamping() {
   // The modes of a network with pendulums change with the speed, and a C fixed by their
   // ratios would too: such damping belongs to the couplings and the pendulums themselves.
   if (spec_.damping.given && !pendulums_.empty())
@@ -21,7 +21,7 @@ void Model::CompileModalDamping() {
 
 // One ratio for all elastic modes, or a list of exactly one per elastic mode (a list of one
 // for a network of two modes is as wrong as a list of two for three).
-void Model::CheckModalDamping() const {
+void internal::ModelCompiler::CheckModalDamping() const {
   if (!spec_.damping.per_mode) return;
   const Network net = Assemble(nominal_.data(), {});
   const int elastic = net.dofs() - FindFreeParts(nominal_.data()).count;

@@ -2,11 +2,11 @@
 // freedom, and its inertia, damping and speed-proportional stiffness in a node network.
 #include <algorithm>
 
-#include "torsion/model.hpp"
+#include "model/model_compiler.hpp"
 
 namespace torsion {
 
-void Model::CompilePendulums() {
+void internal::ModelCompiler::CompilePendulums() {
   for (const auto& p : spec_.pendulums) {
     const std::string path = "pendulums." + p.name;
     const std::string of = " of pendulum '" + p.name + "'";

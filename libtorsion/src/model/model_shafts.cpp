@@ -1,6 +1,6 @@
 // Couplings given as shafts by their geometry (ShaftSpec): the compile pass that makes their
 // internal nodes, and their stiffness, damping and own inertia in a node network.
-#include "torsion/model.hpp"
+#include "model/model_compiler.hpp"
 
 namespace torsion {
 namespace {
@@ -16,7 +16,7 @@ bool LiteralZero(const ValueSpec& v) { return v.parameter.empty() && v.number ==
 
 }  // namespace
 
-void Model::CompileShaft(const CouplingSpec& spec, Coupling& k) {
+void internal::ModelCompiler::CompileShaft(const CouplingSpec& spec, Coupling& k) {
   const ShaftSpec& s = spec.shaft;
   const std::string of = " of shaft '" + spec.name + "'";
   k.has_shaft = true;

@@ -7,11 +7,11 @@
 #include <sstream>
 #include <tuple>
 
-#include "torsion/model.hpp"
+#include "model/model_compiler.hpp"
 
 namespace torsion {
 
-void Model::CompileGears() {
+void internal::ModelCompiler::CompileGears() {
   const int n = static_cast<int>(dof_names_.size());
   // Union–find over the nodes and one ground vertex (n) for every shaft: a gear that joins
   // two vertices already joined closes a rigid loop (or ties a shaft to a shaft).
@@ -75,7 +75,7 @@ void Model::CompileGears() {
 
 // Static condensation keeps springs only: a massless cluster may carry no torque, no damper
 // and no coupling law (they would need a state of their own).
-void Model::CheckMassless() const {
+void internal::ModelCompiler::CheckMassless() const {
   auto massless = [&](int node) {
     return node >= 0 && clusters_.of_node[node] >= 0 && clusters_.massless[clusters_.of_node[node]];
   };
@@ -201,7 +201,7 @@ std::string Model::ForcedAnalysisProblem(const double* params) const {
 }
 
 // Free parts are allowed (modes, Campbell diagrams); what is held must be well held.
-void Model::CheckGrounded() {
+void internal::ModelCompiler::CheckGrounded() {
   const FreeParts free = FindFreeParts(nominal_.data());
   const Network net = Assemble(nominal_.data(), {}).AtSpeed(spec_.speeds.from_rpm);
   if (!net.K.allFinite())

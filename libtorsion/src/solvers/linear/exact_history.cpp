@@ -1,4 +1,4 @@
-#include "torsion/exact_history.hpp"
+#include "solvers/linear/exact_history.hpp"
 
 #include <cmath>
 #include <complex>

@@ -5,7 +5,7 @@
 #include "solvers/linear/state_modes.hpp"
 #include "solvers/linear/transient_derivatives.hpp"
 #include "solvers/linear/transient_grid.hpp"
-#include "torsion/van_loan.hpp"
+#include "solvers/linear/van_loan.hpp"
 
 namespace torsion {
 namespace {

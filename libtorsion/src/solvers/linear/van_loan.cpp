@@ -1,4 +1,4 @@
-#include "torsion/van_loan.hpp"
+#include "solvers/linear/van_loan.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

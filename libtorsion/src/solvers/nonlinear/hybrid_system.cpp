@@ -9,16 +9,17 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
-bool IsCoulomb(const CouplingLaw& law) { return law.friction.law == FrictionLaw::kCoulomb; }
+bool Sticks(const CouplingLaw& law) { return law.friction.sticks(); }
 
 }  // namespace
 
 HybridSystem::HybridSystem(const Network& net) : net_(net), n_(net.dofs()) {
   m_inv_ = net.M.inverse();
   const int laws = static_cast<int>(net.laws.size());
-  lugre_state_.assign(laws, -1);
+  state_of_.assign(laws, -1);
   for (int l = 0; l < laws; ++l)
-    if (net.laws[l].friction.law == FrictionLaw::kLuGre) lugre_state_[l] = 2 * n_ + lugre_count_++;
+    if (net.laws[l].friction.law && net.laws[l].friction.law->states > 0)
+      state_of_[l] = 2 * n_ + state_count_++;
   region_.assign(laws, 0);
   slip_.assign(laws, 0);
   SetStuck({});
@@ -76,14 +77,9 @@ double HybridSystem::ElasticTorque(int law, const double* y) const {
 
 double HybridSystem::SlidingFriction(int law, const double* y) const {
   const Friction& f = net_.laws[law].friction;
-  const double v = Twist(law, y + n_);
-  switch (f.law) {
-    case FrictionLaw::kCoulomb: return slip_[law] * f.coulomb;
-    case FrictionLaw::kTanh: return f.TanhTorque(v);
-    case FrictionLaw::kLuGre: return f.LuGre(v, y[lugre_state_[law]]).torque;
-    case FrictionLaw::kNone: break;
-  }
-  return 0.0;
+  if (f.sticks()) return slip_[law] * f.sliding();
+  if (!f.smooth()) return 0.0;
+  return f.Rates(Twist(law, y + n_), state_of_[law] >= 0 ? y[state_of_[law]] : 0.0).torque;
 }
 
 Eigen::VectorXd HybridSystem::ExternalTorque(double t) const {
@@ -155,7 +151,7 @@ void HybridSystem::ResolveStuck(double t, double* y, std::vector<int> candidates
     int worst = -1;
     double worst_excess = 0.0;
     for (std::size_t j = 0; j < candidates.size(); ++j) {
-      const double limit = net_.laws[candidates[j]].friction.static_torque;
+      const double limit = net_.laws[candidates[j]].friction.holding();
       const double excess = std::abs(scratch_.lambda(j)) - limit;
       if (excess > 1e-12 * std::max(limit, 1.0) && excess > worst_excess) {
         worst = static_cast<int>(j);
@@ -175,7 +171,7 @@ void HybridSystem::StartRegime(double t, double* y) {
   std::vector<int> coulomb;
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
     region_[l] = net_.laws[l].elastic.Region(Twist(l, y));
-    if (!IsCoulomb(net_.laws[l])) continue;
+    if (!Sticks(net_.laws[l])) continue;
     const double rate = Twist(l, y + n_);
     if (std::abs(rate) <= 1e-10 * speeds) {
       coulomb.push_back(l);
@@ -201,30 +197,29 @@ void HybridSystem::Rhs(double t, const double* y, double* dy) const {
   std::copy(y + n_, y + 2 * n_, dy);
   std::copy(scratch_.acc.data(), scratch_.acc.data() + n_, dy + n_);
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l)
-    if (lugre_state_[l] >= 0)
-      dy[lugre_state_[l]] =
-          net_.laws[l].friction.LuGre(Twist(l, y + n_), y[lugre_state_[l]]).z_rate;
+    if (state_of_[l] >= 0)
+      dy[state_of_[l]] = net_.laws[l].friction.Rates(Twist(l, y + n_), y[state_of_[l]]).z_rate;
 }
 
 void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd> jac) const {
   // ∂f/∂θ, ∂f/∂θ̇ and ∂f/∂z, then θ̈ = acc·f.
   Eigen::MatrixXd df_dtheta = -net_.K, df_drate = -net_.C;
-  Eigen::MatrixXd df_dz = Eigen::MatrixXd::Zero(n_, lugre_count_);
+  Eigen::MatrixXd df_dz = Eigen::MatrixXd::Zero(n_, state_count_);
   jac.setZero();
   for (int l = 0; l < static_cast<int>(net_.laws.size()); ++l) {
     const CouplingLaw& law = net_.laws[l];
     double dt_dx = law.elastic.slope[region_[l]], dt_dv = law.elastic.damping[region_[l]];
     const double v = Twist(l, y + n_);
-    if (law.friction.law == FrictionLaw::kTanh) dt_dv += law.friction.TanhSlope(v);
-    if (lugre_state_[l] >= 0) {
-      const int zi = lugre_state_[l];
-      const auto r = law.friction.LuGre(v, y[zi]);
-      dt_dv += law.friction.sigma1 * r.dz_rate_dv + law.friction.sigma2;
-      const double dt_dz = law.friction.sigma0 + law.friction.sigma1 * r.dz_rate_dz;
-      df_dz.col(zi - 2 * n_) -= dt_dz * law.twist.transpose();
-      // ż = ż(v, z)
-      jac.block(zi, n_, 1, n_) = r.dz_rate_dv * law.twist;
-      jac(zi, zi) = r.dz_rate_dz;
+    if (law.friction.smooth()) {
+      const int zi = state_of_[l];
+      const FrictionRates r = law.friction.Rates(v, zi >= 0 ? y[zi] : 0.0);
+      dt_dv += r.dtorque_dv;
+      if (zi >= 0) {
+        df_dz.col(zi - 2 * n_) -= r.dtorque_dz * law.twist.transpose();
+        // ż = ż(v, z)
+        jac.block(zi, n_, 1, n_) = r.dz_rate_dv * law.twist;
+        jac(zi, zi) = r.dz_rate_dz;
+      }
     }
     StampTwist(df_dtheta, law.twist, -dt_dx);
     StampTwist(df_drate, law.twist, -dt_dv);
@@ -232,7 +227,7 @@ void HybridSystem::Jacobian(double, const double* y, Eigen::Ref<Eigen::MatrixXd>
   jac.block(0, n_, n_, n_).setIdentity();
   jac.block(n_, 0, n_, n_) = Maps().acc * df_dtheta;
   jac.block(n_, n_, n_, n_) = Maps().acc * df_drate;
-  if (lugre_count_ > 0) jac.block(n_, 2 * n_, n_, lugre_count_) = Maps().acc * df_dz;
+  if (state_count_ > 0) jac.block(n_, 2 * n_, n_, state_count_) = Maps().acc * df_dz;
 }
 
 void HybridSystem::Roots(double t, const double* y, double* g) const {
@@ -247,11 +242,11 @@ void HybridSystem::Roots(double t, const double* y, double* g) const {
     r[1] = region_[l] < static_cast<int>(e.edges.size()) ? x - e.edges[region_[l]] : 1.0;
     r[2] = r[3] = 1.0;
     const Friction& f = net_.laws[l].friction;
-    if (f.law == FrictionLaw::kLuGre || (f.law == FrictionLaw::kCoulomb && slip_[l] != 0)) r[2] = v;
-    if (f.law == FrictionLaw::kCoulomb && slip_[l] == 0) {
+    if ((f.law && f.law->kink_at_rest) || (f.sticks() && slip_[l] != 0)) r[2] = v;
+    if (f.sticks() && slip_[l] == 0) {
       const int j = static_cast<int>(std::find(stuck_.begin(), stuck_.end(), l) - stuck_.begin());
-      r[2] = f.static_torque - scratch_.lambda(j);
-      r[3] = f.static_torque + scratch_.lambda(j);
+      r[2] = f.holding() - scratch_.lambda(j);
+      r[3] = f.holding() + scratch_.lambda(j);
     }
   }
 }
@@ -262,7 +257,7 @@ void HybridSystem::Switch(double t, double* y, const int* found) {
     const int* r = found + kRootsPerLaw * l;
     if (r[0]) --region_[l];
     if (r[1]) ++region_[l];
-    if (!IsCoulomb(net_.laws[l])) continue;
+    if (!Sticks(net_.laws[l])) continue;
     if (slip_[l] == 0 && (r[2] || r[3])) {
       slip_[l] = r[2] ? 1 : -1;  // λ reached +T_s: the twist starts to grow
       released.push_back(l);
@@ -279,7 +274,7 @@ void HybridSystem::RootDirections(int* direction) const {
     d[0] = -1;  // down through the lower edge
     d[1] = +1;  // up through the upper edge
     d[2] = d[3] = 0;
-    if (IsCoulomb(net_.laws[l]))  // slip rate back to zero; holding torque up to ±T_s
+    if (Sticks(net_.laws[l]))  // slip rate back to zero; holding torque up to ±T_s
       d[2] = d[3] = slip_[l] > 0 ? -1 : slip_[l] < 0 ? +1 : -1;
   }
 }
@@ -296,7 +291,7 @@ void HybridSystem::Outputs(double t, const double* y, double* out) const {
     }
     const int l = output.law;
     double torque = ElasticTorque(l, y) + SlidingFriction(l, y);
-    if (slip_[l] == 0 && IsCoulomb(net_.laws[l])) {
+    if (slip_[l] == 0 && Sticks(net_.laws[l])) {
       const int j = static_cast<int>(std::find(stuck_.begin(), stuck_.end(), l) - stuck_.begin());
       torque += scratch_.lambda(j);
     }
@@ -325,7 +320,7 @@ HybridSystem::AffineRegime HybridSystem::Affine() const {
     row.head(n_) = e.slope[region_[l]] * g;
     row.segment(n_, n_) = e.damping[region_[l]] * g;
     row(one) = e.offset[region_[l]] +
-               (IsCoulomb(net_.laws[l]) ? slip_[l] * net_.laws[l].friction.coulomb : 0.0);
+               (Sticks(net_.laws[l]) ? slip_[l] * net_.laws[l].friction.sliding() : 0.0);
     return row;
   };
   for (int l = 0; l < laws; ++l) forces -= g_row(l).transpose() * law_row(l);
@@ -353,13 +348,13 @@ HybridSystem::AffineRegime HybridSystem::Affine() const {
       row(1).head(n_) = g_row(l);
       row(1)(one) = -e.edges[region_[l]];
     }
-    if (!IsCoulomb(net_.laws[l])) continue;
+    if (!Sticks(net_.laws[l])) continue;
     if (slip_[l] != 0) {
       row(2).setZero();
       row(2).segment(n_, n_) = g_row(l);
     } else {
       const int j = static_cast<int>(std::find(stuck_.begin(), stuck_.end(), l) - stuck_.begin());
-      const double limit = net_.laws[l].friction.static_torque;
+      const double limit = net_.laws[l].friction.holding();
       row(2) = -lambda.row(j);
       row(2)(one) += limit;
       row(3) = lambda.row(j);
@@ -374,7 +369,7 @@ HybridSystem::AffineRegime HybridSystem::Affine() const {
       r.outputs.row(o).segment(n_, n_) = out.speed;
     } else {
       r.outputs.row(o) = law_row(out.law);
-      if (slip_[out.law] == 0 && IsCoulomb(net_.laws[out.law])) {
+      if (slip_[out.law] == 0 && Sticks(net_.laws[out.law])) {
         const int j =
             static_cast<int>(std::find(stuck_.begin(), stuck_.end(), out.law) - stuck_.begin());
         r.outputs.row(o) += lambda.row(j);

@@ -1,9 +1,9 @@
 // HybridSystem (internal): a network with coupling laws as a switched smooth system. In a
 // regime — every law's elastic region and every Coulomb coupling's slip state fixed — the
-// motion obeys a smooth ODE ẏ = f(t, y), y = [θ; θ̇; z] (z: LuGre bristle states), with its
-// Jacobian; root functions mark where the regime ends, and Switch() moves to the next one.
-// Stuck Coulomb couplings are constraints (twist rate zero): the accelerations are
-// a = M⁻¹(f − Gᵀλ) with the friction torques λ solved so that G·a = 0.
+// motion obeys a smooth ODE ẏ = f(t, y), y = [θ; θ̇; z] (z: the friction laws' states, LuGre's
+// bristles), with its Jacobian; root functions mark where the regime ends, and Switch() moves to
+// the next one. Stuck Coulomb couplings are constraints (twist rate zero): the accelerations are a
+// = M⁻¹(f − Gᵀλ) with the friction torques λ solved so that G·a = 0.
 #pragma once
 
 #include <Eigen/Dense>
@@ -21,7 +21,7 @@ class HybridSystem {
   explicit HybridSystem(const Network& net);
 
   int dofs() const { return n_; }
-  int size() const { return 2 * n_ + lugre_count_; }
+  int size() const { return 2 * n_ + state_count_; }
   int roots() const { return kRootsPerLaw * static_cast<int>(net_.laws.size()); }
   int outputs() const { return static_cast<int>(net_.outputs.size()); }
   // The largest step that cannot hide two crossings of a switching surface: an eighth of the
@@ -98,8 +98,8 @@ class HybridSystem {
   const Network& net_;
   int n_;
   Eigen::MatrixXd m_inv_;
-  std::vector<int> lugre_state_;  // law → index of its z in y, −1 if none
-  int lugre_count_ = 0;
+  std::vector<int> state_of_;  // law → index of its friction state z in y, −1 if none
+  int state_count_ = 0;
   std::vector<double> big_omega_;
   bool profiles_ = false;
   Eigen::VectorXd reference_, reference_state_;

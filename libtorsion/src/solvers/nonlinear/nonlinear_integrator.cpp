@@ -1,4 +1,4 @@
-#include "torsion/nonlinear_integrator.hpp"
+#include "solvers/nonlinear/nonlinear_integrator.hpp"
 
 #include <cmath>
 #include <stdexcept>

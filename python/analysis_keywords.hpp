@@ -14,7 +14,7 @@
 
 namespace torsion::python {
 
-struct SetupKeywords {
+struct AnalysisKeywords {
   std::optional<std::string> scenario;  // none: the model's first
   std::map<std::string, double> set;    // like --set NAME=VALUE
   std::optional<std::string> protocol;  // "transient" | "steady"
@@ -24,9 +24,7 @@ struct SetupKeywords {
   double tolerance = SolverOptions().integrator_tolerance;
 };
 
-using AnalysisSetup = Analysis;
-
 // Applies the keywords to the model. Throws ModelError on bad values.
-AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& keywords);
+Analysis Resolve(std::shared_ptr<const Model> model, const AnalysisKeywords& keywords);
 
 }  // namespace torsion::python

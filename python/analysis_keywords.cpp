@@ -1,11 +1,11 @@
-#include "analysis_setup.hpp"
+#include "analysis_keywords.hpp"
 
 #include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
 
 namespace torsion::python {
 
-AnalysisSetup Resolve(std::shared_ptr<const Model> model, const SetupKeywords& keywords) {
+Analysis Resolve(std::shared_ptr<const Model> model, const AnalysisKeywords& keywords) {
   AnalysisRequest request;
   request.scenario = keywords.scenario;
   request.set.assign(keywords.set.begin(), keywords.set.end());

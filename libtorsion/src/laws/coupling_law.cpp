@@ -78,18 +78,4 @@ double ElasticLaw::Energy(double x) const {
   return x >= 0 ? energy : -energy;
 }
 
-Friction::LuGreRates Friction::LuGre(double v, double z) const {
-  const double e = std::exp(-(v / stribeck_speed) * (v / stribeck_speed));
-  const double g = coulomb + (static_torque - coulomb) * e;
-  const double dg_dv =
-      (static_torque - coulomb) * e * (-2.0 * v / (stribeck_speed * stribeck_speed));
-  const double abs_v = std::abs(v), sgn_v = v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
-  LuGreRates r;
-  r.z_rate = v - sigma0 * abs_v * z / g;
-  r.torque = sigma0 * z + sigma1 * r.z_rate + sigma2 * v;
-  r.dz_rate_dz = -sigma0 * abs_v / g;
-  r.dz_rate_dv = 1.0 - sigma0 * z * (sgn_v / g - abs_v * dg_dv / (g * g));
-  return r;
-}
-
 }  // namespace torsion
