@@ -190,7 +190,7 @@ std::vector<BadCase> BadCases() {
       {"infinite_value", Replace(kGood, "damping: 10}", "damping: .inf}"), "9:51",
        "expected a number"},
       {"huge_value", Replace(kGood, "damping: 10}", "damping: 1e300}"), "9:51", "supported range"},
-      {"absurd_speed", Replace(kGood, "to: 2000", "to: 2e9"), "18:25", "to <= 1e5 rpm"},
+      {"absurd_speed", Replace(kGood, "to: 2000", "to: 2e9"), "18:25", "0 < to <= 100000"},
       {"zero_divisor", Replace(kGood, "divide_by: 4.05", "divide_by: 0"), "22:34",
        "must be positive"},
       // every limit of a model file is checked at load, at its key.
@@ -210,7 +210,8 @@ std::vector<BadCase> BadCases() {
        "24:44", "study.refine.max_iterations: must satisfy 1 <= max_iterations <= 100000"},
       {"refine_gap_points", kGood + "study:\n  refine: {gap_points: 2000}\n", "24:24",
        "0 <= gap_points <= 1000"},
-      {"long_window", Replace(kGood, "duration: 9.3", "duration: 2e5"), "19:39", "duration <= 1e5"},
+      {"long_window", Replace(kGood, "duration: 9.3", "duration: 2e5"), "19:39",
+       "0 < duration <= 100000"},
       // a grid of one speed, or of zero width, has no integral over speeds.
       {"one_speed_point", Replace(kGood, "points: 15", "points: 1"), "18:39", "2 <= points"},
       {"zero_width_speeds", Replace(kGood, "to: 2000", "to: 600"), "18:25", "to > from"},

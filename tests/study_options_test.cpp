@@ -51,7 +51,7 @@ TEST(StudyOptions, AViolationNamesTheFieldAndTheConstraint) {
   EXPECT_FALSE(solver.Check());  // the exact solver does not read it
   solver.method = TransientMethod::kIntegrator;
   EXPECT_FALSE(solver.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("SolverOptions::integrator_tolerance = 1"));
+  EXPECT_THAT(error, HasSubstr("SolverOptions::tolerance = 1"));
 
   Protocol steady;
   steady.kind = Protocol::Kind::kSteady;

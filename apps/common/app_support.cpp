@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -41,21 +42,25 @@ const CLI::Validator& FiniteNumber() {
   return validator;
 }
 
+std::string Capitalized(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
 void ModelOptions::AddTo(CLI::App& app, bool model_required) {
   app.add_option("MODEL", model_path, "Model file (YAML)")->required(model_required);
   app.add_option("--scenario", scenario, "Scenario of the model (default: its first)");
   app.add_option("--set", sets, "Override a parameter: NAME=VALUE (repeatable)");
   app.add_option("--protocol", protocol, "transient | steady (default: the model's)")
       ->check(CLI::IsMember(Names<Protocol::Kind>()));
-  app.add_option("--duration", duration_s, "Transient window length [s] (default: the model's)")
+  app.add_option("--duration", duration_s,
+                 Capitalized(DeclaredDoc<Protocol>("duration")) + " (default: the model's)")
       ->check(FiniteNumber());
   app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
-  app.add_option("--solver", solver,
-                 "Transient solver: auto (exact where the physics allows: closed form for "
-                 "linear models, event-driven for stages, backlash, Coulomb friction; else the "
-                 "integrator) | exact | vanloan | integrator")
+  app.add_option("--solver", solver, Capitalized(DeclaredDoc<SolverOptions>("solver")))
       ->check(CLI::IsMember(Names<TransientMethod>()));
-  app.add_option("--tolerance", tolerance, "Integrator relative tolerance")->check(FiniteNumber());
+  app.add_option("--tolerance", tolerance, Capitalized(DeclaredDoc<SolverOptions>("tolerance")))
+      ->check(FiniteNumber());
 }
 
 std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::string>& sets) {

@@ -49,6 +49,9 @@ Analysis LoadAnalysis(const ModelOptions& options);
 std::vector<std::pair<std::string, double>> ParseSets(const std::vector<std::string>& sets);
 SpeedGrid ParseSpeeds(const std::string& text);
 
+// "Integrator relative tolerance" from a declaration's "integrator relative tolerance".
+std::string Capitalized(std::string text);
+
 // A flag for every field of Options declared as one (study_options.hpp), --key-with-dashes,
 // its text checked as it is parsed (its type and its own domain) and collected into `given`
 // for the study layer, which checks the rules joining fields. `block` names the
@@ -60,8 +63,7 @@ void AddStudyFlags(CLI::App& app, GivenOptions& given, const std::string& block)
     if (!info.flag || info.run_setting) return;
     using V = std::decay_t<decltype(value)>;
     const std::string key = info.key;
-    std::string doc = info.doc;
-    doc[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(doc[0])));
+    const std::string doc = Capitalized(info.doc);
     std::string type = std::is_integral_v<V> ? "INT" : "NUMBER";
     if constexpr (std::is_enum_v<V>) {
       type.clear();

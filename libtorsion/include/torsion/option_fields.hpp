@@ -54,6 +54,8 @@ struct OptionInfo {
   bool run_setting = false;
   // Offered as a flag by the program that runs the study (torsion-opt, torsion-gsa).
   bool flag = false;
+  // A key its block in the model file must give (speeds.from); otherwise the default holds.
+  bool required = false;
 
   OptionInfo Flag() const {
     OptionInfo out = *this;
@@ -65,6 +67,11 @@ struct OptionInfo {
     out.run_setting = true;
     return out;
   }
+  OptionInfo Required() const {
+    OptionInfo out = *this;
+    out.required = true;
+    return out;
+  }
 };
 
 // Every field an options struct declares, in order.
@@ -74,6 +81,14 @@ std::vector<OptionInfo> DeclaredOptions() {
   const Options defaults{};
   Options::Fields(defaults, [&](const auto&, const OptionInfo& info) { out.push_back(info); });
   return out;
+}
+
+// The doc of the field declared as `key` ("" if none): for help texts that name the field.
+template <typename Options>
+std::string DeclaredDoc(const std::string& key) {
+  for (const OptionInfo& info : DeclaredOptions<Options>())
+    if (key == info.key) return info.doc;
+  return "";
 }
 
 // The first field of `options` outside its declared domain (bool and enum fields have none).

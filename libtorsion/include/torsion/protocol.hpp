@@ -5,6 +5,7 @@
 
 #include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
+#include "torsion/option_fields.hpp"
 
 namespace torsion {
 
@@ -14,10 +15,22 @@ struct Protocol {
     kSteady,     // the periodic steady state: std² = Σ_h |A_h|²/2
   };
   Kind kind = Kind::kTransient;
-  double start_s = 0.0;     // transient only; 0 … 1e5 s
-  double duration_s = 9.3;  // transient only; 0 < duration_s <= 1e5 s
+  double start_s = 0.0;     // transient only
+  double duration_s = 9.3;  // transient only
 
-  std::optional<Violation> Check() const;
+  // The `protocol:` block's keys (option_fields.hpp).
+  template <typename Self, typename Visit>
+  static void Fields(Self& p, Visit&& visit) {
+    visit(p.kind, OptionInfo{"kind", Domain::Any(),
+                             "transient: from rest, statistics over a window; steady: the "
+                             "periodic steady state"}
+                      .Required());
+    visit(p.start_s, OptionInfo{"start", Domain::Closed(0, 1e5),
+                                "transient: where the statistics window starts [s]"});
+    visit(p.duration_s, OptionInfo{"duration", Domain::Closed(0, 1e5).OpenBelow(),
+                                   "transient: the statistics window's length [s]"});
+  }
+  std::optional<Violation> Check() const;  // the domains (a steady protocol has no window)
 };
 
 template <>

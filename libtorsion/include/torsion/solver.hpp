@@ -12,6 +12,7 @@
 #include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
 #include "torsion/network.hpp"
+#include "torsion/option_fields.hpp"
 
 namespace torsion {
 
@@ -57,8 +58,20 @@ enum class TransientMethod {
 
 struct SolverOptions {
   TransientMethod method = TransientMethod::kAuto;
-  double integrator_tolerance = 1e-8;  // relative, 1e-14 … 1e-2; absolute is scaled from it
+  double integrator_tolerance = 1e-8;  // relative; the absolute one is scaled from it
 
+  // torsion-sim's --solver and --tolerance, Python's solver= and tolerance= (option_fields.hpp).
+  template <typename Self, typename Visit>
+  static void Fields(Self& o, Visit&& visit) {
+    visit(o.method,
+          OptionInfo{"solver", Domain::Any(),
+                     "transient solver: auto (exact where the physics allows: closed form for "
+                     "linear models, event-driven for stages, backlash, Coulomb friction; else "
+                     "the integrator) | exact | vanloan | integrator"});
+    visit(o.integrator_tolerance,
+          OptionInfo{"tolerance", Domain::Closed(1e-14, 1e-2), "integrator relative tolerance"});
+  }
+  // The tolerance's domain where it is read (the integrator's, auto's for smooth laws).
   std::optional<Violation> Check() const;
   bool IsValid(std::string* error) const;  // false with Check()'s message
 };

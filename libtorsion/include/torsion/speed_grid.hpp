@@ -5,18 +5,29 @@
 #include <vector>
 
 #include "torsion/error.hpp"
+#include "torsion/option_fields.hpp"
 
 namespace torsion {
 
 struct SpeedGrid {
-  double from_rpm = 600.0;  // > 0
-  double to_rpm = 2000.0;   // from_rpm < to_rpm <= 1e5
-  // >= 2: objectives integrate std over the speed range (trapezoid rule), which one speed, or
-  // a range of zero width, does not have. One speed is `torsion-sim --time`.
-  int points = 141;  // 2 … 100 000
+  double from_rpm = 600.0;
+  double to_rpm = 2000.0;
+  int points = 141;
 
+  // The `speeds:` block's keys (option_fields.hpp). At least two points and to > from:
+  // objectives integrate std over the speed range (trapezoid rule), which one speed, or a range
+  // of zero width, does not have. One speed is `torsion-sim --time`.
+  template <typename Self, typename Visit>
+  static void Fields(Self& g, Visit&& visit) {
+    const Domain rpm = Domain::Closed(0, 1e5).OpenBelow();
+    visit(g.from_rpm, OptionInfo{"from", rpm, "the lowest engine speed [rpm]"}.Required());
+    visit(g.to_rpm, OptionInfo{"to", rpm, "the highest engine speed [rpm], above from"}.Required());
+    visit(g.points, OptionInfo{"points", Domain::Closed(2, 100000),
+                               "speeds from `from` to `to`, evenly spaced, both included"}
+                        .Required());
+  }
   std::vector<double> Speeds() const;
-  std::optional<Violation> Check() const;
+  std::optional<Violation> Check() const;  // the domains, and to > from
 };
 
 }  // namespace torsion

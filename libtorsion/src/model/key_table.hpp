@@ -204,10 +204,10 @@ V ReadOption(const Context& ctx, const YAML::Node& v, const std::string& path) {
   }
 }
 
-// One row per declared field of the options in `member` that a model file may hold (every one
-// but the run settings).
-template <typename T, typename Options>
-std::vector<Field<T>> OptionRows(Options T::*member) {
+// One row per declared field of the options that `get` finds in a block's struct T, every one
+// a model file may hold (all but the run settings).
+template <typename T, typename Options, typename Get>
+std::vector<Field<T>> DeclaredRows(Get get) {
   std::vector<Field<T>> rows;
   const Options defaults{};
   Options::Fields(defaults, [&](const auto& prototype, const OptionInfo& info) {
@@ -215,9 +215,9 @@ std::vector<Field<T>> OptionRows(Options T::*member) {
     if (info.run_setting) return;
     const std::string key = info.key;
     rows.push_back(
-        {info.key, false,
-         [member, key](const Context& ctx, const YAML::Node& v, const std::string& path, T& out) {
-           Options::Fields(out.*member, [&](auto& value, const OptionInfo& field) {
+        {info.key, info.required,
+         [get, key](const Context& ctx, const YAML::Node& v, const std::string& path, T& out) {
+           Options::Fields(get(out), [&](auto& value, const OptionInfo& field) {
              if constexpr (std::is_same_v<std::decay_t<decltype(value)>, V>)
                if (key == field.key) value = ReadOption<V>(ctx, v, path);
            });
@@ -225,6 +225,16 @@ std::vector<Field<T>> OptionRows(Options T::*member) {
          OptionJson<V>(info)});
   });
   return rows;
+}
+// The options in a member of the block (study.pareto.population: StudySpec::Pareto::options).
+template <typename T, typename Options>
+std::vector<Field<T>> OptionRows(Options T::*member) {
+  return DeclaredRows<T, Options>([member](T& out) -> Options& { return out.*member; });
+}
+// A block that is the options struct itself (speeds:, protocol:).
+template <typename Options>
+std::vector<Field<Options>> OwnRows() {
+  return DeclaredRows<Options, Options>([](Options& out) -> Options& { return out; });
 }
 
 // Rows of a block: its own, then those of its options.

@@ -399,28 +399,13 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
      ObjectJson(kProfileSchema)},  // (exactly one key: the loader's FinishProfile)
 };
 
-const std::vector<Field<SpeedGrid>> kSpeedsSchema = {
-    Member("from", true, ReadNumber, &SpeedGrid::from_rpm),
-    Member("to", true, ReadNumber, &SpeedGrid::to_rpm),
-    Member("points", true, ReadInt, &SpeedGrid::points),
-};
+const std::vector<Field<SpeedGrid>> kSpeedsSchema = OwnRows<SpeedGrid>();
 void FinishSpeeds(const Context& ctx, const YAML::Node& block, const std::string& path,
                   SpeedGrid& grid) {
   FailIf(ctx, block, path, grid.Check());
 }
 
-const std::vector<Field<Protocol>> kProtocolSchema = {
-    {"kind", true,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, Protocol& p) {
-       const auto kind = Parse<Protocol::Kind>(ReadString(ctx, v, path));
-       if (!kind)
-         ctx.Fail(v, path, "expected " + NameList<Protocol::Kind>() + ", found " + Describe(v));
-       p.kind = *kind;
-     },
-     EnumJson<Protocol::Kind>()},
-    Member("start", false, ReadNumber, &Protocol::start_s),
-    Member("duration", false, ReadNumber, &Protocol::duration_s),
-};
+const std::vector<Field<Protocol>> kProtocolSchema = OwnRows<Protocol>();
 void FinishProtocol(const Context& ctx, const YAML::Node& block, const std::string& path,
                     Protocol& p) {
   if (p.kind == Protocol::Kind::kSteady && (block["duration"] || block["start"]))

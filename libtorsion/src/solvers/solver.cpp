@@ -10,10 +10,8 @@ void ComputeSpeedBySpeed(ResponseSolver& solver, int outputs, const std::vector<
 
 std::optional<Violation> SolverOptions::Check() const {
   // The tolerance is the integrator's (auto's, for models with tanh or LuGre friction).
-  if ((method == TransientMethod::kIntegrator || method == TransientMethod::kAuto) &&
-      !(integrator_tolerance >= 1e-14 && integrator_tolerance <= 1e-2))
-    return Violation{"integrator_tolerance", "1e-14 <= tolerance <= 1e-2",
-                     ShortestText(integrator_tolerance)};
+  if (method == TransientMethod::kIntegrator || method == TransientMethod::kAuto)
+    return DomainViolation(*this);
   return std::nullopt;
 }
 
