@@ -162,7 +162,8 @@ void BindEvaluator(py::module_& m) {
   py::enum_<EvalStatus>(m, "Status", "Outcome of one design's evaluation.", py::arithmetic())
       .value("OK", EvalStatus::kOk)
       .value("SOLVER_FAILED", EvalStatus::kSolverFailed)
-      .value("NON_FINITE", EvalStatus::kNonFinite);
+      .value("NON_FINITE", EvalStatus::kNonFinite)
+      .value("INFEASIBLE", EvalStatus::kInfeasible);
 
   py::class_<PyEvaluator>(m, "Evaluator",
                           "The objectives of designs of one model, scenario, protocol and speed "

@@ -77,20 +77,26 @@ std::string CurvesCsv(const std::string& header, const std::vector<double>& x,
   return csv.str();
 }
 
-// Figures 4–5: std of the signal against speed, 50–2000 rpm (log scale) and the model's range.
+// Figures 4–5: std of the signal against speed from a twelfth of the model's lowest speed up
+// (log scale; the paper's 50–2000 rpm for its 600–2000), and over the model's range.
 void WriteSweepFiles(const StudyResult& r, const std::string& signal) {
   const std::string& dir = r.plan->dir;
   const bool base = !r.baseline_sweep.empty();
   app::WriteFileAtomic(dir + "/sweep.csv",
                        CurvesCsv(base ? "speed_rpm,best_std,baseline_std" : "speed_rpm,best_std",
                                  r.sweep_speeds, r.best_sweep, r.baseline_sweep));
-  for (const auto& [name, range] : std::vector<std::pair<std::string, std::string>>{
-           {"sweep", "[50:2000]"}, {"sweep_zoom", "[600:2000]"}}) {
+  const SpeedGrid& grid = r.model->speeds();
+  auto range = [](double from, double to) {
+    return "[" + FormatNumber(from) + ":" + FormatNumber(to) + "]";
+  };
+  for (const auto& [name, xrange] : std::vector<std::pair<std::string, std::string>>{
+           {"sweep", range(r.sweep_speeds.front(), r.sweep_speeds.back())},
+           {"sweep_zoom", range(grid.from_rpm, grid.to_rpm)}}) {
     std::ostringstream plot;
-    plot << "set title '" << r.model->name() << ", scenario " << r.scenario << ": std of " << signal
-         << " (Figure " << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
+    plot << "set title '" << r.model->name() << ", scenario " << app::ScenarioLabel(r.scenario)
+         << ": std of " << signal << " (Figure " << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
          << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\n"
-         << "set xrange " << range << "\n"
+         << "set xrange " << xrange << "\n"
          << (name == "sweep" ? "set logscale y\n" : "")
          << "plot 'sweep.csv' using 1:2 skip 1 with lines lw 2 lc rgb '#d62728' title '"
          << r.model->name() << " best F1' noenhanced";
@@ -141,7 +147,7 @@ void WriteSweepAndTime(StudyResult& r, double time_rpm) {
   if (baseline_signal >= 0)
     base = Curve{&baseline, baseline.ScenarioParameters(r.plan->scenario), baseline_signal};
 
-  const SpeedGrid wide{50, 2000, 391};
+  const SpeedGrid wide{model.speeds().from_rpm / 12, model.speeds().to_rpm, 391};
   const double end = std::min(model.protocol().start_s + model.protocol().duration_s, 2.0);
   r.sweep_speeds = wide.Speeds();
   r.best_sweep = best.StdOverSpeed(wide);

@@ -18,6 +18,7 @@ class Status(IntEnum):
     OK: int
     SOLVER_FAILED: int
     NON_FINITE: int
+    INFEASIBLE: int
 
 class Evaluator:
     @property

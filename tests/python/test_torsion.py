@@ -75,6 +75,22 @@ def test_errors_raise_model_or_usage_errors_with_torsion_sims_text(tmp_path):
     assert isinstance(caught.value, ValueError)
 
 
+def test_an_impossible_design_is_infeasible_and_an_idle_keyword_refused():
+    """What --set refuses, evaluate() does not solve; rpm= on a model without pendulums, which
+    would not act, is refused as torsion-sim's --speed is."""
+    model = torsion.load(model_path("DMF"))
+    ev = model.evaluator()
+    designs = np.array([ev.nominal, ev.nominal])
+    designs[1][ev.design_names.index("J_s")] = -1.0
+    F, status = ev.evaluate(designs, return_status=True)
+    assert list(status) == [int(torsion.Status.OK), int(torsion.Status.INFEASIBLE)]
+    assert np.isfinite(F[0]).all() and np.isnan(F[1]).all()
+    status, _, err = run(app("torsion-sim"), model_path("DMF"), "--set", "J_s=-1")
+    assert status == 2 and "J_s = -1 is impossible" in err
+    with pytest.raises(torsion.UsageError, match="rpm: has no effect"):
+        model.modes(rpm=1000.0)
+
+
 def test_a_modal_only_model_gives_modes_and_refuses_what_needs_more(tmp_path):
     path = tmp_path / "chain.yaml"
     path.write_text("format: 1\nname: chain\n"

@@ -55,8 +55,9 @@ struct Analysis {
 
   // Throws ModelError naming `analysis` (a flag, a function) and what the model lacks.
   void Require(const AnalysisNeeds& needs, const std::string& analysis) const;
-  // The engine speed of the modes: `rpm`, else the grid's lowest. Throws ModelError under `key`
-  // when the modes follow the speed (pendulums, tables) and there is neither.
+  // The engine speed of the modes: `rpm`, else the grid's lowest. Throws UsageError under `key`
+  // when the modes follow the speed (pendulums, tables) and there is neither, or when `rpm` is
+  // given and would not act (no pendulums).
   double ModesSpeed(std::optional<double> rpm, const std::string& key) const;
   // The end of a time history: `end_s`, else the protocol window's end. Throws ModelError under
   // `key` when there is neither.

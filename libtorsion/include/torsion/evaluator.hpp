@@ -19,6 +19,7 @@ enum class EvalStatus {
   kOk,
   kSolverFailed,  // the design could not be decomposed or solved
   kNonFinite,     // some objective is not a finite number
+  kInfeasible,    // a design value is physically impossible (Model::DesignProblem): not solved
 };
 const char* ToString(EvalStatus status);
 

@@ -62,6 +62,9 @@ class Model {
   // Throws ModelError if some element gets an impossible value (non-positive inertia, breaks
   // of a spring out of order, a static friction torque below the sliding one, ...).
   void CheckPhysical(const std::vector<double>& params) const;
+  // Why the design parameters' values in `params` are impossible (not finite, a negative
+  // inertia, …), as --set would say it; "" if they are not.
+  std::string DesignProblem(const double* params) const;
   // What CheckPhysical says across values (breaks in order, T_s ≥ T_c), without throwing: an
   // optimizer's design may violate it, and is then infeasible. "" if none.
   std::string LawViolation(const double* params, const ValueSpec** where = nullptr) const;
@@ -72,6 +75,8 @@ class Model {
   // response, depends on the engine speed (Network::AtSpeed; solvers prepare each speed on its
   // own).
   bool speed_dependent() const { return !pendulums_.empty() || tabled_torques_; }
+  // Centrifugal pendulums: the modes themselves change with the speed.
+  bool has_pendulums() const { return !pendulums_.empty(); }
 
   // Signals: "<coupling>.torque" for every coupling, "<node>.angle|speed" for every inertia.
   const std::vector<std::string>& signal_names() const { return signal_names_; }
@@ -197,6 +202,7 @@ class Model {
 
   void CheckValue(int parameter, double value, const SourceMark& mark,
                   const std::string& key_path) const;
+  std::string ValueProblem(int parameter, double value) const;  // "" if possible
 
   ModelSpec spec_;
   DesignSpace design_;

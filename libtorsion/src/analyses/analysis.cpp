@@ -26,6 +26,10 @@ void Analysis::Require(const AnalysisNeeds& needs, const std::string& analysis) 
 }
 
 double Analysis::ModesSpeed(std::optional<double> rpm, const std::string& key) const {
+  if (rpm && !model->has_pendulums())
+    throw UsageError(key,
+                     "has no effect: the modes of this model do not change with the engine speed "
+                     "(it has no centrifugal pendulums)");
   if (rpm) return *rpm;
   if (model->speed_dependent() && !speeds_given)
     throw UsageError(key,

@@ -16,6 +16,7 @@ const char* ToString(EvalStatus status) {
     case EvalStatus::kOk: return "ok";
     case EvalStatus::kSolverFailed: return "solver failed";
     case EvalStatus::kNonFinite: return "non-finite objective";
+    case EvalStatus::kInfeasible: return "physically impossible design";
   }
   return "?";
 }
@@ -99,7 +100,10 @@ EvalStatus Evaluator::Evaluate(const double* design, double* objectives, Workspa
   const auto& model_objectives = model_->objectives();
   const int m = objective_count();
   std::fill(objectives, objectives + m, 0.0);
-
+  if (!model_->DesignProblem(params).empty()) {
+    std::fill(objectives, objectives + m, std::numeric_limits<double>::quiet_NaN());
+    return EvalStatus::kInfeasible;
+  }
   if (!signals_.empty() && !SolveGrid(params, ws)) {
     std::fill(objectives, objectives + m, std::numeric_limits<double>::quiet_NaN());
     return EvalStatus::kSolverFailed;

@@ -85,21 +85,29 @@ std::vector<double> Model::ScenarioParameters(const std::string& scenario) const
                        "; the model has: " + (list.empty() ? "none" : list));
 }
 
-void Model::CheckValue(int parameter, double value, const SourceMark& mark,
-                       const std::string& key_path) const {
+std::string Model::ValueProblem(int parameter, double value) const {
   const Constraint& c = constraints_[parameter];
   const std::string& name = parameter_names_[parameter];
-  if (!std::isfinite(value))
-    throw ModelError(mark, key_path,
-                     name + " = " + ShortestText(value) + " is not a finite number");
+  if (!std::isfinite(value)) return name + " = " + ShortestText(value) + " is not a finite number";
   if (c.positive && !(value > 0))
-    throw ModelError(mark, key_path,
-                     name + " = " + ShortestText(value) + " is impossible: it is the " + c.used_as +
-                         ", which must be positive");
+    return name + " = " + ShortestText(value) + " is impossible: it is the " + c.used_as +
+           ", which must be positive";
   if (c.non_negative && value < 0)
-    throw ModelError(mark, key_path,
-                     name + " = " + ShortestText(value) + " is impossible: it is the " + c.used_as +
-                         ", which must not be negative");
+    return name + " = " + ShortestText(value) + " is impossible: it is the " + c.used_as +
+           ", which must not be negative";
+  return "";
+}
+
+std::string Model::DesignProblem(const double* params) const {
+  for (int p = 0; p < design_.size(); ++p)
+    if (std::string problem = ValueProblem(p, params[p]); !problem.empty()) return problem;
+  return "";
+}
+
+void Model::CheckValue(int parameter, double value, const SourceMark& mark,
+                       const std::string& key_path) const {
+  if (const std::string problem = ValueProblem(parameter, value); !problem.empty())
+    throw ModelError(mark, key_path, problem);
 }
 
 void Model::Override(std::vector<double>& params, const std::string& name, double value) const {

@@ -163,6 +163,12 @@ void ModelCompiler::CompileLaw(const CouplingSpec& c, Coupling& k) {
     k.coast_stages = resolve(c.coast.stiffness, false, "coast stage stiffness");
   }
   k.backlash = ResolveValue(c.backlash, false, true, "backlash" + of);
+  // Legal, but hardly meant: a gear's gap is a fraction of a degree, not half a turn.
+  if (const double gap = k.backlash.Get(nominal_.data()); gap > 3.14159265358979323846)
+    warnings_.push_back(c.backlash.mark.file + ":" + std::to_string(c.backlash.mark.line) + ":" +
+                        std::to_string(c.backlash.mark.column) + ": " + c.backlash.key_path +
+                        ": a backlash of " + ShortestText(gap) +
+                        " rad is more than half a turn (the total gap, in radians)");
   physics_ = std::max(physics_, NetworkPhysics::kPiecewiseLinear);
   const FrictionSpec& f = c.friction;
   k.friction = f.law;

@@ -15,8 +15,16 @@ void internal::ModelCompiler::CompileModalDamping() {
     throw ModelError(spec_.damping.mark, "damping.modal",
                      "modal damping and centrifugal pendulums do not mix (the modes change with "
                      "the speed): give the couplings and pendulums their own 'damping'");
-  for (const auto& r : spec_.damping.ratios)
+  for (std::size_t i = 0; i < spec_.damping.ratios.size(); ++i) {
+    const ValueSpec& r = spec_.damping.ratios[i];
     modal_damping_.push_back(ResolveValue(r, false, true, "modal damping ratio"));
+    // Legal, but hardly meant: a ratio above 1 overdamps its mode (no oscillation left).
+    if (const double ratio = modal_damping_.back().Get(nominal_.data()); ratio > 1)
+      warnings_.push_back(r.mark.file + ":" + std::to_string(r.mark.line) + ":" +
+                          std::to_string(r.mark.column) + ": " + r.key_path +
+                          ": a modal damping ratio of " + ShortestText(ratio) +
+                          " overdamps the mode (ratios are fractions of critical: 0.02 is 2%)");
+  }
 }
 
 // One ratio for all elastic modes, or a list of exactly one per elastic mode (a list of one

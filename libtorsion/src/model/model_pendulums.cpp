@@ -24,6 +24,12 @@ void internal::ModelCompiler::CompilePendulums() {
                        "a pendulum on shaft '" + p.node +
                            "' is never excited: the shaft turns at the engine's mean speed; put "
                            "it on an inertia node");
+    // Linearized, the swing of a pendulum on a massless carrier moves its mass along the
+    // carrier's own direction: the two motions are one, and the mass matrix is singular.
+    if (massless_[pendulum.node])
+      throw ModelError(p.node_mark, path + ".on",
+                       "a pendulum hangs on a node with inertia of its own; '" + p.node +
+                           "' is massless (give it an inertia)");
     pendulum.mass = ResolveValue(p.mass, true, false, "mass" + of);
     pendulum.radius = ResolveValue(p.radius, true, false, "radius" + of);
     pendulum.length = ResolveValue(p.length, true, false, "length" + of);
@@ -32,7 +38,6 @@ void internal::ModelCompiler::CompilePendulums() {
     dof_names_.push_back(p.name);
     inertia_.push_back(ValueRef{});  // stamped with the carrier (StampPendulums)
     massless_.push_back(false);
-    massless_[pendulum.node] = false;  // the pendulum's mass turns with its carrier
     node_dof_[p.name] = pendulum.dof;
     pendulums_.push_back(pendulum);
   }

@@ -204,10 +204,28 @@ std::string Model::ForcedAnalysisProblem(const double* params) const {
 void internal::ModelCompiler::CheckGrounded() {
   const FreeParts free = FindFreeParts(nominal_.data());
   const Network net = Assemble(nominal_.data(), {}).AtSpeed(spec_.speeds.from_rpm);
-  if (!net.K.allFinite())
+  if (!net.K.allFinite()) {
+    // A massless cluster no coupling touches, named at its first node; else (springs of zero
+    // stiffness at the nominal design) the couplings as a whole.
+    for (std::size_t n = 0; n < dof_names_.size(); ++n) {
+      const int cluster = clusters_.of_node[n];
+      if (cluster < 0 || !clusters_.massless[cluster]) continue;
+      const bool held = std::any_of(couplings_.begin(), couplings_.end(), [&](const Coupling& c) {
+        return (c.from >= 0 && clusters_.of_node[c.from] == cluster) ||
+               (c.to >= 0 && clusters_.of_node[c.to] == cluster);
+      });
+      if (held) continue;
+      const auto node = std::find_if(spec_.nodes.begin(), spec_.nodes.end(),
+                                     [&](const NodeSpec& s) { return s.name == dof_names_[n]; });
+      throw ModelError(node->mark, "nodes." + node->name,
+                       "the massless node '" + node->name +
+                           "' is held by no spring: static condensation needs one at every "
+                           "massless node (give it an inertia, or a coupling)");
+    }
     throw ModelError(SourceMark{spec_.file, 0, 0}, "couplings",
                      "a massless node is held by no spring at the nominal design: static "
                      "condensation needs a spring at every massless node");
+  }
   if (free.count > 0 || net.dofs() == 0) return;
   // A tiny but positive ground stiffness: solvable, but badly conditioned.
   const Eigen::VectorXd eig = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(
