@@ -48,6 +48,9 @@ def main():
     before = np.load(sys.argv[2])
     worst = 0.0
     for case, new in now.items():
+        if case not in before.files:  # a model or scenario the old build did not have
+            print(f"{case:40s} new")
+            continue
         old = before[case]
         finite = np.isfinite(old) & np.isfinite(new)
         scale = np.maximum(np.abs(old[finite]), 1e-300)

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <string>
+#include <utility>
 
 #include "test_models.hpp"
 
@@ -90,3 +93,53 @@ TEST(Modes, OverdampedModeKeepsItsOwnEigenvalues) {
 
 }  // namespace
 }  // namespace torsion
+
+// A chain of ten inertias on springs to ground at one end: undamped, then with Rayleigh damping
+// C = αM + βK, whose modes keep their undamped shapes with ζ_k = α/(2ω_k) + β·ω_k/2 and
+// f_d = f_n·√(1 − ζ²). The damped modes must carry those to ≤ 1e-12 relative.
+namespace torsion::precision {
+
+Network Chain(double alpha, double beta) {
+  const int n = 10;
+  Network net;
+  net.M = Eigen::MatrixXd::Zero(n, n);
+  net.K = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    net.M(i, i) = 0.05 + 0.1 * i;
+    const double k = 2e4 * (1 + 0.3 * i);  // spring i: node i to node i − 1 (or ground)
+    net.K(i, i) += k;
+    if (i > 0) {
+      net.K(i - 1, i - 1) += k;
+      net.K(i, i - 1) -= k;
+      net.K(i - 1, i) -= k;
+    }
+  }
+  net.C = alpha * net.M + beta * net.K;
+  return net;
+}
+
+TEST(ModesPrecision, DampedModesOfAChainAreExactToRounding) {
+  double worst_frequency = 0, worst_ratio = 0;
+  for (const auto& [alpha, beta] : {std::pair{0.0, 0.0}, {2.0, 1e-5}, {0.0, 2e-4}}) {
+    const auto modes = ComputeModes(Chain(alpha, beta));
+    ASSERT_EQ(modes.size(), 10u);
+    for (const Mode& mode : modes) {
+      const double omega = 2 * 3.14159265358979323846 * mode.frequency_hz;
+      const double zeta = alpha / (2 * omega) + beta * omega / 2;
+      ASSERT_FALSE(mode.overdamped);
+      worst_frequency = std::max(
+          worst_frequency,
+          std::abs(mode.damped_frequency_hz / (mode.frequency_hz * std::sqrt(1 - zeta * zeta)) -
+                   1));
+      // relative where ζ > 0, absolute where it is 0
+      worst_ratio =
+          std::max(worst_ratio, std::abs(mode.damping_ratio - zeta) / (zeta > 0 ? zeta : 1.0));
+    }
+  }
+  std::cout << "[ precision ] chain of 10: damped frequency " << worst_frequency
+            << " relative, damping ratio " << worst_ratio << "\n";
+  EXPECT_LE(worst_frequency, 1e-12);
+  EXPECT_LE(worst_ratio, 1e-12);
+}
+
+}  // namespace torsion::precision

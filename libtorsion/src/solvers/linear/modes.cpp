@@ -29,18 +29,35 @@ std::vector<Mode> ComputeModes(const Network& net, int rigid_modes) {
         "them at one speed (Network::AtSpeed)");
   const int n = net.dofs();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(net.K, net.M);
-  Eigen::EigenSolver<Eigen::MatrixXd> damped(net.StateMatrix());
+  const Eigen::MatrixXd& phi = undamped.eigenvectors();  // mass-normalized shapes
+  // The damped modes from the state matrix in the undamped modal coordinates η (q = Φη), each
+  // displacement scaled by its own ω_k: z = [ω∘η; η̇], ż = [[0, Ω], [−Ω, −ΦᵀCΦ]]·z. Without
+  // damping that matrix is skew-symmetric, so its eigenvalues are ±iω_k to rounding of the
+  // largest ω; the plain state matrix [[0, I], [−M⁻¹K, −M⁻¹C]], unbalanced, lost about five
+  // digits (ζ = 2.7e-8 for an undamped chain). A rigid mode (ω = 0) keeps the scale 1.
+  Eigen::VectorXd scale(n), omega2(n);
+  for (int i = 0; i < n; ++i) {
+    omega2(i) = i < rigid_modes ? 0.0 : std::max(undamped.eigenvalues()(i), 0.0);
+    scale(i) = omega2(i) > 0 ? std::sqrt(omega2(i)) : 1.0;
+  }
+  Eigen::MatrixXd state = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  state.topRightCorner(n, n) = scale.asDiagonal();
+  state.bottomLeftCorner(n, n) = (-omega2.cwiseQuotient(scale)).asDiagonal();
+  state.bottomRightCorner(n, n) = -phi.transpose() * net.C * phi;
+  Eigen::EigenSolver<Eigen::MatrixXd> damped(state);
   // Both are computed once: EigenSolver rebuilds the complex eigenvectors on every call.
   const Eigen::VectorXcd lambda = damped.eigenvalues();
   const Eigen::MatrixXcd vectors = damped.eigenvectors();
-  const Eigen::MatrixXd& phi = undamped.eigenvectors();  // mass-normalized shapes
 
   std::vector<int> oscillatory;  // one eigenvalue of each conjugate pair: Im λ > 0
   for (int k = 0; k < 2 * n; ++k)
     if (lambda(k).imag() > 0) oscillatory.push_back(k);
   const int p = static_cast<int>(oscillatory.size());
-  Eigen::MatrixXcd angles(n, p);
-  for (int j = 0; j < p; ++j) angles.col(j) = vectors.col(oscillatory[j]).head(n);
+  Eigen::MatrixXcd angles(n, p);  // q = Φ·η, η = z_top / scale
+  for (int j = 0; j < p; ++j)
+    angles.col(j) =
+        phi.cast<std::complex<double>>() *
+        vectors.col(oscillatory[j]).head(n).cwiseQuotient(scale.cast<std::complex<double>>());
 
   // MAC of every undamped shape with every oscillatory angle part, by one matrix product.
   const Eigen::MatrixXcd overlap = phi.cast<std::complex<double>>().transpose() * angles;
