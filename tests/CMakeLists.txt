@@ -55,7 +55,7 @@ torsion_add_test(resume_test nlohmann_json::nlohmann_json)
 add_dependencies(resume_test torsion-opt)
 torsion_add_test(fuzz_regressions_test)
 torsion_add_test(hostile_inputs_test)
-add_dependencies(hostile_inputs_test torsion-sim)
+add_dependencies(hostile_inputs_test torsion-sim torsion-opt torsion-gsa)
 torsion_add_test(flag_values_test)
 add_dependencies(flag_values_test torsion-sim torsion-opt torsion-gsa)
 

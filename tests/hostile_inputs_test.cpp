@@ -136,5 +136,123 @@ TEST(HostileInputs, AModesSpeedThatWouldNotActIsRefused) {
   EXPECT_THAT(run.err, HasSubstr("--speed: has no effect"));
 }
 
+// Numbers in the model file: one rule with the command line's (a finite decimal number; no hex,
+// no octal, no digit separators, no infinity, nothing that overflows, no quoted text).
+struct FileCase {
+  const char* name;
+  const char* from;
+  const char* to;
+  const char* location;
+  const char* says;
+};
+
+class BadNumber : public ::testing::TestWithParam<FileCase> {};
+
+TEST_P(BadNumber, IsRefusedAtItsKey) {
+  const FileCase& c = GetParam();
+  std::string yaml = kBase;
+  ASSERT_NE(yaml.find(c.from), std::string::npos) << c.from;
+  yaml.replace(yaml.find(c.from), std::string(c.from).size(), c.to);
+  const std::string message = ErrorOf(yaml);
+  EXPECT_THAT(message, HasSubstr(std::string("test.yaml:") + c.location + ": ")) << message;
+  EXPECT_THAT(message, HasSubstr(c.says)) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadNumber,
+    ::testing::Values(
+        FileCase{"hex", "T_m: 100", "T_m: 0x64", "3:19",
+                 "parameters.T_m: expected a finite number"},
+        FileCase{"octal", "T_m: 100", "T_m: 0o144", "3:19", "expected a finite number"},
+        FileCase{"separators", "T_m: 100", "T_m: 1_000", "3:19", "expected a finite number"},
+        FileCase{"infinity", "T_m: 100", "T_m: .inf", "3:19", "expected a finite number"},
+        FileCase{"overflow", "T_m: 100", "T_m: 1e400", "3:19", "expected a finite number"},
+        FileCase{"nan", "T_m: 100", "T_m: .nan", "3:19", "expected a finite number"},
+        FileCase{"quoted_parameter", "T_m: 100", "T_m: \"100\"", "3:19",
+                 "expected a number, found the string \"100\" (remove the quotes)"},
+        FileCase{"quoted_value", "{inertia: 0.5}", "{inertia: '0.5'}", "6:16",
+                 "nodes.s.inertia: expected a number, found the string \"0.5\""},
+        FileCase{"quoted_bound", "bounds: [0.1, 0.4]", "bounds: [0.1, \"0.4\"]", "15:37",
+                 "found the string \"0.4\""},
+        FileCase{"quoted_points", "points: 27", "points: \"27\"", "17:39",
+                 "speeds.points: expected a number, found the string \"27\""},
+        FileCase{"negative_inertia", "{inertia: 0.5}", "{inertia: -0.5}", "6:16",
+                 "inertia of node 's' must be positive"},
+        FileCase{"negative_stiffness", "stiffness: 5000}", "stiffness: -5000}", "11:36",
+                 "stiffness of coupling 'sm' must not be negative"},
+        FileCase{"one_speed", "points: 27", "points: 1", "17:39", "2 <= points <= 100000"},
+        FileCase{"speeds_backwards", "to: 6000", "to: 700", "17:25", "to > from"},
+        FileCase{"speed_zero", "from: 800", "from: 0", "17:16", "0 < from <= 100000"},
+        FileCase{"unknown_parameter", "stiffness: k,", "stiffness: kk,", "10:36",
+                 "unknown parameter 'kk' (did you mean 'k'?"},
+        FileCase{"unknown_signal", "std_of: ps.torque", "std_of: pz.torque", "20:16",
+                 "unknown signal 'pz.torque'"},
+        FileCase{"unknown_law", "damping: 2}", "damping: 2, friction: {law: viscous}}", "10:67",
+                 "expected 'coulomb', 'tanh' or 'lugre'"},
+        FileCase{"unknown_protocol", "kind: steady", "kind: stationary", "18:18",
+                 "expected 'transient' or 'steady'"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// Flags: every number finite and in its domain, every option one that acts, exit status 2 and
+// the flag named, before any work.
+struct FlagCase {
+  const char* name;
+  const char* program;  // torsion-sim, torsion-opt, torsion-gsa
+  const char* args;
+  const char* says;
+};
+
+class BadFlag : public ::testing::TestWithParam<FlagCase> {};
+
+TEST_P(BadFlag, StopsWithExitTwoNamingTheFlag) {
+  const FlagCase& c = GetParam();
+  const std::string program = std::string(c.program) == "torsion-sim"   ? TORSION_SIM
+                              : std::string(c.program) == "torsion-opt" ? TORSION_OPT
+                                                                        : TORSION_GSA;
+  // A study that got through would write nowhere: its folder cannot be made.
+  const std::string out =
+      std::string(c.program) == "torsion-sim" ? "" : " --out /nonexistent/never-written";
+  const auto run =
+      testing::RunCommand(program + " " + TORSION_MODELS_DIR + "/DMF.yaml " + c.args + out);
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(c.says));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadFlag,
+    ::testing::Values(
+        FlagCase{"time_nan", "torsion-sim", "--time nan", "--time: expected a finite number"},
+        FlagCase{"time_inf", "torsion-sim", "--time inf", "--time: expected a finite number"},
+        FlagCase{"time_negative", "torsion-sim", "--time -5", "--time"},
+        FlagCase{"end_nan", "torsion-sim", "--time 1000 --end nan", "--end: expected a finite"},
+        FlagCase{"step_nan", "torsion-sim", "--time 1000 --step nan", "--step: expected a finite"},
+        FlagCase{"step_huge", "torsion-sim", "--time 1000 --step 1e9", "--step"},
+        FlagCase{"speed_nan", "torsion-sim", "--modes --speed nan", "--speed: expected a finite"},
+        FlagCase{"speed_idle", "torsion-sim", "--modes --speed 1000", "--speed: has no effect"},
+        FlagCase{"set_nan", "torsion-sim", "--set J_s=nan", "--set J_s: expected a finite"},
+        FlagCase{"set_hex", "torsion-sim", "--set k_ps=0x10", "--set k_ps: expected a finite"},
+        FlagCase{"set_empty", "torsion-sim", "--set J_s=", "--set J_s"},
+        FlagCase{"set_negative", "torsion-sim", "--set J_s=-1", "J_s = -1 is impossible"},
+        FlagCase{"set_unknown", "torsion-sim", "--set J_x=1", "did you mean"},
+        FlagCase{"speeds_nan", "torsion-sim", "--speeds 600:nan:5", "--speeds: expected a finite"},
+        FlagCase{"speeds_one", "torsion-sim", "--speeds 600:2000:1", "--speeds: must satisfy 2 <="},
+        FlagCase{"duration_zero", "torsion-sim", "--duration 0", "--duration"},
+        FlagCase{"tolerance_huge", "torsion-sim", "--solver integrator --tolerance 0.5",
+                 "--tolerance"},
+        FlagCase{"two_actions", "torsion-sim", "--modes --sweep", "choose one action"},
+        FlagCase{"orders_idle", "torsion-sim", "--modes --orders 2", "--orders: has no effect"},
+        FlagCase{"opt_population_odd", "torsion-opt", "--population 61",
+                 "--population: must "
+                 "satisfy"},
+        FlagCase{"opt_generations_nan", "torsion-opt", "--generations nan", "--generations"},
+        FlagCase{"opt_time_rpm_nan", "torsion-opt", "--time-rpm nan",
+                 "--time-rpm: expected a "
+                 "finite"},
+        FlagCase{"opt_seed_negative", "torsion-opt", "--seed -1", "--seed"},
+        FlagCase{"gsa_method", "torsion-gsa", "--method sobol2", "sobol2"},
+        FlagCase{"gsa_samples_zero", "torsion-gsa", "--method sobol --samples 0", "--samples"},
+        FlagCase{"gsa_cov_nan", "torsion-gsa", "--cov nan", "--cov"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 }  // namespace
 }  // namespace torsion

@@ -110,8 +110,17 @@ inline void CheckMagnitude(const Context& ctx, const YAML::Node& node, const std
     ctx.Fail(node, path, "outside the supported range ±1e15, found " + Describe(node));
 }
 
+// A quoted scalar ("100") is a string in YAML: refused where a number belongs, as the command
+// line refuses '"100"' — one rule for both.
+inline void RefuseQuotedNumber(const Context& ctx, const YAML::Node& node, const std::string& path) {
+  if (node.Tag() == "!" && ParseNumberText(node.Scalar()))
+    ctx.Fail(node, path,
+             "expected a number, found the string \"" + node.Scalar() + "\" (remove the quotes)");
+}
+
 inline double ReadNumber(const Context& ctx, const YAML::Node& node, const std::string& path) {
   if (!node.IsScalar()) ctx.Fail(node, path, "expected a number, found " + Describe(node));
+  RefuseQuotedNumber(ctx, node, path);
   const auto value = ParseNumberText(node.Scalar());
   if (!value) ctx.Fail(node, path, "expected a finite number, found " + Describe(node));
   CheckMagnitude(ctx, node, path, *value);
@@ -159,6 +168,7 @@ inline ValueSpec ReadValue(const Context& ctx, const YAML::Node& node, const std
   ValueSpec value;
   value.mark = ctx.MarkOf(node);
   value.key_path = path;
+  RefuseQuotedNumber(ctx, node, path);
   if (const auto number = ParseNumberText(node.Scalar())) {
     CheckMagnitude(ctx, node, path, *number);
     value.number = *number;
