@@ -43,15 +43,6 @@ objectives:
   F2: {sum_of: [J_p]}
 )";
 
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    testing::ModelFromText(yaml);
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 std::string Warnings(const std::string& yaml) {
   const auto model = testing::ModelFromText(yaml);
   std::string all;
@@ -60,15 +51,15 @@ std::string Warnings(const std::string& yaml) {
 }
 
 TEST(HostileInputs, TheBaseModelLoadsWithoutAWord) {
-  EXPECT_EQ(ErrorOf(kBase), "");
+  EXPECT_EQ(testing::ModelErrorOf(kBase), "");
   EXPECT_EQ(Warnings(kBase), "");
 }
 
 // Linearized, a pendulum's swing on a massless carrier moves its mass along the carrier's own
 // direction: the mass matrix is singular (the evaluation gave NaN, --modes a 1e11 Hz mode).
 TEST(HostileInputs, APendulumOnAMasslessNodeIsRefusedAtItsOn) {
-  const std::string message =
-      ErrorOf(kBase + "pendulums: {cpa: {on: m, mass: 0.5, radius: 0.1, length: 0.02}}\n");
+  const std::string message = testing::ModelErrorOf(
+      kBase + "pendulums: {cpa: {on: m, mass: 0.5, radius: 0.1, length: 0.02}}\n");
   EXPECT_THAT(message, HasSubstr("test.yaml:22:23: pendulums.cpa.on: a pendulum hangs on a node "
                                  "with inertia of its own; 'm' is massless"));
 }
@@ -76,12 +67,13 @@ TEST(HostileInputs, APendulumOnAMasslessNodeIsRefusedAtItsOn) {
 TEST(HostileInputs, AMasslessNodeNoSpringHoldsIsNamedAtItsLine) {
   std::string yaml = kBase;
   yaml.replace(yaml.find("  v: {shaft: engine}"), 0, "  loose: {inertia: 0}\n");
-  EXPECT_THAT(ErrorOf(yaml), HasSubstr("test.yaml:8:3: nodes.loose: the massless node 'loose' is "
-                                       "held by no spring"));
+  EXPECT_THAT(testing::ModelErrorOf(yaml),
+              HasSubstr("test.yaml:8:3: nodes.loose: the massless node 'loose' is "
+                        "held by no spring"));
 }
 
 TEST(HostileInputs, AnObjectiveNamedTwiceInTheFrontIsRefusedAtTheSecond) {
-  EXPECT_THAT(ErrorOf(kBase + "study: {pareto: {objectives: [F1, F1]}}\n"),
+  EXPECT_THAT(testing::ModelErrorOf(kBase + "study: {pareto: {objectives: [F1, F1]}}\n"),
               HasSubstr("test.yaml:22:35: study.pareto.objectives: objective 'F1' is named twice"));
 }
 
@@ -153,7 +145,7 @@ TEST_P(BadNumber, IsRefusedAtItsKey) {
   std::string yaml = kBase;
   ASSERT_NE(yaml.find(c.from), std::string::npos) << c.from;
   yaml.replace(yaml.find(c.from), std::string(c.from).size(), c.to);
-  const std::string message = ErrorOf(yaml);
+  const std::string message = testing::ModelErrorOf(yaml);
   EXPECT_THAT(message, HasSubstr(std::string("test.yaml:") + c.location + ": ")) << message;
   EXPECT_THAT(message, HasSubstr(c.says)) << message;
 }

@@ -52,15 +52,6 @@ std::string WithProfile(const std::string& block) {
   return Replace(kGood, "amplitude: a_e}]}", "amplitude: a_e}], profile: " + block + "}");
 }
 
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    testing::ModelFromText(yaml);
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ModelIo, GoodModelLoads) {
   const auto model = testing::ModelFromText(kGood);
   EXPECT_EQ(model->name(), "tiny");
@@ -343,7 +334,7 @@ class BadModel : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadModel, NamesFileLineColumnAndKey) {
   const BadCase& c = GetParam();
-  const std::string message = ErrorOf(c.yaml);
+  const std::string message = testing::ModelErrorOf(c.yaml);
   ASSERT_FALSE(message.empty()) << "no error for " << c.name;
   EXPECT_THAT(message, HasSubstr("test.yaml")) << message;
   EXPECT_THAT(message, HasSubstr(c.says)) << message;

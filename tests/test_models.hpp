@@ -18,6 +18,16 @@ inline std::shared_ptr<const Model> ModelFromText(const std::string& yaml) {
   return Model::Compile(ParseModelSpec(yaml, "test.yaml"));
 }
 
+// The ModelError a model text raises ("test.yaml:line:col: key: …"), "" if it loads.
+inline std::string ModelErrorOf(const std::string& yaml) {
+  try {
+    ModelFromText(yaml);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // One inertia J on a spring–damper (k, c) to the shaft, driven by T_m + a·sin(3ωt).
 inline std::string OneDofYaml(double j, double k, double c, double mean, double amplitude) {
   return "format: 1\nname: one\nparameters: {J: " + std::to_string(j) +
