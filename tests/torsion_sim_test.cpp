@@ -18,6 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
+using ::testing::Not;
 
 using torsion::testing::CommandResult;
 
@@ -119,6 +120,19 @@ TEST(TorsionSim, ModesJson) {
 
 // The truck driveline (free, two gears, massless nodes): a rigid-body mode at exactly 0 Hz, and
 // every crossing where f_mode = order·n/60, inside the speed range, with the mode's energy.
+// psptsTMF's damping is not proportional to M and K: its first damped frequency, 12.530 Hz,
+// lies above the undamped 12.397 Hz. --modes says so and why; DMF's single mode does not.
+TEST(TorsionSim, ModesSayWhereADampedFrequencyLiesAboveTheUndamped) {
+  const CommandResult pspts = Sim(Model("psptsTMF") + " --modes");
+  ASSERT_EQ(pspts.status, 0) << pspts.err;
+  EXPECT_THAT(pspts.out, HasSubstr("12.397     12.530   0.1194"));
+  EXPECT_THAT(pspts.out, HasSubstr("(f_d > f_n: see below)"));
+  EXPECT_THAT(pspts.out, HasSubstr("the damping is not proportional to M and K"));
+  const CommandResult dmf = Sim(Model("DMF") + " --modes");
+  ASSERT_EQ(dmf.status, 0) << dmf.err;
+  EXPECT_THAT(dmf.out, Not(HasSubstr("f_d > f_n")));
+}
+
 TEST(TorsionSim, CampbellDiagramOfTheTruckDriveline) {
   const fs::path dir = fs::temp_directory_path() / "torsion_sim_campbell";
   fs::remove_all(dir);
@@ -129,6 +143,9 @@ TEST(TorsionSim, CampbellDiagramOfTheTruckDriveline) {
   EXPECT_EQ(json["orders"].size(), 4u);
   EXPECT_TRUE(json["modes"][0]["rigid_body"].get<bool>());
   EXPECT_EQ(json["modes"][0]["frequency_hz"].get<double>(), 0.0);
+  // The rigid-body mode strains no spring (its shares were rounding spread to 0.63 / 0.33 …).
+  for (const auto& [spring, share] : json["modes"][0]["strain_energy"].items())
+    EXPECT_EQ(share.get<double>(), 0.0) << spring;
   ASSERT_FALSE(json["crossings"].empty());
   for (const auto& x : json["crossings"]) {
     const double f = json["modes"][x["mode"].get<int>() - 1]["frequency_hz"].get<double>();

@@ -78,6 +78,15 @@ std::vector<double> ParseOrders(const std::string& text, const Network& net) {
   return orders;
 }
 
+namespace {
+
+// A damped frequency above its undamped one in the digits the table prints.
+bool AboveUndamped(const Mode& m) {
+  return std::round(m.damped_frequency_hz * 1e3) > std::round(m.frequency_hz * 1e3);
+}
+
+}  // namespace
+
 int Modes(const Analysis& setup, double speed_rpm, bool json) {
   // A model with coupling laws: the modes of its linearization about the static state; with
   // centrifugal pendulums, at one engine speed.
@@ -125,8 +134,12 @@ int Modes(const Analysis& setup, double speed_rpm, bool json) {
       line << std::setw(8) << TableValue(m.shape(i)) << " ";
     if (m.overdamped) line << " (overdamped)";
     if (m.rigid_body) line << " (rigid body)";
+    if (AboveUndamped(m)) line << " (f_d > f_n: see below)";
     std::cout << line.str() << "\n";
   }
+  if (std::any_of(modes.begin(), modes.end(), AboveUndamped))
+    std::cout << "(f_d > f_n: the damping is not proportional to M and K, so the damped modes mix "
+                 "the undamped ones and a damped frequency may lie above its undamped one)\n";
   // Engine-order crossings: where order·speed meets a natural frequency (with pendulums, the
   // frequencies hold at this speed only: --campbell follows them).
   if (setup.model->speed_dependent()) return 0;
@@ -162,8 +175,11 @@ CampbellView MakeCampbellView(const Analysis& setup, const std::string& orders_t
   const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
   CampbellView v{setup, model, ParseOrders(orders_text, net), {}, {}, {}, {}, {}, {}, {}};
   v.campbell = ComputeCampbell(net, setup.speeds.Speeds(), v.orders);
-  for (const auto& m : v.campbell.modes)
+  for (const auto& m : v.campbell.modes) {
     v.energy.push_back(ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm));
+    // A rigid-body mode strains no spring: what the shares would spread is rounding.
+    if (m.rigid_body) std::fill(v.energy.back().strain.begin(), v.energy.back().strain.end(), 0.0);
+  }
   for (const auto& x : v.campbell.crossings)
     v.crossing_energy.push_back(
         ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm));
