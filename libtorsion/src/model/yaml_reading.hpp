@@ -112,7 +112,8 @@ inline void CheckMagnitude(const Context& ctx, const YAML::Node& node, const std
 
 // A quoted scalar ("100") is a string in YAML: refused where a number belongs, as the command
 // line refuses '"100"' — one rule for both.
-inline void RefuseQuotedNumber(const Context& ctx, const YAML::Node& node, const std::string& path) {
+inline void RefuseQuotedNumber(const Context& ctx, const YAML::Node& node,
+                               const std::string& path) {
   if (node.Tag() == "!" && ParseNumberText(node.Scalar()))
     ctx.Fail(node, path,
              "expected a number, found the string \"" + node.Scalar() + "\" (remove the quotes)");
