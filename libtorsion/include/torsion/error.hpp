@@ -19,6 +19,10 @@ struct SourceMark {
   int column = 0;
 };
 
+// "file:line:col: key.path: message", as a ModelError and a compiler warning say it.
+std::string LocatedText(const SourceMark& mark, const std::string& key_path,
+                        const std::string& message);
+
 class ModelError : public std::runtime_error {
  public:
   // Formats "file:line:col: key.path: message" (omitting what is unknown).

@@ -148,7 +148,8 @@ EvalStatus Evaluator::EvaluateTerms(const double* design, int m, double* terms,
   const ObjectiveInputs in = Inputs(m, params, ws);
   objective.kind->Terms(in, objective.divide_by.Get(params), terms);
   EvalStatus status = EvalStatus::kOk;
-  for (int i = 0; i < objective.kind->TermCount(in); ++i)
+  const int count = objective.kind->TermCount(in);
+  for (int i = 0; i < count; ++i)
     if (!std::isfinite(terms[i])) status = EvalStatus::kNonFinite;
   return status;
 }

@@ -7,10 +7,9 @@
 #include <cstdlib>
 
 namespace torsion {
-namespace {
 
-std::string Format(const SourceMark& mark, const std::string& key_path,
-                   const std::string& message) {
+std::string LocatedText(const SourceMark& mark, const std::string& key_path,
+                        const std::string& message) {
   std::string out;
   if (!mark.file.empty()) out += mark.file + ":";
   if (mark.line > 0) out += std::to_string(mark.line) + ":" + std::to_string(mark.column) + ":";
@@ -18,6 +17,8 @@ std::string Format(const SourceMark& mark, const std::string& key_path,
   if (!key_path.empty()) out += key_path + ": ";
   return out + message;
 }
+
+namespace {
 
 // Levenshtein distance, small strings only.
 int Distance(const std::string& a, const std::string& b) {
@@ -49,7 +50,7 @@ std::string DidYouMean(const std::string& name, const std::vector<std::string>& 
 
 ModelError::ModelError(const SourceMark& mark, const std::string& key_path,
                        const std::string& message)
-    : std::runtime_error(Format(mark, key_path, message)),
+    : std::runtime_error(LocatedText(mark, key_path, message)),
       mark_(mark),
       key_path_(key_path),
       message_(message) {}

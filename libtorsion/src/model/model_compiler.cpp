@@ -165,10 +165,10 @@ void ModelCompiler::CompileLaw(const CouplingSpec& c, Coupling& k) {
   k.backlash = ResolveValue(c.backlash, false, true, "backlash" + of);
   // Legal, but hardly meant: a gear's gap is a fraction of a degree, not half a turn.
   if (const double gap = k.backlash.Get(nominal_.data()); gap > 3.14159265358979323846)
-    warnings_.push_back(c.backlash.mark.file + ":" + std::to_string(c.backlash.mark.line) + ":" +
-                        std::to_string(c.backlash.mark.column) + ": " + c.backlash.key_path +
-                        ": a backlash of " + ShortestText(gap) +
-                        " rad is more than half a turn (the total gap, in radians)");
+    warnings_.push_back(
+        LocatedText(c.backlash.mark, c.backlash.key_path,
+                    "a backlash of " + ShortestText(gap) +
+                        " rad is more than half a turn (the total gap, in radians)"));
   physics_ = std::max(physics_, NetworkPhysics::kPiecewiseLinear);
   const FrictionSpec& f = c.friction;
   k.friction = f.law;
@@ -204,10 +204,9 @@ void ModelCompiler::CompileTorques() {
       if (const std::string problem = t.profile.Problem(); !problem.empty())
         throw ModelError(t.profile_mark, path + ".profile", problem);
       profiles_.emplace_back(dof, t.profile);
-      warnings_.push_back(t.profile_mark.file + ":" + std::to_string(t.profile_mark.line) + ":" +
-                          std::to_string(t.profile_mark.column) + ": " + path +
-                          ".profile: acts in time histories and run-ups (--time, --runup); "
-                          "evaluations, sweeps and studies leave it out");
+      warnings_.push_back(LocatedText(t.profile_mark, path + ".profile",
+                                      "acts in time histories and run-ups (--time, --runup); "
+                                      "evaluations, sweeps and studies leave it out"));
     }
     for (const auto& h : t.harmonics)
       harmonics_.push_back(Harmonic{dof, h.order, ResolveTabled(h.amplitude),
@@ -222,12 +221,11 @@ ValueRef ModelCompiler::ResolveTabled(const ValueSpec& value) {
   tabled_torques_ = true;
   const double low = spec_.speeds.from_rpm, high = spec_.speeds.to_rpm;
   if (low < value.table.rpm.front() || high > value.table.rpm.back())
-    warnings_.push_back(value.mark.file + ":" + std::to_string(value.mark.line) + ":" +
-                        std::to_string(value.mark.column) + ": " + value.key_path +
-                        ": the table covers " + ShortestText(value.table.rpm.front()) + "–" +
-                        ShortestText(value.table.rpm.back()) + " rpm, the speeds " +
-                        ShortestText(low) + "–" + ShortestText(high) +
-                        " rpm: beyond its rows it holds the end values");
+    warnings_.push_back(LocatedText(
+        value.mark, value.key_path,
+        "the table covers " + ShortestText(value.table.rpm.front()) + "–" +
+            ShortestText(value.table.rpm.back()) + " rpm, the speeds " + ShortestText(low) + "–" +
+            ShortestText(high) + " rpm: beyond its rows it holds the end values"));
   return ValueRef{};
 }
 

@@ -20,10 +20,10 @@ void internal::ModelCompiler::CompileModalDamping() {
     modal_damping_.push_back(ResolveValue(r, false, true, "modal damping ratio"));
     // Legal, but hardly meant: a ratio above 1 overdamps its mode (no oscillation left).
     if (const double ratio = modal_damping_.back().Get(nominal_.data()); ratio > 1)
-      warnings_.push_back(r.mark.file + ":" + std::to_string(r.mark.line) + ":" +
-                          std::to_string(r.mark.column) + ": " + r.key_path +
-                          ": a modal damping ratio of " + ShortestText(ratio) +
-                          " overdamps the mode (ratios are fractions of critical: 0.02 is 2%)");
+      warnings_.push_back(
+          LocatedText(r.mark, r.key_path,
+                      "a modal damping ratio of " + ShortestText(ratio) +
+                          " overdamps the mode (ratios are fractions of critical: 0.02 is 2%)"));
   }
 }
 
