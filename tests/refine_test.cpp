@@ -48,34 +48,39 @@ TEST_P(Refine, ImprovesAShortTorsionSearchAndNeverWorsens) {
             FrontHypervolume(search.front, {400, 1.0}));
 }
 
-// f1 = |x − (0.8, 0.9)|², f2 = x0 + x1 on the unit square: on x0 + x1 = S the minimum of f1
-// is at x0 = (S − 0.1)/2 with f1 = (1.7 − S)²/2, and its unconstrained minimum is 0 at S = 1.7.
+// f1 = |x − (0.8, 0.9)|², f2 = x0 + x1 + b on the unit square: on x0 + x1 = S the minimum of
+// f1 is at x0 = (S − 0.1)/2 with f1 = (1.7 − S)²/2, and its unconstrained minimum is 0 at
+// S = 1.7. The offset b is a weight's fixed part (a sum_of with a fixed parameter).
 class Quadratic final : public Problem {
  public:
+  explicit Quadratic(double offset = 0.0) : offset_(offset) {}
   int dimension() const override { return 2; }
   int objective_count() const override { return 2; }
   std::vector<double> lower() const override { return {0, 0}; }
   std::vector<double> upper() const override { return {1, 1}; }
   bool Evaluate(const double* x, double* f, Workspace*) const override {
     f[0] = (x[0] - 0.8) * (x[0] - 0.8) + (x[1] - 0.9) * (x[1] - 0.9);
-    f[1] = x[0] + x[1];
+    f[1] = x[0] + x[1] + offset_;
     return true;
   }
-  std::optional<std::vector<double>> LinearCoefficients(int m) const override {
-    if (m == 1) return std::vector<double>{1.0, 1.0};
+  std::optional<AffineForm> Affine(int m) const override {
+    if (m == 1) return AffineForm{{1.0, 1.0}, offset_};
     return std::nullopt;
   }
-  static ParetoPoint At(double level) {  // the ε-constrained optimum at x0 + x1 = level
+  ParetoPoint At(double level) const {  // the ε-constrained optimum at x0 + x1 = level
     const double x0 = (level - 0.1) / 2;
-    return {{x0, level - x0}, {0.5 * (1.7 - level) * (1.7 - level), level}, false};
+    return {{x0, level - x0}, {0.5 * (1.7 - level) * (1.7 - level), level + offset_}, false};
   }
+
+ private:
+  double offset_;
 };
 
 TEST_P(Refine, AddsTheAnchorAndFillsTheLargestGap) {
   const Quadratic problem;
   // A front that stops short of the anchor, with one gap much wider than the others.
-  const std::vector<ParetoPoint> front = {Quadratic::At(0.2), Quadratic::At(0.25),
-                                          Quadratic::At(0.3), Quadratic::At(1.0)};
+  const std::vector<ParetoPoint> front = {problem.At(0.2), problem.At(0.25), problem.At(0.3),
+                                          problem.At(1.0)};
   RefineOptions options;
   options.max_iterations = Iterations(GetParam(), 25);
   options.gap_points = 1;
@@ -103,6 +108,31 @@ TEST_P(Refine, AddsTheAnchorAndFillsTheLargestGap) {
   const auto plain = MakeRefiner(GetParam())->Refine(problem, front, options);
   EXPECT_EQ(plain.added, 0);
   EXPECT_EQ(plain.front.size(), 4u);
+}
+
+// The same with f2 = x0 + x1 + 2.5: the levels are f2's, the elimination of x_e must take the
+// offset off (ignoring it would put x_e 2.5 outside the box and no point would be kept).
+TEST_P(Refine, KeepsTheLevelsOfAnAffineConstraint) {
+  const Quadratic problem(2.5);
+  const std::vector<ParetoPoint> front = {problem.At(0.2), problem.At(0.3), problem.At(1.0)};
+  RefineOptions options;
+  options.max_iterations = Iterations(GetParam(), 25);
+  options.gap_points = 1;
+  options.anchor = false;
+  const auto refined = MakeRefiner(GetParam())->Refine(problem, front, options);
+  ASSERT_EQ(refined.added, 1);
+  bool middle = false;
+  for (const auto& p : refined.front) {
+    EXPECT_LE(p.f[1], 3.5);  // no point beyond the front's own levels
+    if (std::abs(p.f[1] - (0.65 + 2.5)) < 1e-12) {
+      middle = true;
+      // COBYLA stops when F changes by less than function_tolerance (1e-7) relative.
+      const double tolerance = GetParam() == "cobyla" ? 2 * options.function_tolerance : 1e-9;
+      EXPECT_NEAR(p.f[0], 0.5 * 1.05 * 1.05, tolerance);
+      EXPECT_NEAR(p.x[0] + p.x[1], 0.65, 1e-12);
+    }
+  }
+  EXPECT_TRUE(middle);
 }
 
 TEST_P(Refine, NeedsALinearConstraint) {

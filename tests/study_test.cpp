@@ -46,10 +46,11 @@ objectives:
   F3: {std_of: ps.torque, over: speeds}
   F4: {sum_of: [J_p, m_f]}
   F5: {sum_of: [J_p], divide_by: k_ps}
+  F6: {sum_of: [m_f]}
 study:
 )" + study;
 }
-constexpr int kStudyLine = 24;  // the line of `study:`; its first entry is on the next line
+constexpr int kStudyLine = 25;  // the line of `study:`; its first entry is on the next line
 
 // The message of the ModelError CheckStudy throws, "" if none.
 std::string CheckError(const Model& model, StudySteps steps) {
@@ -136,14 +137,16 @@ TEST(StudyCheck, RefinementNeedsALinearConstraintNamedAtItsObjective) {
   // F3 is a signal's std: the refinement cannot keep it on a level; named at its definition.
   EXPECT_EQ(StudyError("  pareto: {objectives: [F1, F3]}\n"),
             At(21, 3) +
-                "objectives.F3: the refinement keeps the study's objective 2 on levels a·x = S, "
-                "so it must be linear in the design, but 'F3' is the std of a signal, not a sum "
-                "of design parameters; refine without it (study.refine.enabled: false, or "
+                "objectives.F3: the refinement keeps the study's objective 2 on levels a·x + b "
+                "= S, so it must be affine in the design, but 'F3' is the std of a signal, not a "
+                "sum of design parameters; refine without it (study.refine.enabled: false, or "
                 "torsion-opt --no-refine)");
-  EXPECT_THAT(StudyError("  pareto: {objectives: [F1, F4]}\n"),
-              HasSubstr("objectives.F4: the refinement keeps the study's objective 2 on levels "
-                        "a·x = S, so it must be linear in the design, but 'F4' sums the fixed "
-                        "parameter 'm_f'"));
+  // F4 = J_p + m_f with m_f fixed is affine (a·x + b): accepted; F6 = m_f alone is constant.
+  EXPECT_EQ(StudyError("  pareto: {objectives: [F1, F4]}\n"), "");
+  EXPECT_THAT(StudyError("  pareto: {objectives: [F1, F6]}\n"),
+              HasSubstr("objectives.F6: the refinement keeps the study's objective 2 on levels "
+                        "a·x + b = S, so it must be affine in the design, but 'F6' sums no "
+                        "design parameter (it is the same for every design)"));
   EXPECT_THAT(StudyError("  pareto: {objectives: [F1, F5]}\n"),
               HasSubstr("'F5' is divided by the design parameter 'k_ps'"));
   // Without the refinement, or with the linear objective as constraint, they are fine.
@@ -151,14 +154,26 @@ TEST(StudyCheck, RefinementNeedsALinearConstraintNamedAtItsObjective) {
   EXPECT_EQ(StudyError("  pareto: {objectives: [F3, F2]}\n"), "");
 }
 
-TEST(StudyCheck, TheEvaluatorsLinearCoefficientsFollowTheSameRule) {
+TEST(StudyCheck, TheEvaluatorsAffineFormsFollowTheSameRule) {
   const auto model = testing::ModelFromText(ModelWithStudy("  refine: {enabled: false}\n"));
   const Evaluator evaluator(model, model->NominalParameters(), model->protocol(), model->speeds());
   for (int m = 0; m < evaluator.objective_count(); ++m)
-    EXPECT_EQ(evaluator.LinearCoefficients(m).has_value(), model->WhyNotLinear(m).empty()) << m;
-  const auto a = evaluator.LinearCoefficients(model->FindObjective("F2"));
-  ASSERT_TRUE(a.has_value());
-  EXPECT_EQ(*a, (std::vector<double>{1 / 4.05, 0.0}));
+    EXPECT_EQ(evaluator.Affine(m).has_value(), model->WhyNotAffine(m).empty()) << m;
+  const auto f2 = evaluator.Affine(model->FindObjective("F2"));
+  ASSERT_TRUE(f2.has_value());
+  EXPECT_EQ(f2->coefficients, (std::vector<double>{1 / 4.05, 0.0}));
+  EXPECT_EQ(f2->offset, 0.0);
+  // F4 = J_p + m_f: the fixed m_f = 2.5 is the offset, and a·x + b is what Evaluate gives.
+  const int m4 = model->FindObjective("F4");
+  const auto f4 = evaluator.Affine(m4);
+  ASSERT_TRUE(f4.has_value());
+  EXPECT_EQ(f4->coefficients, (std::vector<double>{1.0, 0.0}));
+  EXPECT_EQ(f4->offset, 2.5);
+  auto ws = evaluator.MakeWorkspace();
+  std::vector<double> f(evaluator.objective_count());
+  const std::vector<double> x = {0.7, 5000};
+  ASSERT_EQ(evaluator.Evaluate(x.data(), f.data(), *ws), EvalStatus::kOk);
+  EXPECT_EQ(f[m4], 0.7 + 2.5);
 }
 
 TEST(StudyCheck, EveryShippedModelPasses) {

@@ -13,12 +13,13 @@
 namespace torsion {
 namespace {
 
-// x(z): the full design from the free variables, with x_e on the constraint a·x = S; with no
+// x(z): the full design from the free variables, with x_e on the constraint a·x + b = S; with no
 // variable eliminated (eliminated < 0, an anchor's unconstrained solve), x = z.
 struct Elimination {
   int eliminated = -1;
   std::vector<double> a;
-  double level = 0;  // S
+  double offset = 0;  // b
+  double level = 0;   // S
   int free(int d) const { return eliminated < 0 ? d : d - 1; }
   void Expand(const double* z, double* x) const {
     const int d = static_cast<int>(a.size());
@@ -28,7 +29,7 @@ struct Elimination {
       x[i] = z[j++];
       rest += a[i] * x[i];
     }
-    if (eliminated >= 0) x[eliminated] = (level - rest) / a[eliminated];
+    if (eliminated >= 0) x[eliminated] = (level - offset - rest) / a[eliminated];
   }
 };
 
@@ -120,14 +121,16 @@ struct StopCallback final : ceres::IterationCallback {
 // Levenberg–Marquardt from the task's start on ½‖r‖² (= the objective inside the box), with
 // x_e eliminated on the level (or nothing eliminated for an anchor).
 std::optional<ParetoPoint> CeresLocalMinimum(const Problem& problem, const LocalTask& task,
-                                             const std::vector<double>& a,
+                                             const AffineForm& constraint,
                                              const RefineOptions& options,
                                              Problem::Workspace* workspace, RefineCounts* counts) {
   const int d = problem.dimension();
   const std::vector<double>& start = *task.start;
   const std::vector<double> lo = problem.lower(), hi = problem.upper();
+  const std::vector<double>& a = constraint.coefficients;
   Elimination elimination;
   elimination.a = a;
+  elimination.offset = constraint.offset;
   if (task.level) {
     elimination.level = *task.level;
     elimination.eliminated = LevelVariable(start, a, lo, hi);
@@ -167,7 +170,7 @@ std::optional<ParetoPoint> CeresLocalMinimum(const Problem& problem, const Local
   if (summary.termination_type == ceres::USER_FAILURE) return std::nullopt;
   std::vector<double> x(d);
   elimination.Expand(z.data(), x.data());
-  return FinishOnLevel(problem, std::move(x), a, task.level, options, workspace, counts);
+  return FinishOnLevel(problem, std::move(x), constraint, task.level, options, workspace, counts);
 }
 
 }  // namespace

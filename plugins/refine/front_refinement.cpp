@@ -46,18 +46,18 @@ double Optimality(const Problem& problem, const ParetoPoint& p, const std::vecto
 
 // The ε-constraint refinement of one front point: kept only if no worse in both objectives.
 ParetoPoint RefineOne(const Problem& problem, const ParetoPoint& point,
-                      const std::vector<double>& a, const RefineOptions& options,
+                      const AffineForm& constraint, const RefineOptions& options,
                       const LocalSolver& solve, bool residuals, Problem::Workspace* workspace,
                       RefineCounts* counts) {
   if (options.stop && options.stop()) return {point.x, point.f, false};
   const LocalTask task{&point.x, point.f[options.objective], point.f[options.constraint]};
-  auto candidate = solve(problem, task, a, options, workspace, counts);
+  auto candidate = solve(problem, task, constraint, options, workspace, counts);
   if (!candidate || !(candidate->f[options.objective] < point.f[options.objective]) ||
       candidate->f[options.constraint] > point.f[options.constraint])
     return point;
   if (residuals)
-    candidate->optimality =
-        Optimality(problem, *candidate, a, task.level, options, workspace, counts);
+    candidate->optimality = Optimality(problem, *candidate, constraint.coefficients, task.level,
+                                       options, workspace, counts);
   return *candidate;
 }
 
@@ -86,7 +86,7 @@ class Progress {
 
 // The anchor and the gaps' middle points (front_refinement.hpp).
 std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<ParetoPoint>& front,
-                                   const std::vector<double>& a, const RefineOptions& options,
+                                   const AffineForm& constraint, const RefineOptions& options,
                                    const LocalSolver& solve, bool residuals, RefineCounts* counts,
                                    Progress* progress) {
   const int obj = options.objective, con = options.constraint;
@@ -135,11 +135,11 @@ std::vector<ParetoPoint> NewPoints(const Problem& problem, const std::vector<Par
       if (options.stop && options.stop()) continue;
       const Job& job = jobs[i];
       const LocalTask task{&job.start->x, job.start->f[obj], job.level};
-      found[i] = solve(problem, task, a, options, workspace.get(), counts);
+      found[i] = solve(problem, task, constraint, options, workspace.get(), counts);
       if (found[i] && !(found[i]->f[obj] < job.bar)) found[i].reset();
       if (found[i] && residuals)
-        found[i]->optimality =
-            Optimality(problem, *found[i], a, job.level, options, workspace.get(), counts);
+        found[i]->optimality = Optimality(problem, *found[i], constraint.coefficients, job.level,
+                                          options, workspace.get(), counts);
       progress->Done();
     }
   });
@@ -164,10 +164,11 @@ int LevelVariable(const std::vector<double>& x, const std::vector<double>& a,
 }
 
 std::optional<ParetoPoint> FinishOnLevel(const Problem& problem, std::vector<double> x,
-                                         const std::vector<double>& a, std::optional<double> level,
+                                         const AffineForm& constraint, std::optional<double> level,
                                          const RefineOptions& options,
                                          Problem::Workspace* workspace, RefineCounts* counts) {
   const int d = problem.dimension();
+  const std::vector<double>& a = constraint.coefficients;
   const std::vector<double> lo = problem.lower(), hi = problem.upper();
   int e = -1;
   if (level) {
@@ -176,7 +177,7 @@ std::optional<ParetoPoint> FinishOnLevel(const Problem& problem, std::vector<dou
     double rest = 0;
     for (int i = 0; i < d; ++i)
       if (i != e) rest += a[i] * x[i];
-    x[e] = (*level - rest) / a[e];
+    x[e] = (*level - constraint.offset - rest) / a[e];
     const double range = hi[e] - lo[e];
     if (x[e] < lo[e] - 1e-9 * range || x[e] > hi[e] + 1e-9 * range) return std::nullopt;
   }
@@ -203,9 +204,9 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
                          const RefineOptions& options, const LocalSolver& solve, bool residuals) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
-  const auto a = problem.LinearCoefficients(options.constraint);
-  if (!a)
-    throw std::invalid_argument("refinement needs a constraint objective linear in the design");
+  const auto constraint = problem.Affine(options.constraint);
+  if (!constraint)
+    throw std::invalid_argument("refinement needs a constraint objective affine in the design");
   const auto start = std::chrono::steady_clock::now();
   std::vector<ParetoPoint> refined(front.size());
   RefineCounts counts;
@@ -217,8 +218,8 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
     ParallelRanges(count, options.threads, [&](int begin, int end) {
       auto workspace = problem.MakeWorkspace();
       for (int i = begin; i < end; ++i) {
-        refined[i] =
-            RefineOne(problem, front[i], *a, options, solve, residuals, workspace.get(), &counts);
+        refined[i] = RefineOne(problem, front[i], *constraint, options, solve, residuals,
+                               workspace.get(), &counts);
         progress.Done();
       }
     });
@@ -233,8 +234,8 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
             auto workspace = problem.MakeWorkspace();
             for (int i = from; i < to; ++i) {
               RefineCounts used;
-              const ParetoPoint p = RefineOne(problem, front[begin + i], *a, options, solve,
-                                              residuals, workspace.get(), &used);
+              const ParetoPoint p = RefineOne(problem, front[begin + i], *constraint, options,
+                                              solve, residuals, workspace.get(), &used);
               double* row = out + static_cast<std::size_t>(i) * width;
               std::copy(p.x.begin(), p.x.end(), row);
               std::copy(p.f.begin(), p.f.end(), row + d);
@@ -259,8 +260,8 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
 
   RefineResult result;
   for (const auto& p : refined) result.improved += p.refined;
-  std::vector<ParetoPoint> added =
-      NewPoints(problem, FinishedFront(refined), *a, options, solve, residuals, &counts, &progress);
+  std::vector<ParetoPoint> added = NewPoints(problem, FinishedFront(refined), *constraint, options,
+                                             solve, residuals, &counts, &progress);
   result.added = static_cast<int>(added.size());
   refined.insert(refined.end(), added.begin(), added.end());
   result.front = FinishedFront(refined);

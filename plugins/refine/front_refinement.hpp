@@ -24,7 +24,8 @@ struct RefineCounts {
   std::atomic<long> evaluations{0}, jacobians{0};
 };
 
-// One local solve: from `start`, on a·x = level if a level is given, else anywhere in the box.
+// One local solve: from `start`, on the constraint objective's level (a·x + b = level) if one is
+// given, else anywhere in the box.
 struct LocalTask {
   const std::vector<double>* start;
   double start_objective;
@@ -32,8 +33,9 @@ struct LocalTask {
 };
 
 // A local solver: the point it ends at, as FinishOnLevel returns it; nullopt if it failed.
+// `constraint` is the constraint objective, a·x + b (Problem::Affine).
 using LocalSolver = std::function<std::optional<ParetoPoint>(
-    const Problem&, const LocalTask&, const std::vector<double>& a, const RefineOptions&,
+    const Problem&, const LocalTask&, const AffineForm& constraint, const RefineOptions&,
     Problem::Workspace*, RefineCounts*)>;
 
 // residuals: give each refined point its first-order residual (ParetoPoint::optimality, one
@@ -47,11 +49,11 @@ RefineResult RefineFront(const Problem& problem, const std::vector<ParetoPoint>&
 int LevelVariable(const std::vector<double>& x, const std::vector<double>& a,
                   const std::vector<double>& lo, const std::vector<double>& hi);
 
-// The end of a local solve as a point: x put exactly on a·x = level (through the variable with
-// the most room), evaluated, and stepped down by ulps until the constraint objective is not
+// The end of a local solve as a point: x put exactly on a·x + b = level (through the variable
+// with the most room), evaluated, and stepped down by ulps until the constraint objective is not
 // above the level; inside the box. nullopt if it leaves the box or an evaluation fails.
 std::optional<ParetoPoint> FinishOnLevel(const Problem& problem, std::vector<double> x,
-                                         const std::vector<double>& a, std::optional<double> level,
+                                         const AffineForm& constraint, std::optional<double> level,
                                          const RefineOptions& options,
                                          Problem::Workspace* workspace, RefineCounts* counts);
 

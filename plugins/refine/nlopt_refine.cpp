@@ -13,13 +13,13 @@ namespace {
 // search is near a local optimum already).
 constexpr double kCobylaStep = 0.05;
 
-// What NLopt's callbacks see: x = lo + range·u, F scaled by the start's value, the level by
-// its own size, so every quantity the solver compares is of order one.
+// What NLopt's callbacks see: x = lo + range·u, F scaled by the start's value, the level of
+// a·x by its own size, so every quantity the solver compares is of order one.
 struct Scaled {
   const Problem* problem;
   Problem::Workspace* workspace;
   const RefineOptions* options;
-  const std::vector<double>* a;
+  const AffineForm* constraint;
   std::vector<double> lo, range;
   double level = 0, objective_scale = 1;
   RefineCounts* counts;
@@ -64,17 +64,20 @@ double Objective(const std::vector<double>& u, std::vector<double>& grad, void* 
 
 double Level(const std::vector<double>& u, std::vector<double>& grad, void* data) {
   const auto* s = static_cast<const Scaled*>(data);
-  const double scale = std::max(std::abs(s->level), 1e-300);
-  double value = -s->level;
+  // a·x = S − b, scaled by the size of its side (the design's part of the level).
+  const std::vector<double>& a = s->constraint->coefficients;
+  const double linear_level = s->level - s->constraint->offset;
+  const double scale = std::max(std::abs(linear_level), 1e-300);
+  double value = -linear_level;
   for (std::size_t j = 0; j < u.size(); ++j) {
-    value += (*s->a)[j] * (s->lo[j] + s->range[j] * u[j]);
-    if (!grad.empty()) grad[j] = (*s->a)[j] * s->range[j] / scale;
+    value += a[j] * (s->lo[j] + s->range[j] * u[j]);
+    if (!grad.empty()) grad[j] = a[j] * s->range[j] / scale;
   }
   return value / scale;
 }
 
 std::optional<ParetoPoint> LocalMinimum(NloptRefiner::Method method, const Problem& problem,
-                                        const LocalTask& task, const std::vector<double>& a,
+                                        const LocalTask& task, const AffineForm& constraint,
                                         const RefineOptions& options, Problem::Workspace* workspace,
                                         RefineCounts* counts) {
   const int d = problem.dimension();
@@ -82,7 +85,7 @@ std::optional<ParetoPoint> LocalMinimum(NloptRefiner::Method method, const Probl
   Scaled scaled{&problem,
                 workspace,
                 &options,
-                &a,
+                &constraint,
                 lo,
                 std::vector<double>(d),
                 task.level.value_or(0.0),
@@ -120,7 +123,8 @@ std::optional<ParetoPoint> LocalMinimum(NloptRefiner::Method method, const Probl
   } catch (const std::exception&) {
     return std::nullopt;
   }
-  return FinishOnLevel(problem, scaled.Design(u), a, task.level, options, workspace, counts);
+  return FinishOnLevel(problem, scaled.Design(u), constraint, task.level, options, workspace,
+                       counts);
 }
 
 }  // namespace
@@ -130,9 +134,9 @@ RefineResult NloptRefiner::Refine(const Problem& problem, const std::vector<Pare
   const Method method = method_;
   return RefineFront(
       problem, front, options,
-      [method](const Problem& p, const LocalTask& task, const std::vector<double>& a,
+      [method](const Problem& p, const LocalTask& task, const AffineForm& constraint,
                const RefineOptions& o, Problem::Workspace* ws,
-               RefineCounts* c) { return LocalMinimum(method, p, task, a, o, ws, c); },
+               RefineCounts* c) { return LocalMinimum(method, p, task, constraint, o, ws, c); },
       method == Method::kSlsqp);
 }
 

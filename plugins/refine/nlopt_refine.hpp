@@ -1,5 +1,5 @@
 // Front refinement (front_refinement.hpp) with a local solver of NLopt, in variables scaled to
-// the box, a·x = S as an equality constraint and the box as bounds:
+// the box, a·x + b = S as an equality constraint and the box as bounds:
 //  - slsqp: Kraft's sequential quadratic programming on F̃1 with its exact gradient (the sum of
 //    the terms' Jacobian, Evaluator::EvaluateTermsJacobian). A quasi-Newton (BFGS) model of the
 //    Hessian, where Levenberg–Marquardt's Gauss–Newton model JᵀJ drops the curvature of the

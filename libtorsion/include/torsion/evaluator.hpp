@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "torsion/model.hpp"
+#include "torsion/problem.hpp"
 #include "torsion/solver.hpp"
 
 namespace torsion {
@@ -66,8 +67,9 @@ class Evaluator {
   // differences of EvaluateTerms. `exact` (if given) tells which.
   EvalStatus EvaluateTermsJacobian(const double* design, int m, double* terms, double* jacobian,
                                    Workspace& workspace, bool* exact = nullptr) const;
-  // a with objective m = a·design, if objective m is a sum of design parameters over a constant.
-  std::optional<std::vector<double>> LinearCoefficients(int m) const;
+  // a and b with objective m = a·design + b, if objective m is a sum of parameters (design and
+  // fixed) over a constant (Model::WhyNotAffine).
+  std::optional<AffineForm> Affine(int m) const;
 
   // Row-major designs (count × dimension) → objectives (count × objective_count).
   std::vector<EvalStatus> EvaluateBatch(const std::vector<double>& designs,

@@ -36,7 +36,7 @@ class EvaluatorProblem final : public Problem {
   bool EvaluateTerms(const double* x, int m, double* terms, Workspace* workspace) const override;
   bool EvaluateTermsJacobian(const double* x, int m, double* terms, double* jacobian,
                              Workspace* workspace) const override;
-  std::optional<std::vector<double>> LinearCoefficients(int m) const override;
+  std::optional<AffineForm> Affine(int m) const override;
 
   const Evaluator& evaluator() const { return evaluator_; }
 

@@ -83,9 +83,10 @@ class Model {
   int FindSignal(const std::string& name) const;  // -1 if absent
   const std::vector<Objective>& objectives() const { return objectives_; }
   int FindObjective(const std::string& name) const;  // -1 if absent
-  // Why objective m is not linear in the design (a refinement keeps such an objective on a
-  // level a·x = S); "" if it is: a sum of design parameters over a number or a fixed parameter.
-  std::string WhyNotLinear(int m) const;
+  // Why objective m is not affine in the design (a refinement keeps such an objective on a
+  // level a·x + b = S); "" if it is: a sum of parameters, at least one of them of the design,
+  // over a number or a fixed parameter.
+  std::string WhyNotAffine(int m) const;
   // Names of the inertia nodes (massless ones included), in the order of Network::node_map.
   const std::vector<std::string>& dof_names() const { return dof_names_; }
 

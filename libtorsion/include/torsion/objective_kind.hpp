@@ -33,7 +33,7 @@ class ObjectiveKind {
   // Takes one signal, computed by the solver over the speed grid (with `over: speeds`); else
   // a list of parameters.
   virtual bool on_signal() const = 0;
-  // Linear in the parameters (a refinement may keep the objective on a level a·x = S).
+  // Linear in the parameters (a refinement may keep the objective on a level a·x + b = S).
   virtual bool linear() const = 0;
   virtual int TermCount(const ObjectiveInputs& in) const = 0;
   // The value before the divisor: the terms' sum, in order.

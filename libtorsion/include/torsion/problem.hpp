@@ -14,6 +14,12 @@ namespace torsion {
 
 class Distributor;  // distributed.hpp
 
+// f(x) = coefficients·x + offset.
+struct AffineForm {
+  std::vector<double> coefficients;
+  double offset = 0.0;
+};
+
 class Problem {
  public:
   // Per-thread scratch of a problem (an evaluator workspace, say); may be null.
@@ -45,8 +51,8 @@ class Problem {
   // derivatives override it.
   virtual bool EvaluateTermsJacobian(const double* x, int m, double* terms, double* jacobian,
                                      Workspace* workspace) const;
-  // The coefficients a with f_m(x) = a·x when objective m is linear in x.
-  virtual std::optional<std::vector<double>> LinearCoefficients(int m) const;
+  // f_m(x) = a·x + b when objective m is affine in x (a weight with fixed parts), else nullopt.
+  virtual std::optional<AffineForm> Affine(int m) const;
 };
 
 // ∂f_i/∂x_j of f: R^dimension → R^count by central differences with Ceres' step,

@@ -26,7 +26,7 @@ struct StudySteps {
 // Throws ModelError at the key's file:line:col: a study.*.method that `plugins` does not
 // register (every method of the file, whichever steps run; with the known names and a
 // did-you-mean), a Pareto objective the model lacks, a refinement constraint objective that is
-// not linear in the design.
+// not affine in the design (Model::WhyNotAffine).
 void CheckStudy(const Model& model, const PluginRegistry& plugins, StudySteps steps);
 
 // Option values a caller gives by key, as text ("population", "60"): flags as typed, Python

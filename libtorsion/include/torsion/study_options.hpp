@@ -76,7 +76,7 @@ struct ParetoOptions {
 
 struct RefineOptions {
   int objective = 0;   // the objective to lower (F̃1)
-  int constraint = 1;  // kept from rising; must be linear in the design (F̃2)
+  int constraint = 1;  // kept from rising; must be affine in the design (F̃2)
   int max_iterations = 25;
   double function_tolerance = 1e-7;
   bool anchor = true;

@@ -250,19 +250,23 @@ EvalStatus Evaluator::EvaluateTermsJacobian(const double* design, int m, double*
   return status;
 }
 
-std::optional<std::vector<double>> Evaluator::LinearCoefficients(int m) const {
-  if (!model_->WhyNotLinear(m).empty()) return std::nullopt;
+std::optional<AffineForm> Evaluator::Affine(int m) const {
+  if (!model_->WhyNotAffine(m).empty()) return std::nullopt;
   const auto& objective = model_->objectives()[m];
   const double divisor = objective.divide_by.Get(parameters_.data());
   const int d = dimension(), count = TermCount(m);
-  // The value's gradient: the terms' Jacobian summed over the terms.
+  // a: the terms' Jacobian summed over the terms; b: the value at the design x = 0, which only
+  // the fixed parameters make up (computed as Evaluate does, sum then divide).
+  std::vector<double> at_zero = parameters_;
+  std::fill(at_zero.begin(), at_zero.begin() + d, 0.0);
   std::vector<double> terms(count), jacobian(static_cast<std::size_t>(count) * d, 0.0);
-  objective.kind->TermsJacobian(Inputs(m, parameters_.data(), nullptr, 1), divisor, nullptr,
-                                terms.data(), jacobian.data());
-  std::vector<double> a(d, 0.0);
+  const ObjectiveInputs inputs = Inputs(m, at_zero.data(), nullptr, 1);
+  objective.kind->TermsJacobian(inputs, divisor, nullptr, terms.data(), jacobian.data());
+  AffineForm form{std::vector<double>(d, 0.0), objective.kind->Value(inputs) / divisor};
   for (int i = 0; i < count; ++i)
-    for (int j = 0; j < d; ++j) a[j] += jacobian[static_cast<std::size_t>(i) * d + j];
-  return a;
+    for (int j = 0; j < d; ++j)
+      form.coefficients[j] += jacobian[static_cast<std::size_t>(i) * d + j];
+  return form;
 }
 
 std::vector<EvalStatus> Evaluator::EvaluateBatch(const std::vector<double>& designs,

@@ -49,8 +49,8 @@ bool EvaluatorProblem::EvaluateTermsJacobian(const double* x, int m, double* ter
          EvalStatus::kOk;
 }
 
-std::optional<std::vector<double>> EvaluatorProblem::LinearCoefficients(int m) const {
-  return evaluator_.LinearCoefficients(objectives_[m]);
+std::optional<AffineForm> EvaluatorProblem::Affine(int m) const {
+  return evaluator_.Affine(objectives_[m]);
 }
 
 }  // namespace torsion

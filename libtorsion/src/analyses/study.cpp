@@ -178,12 +178,12 @@ void CheckStudy(const Model& model, const PluginRegistry& plugins, StudySteps st
                            "' to optimize; name the objectives in study.pareto");
     const int constraint = study.refine.options.constraint;
     if (!steps.refine || static_cast<int>(i) != constraint) continue;
-    const std::string why = model.WhyNotLinear(m);
+    const std::string why = model.WhyNotAffine(m);
     if (why.empty()) continue;
     const ObjectiveSpec& spec = model.spec().objectives[m];
     throw ModelError(spec.mark, "objectives." + names[i],
                      "the refinement keeps the study's objective " + std::to_string(i + 1) +
-                         " on levels a·x = S, so it must be linear in the design, but " + why +
+                         " on levels a·x + b = S, so it must be affine in the design, but " + why +
                          "; refine without it (study.refine.enabled: false, or torsion-opt "
                          "--no-refine)");
   }

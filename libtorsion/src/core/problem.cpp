@@ -44,7 +44,7 @@ bool Problem::EvaluateTermsJacobian(const double* x, int m, double* terms, doubl
       [&](const double* at, double* f) { return EvaluateTerms(at, m, f, workspace); }, jacobian);
 }
 
-std::optional<std::vector<double>> Problem::LinearCoefficients(int) const { return std::nullopt; }
+std::optional<AffineForm> Problem::Affine(int) const { return std::nullopt; }
 
 bool CentralDifferenceJacobian(int dimension, int count, const double* x,
                                const std::function<bool(const double* x, double* f)>& f,

@@ -46,7 +46,7 @@ int Model::FindObjective(const std::string& name) const {
   return -1;
 }
 
-std::string Model::WhyNotLinear(int m) const {
+std::string Model::WhyNotAffine(int m) const {
   const Objective& objective = objectives_[m];
   if (!objective.kind->linear())
     return "'" + objective.name + "' is " + objective.kind->what() +
@@ -55,11 +55,11 @@ std::string Model::WhyNotLinear(int m) const {
   if (objective.divide_by.parameter >= 0 && objective.divide_by.parameter < d)
     return "'" + objective.name + "' is divided by the design parameter '" +
            parameter_names_[objective.divide_by.parameter] + "'";
+  // Fixed parameters among the summed ones are a constant offset (a·x + b): fine, unless
+  // nothing of the design is summed and no level can be moved.
   for (int p : objective.parameters)
-    if (p >= d)
-      return "'" + objective.name + "' sums the fixed parameter '" + parameter_names_[p] +
-             "' (a constant offset, which the refinement cannot yet carry)";
-  return "";
+    if (p < d) return "";
+  return "'" + objective.name + "' sums no design parameter (it is the same for every design)";
 }
 
 std::vector<double> Model::NominalParameters() const { return nominal_; }
