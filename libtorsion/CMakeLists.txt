@@ -33,6 +33,7 @@ add_library(torsion
   src/objectives/sum_of_parameters.cpp
   # model: the loader, the compiler, the network
   src/model/model_io.cpp
+  src/model/model_digest.cpp
   src/model/model.cpp
   src/model/model_compiler.cpp
   src/model/model_structure.cpp

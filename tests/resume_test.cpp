@@ -128,6 +128,42 @@ TEST_F(Resume, ChangedSettingsAreRefusedAndForeignFoldersKept) {
   EXPECT_NE(ReadFile(dir_ / "high/pareto.csv"), before);
 }
 
+// The fingerprint is of what changes results: a comment, a number spelt otherwise (1.0e5 as
+// 100000) or the sensitivity block (which torsion-opt never runs) leave the folder the study's
+// own, so it resumes; a physical value does not.
+TEST_F(Resume, EditsThatChangeNoResultKeepTheFolder) {
+  const fs::path models = dir_ / "models";
+  fs::create_directories(models);
+  for (const char* name : {"psptsTMF.yaml", "DMF.yaml"})
+    fs::copy_file(fs::path(TORSION_MODELS_DIR) / name, models / name);
+  const fs::path model = models / "psptsTMF.yaml";
+  const auto run = [&](const std::string& extra) {
+    return torsion::testing::RunCommand(std::string(TORSION_OPT) + " " + model.string() +
+                                        " --scenario high --population 20 --generations 3 "
+                                        "--no-refine --quiet --out " +
+                                        (dir_ / "out").string() + " " + extra);
+  };
+  ASSERT_EQ(run("").status, 0);
+  const std::string before = ReadFile(dir_ / "out/high/pareto.csv");
+  std::string text = ReadFile(model);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(model) << text;
+  };
+  replace("k_v: 1.0e5", "k_v: 100000");
+  replace("\ndesign:", "\n# the design space, commented anew\ndesign:");
+  replace("cov: 0.1", "cov: 0.2");
+  const auto same = run("--resume");
+  EXPECT_EQ(same.status, 0) << same.err;
+  EXPECT_EQ(ReadFile(dir_ / "out/high/pareto.csv"), before);
+  replace("k_v: 100000", "k_v: 200000");
+  const auto changed = run("--resume");
+  EXPECT_EQ(changed.status, 2);
+  EXPECT_THAT(changed.err, ::testing::HasSubstr("first difference: 'model_content'"));
+}
+
 // With checkpoints at most every 1000 s only the first, the last and the one at the stop are
 // written; a stopped run still resumes to the same front.
 TEST_F(Resume, ThrottledCheckpointsStillResumeExactly) {

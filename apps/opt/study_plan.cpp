@@ -16,14 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// FNV-1a of the model file: a checkpoint belongs to exactly one version of it.
-std::string FileHash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::uint64_t hash = 1469598103934665603ull;
-  for (char c; in.get(c);) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  std::ostringstream out;
-  out << std::hex << std::setw(16) << std::setfill('0') << hash;
-  return out.str();
+// The refinement's method and declared settings (not its run settings: threads).
+Json RefineSettingsJson(const Model& model) {
+  const auto& refine = model.spec().study.refine;
+  Json out = Json{{"method", refine.method}};
+  RefineOptions::Fields(refine.options, [&](const auto& value, const OptionInfo& info) {
+    if (!info.run_setting) out[info.key] = value;
+  });
+  return out;
 }
 
 Json ReadJson(const fs::path& path) {
@@ -136,14 +136,17 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
       plan.refine = model.spec().study.refine.enabled && !o.no_refine;
       plan.baseline = Baseline(o.models[k], models[k]);
       const ParetoOptions& options = plan.options;
+      // What changes the results: the model without its study block, and the settings of the
+      // steps that run as resolved (file and flags alike); not the file's bytes.
       plan.fingerprint = Json{{"model", model.name()},
-                              {"model_file_hash", FileHash(o.models[k])},
+                              {"model_content", ModelContentDigest(o.models[k])},
                               {"scenario", scenario}};
       plan.fingerprint.update(SearchSettingsJson(options));
       plan.fingerprint.update(Json{{"reference", options.reference},
                                    {"refine", plan.refine},
                                    {"method", study.method},
                                    {"objectives", study.objectives}});
+      if (plan.refine) plan.fingerprint["refine_settings"] = RefineSettingsJson(model);
       if (!o.overrides.empty()) plan.fingerprint["overrides"] = o.overrides.ToJson();
       // The lock first: a concurrent run's files are not read as if they were finished.
       result.locks.emplace_back(plan.dir);

@@ -26,6 +26,11 @@ std::shared_ptr<const Model> LoadModel(const std::string& path);
 // loader checks more than a schema can say (names that must exist, one of two keys, limits).
 std::string ModelSchemaJson();
 
+// A digest of what the model file `path` (already loaded by LoadModel) says, the `study` block
+// left out: unchanged by comments, layout, key order or a number's spelling (1.0e5, 100000).
+// Checkpoints compare it, so an edit that changes no result does not block a resume.
+std::string ModelContentDigest(const std::string& path);
+
 // Largest model file we read; anything bigger is refused before parsing.
 inline constexpr std::size_t kMaxModelFileBytes = 1 << 20;
 
