@@ -209,8 +209,8 @@ void WriteLoops(const Analysis& setup, const Network& net, const TimeHistory& hi
 int Time(const Analysis& setup, double rpm, double end_s, double step_s, bool exact,
          const std::string& out) {
   const Model& model = *setup.model;
-  // (Evaluations and sweeps are refused by their Evaluator; a time history has none.)
-  app::RequireForcedAnalysis(setup);
+  // No balance of the mean torques needed: a time history starts from rest, and a free part
+  // under a net mean torque accelerates as a whole, as under a step profile.
   std::vector<int> signals = app::CouplingSignals(model);
   const int torques = static_cast<int>(signals.size());
   const bool laws = model.physics() != NetworkPhysics::kLinear;
@@ -423,6 +423,9 @@ void CheckSolver(const CLI::App& cli, Action action, const SimFlags& f, const An
     throw UsageError("--solver",
                      "the closed-form time history (--solver exact) needs a linear model; this "
                      "one has coupling laws: --solver integrator");
+  if (action == Action::kTime && solver == "exact" &&
+      model.FindFreeParts(setup.parameters.data()).count > 0)
+    throw UsageError("--solver", ExactOnFreeNetwork());
   const bool integrates = (action == Action::kTime && solver != "exact") ||
                           action == Action::kRunUp ||
                           ((action == Action::kEvaluate || action == Action::kSweep) &&

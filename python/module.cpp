@@ -91,9 +91,7 @@ py::dict TimeHistoryOf(const PyModel& m, double rpm, const std::optional<double>
                        double tolerance) {
   const Analysis setup = m.AnalysisAt(scenario, set, design);
   const Model& model = *setup.model;
-  if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());
-      !problem.empty())
-    throw ModelError(SourceMark{model.spec().file, 0, 0}, "couplings", problem);
+  // As torsion-sim --time: from rest, a net mean torque on a free part accelerates it.
   InRange(rpm, 1e-3, 1e5, "rpm");
   if (end) InRange(*end, 1e-6, 1e4, "end");
   InRange(step, 1e-7, 10.0, "step");

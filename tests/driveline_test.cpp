@@ -19,6 +19,7 @@
 #include "torsion/modes.hpp"
 #include "torsion/response_solver.hpp"
 #include "torsion/steady_state.hpp"
+#include "torsion/time_history.hpp"
 #include "torsion/transient.hpp"
 
 namespace torsion {
@@ -112,6 +113,35 @@ TEST(Gears, ReflectedChainHasTheSameModesAndResponses) {
   std::cout << "[ reflected chain ] mean and std of four signals at 15 speeds: worst rel. "
             << worst_std << "\n";
   EXPECT_LT(worst_std, 1e-10);
+}
+
+// A stage that reverses (`reverses: true`, θ_b = −i·θ_c): the same modes, the same std of every
+// signal; behind it the mean torque and angle change sign (the reflected chain with −i).
+TEST(Gears, AReversingStageIsTheReflectionWithANegativeRatio) {
+  const std::string couplings =
+      "va: {between: [v, a], stiffness: 1e4, damping: 5}, "
+      "ab: {between: [a, b], stiffness: 5000, damping: 3}, "
+      "cd: {between: [c, d], stiffness: 900, damping: 0.9}";
+  const auto forward = ModelFromText(Model(kNodes, couplings, "i: {between: [b, c], ratio: 3}"));
+  const auto reversed =
+      ModelFromText(Model(kNodes, couplings, "i: {between: [b, c], ratio: 3, reverses: true}"));
+  const auto f1 = Frequencies(forward->Assemble(forward->NominalParameters().data(), {}));
+  const auto f2 = Frequencies(reversed->Assemble(reversed->NominalParameters().data(), {}));
+  ASSERT_EQ(f1.size(), f2.size());
+  for (std::size_t k = 0; k < f1.size(); ++k) EXPECT_LT(Relative(f2[k], f1[k]), 1e-12);
+  const std::vector<std::string> names = {"va.torque", "ab.torque", "cd.torque", "d.angle"};
+  const auto a = Responses(*forward, names);
+  const auto b = Responses(*reversed, names);
+  const double sign[] = {1, 1, -1, -1};
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_GT(std::abs(a[i].mean), 1e-6) << names[i % 4];  // a mean whose sign can be seen
+    worst = std::max(
+        {worst, Relative(b[i].std, a[i].std), Relative(b[i].mean, sign[i % 4] * a[i].mean)});
+  }
+  std::cout << "[ reversing stage ] mean and std of four signals at 15 speeds: worst rel. " << worst
+            << "\n";
+  EXPECT_LT(worst, 1e-10);
 }
 
 // A backlash behind the gear: gap b on c–d is the gap i·b on the reflected b–d'.
@@ -442,6 +472,44 @@ TEST(FreeNetworks, UnbalancedMeanTorqueIsRefusedClearly) {
     EXPECT_NE(what.find("load torque"), std::string::npos) << what;
   }
   EXPECT_EQ(ComputeModes(model->Assemble(model->NominalParameters().data(), {}), 1).size(), 2u);
+}
+
+// A time history needs no balance: from rest, a net mean torque T on J_a of a free two-mass
+// network accelerates it as a whole, and its twist is that of μ = J_a·J_b/(J_a + J_b) on the
+// spring and damper under the step T·J_b/(J_a + J_b) — in closed form; the same torque as a
+// step profile at t = 0 gives the same history (one rule for both).
+TEST(FreeNetworks, ATimeHistoryTakesANetMeanTorqueAsAStepFromRest) {
+  const double ja = 0.3, jb = 1.2, k = 2000, c = 0.5, t = 150;
+  const auto text = [&](const std::string& torque) {
+    return "format: 1\nname: free\nnodes: {a: {inertia: 0.3}, b: {inertia: 1.2}}\n"
+           "couplings: {ab: {between: [a, b], stiffness: 2000, damping: 0.5}}\n"
+           "torques: {e: {on: a, " +
+           torque + "}}\nspeeds: {from: 600, to: 2000, points: 3}\n";
+  };
+  const auto history = [](const torsion::Model& model) {
+    const Network net =
+        model.Assemble(model.NominalParameters().data(), {model.FindSignal("ab.torque")});
+    return SimulateAnyNetwork(net, 1000, 0.5, 1e-3, 1e-10, false);
+  };
+  const TimeHistory mean = history(*ModelFromText(text("mean: 150")));
+  const TimeHistory step = history(*ModelFromText(text("profile: {step: {at: 0, value: 150}}")));
+  const double mu = ja * jb / (ja + jb), force = t * jb / (ja + jb);
+  const double omega = std::sqrt(k / mu), zeta = c / (2 * std::sqrt(k * mu));
+  const double omega_d = omega * std::sqrt(1 - zeta * zeta);
+  double worst = 0.0, worst_step = 0.0;
+  for (std::size_t i = 0; i < mean.time_s.size(); ++i) {
+    const double s = mean.time_s[i], decay = std::exp(-zeta * omega * s);
+    const double x =
+        force / k *
+        (1 - decay * (std::cos(omega_d * s) + zeta * omega / omega_d * std::sin(omega_d * s)));
+    const double v = force / k * decay * omega * omega / omega_d * std::sin(omega_d * s);
+    worst = std::max(worst, std::abs(mean.outputs[0][i] - (k * x + c * v)) / force);
+    worst_step = std::max(worst_step, std::abs(mean.outputs[0][i] - step.outputs[0][i]) / force);
+  }
+  std::cout << "[ free, net mean torque ] twist torque against its closed form over 0.5 s: worst "
+            << worst << " of T·J_b/J; against a step profile: " << worst_step << "\n";
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst_step, 1e-9);
 }
 
 // A ground spring 1e-12 of the others: solvable, with a warning about conditioning.

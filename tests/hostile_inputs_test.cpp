@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "run_command.hpp"
+#include "temp_dir.hpp"
 #include "test_models.hpp"
 #include "torsion/analysis.hpp"
 #include "torsion/error.hpp"
@@ -184,6 +185,120 @@ INSTANTIATE_TEST_SUITE_P(
         FileCase{"unknown_protocol", "kind: steady", "kind: stationary", "18:18",
                  "expected 'transient' or 'steady'"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// The file's other mistakes, each at its key: shapes, names, domains, rules between keys.
+INSTANTIATE_TEST_SUITE_P(
+    Keys, BadNumber,
+    ::testing::Values(
+        FileCase{"bounds_reversed", "bounds: [0.1, 0.4]", "bounds: [0.4, 0.1]", "15:31",
+                 "design.J_p.bounds: lower bound exceeds upper bound"},
+        FileCase{"unknown_key", "{inertia: 0.5}", "{inertia: 0.5, inertya: 1}", "6:21",
+                 "nodes.s.inertya: unknown key (did you mean 'inertia'?)"},
+        FileCase{"duplicate_parameter", "T_m: 100, a: 50", "T_m: 100, a: 50, T_m: 5", "3:31",
+                 "parameters.T_m: duplicate name"},
+        FileCase{"order_zero", "order: 2", "order: 0", "13:53",
+                 "torques.e.harmonics[0].order: must be positive"},
+        FileCase{"divide_by_zero", "F2: {sum_of: [J_p]}", "F2: {sum_of: [J_p], divide_by: 0}",
+                 "21:34", "the divisor of objective 'F2' must be positive"},
+        FileCase{"both_kinds", "F2: {sum_of: [J_p]}", "F2: {sum_of: [J_p], std_of: ps.torque}",
+                 "21:7", "give exactly one of 'std_of' (a signal) or 'sum_of' (parameters)"},
+        FileCase{"points_fraction", "points: 27", "points: 27.5", "17:39",
+                 "speeds.points: expected a whole number, found '27.5'"},
+        FileCase{"speed_too_high", "to: 6000", "to: 1e6", "17:25",
+                 "speeds.to: must satisfy 0 < to <= 100000"},
+        FileCase{"format_two", "format: 1", "format: 2", "1:9", "the only format is 1"},
+        FileCase{"second_document", "F2: {sum_of: [J_p]}\n",
+                 "F2: {sum_of: [J_p]}\n---\nformat: 1\n", "22:1",
+                 "a second YAML document ('---'): a model file holds one model"},
+        FileCase{"self_coupling", "[p, s], stiffness: k", "[p, p], stiffness: k", "10:18",
+                 "couplings.ps.between: a coupling needs two different nodes"},
+        FileCase{"unknown_node", "[s, m], stiffness: 5000", "[s, q], stiffness: 5000", "11:21",
+                 "unknown node 'q' (did you mean 'p'?)"},
+        FileCase{"torque_unknown_node", "{e: {on: p,", "{e: {on: pp,", "13:19",
+                 "torques.e.on: unknown node 'pp' (did you mean 'p'?)"},
+        FileCase{"nominal_nan", "{nominal: 800,", "{nominal: .nan,", "16:16",
+                 "design.k.nominal: expected a finite number"},
+        FileCase{"spaced_name", "name: hostile", "name: 'my model'", "2:7",
+                 "expected a name (letters, digits, _), found 'my model'"},
+        FileCase{"negative_damping", "damping: 2}", "damping: -2}", "10:48",
+                 "the damping of coupling 'ps' must not be negative"},
+        FileCase{"over_time", "over: speeds", "over: time", "20:33",
+                 "the only integration domain is 'speeds'"},
+        FileCase{"scenario_unknown", "objectives:", "scenarios: {hot: {T_x: 3}}\nobjectives:",
+                 "19:19", "scenarios.hot.T_x: unknown parameter 'T_x' (did you mean 'T_m'?)"},
+        FileCase{"scenario_design", "objectives:", "scenarios: {hot: {J_p: 3}}\nobjectives:",
+                 "19:19", "'J_p' is a design parameter; scenarios set fixed parameters"},
+        FileCase{"duration_negative", "protocol: {kind: steady}",
+                 "protocol: {kind: transient, duration: -1}", "18:39",
+                 "protocol.duration: must satisfy 0 < duration <= 100000"},
+        FileCase{"steady_duration", "protocol: {kind: steady}",
+                 "protocol: {kind: steady, duration: 2}", "18:11",
+                 "a steady protocol takes no 'start' or 'duration'"},
+        FileCase{"phase_nan", "amplitude: a}", "amplitude: a, phase: .nan}", "13:77",
+                 "torques.e.harmonics[0].phase: expected a number or a parameter name"},
+        FileCase{"harmonics_map", "harmonics: [{order: 2, amplitude: a}]",
+                 "harmonics: {order: 2, amplitude: a}", "13:44",
+                 "torques.e.harmonics: expected a list, found a mapping"},
+        FileCase{"study_block_typo", "F2: {sum_of: [J_p]}\n",
+                 "F2: {sum_of: [J_p]}\nstudy: {paretto: {population: 10}}\n", "22:9",
+                 "study.paretto: unknown key (did you mean 'pareto'?)"},
+        FileCase{"population_odd", "F2: {sum_of: [J_p]}\n",
+                 "F2: {sum_of: [J_p]}\nstudy: {pareto: {population: 11}}\n", "22:30",
+                 "population even and 4 <= population <= 100000, found 11"},
+        FileCase{"reference_short", "F2: {sum_of: [J_p]}\n",
+                 "F2: {sum_of: [J_p]}\nstudy: {pareto: {reference: [1]}}\n", "22:29",
+                 "study.pareto.reference: expected a list of numbers, one per objective"},
+        FileCase{"modal_list_short", "F2: {sum_of: [J_p]}\n",
+                 "F2: {sum_of: [J_p]}\ndamping: {modal: [0.02]}\n", "22:10",
+                 "the network has 2 elastic modes, the list 1 ratios"},
+        FileCase{"modal_list_long", "F2: {sum_of: [J_p]}\n",
+                 "F2: {sum_of: [J_p]}\ndamping: {modal: [0.02, 0.03, 0.04]}\n", "22:10",
+                 "the network has 2 elastic modes, the list 3 ratios"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// A stage that reverses says so (`reverses: true`); a negative ratio is refused with that hint.
+TEST(HostileInputs, ANegativeGearRatioPointsToReverses) {
+  std::string yaml = kBase;
+  yaml.replace(yaml.find("  v: {shaft: engine}\n"), 0, "  w: {inertia: 0.1}\n");
+  yaml.replace(yaml.find("torques:"), 0, "gears: {g: {between: [s, w], ratio: -3}}\n");
+  EXPECT_THAT(testing::ModelErrorOf(yaml),
+              HasSubstr("gears.g.ratio: a gear ratio is a magnitude and must be positive; a stage "
+                        "whose output turns against its input says so with 'reverses: true'"));
+  yaml.replace(yaml.find("ratio: -3"), 9, "ratio: 3, reverses: true");
+  EXPECT_EQ(testing::ModelErrorOf(yaml), "");
+}
+
+// A misspelt method is named with its near neighbour, case aside (SLSQP for slsqp).
+TEST(HostileInputs, AMethodInCapitalsIsAKnownMethodMisspelt) {
+  EXPECT_EQ(DidYouMean("SLSQP", {"ceres", "cobyla", "slsqp"}), " (did you mean 'slsqp'?)");
+  EXPECT_EQ(DidYouMean("Sobol2", {"mdrm", "sobol"}), " (did you mean 'sobol'?)");
+  EXPECT_EQ(DidYouMean("lbfgs", {"ceres", "cobyla", "slsqp"}), "");
+}
+
+// Free networks: a time history takes a net mean torque (from rest, as a step profile); an
+// explicit exact solver is refused everywhere it would not be the modal closed form.
+TEST(HostileInputs, AFreeNetworkHasOneRuleForMeansAndTheExactSolver) {
+  const std::string sim =
+      std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR + "/truck_driveline.yaml --set T_road=0 ";
+  testing::TempDir tmp{"torsion_free_time"};
+  const auto time = testing::RunCommand(sim + "--time 1000 --end 0.2 --out " + tmp.path.string());
+  EXPECT_EQ(time.status, 0) << time.err;
+  const std::string out = " --out " + tmp.path.string();
+  for (const std::string action :
+       {"--time 1000 --end 0.2" + out, "--sweep --protocol transient --duration 2" + out,
+        std::string("--protocol transient --duration 2")}) {
+    const auto run = testing::RunCommand(std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR +
+                                         "/truck_driveline.yaml --solver exact " + action);
+    EXPECT_EQ(run.status, 2) << action;
+    EXPECT_THAT(run.err, HasSubstr("--solver: the exact solver is the modal closed form, which "
+                                   "needs every part of the network held by a spring"))
+        << action;
+  }
+  const auto vanloan = testing::RunCommand(
+      std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR +
+      "/truck_driveline.yaml --solver vanloan --protocol transient --duration 2 --json");
+  EXPECT_EQ(vanloan.status, 0) << vanloan.err;
+}
 
 // Flags: every number finite and in its domain, every option one that acts, exit status 2 and
 // the flag named, before any work.

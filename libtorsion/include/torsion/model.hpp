@@ -149,6 +149,11 @@ class Model {
   struct Gear {
     int from = -1, to = -1;  // node indices; −1: a shaft
     ValueRef ratio;
+    bool reverses = false;
+    // θ_from = i·θ_to with i negative where the stage reverses the direction.
+    double SignedRatio(const double* params) const {
+      return reverses ? -ratio.Get(params) : ratio.Get(params);
+    }
   };
   // How the inertia nodes map to the network's degrees of freedom when there are gears or
   // massless nodes (otherwise each node is one). Gears tie nodes into rigid clusters, one

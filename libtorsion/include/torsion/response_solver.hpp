@@ -21,6 +21,10 @@ std::string SolverMismatch(const Protocol& protocol, const SolverOptions& option
 bool ReadsIntegratorTolerance(const Protocol& protocol, const SolverOptions& options,
                               NetworkPhysics physics);
 
+// Why an explicit exact solver is refused on a network with a free part (every analysis, one
+// rule), and what to use instead.
+std::string ExactOnFreeNetwork();
+
 // The solver of a protocol: steady state, or transient statistics over the protocol's window.
 // `speed_dependent` (a model with centrifugal pendulums): one that prepares the network anew
 // at every speed. Throws std::invalid_argument with SolverMismatch's message if none fits.

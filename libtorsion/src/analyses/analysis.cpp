@@ -93,6 +93,10 @@ Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisReque
   if (const std::string mismatch = SolverMismatch(a.protocol, a.solver, m.physics());
       !mismatch.empty())
     throw UsageError(keys.solver, mismatch);
+  // One rule for a free network: an explicit 'exact' is refused, never replaced (auto picks).
+  if (a.protocol.kind == Protocol::Kind::kTransient && a.solver.method == TransientMethod::kExact &&
+      m.physics() == NetworkPhysics::kLinear && m.FindFreeParts(a.parameters.data()).count > 0)
+    throw UsageError(keys.solver, ExactOnFreeNetwork());
   return a;
 }
 

@@ -27,6 +27,13 @@ std::string SolverMismatch(const Protocol& protocol, const SolverOptions& option
   return "";
 }
 
+std::string ExactOnFreeNetwork() {
+  return "the exact solver is the modal closed form, which needs every part of the network held "
+         "by a spring: a part that turns freely has a rigid-body mode (a double zero eigenvalue) "
+         "without a basis of eigenvectors; 'auto' chooses what fits (Van Loan's matrix "
+         "exponentials for responses, as exact: 'vanloan'; the integrator for time histories)";
+}
+
 bool ReadsIntegratorTolerance(const Protocol& protocol, const SolverOptions& options,
                               NetworkPhysics physics) {
   if (physics == NetworkPhysics::kSmooth) return true;

@@ -1,6 +1,7 @@
 #include "torsion/error.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -41,8 +42,13 @@ int Distance(const std::string& a, const std::string& b) {
 std::string DidYouMean(const std::string& name, const std::vector<std::string>& options) {
   std::string best_name;
   int best = 3;  // more than two edits away is no longer a typo
+  // Case aside: 'SLSQP' is a typo of 'slsqp' (names are case-sensitive).
+  const auto lower = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
   for (const auto& option : options) {
-    const int d = Distance(name, option);
+    const int d = Distance(lower(name), lower(option));
     if (d < best) best = d, best_name = option;
   }
   return best_name.empty() ? "" : " (did you mean '" + best_name + "'?)";

@@ -251,6 +251,7 @@ const std::vector<Field<ModalDampingSpec>> kModalDampingSchema = {
 const std::vector<Field<GearSpec>> kGearSchema = {
     Between<GearSpec>(),
     Member("ratio", true, ReadValue, &GearSpec::ratio),
+    Member("reverses", false, ReadBool, &GearSpec::reverses),
 };
 
 // A value that may follow the engine speed: a number, a parameter, or {table: [[rpm, v], …]}.

@@ -25,7 +25,12 @@ void internal::ModelCompiler::CompileGears() {
     const std::string path = "gears." + g.name;
     Gear gear;
     std::tie(gear.from, gear.to) = Ends(g, "gear");
+    if (g.ratio.parameter.empty() && g.ratio.number < 0)
+      throw ModelError(g.ratio.mark, path + ".ratio",
+                       "a gear ratio is a magnitude and must be positive; a stage whose output "
+                       "turns against its input says so with 'reverses: true'");
     gear.ratio = ResolveValue(g.ratio, true, false, "ratio of gear '" + g.name + "'");
+    gear.reverses = g.reverses;
     if (gear.ratio.parameter >= 0 && gear.ratio.parameter < design_.size())
       throw ModelError(g.ratio.mark, path + ".ratio",
                        "a gear ratio cannot be a design parameter (scenarios select the gear)");
@@ -196,7 +201,7 @@ std::string Model::ForcedAnalysisProblem(const double* params) const {
   }
   out << ": in the frame turning at the engine's mean speed they would accelerate away. Add a "
          "load torque that takes the mean (`mean:` of the opposite sign on one of them), or a "
-         "spring to a shaft. (Modes and the Campbell diagram need neither.)";
+         "spring to a shaft. (Modes, the Campbell diagram and time histories need neither.)";
   return out.str();
 }
 
@@ -286,7 +291,7 @@ std::string Model::SpeedConflict(const double* params, SourceMark* mark, std::st
       }
       for (std::size_t i = 0; i < gears_.size(); ++i) {
         const GearSpec& g = spec_.gears[i];
-        progress = relate(gears_[i].from, gears_[i].to, gears_[i].ratio.Get(params),
+        progress = relate(gears_[i].from, gears_[i].to, gears_[i].SignedRatio(params),
                           "gear '" + g.name + "'", g.to, g.mark, "gears." + g.name) ||
                    progress;
       }
@@ -308,7 +313,7 @@ Eigen::MatrixXd Model::NodeMap(const double* params, const Eigen::MatrixXd& node
   for (int r : c.root) scale[r] = 1.0;
   for (const auto& [k, from_known] : c.order) {
     const Gear& g = gears_[k];
-    const double ratio = g.ratio.Get(params);
+    const double ratio = g.SignedRatio(params);
     if (from_known)
       scale[g.to] = scale[g.from] / ratio;
     else
