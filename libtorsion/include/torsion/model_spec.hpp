@@ -116,7 +116,7 @@ struct GearSpec {
   std::string name;
   std::string from, to;
   SourceMark from_mark, to_mark;
-  ValueSpec ratio;  // a constant or a fixed parameter (scenarios select the gear)
+  ValueSpec ratio;        // a constant or a fixed parameter (scenarios select the gear)
   bool reverses = false;  // `to` turns against `from` (an idler-less external mesh)
   SourceMark mark;
 };
