@@ -1,7 +1,7 @@
 # Shared by the command-line programs: argument helpers, policies, the folder lock, atomic
-# result files, gnuplot plots drawn in the background.
+# result files, gnuplot plots drawn in the background, temporaries removed on SIGINT/SIGTERM.
 add_library(torsion_app STATIC common/app_support.cpp common/folder_lock.cpp common/plots.cpp
-            common/mpi_session.cpp)
+            common/mpi_session.cpp common/interrupt_cleanup.cpp)
 target_include_directories(torsion_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(torsion_app PUBLIC torsion::torsion CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TORSION_MPI)

@@ -6,6 +6,7 @@
 
 #include "app_support.hpp"
 #include "gsa_outputs.hpp"
+#include "interrupt_cleanup.hpp"
 #include "mpi_session.hpp"
 #include "register_plugins.hpp"
 #include "torsion/evaluator_problem.hpp"
@@ -15,6 +16,7 @@ using namespace torsion;
 
 int main(int argc, char** argv) {
   const app::MpiSession mpi(&argc, &argv);  // `mpirun -n N`: every rank evaluates a share
+  app::RemoveTemporariesOnSignal();
   CLI::App cli{"torsion-gsa: global sensitivity indices of a model's objectives"};
   app::ModelOptions model_options;
   model_options.AddTo(cli);

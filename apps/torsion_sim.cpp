@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "interrupt_cleanup.hpp"
 #include "sim/frequency_response_view.hpp"
 #include "sim/modal_views.hpp"
 #include "sim/runup_view.hpp"
@@ -93,6 +94,31 @@ std::string OutDir(const std::string& out, const Analysis& setup) {
   return out.empty() ? app::ResultsDir(*setup.model) : out;
 }
 
+// A pendulum's swing beyond what its linearization holds to (README: 1.6% at 0.3 rad, growing
+// as its square), warned with the largest swing and where: the results there are approximate.
+constexpr double kPendulumLinearSwing = 0.3;  // [rad], amplitude
+
+void WarnOfLargeSwings(const Model& model, const std::vector<double>& speeds,
+                       const std::vector<std::vector<SignalStats>>& stats) {
+  for (const auto& p : model.spec().pendulums) {
+    const int s = model.FindSignal(p.name + ".angle");
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < speeds.size(); ++i)
+      if (stats[s][i].std > stats[s][worst].std) worst = i;
+    // A harmonic swing of std σ has the amplitude √2·σ.
+    const double amplitude = std::sqrt(2.0) * stats[s][worst].std;
+    if (!(amplitude > kPendulumLinearSwing)) continue;
+    std::ostringstream message;
+    message.precision(2);
+    message << "the pendulum swings " << amplitude << " rad (std " << stats[s][worst].std
+            << " rad) at " << app::FormatNumber(speeds[worst]) << " rpm, beyond the "
+            << kPendulumLinearSwing
+            << " rad to which its linearization holds to 1.6%: its results there are "
+               "approximate (the full kinematics swing less)";
+    std::cerr << "warning: " << LocatedText(p.mark, "pendulums." + p.name, message.str()) << "\n";
+  }
+}
+
 int Sweep(const Analysis& setup, const std::string& out) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
@@ -120,6 +146,7 @@ int Sweep(const Analysis& setup, const std::string& out) {
     }
     csv << "\n";
   }
+  WarnOfLargeSwings(*setup.model, evaluator.speeds(), stats);
   if (!orbits.empty()) {
     const auto counts = OrbitCounts(orbits);
     std::cerr << "steady state: " << counts[0] << " periodic, " << counts[1] << " subharmonic, "
@@ -438,6 +465,8 @@ void CheckSolver(const CLI::App& cli, Action action, const SimFlags& f, const An
 }
 
 int Run(Action action, const SimFlags& f, const Analysis& setup) {
+  if (action != Action::kModes && action != Action::kEvaluate)
+    app::ClaimResultsFolder(OutDir(f.out, setup), *setup.model);
   switch (action) {
     case Action::kModes:
       return app::Modes(
@@ -476,6 +505,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"torsion-sim: evaluate one design of a torsional network model"};
   SimFlags f;
   AddFlags(cli, f);
+  app::RemoveTemporariesOnSignal();
   return app::Main(cli, argc, argv, [&]() {
     if (f.schema) {
       std::cout << ModelSchemaJson();

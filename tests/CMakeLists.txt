@@ -56,6 +56,7 @@ add_dependencies(resume_test torsion-opt)
 torsion_add_test(fuzz_regressions_test)
 torsion_add_test(hostile_inputs_test)
 add_dependencies(hostile_inputs_test torsion-sim torsion-opt torsion-gsa)
+torsion_add_test(interrupt_cleanup_test torsion_app)
 torsion_add_test(flag_values_test)
 add_dependencies(flag_values_test torsion-sim torsion-opt torsion-gsa)
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "run_command.hpp"
+#include "temp_dir.hpp"
 #include "test_models.hpp"
 
 namespace {
@@ -299,7 +300,28 @@ TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
   std::getline(orders, header);
   EXPECT_THAT(header, HasSubstr("g.torque_order_3,g.torque_order_3_steady"));
   EXPECT_THAT(header, HasSubstr("cpva.angle_order_3"));
+  // Progress on stderr; each curve its own legend entry; the natural frequencies named.
+  EXPECT_THAT(run.err, HasSubstr("DMF_CPVA run-up: 100%"));
+  const std::string cuts = torsion::testing::ReadFile(dir / ("runup_orders_" + label + ".gp"));
+  EXPECT_THAT(cuts, HasSubstr("(low): order cuts"));
+  EXPECT_THAT(cuts, HasSubstr("title 'g.torque order 3, run-up'"));
+  EXPECT_THAT(cuts, HasSubstr("title 'g.torque order 3, steady state'"));
+  const std::string waterfall =
+      torsion::testing::ReadFile(dir / ("runup_waterfall_g.torque_" + label + ".gp"));
+  ASSERT_NE(waterfall.find("set label 'mode 1, "), std::string::npos);
+  EXPECT_LT(waterfall.find("set label 'mode 1, "), waterfall.find("splot"));
+  // The folder is DMF_CPVA's: another model's files would take the same names.
+  const CommandResult other = Sim(Model("DMF") + " --runup 600:2000:3 --out " + dir.string());
+  EXPECT_EQ(other.status, 2);
+  EXPECT_THAT(other.err, HasSubstr("--out: " + dir.string() +
+                                   " holds the results of the model 'DMF_CPVA'; give the model "
+                                   "'DMF' a folder of its own"));
   fs::remove_all(dir);
+  // A ramp too long to keep is refused with the longest that fits, before any work.
+  const CommandResult long_ramp = Sim(Model("DMF") + " --runup 800:20000:10000");
+  EXPECT_EQ(long_ramp.status, 2);
+  EXPECT_THAT(long_ramp.err, HasSubstr("more than the 2e7 a run-up keeps: a shorter ramp (at "
+                                       "most 1802 s here)"));
   for (const char* args :
        {" --runup 600:600:3", " --runup 600:2000", " --runup fast", " --runup 600:700:0.5",
         " --runup 600:2000:3 --speeds 600:2000:5", " --runup 600:2000:3 --json"}) {
@@ -313,6 +335,20 @@ TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
   const CommandResult law = Sim(Model("DMF_arc") + " --runup 600:2000:3");
   EXPECT_EQ(law.status, 2);
   EXPECT_THAT(law.err, HasSubstr("coupling laws"));
+}
+
+// A pendulum swinging beyond its linearization's stated accuracy is warned of at its key, with
+// the swing and the speed; stiffer, it swings less and nothing is said.
+TEST(TorsionSim, ASwingBeyondTheLinearizationIsWarnedOf) {
+  const torsion::testing::TempDir tmp{"torsion_sim_swing"};
+  const CommandResult wide = Sim(Model("DMF_CPVA") + " --sweep --out " + tmp.path.string());
+  ASSERT_EQ(wide.status, 0) << wide.err;
+  EXPECT_THAT(wide.err, HasSubstr("DMF_CPVA.yaml:37:3: pendulums.cpva: the pendulum swings 0.44 "
+                                  "rad (std 0.31 rad) at 600 rpm, beyond the 0.3 rad"));
+  const CommandResult small =
+      Sim(Model("DMF_CPVA") + " --sweep --speeds 1200:2000:9 --out " + tmp.path.string());
+  ASSERT_EQ(small.status, 0) << small.err;
+  EXPECT_THAT(small.err, Not(HasSubstr("pendulums.cpva")));
 }
 
 // A model file in the temp folder, removed with the object.

@@ -4,16 +4,21 @@
 
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <thread>
+#include <utility>
 
+#include "interrupt_cleanup.hpp"
 #include "plots.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/error.hpp"
@@ -166,6 +171,8 @@ int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body)
 
 namespace {
 bool writes_results = true;
+// The folder marker ClaimResultsFolder has yet to write: path and text.
+std::pair<std::string, std::string> unclaimed_marker;
 }  // namespace
 
 bool WritesResults() { return writes_results; }
@@ -173,9 +180,14 @@ void SetWritesResults(bool writes) { writes_results = writes; }
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
   if (!writes_results) return;
+  if (!unclaimed_marker.first.empty()) {
+    const auto [marker, text] = std::exchange(unclaimed_marker, {});
+    WriteFileAtomic(marker, text);
+  }
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  const TemporaryFile registered(temp);
   // fsync before the rename: after a power loss the file is the old one or the new one whole.
   FILE* file = std::fopen(temp.c_str(), "wb");
   bool ok = file != nullptr;
@@ -191,6 +203,41 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
     throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   }
   fs::rename(temp, target);
+}
+
+void ClaimResultsFolder(const std::string& dir, const Model& model) {
+  if (!writes_results) return;
+  const fs::path marker = fs::path(dir) / ".model";
+  std::ifstream in(marker);
+  std::string owner;
+  if (in && std::getline(in, owner) && owner != model.name())
+    throw UsageError("--out", dir + " holds the results of the model '" + owner +
+                                  "'; give the model '" + model.name() +
+                                  "' a folder of its own (its files would take the same names)");
+  // Written with the first result file, so a run that stops before any leaves nothing.
+  if (owner.empty()) unclaimed_marker = {marker.string(), model.name() + "\n"};
+}
+
+std::function<void(double)> ProgressLine(const std::string& label) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last = std::make_shared<Clock::time_point>(start);
+  auto ended = std::make_shared<bool>(false);
+  return [label, start, last, ended](double fraction) {
+    if (*ended) return;
+    const auto now = Clock::now();
+    const bool done = fraction >= 1.0;
+    if (!done && now - *last < std::chrono::milliseconds(500)) return;
+    *last = now;
+    const double seconds = std::chrono::duration<double>(now - start).count();
+    std::ostringstream line;
+    line << "\r" << label << ": " << static_cast<int>(std::floor(100 * fraction)) << "%, "
+         << std::fixed << std::setprecision(1) << seconds << " s";
+    if (!done && fraction > 0) line << ", ~" << seconds * (1 - fraction) / fraction << " s left";
+    line << "   ";
+    if (done) line << "\n", *ended = true;
+    std::cerr << line.str() << std::flush;
+  };
 }
 
 std::string FormatNumber(double value) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -110,6 +111,15 @@ int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body)
 // Whether this process writes results (files, plots, folder locks): all but the MPI workers.
 bool WritesResults();
 void SetWritesResults(bool writes);
+
+// The results folder of one model: DIR/.model names it (written with the first result); one that
+// names another model is refused (UsageError at --out), so two models never overwrite each
+// other's files, whose names carry the scenario but not the model.
+void ClaimResultsFolder(const std::string& dir, const Model& model);
+
+// A progress report on stderr for long work: "\rLABEL: 43%, 12.3 s, ~16 s left", at most twice
+// a second, ended by a newline when the work is done (fraction 1).
+std::function<void(double fraction)> ProgressLine(const std::string& label);
 
 // Writes `content` to `path` through a temporary file and a rename, so that a reader (or a
 // crash) never sees a half-written file. Creates parent folders.

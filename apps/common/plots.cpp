@@ -1,14 +1,23 @@
 #include "plots.hpp"
 
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
 #include <vector>
+
+#include "interrupt_cleanup.hpp"
+
+extern char** environ;  // for posix_spawn
 
 #include "app_support.hpp"
 
@@ -23,6 +32,32 @@ struct Plot {
 
 std::string Quoted(const std::string& text) { return "'" + text + "'"; }
 
+// Runs `command` by the shell in a process group of its own, which a SIGINT or SIGTERM of ours
+// stops (interrupt_cleanup.hpp), with the plots' PNG temporaries registered meanwhile; true if
+// it succeeded. (Not std::system: it ignores SIGINT in the whole program while the child runs.)
+bool RunInItsOwnGroup(const std::string& command, const std::vector<Plot>& plots) {
+  std::vector<std::unique_ptr<TemporaryFile>> parts;
+  for (const Plot& plot : plots)
+    parts.push_back(std::make_unique<TemporaryFile>(
+        (fs::absolute(plot.dir) / (plot.name + ".png.part")).string()));
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
+  const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
+  pid_t pid = 0;
+  const int spawned =
+      posix_spawn(&pid, "/bin/sh", nullptr, &attributes, const_cast<char* const*>(argv), environ);
+  posix_spawnattr_destroy(&attributes);
+  if (spawned != 0) return false;
+  SetChildProcess(pid);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  SetChildProcess(0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 // Renders the plots with one gnuplot process (its start costs as much as a plot), each script
 // from its own folder and with gnuplot's settings reset in between. Returns false if gnuplot
 // failed; then no PNG of the batch is renamed into place.
@@ -34,7 +69,7 @@ bool DrawTogether(const std::vector<Plot>& plots) {
                "\" " + Quoted(dir + "/" + plot.name + ".gp");
   }
   command += " > /dev/null 2>&1";
-  const bool drawn = std::system(command.c_str()) == 0;
+  const bool drawn = RunInItsOwnGroup(command, plots);
   for (const Plot& plot : plots) {
     const fs::path part = fs::path(plot.dir) / (plot.name + ".png.part");
     std::error_code ignored;

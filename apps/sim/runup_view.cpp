@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "modal_views.hpp"
 #include "torsion/campbell.hpp"
@@ -158,8 +159,9 @@ std::vector<OrderCuts> WriteOrderCuts(const RunUpView& v) {
       const std::string name = net.outputs[o].name + " order " + FormatNumber(orders[q]);
       order_plot << (line ? ", " : "") << "'" << order_base << ".csv' using 1:" << column
                  << " skip 1 with lines lw 2 lc " << line + 1 << " title '" << name
-                 << "' noenhanced, '' using 1:" << column + 1 << " skip 1 with lines dt 2 lc "
-                 << line + 1 << " title 'steady' noenhanced";
+                 << ", run-up' noenhanced, '' using 1:" << column + 1
+                 << " skip 1 with lines dt 2 lc " << line + 1 << " title '" << name
+                 << ", steady state' noenhanced";
     }
   order_plot << "\n";
   RenderPlot(dir, order_base, order_plot.str());
@@ -221,6 +223,16 @@ void WriteWaterfalls(const RunUpView& v, const std::vector<double>& cut_speeds_r
     for (double q : orders)
       wp << "set label '" << FormatNumber(q) << "×' at " << top << ","
          << std::min(q * top / 60.0, max_hz) << " left offset 0.5,0 tc rgb '#404040' front\n";
+    // The natural frequencies named at the low-speed edge, where the order labels are not.
+    const auto& speeds = campbell.speeds_rpm;
+    const std::size_t lowest = std::min_element(speeds.begin(), speeds.end()) - speeds.begin();
+    const double low = std::min(s.speed_rpm.front(), s.speed_rpm.back());
+    for (std::size_t k = 0; k < campbell.modes.size(); ++k) {
+      const double f = campbell.frequencies_hz[k][lowest];
+      if (!campbell.modes[k].rigid_body && f < max_hz)
+        wp << "set label 'mode " << k + 1 << ", " << FormatNumber(std::round(f * 10) / 10)
+           << " Hz' at " << low << "," << f << " left offset 0.5,0.6 tc rgb '#c0c0c0' front\n";
+    }
     wp << "splot '" << wbase << ".csv' using 1:2:($3 > 0 ? $3 : 1e-300) skip 1 with pm3d";
     for (double q : orders)
       wp << ", '+' using 1:(" << q << "*$1/60):(1) with lines lc rgb '#ffffff' dt 2 lw 1";
@@ -250,8 +262,15 @@ int RunUp(const Analysis& setup, const std::string& ramp, const std::string& ord
     signals.push_back(model.FindSignal(p.name + ".angle"));
   v.net = model.Assemble(setup.parameters.data(), signals);
   v.orders = ParseOrders(orders_text, v.net);
-  v.history = SimulateRunUp(v.net, model.FrameInertia(setup.parameters.data()), v.spec,
-                            setup.solver.integrator_tolerance);
+  const auto progress = ProgressLine(model.name() + " run-up");
+  try {
+    v.history = SimulateRunUp(v.net, model.FrameInertia(setup.parameters.data()), v.spec,
+                              setup.solver.integrator_tolerance, progress);
+  } catch (const std::invalid_argument& e) {
+    // What SimulateRunUp refuses is the model's or the ramp's to fix (exit 2), not a failure.
+    throw UsageError("--runup", e.what());
+  }
+  progress(1.0);
   for (double per_alpha : v.history.engine_torque_per_acceleration)
     std::cerr << "(a free network: its engine torque grows by "
               << FormatNumber(std::round(per_alpha * v.spec.Acceleration() * 10) / 10)
@@ -260,8 +279,8 @@ int RunUp(const Analysis& setup, const std::string& ramp, const std::string& ord
   v.label = FormatNumber(v.spec.from_rpm) + "-" + FormatNumber(v.spec.to_rpm) + "rpm_" +
             FormatNumber(v.spec.duration_s) + "s_" + ScenarioLabel(setup.scenario);
   v.title = model.name() + ": run-up " + FormatNumber(v.spec.from_rpm) + " → " +
-            FormatNumber(v.spec.to_rpm) + " rpm in " + FormatNumber(v.spec.duration_s) +
-            " s (scenario " + setup.scenario + ")";
+            FormatNumber(v.spec.to_rpm) + " rpm in " + FormatNumber(v.spec.duration_s) + " s (" +
+            ScenarioLabel(setup.scenario) + ")";
   WriteHistory(v);
   const std::vector<OrderCuts> cuts = WriteOrderCuts(v);
   WriteWaterfalls(v, cuts[0].speed_rpm);

@@ -5,6 +5,7 @@
 // torques) follows ω(t). Linear networks; time stepped by Dormand–Prince with error control.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,11 @@
 namespace torsion {
 
 struct RunUpSpec {
-  double from_rpm = 600.0, to_rpm = 2000.0;  // > 0, different (to < from: a run-down)
-  double duration_s = 10.0;                  // > 0
-  int samples_per_revolution = 64;           // of the engine: orders up to half of it
-  // "" if valid, else what is wrong.
+  static constexpr double kMaxSamples = 2e7;  // what a run-up's history keeps, per output
+  double from_rpm = 600.0, to_rpm = 2000.0;   // > 0, different (to < from: a run-down)
+  double duration_s = 10.0;                   // > 0
+  int samples_per_revolution = 64;            // of the engine: orders up to half of it
+  // "" if valid, else what is wrong (a ramp of more than kMaxSamples samples included).
   std::string Problem() const;
   double Acceleration() const;                   // α [rad/s²]
   double SpeedAt(double time_s) const;           // ω(t) [rpm]
@@ -38,8 +40,10 @@ struct RunUpHistory {
 // coordinates (Model::FrameInertia). A free part (no shaft: a vehicle driveline) is accelerated
 // along the ramp by its engine torque, which grows by what that takes. Throws
 // std::invalid_argument for a network with coupling laws, or with free parts whose mean torques
-// do not balance or that no harmonic torque drives.
+// do not balance or that no harmonic torque drives. `progress`, if given, is called at every
+// sample with the fraction of the ramp done.
 RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_inertia,
-                           const RunUpSpec& spec, double tolerance = 1e-9);
+                           const RunUpSpec& spec, double tolerance = 1e-9,
+                           const std::function<void(double done)>& progress = {});
 
 }  // namespace torsion

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "solvers/profile_breaks.hpp"
+#include "torsion/error.hpp"
 
 namespace torsion {
 namespace {
@@ -94,6 +95,15 @@ std::string RunUpSpec::Problem() const {
   if (!(duration_s > 0 && duration_s <= 1e4)) return "the duration must lie in (0, 1e4] s";
   if (samples_per_revolution < 8 || samples_per_revolution > 4096)
     return "8 to 4096 samples per revolution";
+  const double revolutions = EngineAngleAt(duration_s) / kTwoPi;
+  if (revolutions * samples_per_revolution > kMaxSamples)
+    return "the ramp turns the engine " + ShortestText(std::round(revolutions)) + " revolutions, " +
+           ShortestText(std::round(revolutions * samples_per_revolution)) + " samples at " +
+           std::to_string(samples_per_revolution) +
+           " per revolution, more than the 2e7 a run-up keeps: a shorter ramp (at most " +
+           ShortestText(
+               std::floor(duration_s * kMaxSamples / (revolutions * samples_per_revolution))) +
+           " s here)";
   return "";
 }
 
@@ -116,7 +126,8 @@ double RunUpSpec::TimeAtEngineAngle(double angle) const {
 }
 
 RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_inertia,
-                           const RunUpSpec& spec, double tolerance) {
+                           const RunUpSpec& spec, double tolerance,
+                           const std::function<void(double)>& progress) {
   if (const std::string problem = spec.Problem(); !problem.empty())
     throw std::invalid_argument("run-up: " + problem);
   if (!net.IsLinear())
@@ -170,8 +181,8 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
   const double total = spec.EngineAngleAt(spec.duration_s);
   const long samples =
       static_cast<long>(std::floor(total / kTwoPi * spec.samples_per_revolution)) + 1;
-  if (samples > 20'000'000)
-    throw std::invalid_argument("run-up: more than 2e7 samples: fewer samples per revolution");
+  if (const std::string problem = spec.Problem(); !problem.empty())
+    throw std::invalid_argument("run-up: " + problem);
   std::vector<double> times(samples);
   for (long k = 0; k < samples; ++k)
     times[k] =
@@ -182,6 +193,7 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
   internal::IntegrateTimesAcrossBreaks(system, x, times,
                                        internal::ProfileBreaks(net, spec.duration_s), tolerance,
                                        [&](const State& s, double t) {
+                                         if (progress) progress(t / spec.duration_s);
                                          Eigen::Map<const Eigen::VectorXd> state(s.data(), 2 * n);
                                          history.time_s.push_back(t);
                                          history.speed_rpm.push_back(spec.SpeedAt(t));
