@@ -25,7 +25,16 @@ int main(int argc, char** argv) {
   GivenOptions given;  // over the model's study.sensitivity
   bool json = false;
   cli.add_option("--method", method, "mdrm | sobol (default: the model's study.sensitivity.method)")
-      ->check(CLI::IsMember(Plugins().SensitivityNames()));
+      ->check(CLI::Validator(
+          [](const std::string& name) {
+            try {
+              CheckMethodName("--method", name, Plugins().SensitivityNames());
+              return std::string();
+            } catch (const UsageError& e) {
+              return e.message();  // CLI11 puts the flag in front
+            }
+          },
+          "METHOD"));
   app::AddStudyFlags<SensitivityOptions>(cli, given, "sensitivity");
   cli.add_option("--threads", threads, "Evaluation threads (default: all cores)");
   cli.add_option("--out", out, "Results folder (default: results/<model>/<scenario>)");

@@ -51,11 +51,9 @@ int main(int argc, char** argv) {
   cli.add_option("--checkpoint-every", o.checkpoint_every_s,
                  "At most one checkpoint per this many seconds; 0: after every generation "
                  "(default 1)")
-      ->check(app::FiniteNumber())
-      ->check(CLI::Range(0.0, 86400.0));
+      ->check(app::Within(0.0, 86400.0));
   cli.add_option("--time-rpm", o.time_rpm, "Engine speed of the time-history plot (Figure 6)")
-      ->check(app::FiniteNumber())
-      ->check(CLI::Range(1.0, 1e5));
+      ->check(app::Within(1.0, 1e5));
   return app::Main(cli, argc, argv, [&]() {
     o.threads = threads.value_or(app::DefaultThreads());
     o.ranks = mpi.distributor();

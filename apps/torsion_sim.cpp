@@ -390,22 +390,18 @@ void AddFlags(CLI::App& cli, SimFlags& f) {
   cli.add_option("--speed", f.modes_rpm,
                  "With --modes, for a model with centrifugal pendulums (whose modes change "
                  "with the speed): the engine speed [rpm] (default: the grid's lowest)")
-      ->check(app::FiniteNumber())
-      ->check(CLI::Range(1e-3, 1e5));
+      ->check(app::Within(1e-3, 1e5));
   cli.add_option(
       "--orders", f.orders,
       "With --campbell or --runup: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
       "the orders of the model's torques)");
   cli.add_option("--time", f.time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
-      ->check(app::FiniteNumber())
-      ->check(CLI::Range(1e-3, 1e5));
+      ->check(app::Within(1e-3, 1e5));
   cli.add_option("--end", f.time_end,
                  "With --time: end time [s] (default: the protocol's window end)")
-      ->check(app::FiniteNumber())
-      ->check(CLI::Range(1e-6, 1e4));
+      ->check(app::Within(1e-6, 1e4));
   cli.add_option("--step", f.time_step, "With --time: sampling step [s]")
-      ->check(app::FiniteNumber())
-      ->check(CLI::Range(1e-7, 10.0));
+      ->check(app::Within(1e-7, 10.0));
   cli.add_option(
       "--runup", f.runup,
       "Run-up (or run-down) FROM:TO:SECONDS [rpm, rpm, s]: time history, order cuts against the "

@@ -98,6 +98,7 @@ py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method
   const SensitivityOptions o =
       ResolveSensitivityOptions(model, Given(keywords), Spelling::kKeyword, Threads(threads));
   const std::string name = method ? *method : model.spec().study.sensitivity.method;
+  if (method) CheckMethodName("method", name, Plugins().SensitivityNames());
   const Evaluator evaluator = setup.MakeEvaluator();
   std::vector<int> all(evaluator.objective_count());
   for (int k = 0; k < evaluator.objective_count(); ++k) all[k] = k;

@@ -47,6 +47,18 @@ const CLI::Validator& FiniteNumber() {
   return validator;
 }
 
+CLI::Validator Within(double low, double high) {
+  return CLI::Validator(
+      [low, high](std::string& text) {
+        const auto value = ParseNumberText(text);
+        if (!value) return "expected a finite number, found '" + text + "'";
+        if (*value >= low && *value <= high) return std::string();
+        return "must satisfy " + ShortestText(low) + " <= VALUE <= " + ShortestText(high) +
+               ", found " + text;
+      },
+      "NUMBER in [" + ShortestText(low) + ", " + ShortestText(high) + "]");
+}
+
 std::string Capitalized(std::string text) {
   if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
   return text;

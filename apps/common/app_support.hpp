@@ -24,6 +24,9 @@ namespace torsion::app {
 // Every numeric flag checks its text with this before CLI11 converts it: a finite decimal,
 // the rule of the model file's numbers (so `nan`, `inf` and `0x10` are refused, exit 2).
 const CLI::Validator& FiniteNumber();
+// A finite number in [low, high], said as the study options say it: "must satisfy
+// 1e-07 <= VALUE <= 10, found 0" (CLI11's Range printed 1e-7 as 0.000000).
+CLI::Validator Within(double low, double high);
 
 // Options every program takes after MODEL.
 struct ModelOptions {

@@ -29,6 +29,11 @@ struct StudySteps {
 // not affine in the design (Model::WhyNotAffine).
 void CheckStudy(const Model& model, const PluginRegistry& plugins, StudySteps steps);
 
+// Throws UsageError(key) when a method given by flag or keyword is not among `known`, with a
+// did-you-mean and the list, as CheckStudy says it of the file's methods.
+void CheckMethodName(const std::string& key, const std::string& name,
+                     const std::vector<std::string>& known);
+
 // Option values a caller gives by key, as text ("population", "60"): flags as typed, Python
 // keywords as Python prints them. Read by the model file's number rule.
 using GivenOptions = std::vector<std::pair<std::string, std::string>>;

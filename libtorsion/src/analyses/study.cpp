@@ -10,16 +10,21 @@
 namespace torsion {
 namespace {
 
-void CheckMethod(const std::string& key, const std::string& name, const SourceMark& mark,
-                 const std::vector<std::string>& known, const std::string& file) {
+// "" if `name` is among `known`, else what is wrong.
+std::string MethodProblem(const std::string& name, const std::vector<std::string>& known) {
   for (const auto& k : known)
-    if (k == name) return;
+    if (k == name) return "";
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  return "unknown method '" + name + "'" + DidYouMean(name, known) + "; known: " + list;
+}
+
+void CheckMethod(const std::string& key, const std::string& name, const SourceMark& mark,
+                 const std::vector<std::string>& known, const std::string& file) {
   // A default method (no key in the file) missing from the program is not the file's fault,
   // but it still stops the study before any work.
-  throw ModelError(mark.line > 0 ? mark : SourceMark{file, 0, 0}, key,
-                   "unknown method '" + name + "'" + DidYouMean(name, known) + "; known: " + list);
+  if (const std::string problem = MethodProblem(name, known); !problem.empty())
+    throw ModelError(mark.line > 0 ? mark : SourceMark{file, 0, 0}, key, problem);
 }
 
 // The value `text` gives a field of type V, read by the model file's rules.
@@ -90,6 +95,12 @@ Options WithGiven(Options options, const GivenOptions& given, Spelling spelling,
 }
 
 }  // namespace
+
+void CheckMethodName(const std::string& key, const std::string& name,
+                     const std::vector<std::string>& known) {
+  if (const std::string problem = MethodProblem(name, known); !problem.empty())
+    throw UsageError(key, problem);
+}
 
 std::string Spell(const std::string& key, Spelling spelling) {
   if (spelling == Spelling::kKeyword) return key;
