@@ -351,6 +351,20 @@ TEST(TorsionSim, ASwingBeyondTheLinearizationIsWarnedOf) {
   EXPECT_THAT(small.err, Not(HasSubstr("pendulums.cpva")));
 }
 
+// A ramp too fast for a steady-state reading of its order cuts is warned of, with the ramp that
+// would do; a slow one is not.
+TEST(TorsionSim, AnOrderCutFarFromItsSteadyStateIsWarnedOf) {
+  const torsion::testing::TempDir tmp{"torsion_sim_fast_ramp"};
+  const CommandResult fast = Sim(Model("DMF") + " --runup 800:2000:3 --out " + tmp.path.string());
+  ASSERT_EQ(fast.status, 0) << fast.err;
+  EXPECT_THAT(fast.err, HasSubstr("warning: the run-up's order 3 of ps.torque departs from its "
+                                  "steady state by 25% of its peak at 1145 rpm"));
+  EXPECT_THAT(fast.err, HasSubstr("(about 16 s of ramp for 5%)"));
+  const CommandResult slow = Sim(Model("DMF") + " --runup 800:2000:60 --out " + tmp.path.string());
+  ASSERT_EQ(slow.status, 0) << slow.err;
+  EXPECT_THAT(slow.err, Not(HasSubstr("departs from its steady state")));
+}
+
 // A model file in the temp folder, removed with the object.
 struct TempModel {
   explicit TempModel(const std::string& text)

@@ -115,6 +115,37 @@ void WriteHistory(const RunUpView& v) {
   RenderPlot(dir, base, plot.str());
 }
 
+// Where an order cut of a torque leaves its steady state by more than kSteadyDeparture of the
+// steady curve's peak: the ramp passes a resonance too fast for a steady-state reading. The
+// departure falls about as the ramp's duration grows (DMF, 800–2000 rpm: 25%, 4.8%, 1.5% of the
+// peak at 3, 20, 60 s), so the duration for kSteadyDeparture is estimated in proportion.
+constexpr double kSteadyDeparture = 0.05;
+
+void WarnOfFastRamps(const RunUpView& v, const std::vector<OrderCuts>& cuts,
+                     const std::vector<std::vector<std::vector<double>>>& steady) {
+  for (int o = 0; o < v.torques; ++o)
+    for (std::size_t q = 0; q < v.orders.size(); ++q) {
+      const std::vector<double>& s = steady[o][q];
+      double peak = 0, worst = 0;
+      std::size_t at = 0;
+      for (double x : s)
+        if (std::isfinite(x)) peak = std::max(peak, x);
+      if (!(peak > 0)) continue;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const double departure = std::abs(cuts[o].amplitude[q][i] - s[i]) / peak;
+        if (std::isfinite(departure) && departure > worst) worst = departure, at = i;
+      }
+      if (!(worst > kSteadyDeparture)) continue;
+      std::cerr << "warning: the run-up's order " << FormatNumber(v.orders[q]) << " of "
+                << v.net.outputs[o].name << " departs from its steady state by "
+                << std::round(100 * worst) << "% of its peak at "
+                << FormatNumber(std::round(cuts[o].speed_rpm[at])) << " rpm: the ramp passes "
+                << "a resonance too fast for a steady-state reading (about "
+                << FormatNumber(std::ceil(v.spec.duration_s * worst / kSteadyDeparture))
+                << " s of ramp for " << 100 * kSteadyDeparture << "%)\n";
+    }
+}
+
 // runup_orders_<label>.csv: the order cuts beside the steady state's amplitudes, and their plot.
 // Returns the cuts.
 std::vector<OrderCuts> WriteOrderCuts(const RunUpView& v) {
@@ -129,6 +160,7 @@ std::vector<OrderCuts> WriteOrderCuts(const RunUpView& v) {
   for (int o = 0; o < no; ++o)
     cuts.push_back(TrackOrders(history, o, orders, spec.samples_per_revolution));
   const auto steady = SteadyAmplitudes(net, cuts[0].speed_rpm, orders);
+  WarnOfFastRamps(v, cuts, steady);
   const std::string order_base = "runup_orders_" + v.label;
   std::ostringstream order_csv;
   order_csv << "speed_rpm";
