@@ -167,4 +167,11 @@ void RenderPlot(const std::string& dir, const std::string& name, const std::stri
 
 void WaitForPlots() { PlotWorker::Get().Wait(); }
 
+std::string CurveColour(int k) {
+  static const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                        "#9467bd", "#8c564b", "#e377c2", "#17becf",
+                                        "#bcbd22", "#7f7f7f", "#1f3f8f", "#006d2c"};
+  return std::string("lc rgb '") + colours[k % 12] + "'";
+}
+
 }  // namespace torsion::app

@@ -17,4 +17,9 @@ void RenderPlot(const std::string& dir, const std::string& name, const std::stri
 // Blocks until every queued plot is rendered (or has failed).
 void WaitForPlots();
 
+// The colour of curve k of a figure (gnuplot "lc rgb '#rrggbb'"): twelve that tell apart (the
+// Tableau set, then the dark ones of the "Paired" set), so a legend of up to twelve curves has no
+// two alike; after that they repeat.
+std::string CurveColour(int k);
+
 }  // namespace torsion::app

@@ -104,12 +104,11 @@ int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
        << "]\nset key inside top right opaque box\n";
   int unstable = 0, doublings = 0;
   for (const auto& p : r.points) unstable += !p.stable, doublings += p.period_doubling;
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
   std::vector<std::string> series;
   for (std::size_t o = 0; o < net.outputs.size(); ++o) {
     const std::string block = "s" + std::to_string(o);
     WriteBlocks(r, static_cast<int>(o), block, plot);
-    const std::string colour = std::string("lc rgb '") + colours[o % 6] + "'";
+    const std::string colour = CurveColour(static_cast<int>(o));
     if (unstable < static_cast<int>(r.points.size()))
       series.push_back("$" + block + "_stable using 1:2 with lines lw 2 " + colour + " title '" +
                        net.outputs[o].name + "' noenhanced");

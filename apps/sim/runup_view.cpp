@@ -190,10 +190,9 @@ std::vector<OrderCuts> WriteOrderCuts(const RunUpView& v) {
       const int column = 2 + 2 * static_cast<int>(o * orders.size() + q);
       const std::string name = net.outputs[o].name + " order " + FormatNumber(orders[q]);
       order_plot << (line ? ", " : "") << "'" << order_base << ".csv' using 1:" << column
-                 << " skip 1 with lines lw 2 lc " << line + 1 << " title '" << name
-                 << ", run-up' noenhanced, '' using 1:" << column + 1
-                 << " skip 1 with lines dt 2 lc " << line + 1 << " title '" << name
-                 << ", steady state' noenhanced";
+                 << " skip 1 with lines lw 2 " << CurveColour(line) << " title '" << name
+                 << ", run-up' noenhanced, '' using 1:" << column + 1 << " skip 1 with lines dt 2 "
+                 << CurveColour(line) << " title '" << name << ", steady state' noenhanced";
     }
   order_plot << "\n";
   RenderPlot(dir, order_base, order_plot.str());
@@ -255,15 +254,23 @@ void WriteWaterfalls(const RunUpView& v, const std::vector<double>& cut_speeds_r
     for (double q : orders)
       wp << "set label '" << FormatNumber(q) << "×' at " << top << ","
          << std::min(q * top / 60.0, max_hz) << " left offset 0.5,0 tc rgb '#404040' front\n";
-    // The natural frequencies named at the low-speed edge, where the order labels are not.
+    // The natural frequencies named near the low-speed edge, where the order labels are not;
+    // a label that would overlap the one below it moves along the axis (three places).
     const auto& speeds = campbell.speeds_rpm;
     const std::size_t lowest = std::min_element(speeds.begin(), speeds.end()) - speeds.begin();
     const double low = std::min(s.speed_rpm.front(), s.speed_rpm.back());
+    const double span = std::abs(s.speed_rpm.back() - s.speed_rpm.front());
+    std::vector<double> below(3, -INFINITY);  // the last label's frequency at each place
     for (std::size_t k = 0; k < campbell.modes.size(); ++k) {
       const double f = campbell.frequencies_hz[k][lowest];
-      if (!campbell.modes[k].rigid_body && f < max_hz)
-        wp << "set label 'mode " << k + 1 << ", " << FormatNumber(std::round(f * 10) / 10)
-           << " Hz' at " << low << "," << f << " left offset 0.5,0.6 tc rgb '#c0c0c0' front\n";
+      if (campbell.modes[k].rigid_body || !(f < max_hz)) continue;
+      std::size_t place = 0;
+      while (place < below.size() && f - below[place] < 0.04 * max_hz) ++place;
+      if (place == below.size()) continue;  // no room: the line stays, unnamed
+      below[place] = f;
+      wp << "set label 'mode " << k + 1 << ", " << FormatNumber(std::round(f * 10) / 10)
+         << " Hz' at " << low + 0.22 * span * place << "," << f
+         << " left offset 0.5,0.6 tc rgb '#c0c0c0' front\n";
     }
     wp << "splot '" << wbase << ".csv' using 1:2:($3 > 0 ? $3 : 1e-300) skip 1 with pm3d";
     for (double q : orders)
