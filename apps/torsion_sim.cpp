@@ -244,8 +244,10 @@ int Time(const Analysis& setup, double rpm, double end_s, double step_s, bool ex
   if (laws)  // the node angles too, for the twists of the loops
     for (const auto& node : model.dof_names()) signals.push_back(model.FindSignal(node + ".angle"));
   const Network net = model.Assemble(setup.parameters.data(), signals);
-  const TimeHistory history =
-      SimulateAnyNetwork(net, rpm, end_s, step_s, setup.solver.integrator_tolerance, exact);
+  const auto progress = app::ProgressLine(model.name() + " time history");
+  const TimeHistory history = SimulateAnyNetwork(
+      net, rpm, end_s, step_s, setup.solver.integrator_tolerance, exact, progress);
+  progress(1.0);
   std::ostringstream csv;
   csv << "time_s";
   for (int o = 0; o < torques; ++o) csv << "," << net.outputs[o].name;

@@ -268,6 +268,23 @@ TEST(HostileInputs, ANegativeGearRatioPointsToReverses) {
   EXPECT_EQ(testing::ModelErrorOf(yaml), "");
 }
 
+// A damper to the engine's shaft behind a gear would drag (its ends turn at different mean
+// speeds): refused at the damper, with the way to write a damper to ground there.
+TEST(HostileInputs, ADamperToGroundBehindAGearIsNamedWithTheWayToWriteIt) {
+  std::string yaml = kBase;
+  yaml.replace(yaml.find("  v: {shaft: engine}\n"), 0, "  w: {inertia: 0.1}\n  g: {inertia: 1}\n");
+  yaml.replace(yaml.find("torques:"), 0, "gears: {i: {between: [s, w], ratio: 3}}\n");
+  yaml.replace(yaml.find("  mv:"), 0, "  wv: {between: [w, v], stiffness: 0, damping: 3}\n");
+  EXPECT_THAT(testing::ModelErrorOf(yaml),
+              HasSubstr("test.yaml:14:3: couplings.wv: coupling 'wv' is a damper alone between "
+                        "nodes turning at 0.333333 and 1 × the engine's mean speed: it would carry "
+                        "a mean drag torque"));
+  // Written as the README says: to g, geared from the shaft by the same ratio.
+  yaml.replace(yaml.find("wv: {between: [w, v]"), 20, "wv: {between: [w, g]");
+  yaml.replace(yaml.find("gears: {i:"), 10, "gears: {ground: {between: [v, g], ratio: 3}, i:");
+  EXPECT_EQ(testing::ModelErrorOf(yaml), "");
+}
+
 // A misspelt method is named with its near neighbour, case aside (SLSQP for slsqp).
 TEST(HostileInputs, AMethodInCapitalsIsAKnownMethodMisspelt) {
   EXPECT_EQ(DidYouMean("SLSQP", {"ceres", "cobyla", "slsqp"}), " (did you mean 'slsqp'?)");

@@ -4,6 +4,7 @@
 // are integrated as extra states (∫z, ∫z²), so the error control covers them too.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "torsion/solver.hpp"
@@ -35,8 +36,10 @@ struct TimeHistory {
   std::vector<std::vector<double>> outputs;  // outputs[o][i] at time_s[i]
 };
 
-// Outputs sampled every `step_s` over [0, end_s], from zero relative state.
+// Outputs sampled every `step_s` over [0, end_s], from zero relative state; `progress`, if
+// given, is called at every sample with the fraction of [0, end_s] done.
 TimeHistory SimulateTimeHistory(const Network& net, double speed_rpm, double end_s, double step_s,
-                                double tolerance = 1e-9);
+                                double tolerance = 1e-9,
+                                const std::function<void(double done)>& progress = {});
 
 }  // namespace torsion

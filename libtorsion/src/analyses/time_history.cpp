@@ -10,15 +10,18 @@
 namespace torsion {
 
 TimeHistory SimulateAnyNetwork(const Network& net, double speed_rpm, double end_s, double step_s,
-                               double tolerance, bool exact) {
+                               double tolerance, bool exact,
+                               const std::function<void(double)>& progress) {
   if (exact) {
     if (auto history = ExactTimeHistory(net, speed_rpm, end_s, step_s)) return *std::move(history);
     throw std::invalid_argument(
         "no closed-form time history for this network (coupling laws, a free part, or "
         "ill-conditioned eigenvectors): integrate it (--solver integrator)");
   }
-  if (net.IsLinear()) return SimulateTimeHistory(net, speed_rpm, end_s, step_s, tolerance);
-  NonlinearHistory nonlinear = SimulateNonlinear(net, speed_rpm, end_s, step_s, tolerance);
+  if (net.IsLinear())
+    return SimulateTimeHistory(net, speed_rpm, end_s, step_s, tolerance, progress);
+  NonlinearHistory nonlinear =
+      SimulateNonlinear(net, speed_rpm, end_s, step_s, tolerance, progress);
   if (!nonlinear.ok)
     throw std::runtime_error(
         "the integration failed at t = " +

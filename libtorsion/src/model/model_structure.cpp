@@ -259,16 +259,25 @@ std::string Model::SpeedConflict(const double* params, SourceMark* mark, std::st
     return out.str();
   };
   std::string conflict;
-  // σ_b = σ_a / factor along one coupling (factor 1) or gear; true if it set a new σ.
+  // σ_b = σ_a / factor along one coupling (factor 1) or gear; true if it set a new σ. A damper
+  // alone (`damper`) does not wind up between different speeds: it drags, which no model here
+  // includes, and says so.
   auto relate = [&](int a, int b, double factor, const std::string& what, const std::string& b_name,
-                    const SourceMark& at_mark, const std::string& path) {
+                    const SourceMark& at_mark, const std::string& path, bool damper = false) {
     const double sa = at(a), sb = at(b);
     if (std::isnan(sa) && std::isnan(sb)) return false;
     if (!std::isnan(sa) && !std::isnan(sb)) {
       if (std::abs(sb - sa / factor) > 1e-12 * std::abs(sb) && conflict.empty()) {
-        conflict = what + " would make '" + b_name + "' turn at " + number(sa / factor) +
-                   " × the engine's mean speed, but another path turns it at " + number(sb) +
-                   " ×: a coupling between them would wind up without bound";
+        conflict = damper
+                       ? what + " is a damper alone between nodes turning at " + number(sa) +
+                             " and " + number(sb) +
+                             " × the engine's mean speed: it would carry a mean drag torque "
+                             "c·Δω, which the model does not include. A damper to ground behind a "
+                             "gear goes to a node geared from a shaft by the same ratio (README, "
+                             "Drivelines)"
+                       : what + " would make '" + b_name + "' turn at " + number(sa / factor) +
+                             " × the engine's mean speed, but another path turns it at " +
+                             number(sb) + " ×: a coupling between them would wind up without bound";
         *mark = at_mark;
         *key_path = path;
       }
@@ -278,23 +287,32 @@ std::string Model::SpeedConflict(const double* params, SourceMark* mark, std::st
     if (std::isnan(sa)) sigma[a] = sb * factor;
     return true;
   };
+  // Springs and gears settle first, dampers alone after (so a conflict is the damper's).
+  auto relate_couplings = [&](bool dampers) {
+    bool progress = false;
+    for (std::size_t i = 0; i < couplings_.size(); ++i) {
+      const CouplingSpec& c = spec_.couplings[i];
+      const Coupling& k = couplings_[i];
+      const bool damper =
+          !k.has_law && !k.has_shaft && k.stiffness.parameter < 0 && k.stiffness.constant == 0.0;
+      if (damper != dampers) continue;
+      for (std::size_t e = 0; e + 1 < k.chain.size(); ++e)
+        progress = relate(k.chain[e], k.chain[e + 1], 1.0, "coupling '" + c.name + "'", c.to,
+                          c.mark, "couplings." + c.name, damper) ||
+                   progress;
+    }
+    return progress;
+  };
   auto spread = [&] {
     for (bool progress = true; progress;) {
-      progress = false;
-      for (std::size_t i = 0; i < couplings_.size(); ++i) {
-        const CouplingSpec& c = spec_.couplings[i];
-        const std::vector<int>& ends = couplings_[i].chain;
-        for (std::size_t e = 0; e + 1 < ends.size(); ++e)
-          progress = relate(ends[e], ends[e + 1], 1.0, "coupling '" + c.name + "'", c.to, c.mark,
-                            "couplings." + c.name) ||
-                     progress;
-      }
+      progress = relate_couplings(false);
       for (std::size_t i = 0; i < gears_.size(); ++i) {
         const GearSpec& g = spec_.gears[i];
         progress = relate(gears_[i].from, gears_[i].to, gears_[i].SignedRatio(params),
                           "gear '" + g.name + "'", g.to, g.mark, "gears." + g.name) ||
                    progress;
       }
+      if (!progress) progress = relate_couplings(true);
     }
   };
   spread();

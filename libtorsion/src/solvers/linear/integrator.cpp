@@ -93,7 +93,8 @@ void IntegratorSolver::Compute(double speed_rpm, SignalStats* stats) {
 }
 
 TimeHistory SimulateTimeHistory(const Network& network, double speed_rpm, double end_s,
-                                double step_s, double tolerance) {
+                                double step_s, double tolerance,
+                                const std::function<void(double)>& progress) {
   const Network net = network.AtSpeed(speed_rpm);  // centrifugal pendulums: K at this speed
   const Eigen::MatrixXd a = net.StateMatrix();
   ForcedSystem system = MakeSystem(net, a, speed_rpm);
@@ -106,6 +107,7 @@ TimeHistory SimulateTimeHistory(const Network& network, double speed_rpm, double
   history.outputs.resize(no);
   State x(n, 0.0);
   auto observe = [&](const State& s, double t) {
+    if (progress) progress(t / end_s);
     history.time_s.push_back(t);
     Eigen::Map<const Eigen::VectorXd> state(s.data(), n);
     for (int o = 0; o < no; ++o) history.outputs[o].push_back(net.OutputRow(o).dot(state));

@@ -48,7 +48,8 @@ long NonlinearIntegratorSolver::steps() const { return steps_; }
 long NonlinearIntegratorSolver::events() const { return events_; }
 
 NonlinearHistory SimulateNonlinear(const Network& network, double speed_rpm, double end_s,
-                                   double step_s, double tolerance) {
+                                   double step_s, double tolerance,
+                                   const std::function<void(double)>& progress) {
   const Network net = network.AtSpeed(speed_rpm);  // centrifugal pendulums: K at this speed
   HybridSystem system(net);
   system.SetSpeed(speed_rpm);
@@ -59,6 +60,7 @@ NonlinearHistory SimulateNonlinear(const Network& network, double speed_rpm, dou
   history.outputs.resize(no);
   std::vector<double> out(no);
   auto sample = [&]() {
+    if (progress) progress(run.time() / end_s);
     history.time_s.push_back(run.time());
     system.Outputs(run.time(), run.state(), out.data());
     for (int o = 0; o < no; ++o) history.outputs[o].push_back(out[o]);

@@ -8,6 +8,7 @@
 // quadratures under error control.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -52,8 +53,9 @@ struct NonlinearHistory {
 };
 
 // Outputs (and the energy account) sampled every `step_s` over [0, end_s], from zero relative
-// state.
+// state; `progress` as SimulateTimeHistory's.
 NonlinearHistory SimulateNonlinear(const Network& net, double speed_rpm, double end_s,
-                                   double step_s, double tolerance = 1e-9);
+                                   double step_s, double tolerance = 1e-9,
+                                   const std::function<void(double done)>& progress = {});
 
 }  // namespace torsion
