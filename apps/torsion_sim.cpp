@@ -158,7 +158,8 @@ int Sweep(const Analysis& setup, const std::string& out) {
   // Like the paper's Figures 4–5: std of each coupling torque against engine speed.
   std::ostringstream plot;
   plot << "set title '" << setup.model->name() << ": std of coupling torques ("
-       << ToString(setup.protocol.kind) << ", scenario " << setup.scenario << ")' noenhanced\n"
+       << ToString(setup.protocol.kind) << ", scenario " << app::ScenarioLabel(setup.scenario)
+       << ")' noenhanced\n"
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset logscale y\n"
        << "plot ";
   bool first = true;
@@ -223,7 +224,7 @@ void WriteLoops(const Analysis& setup, const Network& net, const TimeHistory& hi
   }
   app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
   plot << "set title '" << setup.model->name() << ": torque against twist at " << rpm
-       << " rpm (scenario " << setup.scenario << ")' noenhanced\n"
+       << " rpm (scenario " << app::ScenarioLabel(setup.scenario) << ")' noenhanced\n"
        << "set xlabel 'twist [rad]'\nset ylabel 'torque [N·m]'\nplot ";
   for (std::size_t k = 0; k < laws.size(); ++k)
     plot << (k ? ", " : "") << "'" << base << ".csv' using " << 2 + 2 * k << ":" << 3 + 2 * k
@@ -265,7 +266,7 @@ int Time(const Analysis& setup, double rpm, double end_s, double step_s, bool ex
   // Like the paper's Figure 6: the coupling torques against time from zero relative state.
   std::ostringstream plot;
   plot << "set title '" << model.name() << ": torques at " << rpm << " rpm (scenario "
-       << setup.scenario << ")' noenhanced\n"
+       << app::ScenarioLabel(setup.scenario) << ")' noenhanced\n"
        << "set xlabel 'time [s]'\nset ylabel 'torque [N·m]'\nplot ";
   for (int o = 0; o < torques; ++o)
     plot << (o ? ", " : "") << "'" << base << ".csv' using 1:" << o + 2

@@ -285,6 +285,16 @@ TEST(HostileInputs, ADamperToGroundBehindAGearIsNamedWithTheWayToWriteIt) {
   EXPECT_EQ(testing::ModelErrorOf(yaml), "");
 }
 
+// Two models of one name given to one torsion-opt would share a results folder: refused by name
+// (it read "another run is writing into this folder", the run's own lock).
+TEST(HostileInputs, TwoModelsOfOneNameAreRefusedBeforeAnyWork) {
+  const std::string model = std::string(TORSION_MODELS_DIR) + "/DMF.yaml";
+  const auto run = testing::RunCommand(std::string(TORSION_OPT) + " " + model + " " + model +
+                                       " --out /nonexistent/never-written");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("are both named 'DMF': their results would share a folder"));
+}
+
 // A misspelt method is named with its near neighbour, case aside (SLSQP for slsqp).
 TEST(HostileInputs, AMethodInCapitalsIsAKnownMethodMisspelt) {
   EXPECT_EQ(DidYouMean("SLSQP", {"ceres", "cobyla", "slsqp"}), " (did you mean 'slsqp'?)");

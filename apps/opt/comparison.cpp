@@ -64,9 +64,12 @@ void WriteTable(const std::vector<StudyResult>& results, const std::string& dir)
 void WriteFrontsPlot(const std::vector<StudyResult>& results, const std::string& dir,
                      const std::string& scenario) {
   std::ostringstream plot;
-  plot << "set title 'Pareto fronts, scenario " << scenario << " (Figure 3)' noenhanced\n"
-       << "set xlabel 'F1 (normalized torque oscillation)'\nset ylabel 'F2 (J / J_max)' "
-          "noenhanced\n";
+  const StudyResult& first = results.front();
+  plot << "set title 'Pareto fronts, scenario " << app::ScenarioLabel(scenario)
+       << " (Figure 3)' noenhanced\n"
+       << "set xlabel '" << first.objective_names[first.search_objectives[0]]
+       << "' noenhanced\nset ylabel '" << first.objective_names[first.search_objectives[1]]
+       << "' noenhanced\n";
   double lowest = INFINITY;
   for (const auto& r : results)
     lowest = std::min(lowest, r.front[r.best_f1].f[r.search_objectives[0]]);
@@ -112,12 +115,25 @@ void WriteSweepsAndTimes(const std::vector<StudyResult>& results, const std::str
   }
   app::WriteFileAtomic(dir + "/sweep.csv", sweep.str());
   app::WriteFileAtomic(dir + "/time.csv", time.str());
-  for (const auto& [name, range] : std::vector<std::pair<std::string, std::string>>{
-           {"sweep", "[50:2000]"}, {"sweep_zoom", "[600:2000]"}}) {
+  // The first model's signal, speeds and grid, as each study's own Figures 4–6 take them.
+  const Model& model = *first.model;
+  const auto& objective = model.objectives()[first.search_objectives[0]];
+  const std::string signal =
+      objective.kind->on_signal() ? model.signal_names()[objective.signal] : "the signal";
+  const std::string label = app::ScenarioLabel(scenario);
+  auto range = [](double from, double to) {
+    return "[" + FormatNumber(from) + ":" + FormatNumber(to) + "]";
+  };
+  const std::string wide = first.sweep_speeds.empty()
+                               ? range(model.speeds().from_rpm, model.speeds().to_rpm)
+                               : range(first.sweep_speeds.front(), first.sweep_speeds.back());
+  for (const auto& [name, xrange] : std::vector<std::pair<std::string, std::string>>{
+           {"sweep", wide},
+           {"sweep_zoom", range(model.speeds().from_rpm, model.speeds().to_rpm)}}) {
     std::ostringstream p;
-    p << "set title 'std of the transmission torque, best F1 designs, scenario " << scenario
-      << " (Figure " << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
-      << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset xrange " << range
+    p << "set title 'std of " << signal << ", best F1 designs, scenario " << label << " (Figure "
+      << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
+      << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset xrange " << xrange
       << "\n"
       << (name == "sweep" ? "set logscale y\n" : "")
       << "plot 'sweep.csv' using 1:2 skip 1 with lines lw 2 dt 2 lc rgb 'black' title '"
@@ -130,7 +146,7 @@ void WriteSweepsAndTimes(const std::vector<StudyResult>& results, const std::str
     app::RenderPlot(dir, name, p.str());
   }
   std::ostringstream tp;
-  tp << "set title 'transmission torque from rest, best F1 designs, scenario " << scenario
+  tp << "set title '" << signal << " from rest, best F1 designs, scenario " << label
      << " (Figure 6)' noenhanced\nset xlabel 'time [s]'\nset ylabel 'torque [N·m]'\n"
      << "plot 'time.csv' using 1:2 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '"
      << first.baseline_name << "' noenhanced";

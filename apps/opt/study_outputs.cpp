@@ -1,5 +1,6 @@
 #include "study_outputs.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -30,7 +31,7 @@ std::string Csv(const StudyResult& r) {
 
 void WriteFrontPlot(const StudyResult& r) {
   std::ostringstream plot;
-  plot << "set title '" << r.model->name() << ", scenario " << r.scenario
+  plot << "set title '" << r.model->name() << ", scenario " << app::ScenarioLabel(r.scenario)
        << ": Pareto front (Figure 3)' noenhanced\n"
        << "set xlabel '" << r.objective_names[r.search_objectives[0]] << "'\nset ylabel '"
        << r.objective_names[r.search_objectives[1]] << "'\n";
@@ -38,9 +39,12 @@ void WriteFrontPlot(const StudyResult& r) {
   const int c2 = static_cast<int>(r.design_names.size()) + r.search_objectives[1] + 1;
   const int refined = static_cast<int>(r.design_names.size() + r.objective_names.size()) + 1;
   plot << "plot 'pareto.csv' using " << c1 << ":" << c2 << " skip 1 with linespoints pt 7 ps 0.6"
-       << PlotColour(*r.model) << " title 'front', "
-       << "'pareto.csv' using " << c1 << ":($" << refined << " > 0 ? $" << c2
-       << " : 1/0) skip 1 with points pt 6 ps 1.2 lc rgb '#9467bd' title 'refined'\n";
+       << PlotColour(*r.model) << " title 'front'";
+  // The refined points ringed, where there are any (a legend entry for none would mislead).
+  if (std::any_of(r.front.begin(), r.front.end(), [](const auto& p) { return p.refined; }))
+    plot << ", 'pareto.csv' using " << c1 << ":($" << refined << " > 0 ? $" << c2
+         << " : 1/0) skip 1 with points pt 6 ps 1.2 lc rgb '#9467bd' title 'refined'";
+  plot << "\n";
   app::RenderPlot(r.plan->dir, "front", plot.str());
 }
 
@@ -117,8 +121,8 @@ void WriteTimeFiles(const StudyResult& r, const std::string& signal, double time
   app::WriteFileAtomic(dir + "/time.csv", CurvesCsv(base ? "time_s,best,baseline" : "time_s,best",
                                                     time, r.best_time, r.baseline_time));
   std::ostringstream plot;
-  plot << "set title '" << r.model->name() << ", scenario " << r.scenario << ": " << signal
-       << " at " << time_rpm << " rpm from rest (Figure 6)' noenhanced\n"
+  plot << "set title '" << r.model->name() << ", scenario " << app::ScenarioLabel(r.scenario)
+       << ": " << signal << " at " << time_rpm << " rpm from rest (Figure 6)' noenhanced\n"
        << "set xlabel 'time [s]'\nset ylabel 'torque [N·m]'\n";
   if (base)
     plot << "plot 'time.csv' using 1:3 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '"
@@ -247,8 +251,8 @@ void WriteStudyOutputs(StudyResult& r, const OptOptions& options) {
   if (!r.front.empty() && !r.interrupted) WriteSweepAndTime(r, options.time_rpm);
   WriteSummary(r);
   if (!options.quiet && !r.front.empty())
-    std::cerr << r.model->name() << " " << r.scenario << ": " << r.front.size() << " points, best "
-              << r.objective_names[r.search_objectives[0]] << " "
+    std::cerr << r.model->name() << " " << app::ScenarioLabel(r.scenario) << ": " << r.front.size()
+              << " points, best " << r.objective_names[r.search_objectives[0]] << " "
               << r.front[r.best_f1].f[r.search_objectives[0]] << ", " << r.Seconds() << " s → "
               << r.plan->dir << "\n";
 }

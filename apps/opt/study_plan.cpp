@@ -120,6 +120,14 @@ Plan PlanStudies(const OptOptions& o, const std::vector<std::shared_ptr<const Mo
     for (const auto& s : scenarios) model->ScenarioParameters(s);  // throws if unknown
   }
   const bool several = models.size() > 1;
+  // Several models write into folders named after them: two of one name would share one.
+  for (std::size_t k = 0; k < models.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (models[j]->name() == models[k]->name())
+        throw UsageError("MODEL", o.models[j] + " and " + o.models[k] + " are both named '" +
+                                      models[k]->name() +
+                                      "': their results would share a folder; give each model "
+                                      "its own name");
   Plan result;
   for (const auto& scenario : scenarios) {
     for (std::size_t k = 0; k < models.size(); ++k) {

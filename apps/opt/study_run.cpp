@@ -35,7 +35,7 @@ StudyResult RunStudy(const OptOptions& o, const std::shared_ptr<const Model>& mo
   const EvaluatorProblem problem(evaluator, r.search_objectives);
   const ParetoOptions& options = plan.options;
 
-  const std::string label = model->name() + " " + r.scenario;
+  const std::string label = model->name() + " " + app::ScenarioLabel(r.scenario);
   ParetoHooks hooks;
   hooks.progress = [&](const GenerationReport& g) {
     if (o.quiet) return;
