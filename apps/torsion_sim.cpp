@@ -13,6 +13,7 @@
 #include "interrupt_cleanup.hpp"
 #include "sim/frequency_response_view.hpp"
 #include "sim/modal_views.hpp"
+#include "sim/order_response_view.hpp"
 #include "sim/runup_view.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/model_io.hpp"
@@ -352,7 +353,7 @@ const std::vector<ActionFlags>& Actions() {
       {Action::kSweep,
        "--sweep",
        {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--out",
-        "--continuation"}},
+        "--continuation", "--orders"}},
       {Action::kLaw, "--law", {"--out"}},
       {Action::kRunUp, "--runup", {"--solver", "--tolerance", "--orders", "--out"}},
       {Action::kTime,
@@ -397,7 +398,8 @@ void AddFlags(CLI::App& cli, SimFlags& f) {
   cli.add_option(
       "--orders", f.orders,
       "With --campbell or --runup: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
-      "the orders of the model's torques)");
+      "the orders of the model's torques); with --sweep: the orders whose responses to write "
+      "(orders.csv: amplitude and phase per speed, signal and order)");
   cli.add_option("--time", f.time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
       ->check(app::Within(1e-3, 1e5));
   cli.add_option("--end", f.time_end,
@@ -481,7 +483,12 @@ int Run(Action action, const SimFlags& f, const Analysis& setup) {
       return app::RunUp(setup, f.runup, f.orders, f.out);
     case Action::kSweep:
       setup.Require(AnalysisNeeds::Sweep(), "--sweep");
+      if (f.continuation && !f.orders.empty())
+        throw UsageError("--orders",
+                         "has no effect with --continuation (which follows the "
+                         "model's first harmonic)");
       if (f.continuation) return app::FrequencyResponseView(setup, OutDir(f.out, setup));
+      if (!f.orders.empty()) app::WriteOrderResponse(setup, f.orders, OutDir(f.out, setup));
       return Sweep(setup, f.out);
     case Action::kLaw: return Law(setup, f.law, f.out);
     case Action::kTime: {

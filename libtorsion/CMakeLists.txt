@@ -72,6 +72,7 @@ add_library(torsion
   src/analyses/response_solver.cpp
   src/analyses/runup.cpp
   src/analyses/time_history.cpp
+  src/analyses/order_response.cpp
   src/analyses/frequency_response.cpp
   src/analyses/evaluator.cpp
   src/analyses/evaluator_problem.cpp

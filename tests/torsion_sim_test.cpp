@@ -365,6 +365,60 @@ TEST(TorsionSim, AnOrderCutFarFromItsSteadyStateIsWarnedOf) {
   EXPECT_THAT(slow.err, Not(HasSubstr("departs from its steady state")));
 }
 
+// --sweep --orders: orders.csv in its columns; with one excited order and the steady protocol
+// each signal's std is its order amplitude over √2 (the sweep's own file, to 1e-12); orders no
+// torque excites, models with coupling laws and --continuation are refused by name.
+TEST(TorsionSim, SweepOrdersWritesOrderResponses) {
+  const torsion::testing::TempDir tmp{"torsion_sim_orders"};
+  const CommandResult run =
+      Sim(Model("DMF") + " --sweep --orders 3 --protocol steady --out " + tmp.path.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream orders(tmp.path / "orders.csv"), sweep(tmp.path / "sweep_low.csv");
+  std::string header, sweep_header;
+  std::getline(orders, header);
+  EXPECT_EQ(header, "speed_rpm,signal,order,amplitude,phase");
+  std::getline(sweep, sweep_header);
+  std::vector<std::string> columns;
+  std::stringstream names(sweep_header);
+  for (std::string c; std::getline(names, c, ',');) columns.push_back(c);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(sweep, line);) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
+    rows.push_back(row);
+  }
+  int checked = 0;
+  double worst = 0;
+  for (std::string line; std::getline(orders, line);) {
+    std::stringstream cells(line);
+    std::string speed, signal, order, amplitude;
+    std::getline(cells, speed, ','), std::getline(cells, signal, ',');
+    std::getline(cells, order, ','), std::getline(cells, amplitude, ',');
+    const auto column = std::find(columns.begin(), columns.end(), signal + "_std");
+    ASSERT_NE(column, columns.end()) << signal;
+    for (const auto& row : rows)
+      if (row[0] == std::stod(speed)) {
+        const double std_dev = row[column - columns.begin()];
+        worst = std::max(worst, std::abs(std::stod(amplitude) / std::sqrt(2.0) - std_dev) /
+                                    std::max(std_dev, 1e-300));
+        ++checked;
+      }
+  }
+  EXPECT_EQ(checked, 141 * static_cast<int>(columns.size() - 1) / 2);
+  EXPECT_LT(worst, 1e-12);
+  const CommandResult idle = Sim(Model("DMF") + " --sweep --orders 4.5 --out " + tmp.path.string());
+  EXPECT_EQ(idle.status, 2);
+  EXPECT_THAT(idle.err, HasSubstr("--orders: no torque of the model excites order 4.5 (its "
+                                  "orders: 3)"));
+  const CommandResult laws = Sim(Model("DMF_arc") + " --sweep --orders 3");
+  EXPECT_EQ(laws.status, 2);
+  EXPECT_THAT(laws.err, HasSubstr("--orders: order responses of a model with coupling laws"));
+  const CommandResult both = Sim(Model("DMF_arc") + " --sweep --continuation --orders 3");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_THAT(both.err, HasSubstr("--orders: has no effect with --continuation"));
+}
+
 // A model file in the temp folder, removed with the object.
 struct TempModel {
   explicit TempModel(const std::string& text)

@@ -9,8 +9,8 @@
 #include "modal_views.hpp"
 #include "torsion/campbell.hpp"
 #include "torsion/order_analysis.hpp"
+#include "torsion/order_response.hpp"
 #include "torsion/runup.hpp"
-#include "torsion/steady_state.hpp"
 
 namespace torsion::app {
 namespace {
@@ -51,24 +51,12 @@ RunUpSpec ParseRamp(const std::string& text) {
 std::vector<std::vector<std::vector<double>>> SteadyAmplitudes(const Network& net,
                                                                const std::vector<double>& speeds,
                                                                const std::vector<double>& orders) {
-  const int no = static_cast<int>(net.outputs.size());
-  std::vector<std::vector<std::vector<double>>> amplitude(
-      no, std::vector<std::vector<double>>(orders.size(), std::vector<double>(speeds.size())));
-  SteadyStateSolver solver;
-  std::vector<SignalStats> stats(no);
-  for (std::size_t i = 0; i < speeds.size(); ++i) {
-    const Network at = net.AtSpeed(speeds[i]);
-    const bool ok = solver.Prepare(at);
-    if (ok) solver.Compute(speeds[i], stats.data());
-    for (std::size_t q = 0; q < orders.size(); ++q) {
-      int h = 0;
-      while (h < static_cast<int>(at.harmonics.size()) && at.harmonics[h].order != orders[q]) ++h;
-      for (int o = 0; o < no; ++o)
-        amplitude[o][q][i] = ok && h < static_cast<int>(at.harmonics.size())
-                                 ? std::abs(solver.amplitude(o, h))
-                                 : std::nan("");
-    }
-  }
+  std::vector<std::vector<std::vector<double>>> amplitude =
+      ComputeOrderResponse(net, speeds, orders).amplitude;
+  const std::vector<double> excited = ExcitedOrders(net);
+  for (std::size_t q = 0; q < orders.size(); ++q)
+    if (std::find(excited.begin(), excited.end(), orders[q]) == excited.end())
+      for (auto& output : amplitude) std::fill(output[q].begin(), output[q].end(), std::nan(""));
   return amplitude;
 }
 
