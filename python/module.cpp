@@ -14,6 +14,7 @@
 #include "torsion/model_io.hpp"
 #include "torsion/modes.hpp"
 #include "torsion/order_analysis.hpp"
+#include "torsion/order_response.hpp"
 #include "torsion/runup.hpp"
 #include "torsion/time_history.hpp"
 
@@ -156,6 +157,43 @@ py::dict RunUpOf(const PyModel& m, double from_rpm, double to_rpm, double second
   return out;
 }
 
+py::dict OrderResponseOf(const PyModel& m, const std::optional<std::vector<double>>& orders,
+                         const std::optional<std::vector<std::string>>& signals,
+                         const std::optional<std::string>& scenario,
+                         const std::map<std::string, double>& set,
+                         const std::optional<Array>& design) {
+  const Analysis setup = m.AnalysisAt(scenario, set, design);
+  const Model& model = *setup.model;
+  setup.Require(AnalysisNeeds{true, true, false, false}, "order_response()");  // no protocol
+  const std::vector<std::string> names = SignalNames(model, signals);
+  const Network net = model.Assemble(setup.parameters.data(), SignalIndices(model, names));
+  const std::vector<double> order_list = orders ? *orders : ExcitedOrders(net);
+  if (const std::string why = WhyNoOrderResponse(net, order_list); !why.empty())
+    throw UsageError("orders", why);
+  OrderResponse r;
+  {
+    py::gil_scoped_release release;
+    r = ComputeOrderResponse(net, setup.speeds.Speeds(), order_list);
+  }
+  py::dict out;
+  out["speed_rpm"] = ToArray(r.speeds_rpm);
+  out["orders"] = r.orders;
+  for (std::size_t o = 0; o < names.size(); ++o) {
+    const auto matrix = [&](const std::vector<std::vector<double>>& rows) {
+      Array a({rows.size(), r.speeds_rpm.size()});
+      auto view = a.mutable_unchecked<2>();
+      for (std::size_t q = 0; q < rows.size(); ++q)
+        for (std::size_t i = 0; i < r.speeds_rpm.size(); ++i) view(q, i) = rows[q][i];
+      return a;
+    };
+    py::dict signal;
+    signal["amplitude"] = matrix(r.amplitude[o]);
+    signal["phase"] = matrix(r.phase[o]);
+    out[py::str(names[o])] = signal;
+  }
+  return out;
+}
+
 void BindEvaluator(py::module_& m) {
   py::enum_<EvalStatus>(m, "Status", "Outcome of one design's evaluation.", py::arithmetic())
       .value("OK", EvalStatus::kOk)
@@ -261,6 +299,13 @@ void BindModel(py::module_& m) {
            "array (64 samples per engine revolution), 'order_cuts': {'speed_rpm': window "
            "centres, signal: {order: amplitude}}}, every coupling torque and the model's "
            "orders by default. Linear models only.")
+      .def("order_response", &OrderResponseOf, py::kw_only(), py::arg("orders") = py::none(),
+           py::arg("signals") = py::none(), py::arg("scenario") = py::none(),
+           py::arg("set") = std::map<std::string, double>{}, py::arg("design") = py::none(),
+           "The steady-state order responses over the model's speed grid, as torsion-sim "
+           "--sweep --orders writes them: {'speed_rpm', 'orders', signal: {'amplitude', "
+           "'phase'} (orders × speeds; the order's part is amplitude·sin(order·φ_e + phase))}, "
+           "every coupling torque and the model's orders by default. Linear models only.")
       .def("pareto", &Pareto, py::kw_only(), py::arg("scenario") = py::none(),
            py::arg("set") = std::map<std::string, double>{}, py::arg("threads") = 0,
            py::arg("refine") = py::none(),

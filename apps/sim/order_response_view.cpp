@@ -1,6 +1,5 @@
 #include "order_response_view.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -13,22 +12,12 @@ namespace torsion::app {
 void WriteOrderResponse(const Analysis& setup, const std::string& orders_text,
                         const std::string& dir) {
   const Model& model = *setup.model;
-  if (model.physics() != NetworkPhysics::kLinear)
-    throw UsageError("--orders",
-                     "order responses of a model with coupling laws (the Fourier coefficients of "
-                     "its periodic orbits) are not computed yet: linear models only");
   std::vector<int> signals(model.signal_names().size());
   for (std::size_t s = 0; s < signals.size(); ++s) signals[s] = static_cast<int>(s);
   const Network net = model.Assemble(setup.parameters.data(), signals);
   const std::vector<double> orders = ParseOrders(orders_text, net);
-  const std::vector<double> excited = ExcitedOrders(net);
-  for (double q : orders)
-    if (std::find(excited.begin(), excited.end(), q) == excited.end()) {
-      std::string list;
-      for (double e : excited) list += (list.empty() ? "" : ", ") + FormatNumber(e);
-      throw UsageError("--orders", "no torque of the model excites order " + FormatNumber(q) +
-                                       " (its orders: " + list + ")");
-    }
+  if (const std::string why = WhyNoOrderResponse(net, orders); !why.empty())
+    throw UsageError("--orders", why);
   const OrderResponse r = ComputeOrderResponse(net, setup.speeds.Speeds(), orders);
   std::ostringstream csv;
   csv << "speed_rpm,signal,order,amplitude,phase\n";

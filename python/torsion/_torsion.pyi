@@ -75,6 +75,10 @@ class Model:
               orders: Optional[Sequence[float]] = None, signals: Optional[Sequence[str]] = None,
               scenario: Optional[str] = None, set: Dict[str, float] = ...,
               design: Optional[ArrayLike] = None, tolerance: float = 1e-9) -> Dict[str, Any]: ...
+    def order_response(self, *, orders: Optional[Sequence[float]] = None,
+                       signals: Optional[Sequence[str]] = None, scenario: Optional[str] = None,
+                       set: Dict[str, float] = ...,
+                       design: Optional[ArrayLike] = None) -> Dict[str, Any]: ...
     # The option keywords (population=, generations=, seed=, …; cov=, points=, samples=, …) are
     # the fields study.pareto and study.sensitivity declare: see help(Model.pareto).
     def pareto(self, *, scenario: Optional[str] = None, set: Dict[str, float] = ...,

@@ -213,6 +213,30 @@ def test_runup_is_torsion_sim_runup(tmp_path):
         torsion.load(model_path("DMF_arc")).runup(600.0, 2000.0, 3.0)
 
 
+def test_order_response_is_torsion_sim_orders(tmp_path):
+    status, _, err = run(app("torsion-sim"), model_path("truck_driveline"), "--scenario", "first",
+                         "--sweep", "--orders", "3,6", "--out", str(tmp_path))
+    assert status == 0, err
+    rows = [line.split(",") for line in open(tmp_path / "orders.csv").read().split()[1:]]
+    result = torsion.load(model_path("truck_driveline")).order_response(
+        scenario="first", signals=["dmf.torque", "tyre.torque"])
+    assert result["orders"] == [3.0, 6.0]
+    checked = 0
+    for speed, signal, order, amplitude, phase in rows:
+        if signal not in ("dmf.torque", "tyre.torque"):
+            continue
+        i = list(result["speed_rpm"]).index(float(speed))
+        q = result["orders"].index(float(order))
+        assert result[signal]["amplitude"][q][i] == float(amplitude)
+        assert result[signal]["phase"][q][i] == float(phase)
+        checked += 1
+    assert checked == 2 * 2 * len(result["speed_rpm"])
+    with pytest.raises(torsion.UsageError, match="orders: no torque of the model excites order 4.5"):
+        torsion.load(model_path("DMF")).order_response(orders=[4.5])
+    with pytest.raises(torsion.UsageError, match="orders: order responses of a model with coupling"):
+        torsion.load(model_path("DMF_arc")).order_response()
+
+
 def test_pareto_is_torsion_opts_front_and_independent_of_threads(tmp_path):
     status, _, err = run(app("torsion-opt"), model_path("DMF"), "--scenario", "low",
                          "--population", "12", "--generations", "3", "--no-refine", "--quiet",

@@ -4,6 +4,7 @@
 // network, exact: the harmonic response (K − (qΩ)²M + iqΩC)⁻¹·F_q of order q's torques.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "torsion/network.hpp"
@@ -24,5 +25,9 @@ OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>
 
 // The orders some harmonic torque of `net` excites, ascending.
 std::vector<double> ExcitedOrders(const Network& net);
+
+// Why no order response of these orders is computed ("" if it is): coupling laws, or an order
+// no torque excites (its response would be 0: asked for, a mistake). For the callers' messages.
+std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders);
 
 }  // namespace torsion

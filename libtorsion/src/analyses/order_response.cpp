@@ -1,5 +1,6 @@
 #include "torsion/order_response.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <set>
@@ -14,6 +15,21 @@ std::vector<double> ExcitedOrders(const Network& net) {
   std::set<double> orders;
   for (const auto& h : net.harmonics) orders.insert(h.order);
   return {orders.begin(), orders.end()};
+}
+
+std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders) {
+  if (!net.IsLinear())
+    return "order responses of a model with coupling laws (the Fourier coefficients of its "
+           "periodic orbits) are not computed yet: linear models only";
+  const std::vector<double> excited = ExcitedOrders(net);
+  for (double q : orders) {
+    if (std::find(excited.begin(), excited.end(), q) != excited.end()) continue;
+    std::string list;
+    for (double e : excited) list += (list.empty() ? "" : ", ") + ShortestText(e);
+    return "no torque of the model excites order " + ShortestText(q) + " (its orders: " + list +
+           ")";
+  }
+  return "";
 }
 
 OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>& speeds_rpm,
