@@ -127,6 +127,15 @@ TEST(HostileInputs, AModesSpeedThatWouldNotActIsRefused) {
                                        "/DMF.yaml --modes --speed 1000");
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, HasSubstr("--speed: has no effect"));
+  // A torque table changes what drives the modes, not the modes: they need no speed (they were
+  // refused for want of a --speed that was itself refused).
+  const Analysis tabled = ResolveAnalysis(
+      testing::ModelFromText(
+          "format: 1\nname: tabled\nnodes: {p: {inertia: 0.2}, v: {shaft: engine}}\n"
+          "couplings: {g: {between: [p, v], stiffness: 1.0e4, damping: 2}}\n"
+          "torques: {e: {on: p, mean: {table: [[600, 100], [3000, 300]]}}}\n"),
+      {}, {});
+  EXPECT_NO_THROW(tabled.ModesSpeed(std::nullopt, "--speed"));
 }
 
 // Numbers in the model file: one rule with the command line's (a finite decimal number; no hex,

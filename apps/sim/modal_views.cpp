@@ -95,7 +95,7 @@ int Modes(const Analysis& setup, double speed_rpm, bool json) {
   const auto modes = ComputeModes(net, net.rigid_modes);
   if (!json && setup.model->physics() != NetworkPhysics::kLinear)
     std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
-  if (!json && setup.model->speed_dependent())
+  if (!json && setup.model->has_pendulums())
     std::cout << "(at " << FormatNumber(speed_rpm)
               << " rpm: the centrifugal pendulums make the modes depend on the speed)\n";
   const auto& dofs = setup.model->dof_names();
@@ -114,7 +114,7 @@ int Modes(const Analysis& setup, double speed_rpm, bool json) {
       list.push_back(mode);
     }
     nlohmann::ordered_json doc{{"model", setup.model->name()}};
-    if (setup.model->speed_dependent()) doc["speed_rpm"] = speed_rpm;
+    if (setup.model->has_pendulums()) doc["speed_rpm"] = speed_rpm;
     doc["modes"] = list;
     std::cout << doc.dump(2) << "\n";
     return 0;
@@ -142,7 +142,7 @@ int Modes(const Analysis& setup, double speed_rpm, bool json) {
                  "the undamped ones and a damped frequency may lie above its undamped one)\n";
   // Engine-order crossings: where order·speed meets a natural frequency (with pendulums, the
   // frequencies hold at this speed only: --campbell follows them).
-  if (setup.model->speed_dependent()) return 0;
+  if (setup.model->has_pendulums()) return 0;
   for (const auto& h : net.harmonics)
     for (std::size_t k = 0; k < modes.size(); ++k) {
       if (modes[k].rigid_body) continue;

@@ -31,10 +31,11 @@ double Analysis::ModesSpeed(std::optional<double> rpm, const std::string& key) c
                      "has no effect: the modes of this model do not change with the engine speed "
                      "(it has no centrifugal pendulums)");
   if (rpm) return *rpm;
-  if (model->speed_dependent() && !speeds_given)
+  // Only pendulums move the modes; tabled torques change what drives them, not the modes.
+  if (model->has_pendulums() && !speeds_given)
     throw UsageError(key,
-                     "the modes of this model change with the engine speed (pendulums or "
-                     "tabled torques) and it has no speeds to take the first of: give " +
+                     "the modes of this model change with the engine speed (centrifugal "
+                     "pendulums) and it has no speeds to take the first of: give " +
                          key);
   return speeds.from_rpm;
 }
