@@ -4,9 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -105,11 +107,18 @@ std::vector<Domain> Domains() {
           {gsa, "--bootstrap", 0, 1e5, true},     {gsa, "--tolerance", any, any, false}};
 }
 
+// How many values: 60, or TORSION_GENERATED_FLAG_VALUES (CI's sanitizer build sets 20: there
+// each of the 16 flags' runs costs a quarter of a second, 235 s for 60 values).
+int GeneratedCount() {
+  const char* given = std::getenv("TORSION_GENERATED_FLAG_VALUES");
+  return given ? std::max(16, std::atoi(given)) : 60;
+}
+
 // Property: whatever the value, the program ends with exit 2 (no model given) and no crash:
 // refused at the flag, named, or let through to the missing MODEL — and only a finite decimal
 // inside the flag's domain (a whole number for counts) is let through.
 TEST(FlagValues, GeneratedValuesAreRefusedAtTheFlagOrAreInItsDomain) {
-  const std::vector<std::string> values = GeneratedValues(60);
+  const std::vector<std::string> values = GeneratedValues(GeneratedCount());
   int refused = 0, passed = 0;
   for (const Domain& d : Domains()) {
     for (const std::string& value : values) {
