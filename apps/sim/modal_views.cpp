@@ -5,11 +5,11 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 
 #include "torsion/campbell.hpp"
 #include "torsion/modes.hpp"
+#include "torsion/order_response.hpp"
 
 namespace torsion::app {
 namespace {
@@ -55,9 +55,7 @@ std::vector<double> ParseOrders(const std::string& text, const Network& net) {
                      "'" + s + "' is not a positive order: give a list (2,4,6) or FROM:TO:STEP");
   };
   if (text.empty()) {
-    std::set<double> from_model;
-    for (const auto& h : net.harmonics) from_model.insert(h.order);
-    orders.assign(from_model.begin(), from_model.end());
+    orders = ExcitedOrders(net);
   } else if (text.find(':') != std::string::npos) {
     std::vector<double> parts;
     std::stringstream in(text);
