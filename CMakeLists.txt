@@ -42,6 +42,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.70 REQUIRED)            # header-only: Boost.Odeint
 find_package(SUNDIALS 6 REQUIRED CONFIG)     # CVODES: the integrator of nonlinear networks
+find_package(Ceres REQUIRED)                 # Levenberg–Marquardt: calibration, the Ceres refinement
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 

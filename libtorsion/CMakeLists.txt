@@ -78,6 +78,10 @@ add_library(torsion
   src/analyses/evaluator_problem.cpp
   src/analyses/analysis.cpp
   src/analyses/study.cpp
+  # calibration: measured order responses and the fit to them (Ceres)
+  src/calibration/order_data.cpp
+  src/calibration/order_residuals.cpp
+  src/calibration/calibration.cpp
 )
 add_library(torsion::torsion ALIAS torsion)
 # The rooms of src/ include each other's internal headers by room ("solvers/linear/state_modes.hpp");
@@ -88,7 +92,7 @@ add_library(torsion::internal ALIAS torsion_internal)
 target_include_directories(torsion_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(torsion
   PUBLIC torsion::core Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp Boost::headers SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
+  PRIVATE yaml-cpp Boost::headers Ceres::ceres SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 # Complex products and quotients without the C99 NaN/inf recovery (__muldc3 calls): the hot
 # loop of the exact solver works on finite numbers only.

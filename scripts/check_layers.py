@@ -11,7 +11,8 @@ import re
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "libtorsion")
-ROOMS = ["core", "laws", "objectives", "model", "solvers", "solvers/linear", "solvers/nonlinear", "analyses"]
+ROOMS = ["core", "laws", "objectives", "model", "solvers", "solvers/linear", "solvers/nonlinear", "analyses",
+         "calibration"]
 HEADERS_WITHOUT_SOURCE = {"distributed": "core", "enum_names": "core", "parallel": "core",
                           "model_spec": "model", "signal_stats": "core"}
 INCLUDE = re.compile(r'#include "(?:torsion/)?((?:[a-z_]+/)*)([a-z_]+)\.hpp"')

@@ -159,6 +159,50 @@ struct SensitivityOptions {
   bool IsValid(std::string* error) const;
 };
 
+// A calibration's solver (torsion-fit, study.fit). The robust loss is read as `loss:
+// {huber: δ}` or `{cauchy: δ}` (δ in standard deviations of a residual), not by Fields().
+struct FitOptions {
+  enum class Loss { kNone, kHuber, kCauchy };
+  int starts = 8;
+  int max_iterations = 200;
+  bool exact_jacobian = true;
+  Loss loss = Loss::kNone;
+  double loss_scale = 1.0;
+  int threads = 1;
+
+  template <typename Self, typename Visit>
+  static void Fields(Self& o, Visit&& visit) {
+    // Order responses have local minima where a resonance is matched by the wrong mode.
+    visit(o.starts, OptionInfo{"starts", Domain::Closed(1, 10000),
+                               "start points: the model's values, then a Sobol sequence in the "
+                               "bounds; the best end point is kept"}
+                        .Flag());
+    visit(o.max_iterations, OptionInfo{"max_iterations", Domain::Closed(1, 100000),
+                                       "Levenberg–Marquardt iterations per start"}
+                                .Flag());
+    visit(o.exact_jacobian,
+          OptionInfo{"exact_jacobian", Domain::Any(),
+                     "linear models: the response's derivative by one more solve per parameter "
+                     "(false: central differences of the residuals)"});
+    visit(
+        o.threads,
+        OptionInfo{"threads", Domain::AtLeast(1),
+                   "starts run in parallel (default: all cores); the result does not depend on it"}
+            .RunSetting());
+  }
+
+  std::optional<Violation> Check() const;
+  bool IsValid(std::string* error) const;
+};
+
+template <>
+struct EnumNames<FitOptions::Loss> {
+  static constexpr std::pair<FitOptions::Loss, const char*> kTable[] = {
+      {FitOptions::Loss::kNone, "none"},
+      {FitOptions::Loss::kHuber, "huber"},
+      {FitOptions::Loss::kCauchy, "cauchy"}};
+};
+
 template <>
 struct EnumNames<SensitivityOptions::Distribution> {
   static constexpr std::pair<SensitivityOptions::Distribution, const char*> kTable[] = {

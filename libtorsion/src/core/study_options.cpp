@@ -1,5 +1,7 @@
 #include "torsion/study_options.hpp"
 
+#include <cmath>
+
 namespace torsion {
 
 // Each field's domain is declared with it (Fields()); what is left here joins two fields.
@@ -23,6 +25,13 @@ std::optional<Violation> RefineOptions::Check() const {
 
 std::optional<Violation> SensitivityOptions::Check() const { return DomainViolation(*this); }
 
+std::optional<Violation> FitOptions::Check() const {
+  if (auto violation = DomainViolation(*this)) return violation;
+  if (loss != Loss::kNone && !(loss_scale > 0 && std::isfinite(loss_scale)))
+    return Violation{"loss", "the loss's scale > 0", ShortestText(loss_scale)};
+  return std::nullopt;
+}
+
 bool ParetoOptions::IsValid(std::string* error) const {
   return NoViolation(Check(), "ParetoOptions", error);
 }
@@ -31,6 +40,9 @@ bool RefineOptions::IsValid(std::string* error) const {
 }
 bool SensitivityOptions::IsValid(std::string* error) const {
   return NoViolation(Check(), "SensitivityOptions", error);
+}
+bool FitOptions::IsValid(std::string* error) const {
+  return NoViolation(Check(), "FitOptions", error);
 }
 
 }  // namespace torsion

@@ -1,0 +1,68 @@
+// Calibration: the values of some parameters of a model fitted to measured order responses
+// (order_data.hpp) by Ceres' Levenberg–Marquardt within the design's bounds, from several
+// starts, with the covariance of the estimates at the best end point (ceres::Covariance):
+// standard errors, correlations, 95% intervals — and, where the data cannot separate some
+// parameters, the combination they leave undetermined.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "torsion/model.hpp"
+#include "torsion/order_data.hpp"
+#include "torsion/study_options.hpp"
+
+namespace torsion {
+
+struct FitStart {
+  std::vector<double> from, to;
+  double cost = 0.0;  // ½ Σ ρ(r²) at `to`
+  int iterations = 0;
+  bool converged = false;
+  std::string termination;  // Ceres' message
+};
+
+struct FitResult {
+  std::vector<std::string> names;    // the fitted parameters
+  std::vector<double> lower, upper;  // their bounds (the design's)
+  std::vector<double> initial;       // the first start: the model's values, within the bounds
+  std::vector<double> estimates;
+  std::vector<bool> at_bound;  // an estimate on its bound: its interval means little
+  // From the covariance: empty when the Jacobian is rank-deficient (see `unidentified`).
+  std::vector<double> standard_errors;
+  std::vector<std::array<double, 2>> intervals;  // 95%
+  std::vector<std::vector<double>> correlation, covariance;
+  // Given sigmas: the covariance is (JᵀJ)⁻¹. None: scaled by s² = 2·cost/(residuals − parameters),
+  // and the intervals use Student's t with that many degrees of freedom.
+  bool sigma_given = false;
+  double residual_scale = 1.0;  // s (1 with sigmas)
+  // The Jacobian's singular values with its columns scaled by the estimates (relative changes):
+  // condition = largest / smallest.
+  double condition = 0.0;
+  // "" when the data determine every parameter; else what they cannot separate, with the
+  // direction (per parameter, relative change ∝ direction) along which the fit does not change.
+  std::string unidentified;
+  std::vector<double> direction;
+  double cost = 0.0;
+  double residual_rms = 0.0;  // √(Σ r²/residuals), r the weighted residuals
+  int residuals = 0;
+  std::vector<FitStart> starts;
+  int best_start = 0;
+  bool converged = false;  // the best start's
+};
+
+// Fits `fitted` (indices of design parameters) to `points`, the other parameters at `base`.
+// Throws std::invalid_argument for what cannot be fitted (a model with coupling laws, a fixed
+// parameter, fewer residuals than parameters, sigmas given for some points only).
+FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
+                            const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
+                            const FitOptions& options);
+
+// The model's order responses Z = amplitude·e^{i·phase} at `points` for every parameter's
+// value in `params` (for fit.csv and the plots: the fitted and the starting model).
+std::vector<std::array<double, 2>> OrderResponsesAt(const Model& model,
+                                                    const std::vector<double>& params,
+                                                    const std::vector<OrderPoint>& points);
+
+}  // namespace torsion

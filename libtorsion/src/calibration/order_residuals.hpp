@@ -1,0 +1,64 @@
+// The residuals of a fit to measured order responses, and their Jacobian. A point's model
+// value is its signal's order-q response Z = i·row·(K − w²M + iwC)⁻¹·F_q at w = qΩ (row: the
+// signal's angle row + iw·its speed row; Z = amplitude·e^{i·phase}, orders.csv's convention).
+// Residuals are (|Z| − amplitude)/σ, or, where a phase is measured, the real and imaginary
+// parts of (Z − amplitude·e^{i·phase})/σ.
+//
+// The exact Jacobian differentiates the solve: dZ = i·(d row·X + row·H⁻¹(dF − dH·X)), one more
+// solve with H's factors per parameter. The derivatives of the assembled matrices (dK, dM, dC,
+// dF, d row) come from assembling at x ± h: exact to round-off for the values that enter them
+// linearly (stiffnesses, dampings, inertias, torque amplitudes), second order in h for the
+// others (a gear ratio, a shaft's diameter). Linear networks only.
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "torsion/model.hpp"
+#include "torsion/order_data.hpp"
+
+namespace torsion {
+
+class OrderResiduals {
+ public:
+  // `base`: every parameter's value (the scenario's, --set's); `fitted`: the indices of the
+  // fitted parameters in it, in the order of x. Throws std::invalid_argument for a model with
+  // coupling laws.
+  OrderResiduals(const Model& model, std::vector<double> base, std::vector<int> fitted,
+                 std::vector<OrderPoint> points);
+
+  int residual_count() const { return residual_count_; }
+  int parameter_count() const { return static_cast<int>(fitted_.size()); }
+  const std::vector<OrderPoint>& points() const { return points_; }
+  // The first residual of point p (1 residual, or 2 with a phase).
+  int first_residual(int p) const { return first_[p]; }
+
+  // Every residual; with `jacobian` (row-major, residual_count × parameter_count) also their
+  // derivatives: exact, or (exact = false) by central differences of the residuals.
+  void Evaluate(const double* x, double* residuals, double* jacobian, bool exact) const;
+  // The model's Z at every point for fitted values x.
+  std::vector<std::complex<double>> Responses(const double* x) const;
+  // Every parameter's value with x in the fitted places.
+  std::vector<double> Parameters(const double* x) const;
+
+ private:
+  struct Speed {
+    double rpm;
+    std::vector<int> points;
+  };
+  void Solve(const double* x, std::vector<std::complex<double>>& z,
+             std::vector<std::vector<std::complex<double>>>* dz) const;
+  void Residuals(const std::vector<std::complex<double>>& z, double* residuals) const;
+
+  const Model& model_;
+  std::vector<double> base_;
+  std::vector<int> fitted_;
+  std::vector<OrderPoint> points_;
+  std::vector<int> signals_;          // the signals the points measure, as the network's outputs
+  std::vector<int> output_of_point_;  // index into signals_
+  std::vector<Speed> speeds_;
+  std::vector<int> first_;
+  int residual_count_ = 0;
+};
+
+}  // namespace torsion
