@@ -14,6 +14,7 @@
 #include "calibration/order_residuals.hpp"
 #include "test_models.hpp"
 #include "torsion/order_response.hpp"
+#include "torsion/parallel.hpp"
 
 namespace torsion {
 namespace {
@@ -127,6 +128,101 @@ TEST(Calibration, NoiseFreeOrderDataGiveTheTrueValuesBack) {
     EXPECT_LT(WorstRelative(r.estimates, kTruth), 1e-8);
     EXPECT_EQ(r.unidentified, "");
   }
+}
+
+// Noise of standard deviation 2% of each true amplitude, the sigma given with the data.
+std::vector<OrderPoint> Noisy(std::vector<OrderPoint> points, unsigned seed, double outliers = 0) {
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (OrderPoint& p : points) {
+    p.has_sigma = true;
+    p.sigma = 0.02 * p.amplitude;
+    p.amplitude += p.sigma * noise(random);
+    if (uniform(random) < outliers) p.amplitude *= 1.5;  // a gross error: 25 sigma
+  }
+  return points;
+}
+
+TEST(Calibration, TheIntervalsHoldTheTruthInNinetyFivePercentOfNoisyFits) {
+  const auto model = ThreeOrderTmf();
+  const std::vector<OrderPoint> clean = Synthetic(*model, kFitted, kTruth, "g.torque", false);
+  const int seeds = 400;
+  std::vector<std::vector<int>> inside(seeds, std::vector<int>(kFitted.size()));
+  std::vector<int> converged(seeds);
+  ParallelRanges(seeds, 2, [&](int begin, int end) {
+    for (int seed = begin; seed < end; ++seed) {
+      FitOptions options;
+      options.starts = 1;
+      const FitResult r = FitOrderResponses(*model, model->NominalParameters(),
+                                            Indices(*model, kFitted), Noisy(clean, seed), options);
+      converged[seed] = r.converged && r.unidentified.empty();
+      for (std::size_t j = 0; j < kFitted.size() && converged[seed]; ++j)
+        inside[seed][j] = r.intervals[j][0] <= kTruth[j] && kTruth[j] <= r.intervals[j][1];
+    }
+  });
+  std::cout << "[ calibration ] coverage of the 95% intervals over " << seeds
+            << " noise seeds (sigma 2% of each amplitude):";
+  for (std::size_t j = 0; j < kFitted.size(); ++j) {
+    int count = 0;
+    for (int seed = 0; seed < seeds; ++seed) count += inside[seed][j];
+    const double coverage = 100.0 * count / seeds;
+    std::cout << " " << kFitted[j] << " " << coverage << "%";
+    EXPECT_GE(coverage, 92.0) << kFitted[j];
+    EXPECT_LE(coverage, 98.0) << kFitted[j];
+  }
+  std::cout << "\n";
+  EXPECT_EQ(std::count(converged.begin(), converged.end(), 1), seeds);
+}
+
+TEST(Calibration, TheHuberLossKeepsGrossOutliersFromBiasingTheEstimates) {
+  const auto model = ThreeOrderTmf();
+  const std::vector<OrderPoint> points =
+      Noisy(Synthetic(*model, kFitted, kTruth, "g.torque", false), 7, 0.05);
+  double worst[2] = {0, 0};
+  for (int robust : {0, 1}) {
+    FitOptions options;
+    options.threads = 2;
+    if (robust) options.loss = FitOptions::Loss::kHuber, options.loss_scale = 2.0;
+    const FitResult r = FitOrderResponses(*model, model->NominalParameters(),
+                                          Indices(*model, kFitted), points, options);
+    ASSERT_EQ(r.unidentified, "");
+    std::cout << "[ calibration ] 5% outliers at +50%, " << (robust ? "Huber (2 sigma)" : "plain")
+              << ": (estimate - truth) / standard error:";
+    for (std::size_t j = 0; j < kFitted.size(); ++j) {
+      const double z = (r.estimates[j] - kTruth[j]) / r.standard_errors[j];
+      worst[robust] = std::max(worst[robust], std::abs(z));
+      std::cout << " " << kFitted[j] << " " << z;
+    }
+    std::cout << "\n";
+  }
+  EXPECT_LT(worst[1], 3.0);
+  EXPECT_GT(worst[0], 3.0);  // plain least squares is pulled off by the outliers
+}
+
+TEST(Calibration, APairTheDataSeeOnlyAsASumIsReportedWithItsDirection) {
+  // Two springs side by side from p to the shaft: every response sees k_a + k_b only.
+  const auto model = testing::ModelFromText(
+      "format: 1\nname: pair\nnodes: {p: {inertia: 0.5}, v: {shaft: engine}}\n"
+      "couplings: {a: {between: [p, v], stiffness: k_a, damping: 5},"
+      " b: {between: [p, v], stiffness: k_b}}\n"
+      "torques: {e: {on: p, mean: 100, harmonics: [{order: 3, amplitude: 200}]}}\n"
+      "design: {k_a: {nominal: 4000, bounds: [1000, 20000]},"
+      " k_b: {nominal: 4000, bounds: [1000, 20000]}}\n"
+      "speeds: {from: 600, to: 3000, points: 25}\n");
+  const std::vector<std::string> names = {"k_a", "k_b"};
+  const std::vector<OrderPoint> points = Synthetic(*model, names, {3000, 7000}, "p.angle", false);
+  FitOptions options;
+  options.starts = 2;
+  const FitResult r = FitOrderResponses(*model, model->NominalParameters(), Indices(*model, names),
+                                        points, options);
+  std::cout << "[ calibration ] k_a + k_b: " << r.unidentified << "\n";
+  ASSERT_NE(r.unidentified, "");
+  EXPECT_TRUE(r.standard_errors.empty());
+  EXPECT_NEAR(r.estimates[0] + r.estimates[1], 10000, 1e-6);
+  // The direction, as absolute changes, is along k_a - k_b: the sum stays.
+  const double da = r.direction[0] * r.estimates[0], db = r.direction[1] * r.estimates[1];
+  EXPECT_LT(std::abs(da + db), 1e-6 * std::abs(da));
 }
 
 }  // namespace

@@ -215,11 +215,13 @@ void Uncertainty(const OrderResiduals& residuals, const Scaling& scaling, const 
     d.cwiseAbs().maxCoeff(&big);
     d /= d(big);
     r.direction.assign(d.data(), d.data() + np);
+    std::vector<int> involved;
+    for (int j = 0; j < np; ++j)
+      if (std::abs(d(j)) >= 1e-3) involved.push_back(j);
     std::string names, ratio;
-    for (int j = 0; j < np; ++j) {
-      if (std::abs(d(j)) < 1e-3) continue;
-      names += (names.empty() ? "" : ", ") + r.names[j];
-      ratio += (ratio.empty() ? "" : " : ") + Number3(d(j));
+    for (std::size_t k = 0; k < involved.size(); ++k) {
+      names += (k == 0 ? "" : k + 1 == involved.size() ? " and " : ", ") + r.names[involved[k]];
+      ratio += (k == 0 ? "" : " : ") + Number3(d(involved[k]));
     }
     r.unidentified = "the data do not separate " + names + ": relative changes in the ratio " +
                      ratio + " leave the fit unchanged (the Jacobian's condition " +
