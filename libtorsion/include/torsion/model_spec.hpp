@@ -195,6 +195,14 @@ struct StudySpec {
     bool enabled = true;
     RefineOptions options;  // max_iterations, anchor and gap_points from the file
   } refine;
+  // A calibration (torsion-fit): what it fits, to which data; flags override each key.
+  struct Fit {
+    std::vector<std::string> parameters;  // design parameters
+    std::vector<SourceMark> parameter_marks;
+    std::vector<std::string> data;  // order-data CSV files, relative to the model file
+    std::vector<SourceMark> data_marks;
+    FitOptions options;
+  } fit;
   // How torsion-opt draws this model beside others (data of the comparison, not of the program).
   struct Report {
     std::string colour;    // gnuplot colour of its curves, "#rrggbb" or a name; "": the palette

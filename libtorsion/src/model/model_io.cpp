@@ -524,6 +524,51 @@ void FinishRefine(const Context& ctx, const YAML::Node& block, const std::string
   FailIf(ctx, block, path, r.options.Check());
 }
 
+const std::vector<Field<StudySpec::Fit>> kFitSchema = Rows<StudySpec::Fit>(
+    {
+        {"parameters", false,
+         [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Fit& f) {
+           f.parameter_marks.clear();
+           f.parameters = ReadNames(ctx, v, path, 1, &f.parameter_marks);
+         },
+         ArrayJson(kNameJson, 1)},
+        {"data", false,
+         [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Fit& f) {
+           if (!v.IsSequence() || v.size() == 0)
+             ctx.Fail(v, path, "expected a list of data files, found " + Describe(v));
+           for (std::size_t i = 0; i < v.size(); ++i) {
+             f.data.push_back(ReadString(ctx, v[i], path));
+             f.data_marks.push_back(ctx.MarkOf(v[i]));
+             if (f.data.back().empty()) ctx.Fail(v[i], path, "expected a file name");
+           }
+         },
+         ArrayJson(R"({"type":"string","minLength":1})", 1)},
+        {"loss", false,
+         [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Fit& f) {
+           const std::string expected = "expected none, {huber: δ} or {cauchy: δ} (δ > 0, in "
+                                        "standard deviations), found ";
+           if (v.IsScalar() && v.as<std::string>() == "none") {
+             f.options.loss = FitOptions::Loss::kNone;
+             return;
+           }
+           if (!v.IsMap() || v.size() != 1) ctx.Fail(v, path, expected + Describe(v));
+           const std::string kind = v.begin()->first.as<std::string>();
+           const auto loss = Parse<FitOptions::Loss>(kind);
+           if (!loss || *loss == FitOptions::Loss::kNone)
+             ctx.Fail(v.begin()->first, path, expected + "'" + kind + "'");
+           f.options.loss = *loss;
+           f.options.loss_scale = ReadNumber(ctx, v.begin()->second, Join(path, kind));
+           if (!(f.options.loss_scale > 0))
+             ctx.Fail(v.begin()->second, Join(path, kind), "the loss's scale δ is > 0");
+         },
+         R"({"oneOf":[{"const":"none"},{"type":"object","properties":{"huber":{"type":"number","exclusiveMinimum":0},"cauchy":{"type":"number","exclusiveMinimum":0}},"additionalProperties":false,"minProperties":1,"maxProperties":1}]})"},
+    },
+    OptionRows(&StudySpec::Fit::options));
+void FinishFit(const Context& ctx, const YAML::Node& block, const std::string& path,
+               StudySpec::Fit& f) {
+  FailIf(ctx, block, path, f.options.Check());
+}
+
 bool IsColour(const std::string& text) {
   if (text.size() == 7 && text[0] == '#')
     return std::all_of(text.begin() + 1, text.end(),
@@ -553,6 +598,7 @@ const std::vector<Field<StudySpec>> kStudySchema = {
     Block("sensitivity", false, kSensitivitySchema, &StudySpec::sensitivity, &FinishSensitivity),
     Block("pareto", false, kParetoSchema, &StudySpec::pareto, &FinishPareto),
     Block("refine", false, kRefineSchema, &StudySpec::refine, &FinishRefine),
+    Block("fit", false, kFitSchema, &StudySpec::fit, &FinishFit),
     Block("report", false, kReportSchema, &StudySpec::report),
 };
 
