@@ -24,4 +24,8 @@ add_executable(torsion-gsa torsion_gsa.cpp gsa/gsa_outputs.cpp)
 target_include_directories(torsion-gsa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gsa)
 target_link_libraries(torsion-gsa PRIVATE torsion_app torsion::plugins)
 
-install(TARGETS torsion-sim torsion-opt torsion-gsa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(torsion-fit torsion_fit.cpp fit/fit_outputs.cpp)
+target_include_directories(torsion-fit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fit)
+target_link_libraries(torsion-fit PRIVATE torsion_app)
+
+install(TARGETS torsion-sim torsion-opt torsion-gsa torsion-fit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -34,6 +34,7 @@ add_library(torsion
   # model: the loader, the compiler, the network
   src/model/model_io.cpp
   src/model/model_digest.cpp
+  src/model/model_rewrite.cpp
   src/model/model.cpp
   src/model/model_compiler.cpp
   src/model/model_structure.cpp

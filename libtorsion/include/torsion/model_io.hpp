@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "torsion/model.hpp"
 #include "torsion/model_spec.hpp"
@@ -33,5 +35,15 @@ std::string ModelContentDigest(const std::string& path);
 
 // Largest model file we read; anything bigger is refused before parsing.
 inline constexpr std::size_t kMaxModelFileBytes = 1 << 20;
+
+// The text of the model file at `path` with new nominal values for some design parameters and a
+// new name, its relative file references (study.report.baseline, study.fit.data) rewritten to
+// hold from `new_dir`, and `header` (comment lines) on top: the file's own text otherwise, its
+// comments and layout kept. What torsion-fit writes as fitted.yaml. Throws ModelError for a
+// parameter that is not under `design:`.
+std::string ModelTextWith(const std::string& path, const std::string& header,
+                          const std::string& name,
+                          const std::vector<std::pair<std::string, double>>& nominals,
+                          const std::string& new_dir);
 
 }  // namespace torsion

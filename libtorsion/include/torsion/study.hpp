@@ -49,6 +49,8 @@ std::string GivenProblem(const ParetoOptions& defaults, const std::string& key,
                          const std::string& text);
 std::string GivenProblem(const SensitivityOptions& defaults, const std::string& key,
                          const std::string& text);
+std::string GivenProblem(const FitOptions& defaults, const std::string& key,
+                         const std::string& text);
 
 // The options of a study's steps: the model's study block, then `given` over it, checked.
 // Threads not given are `threads`. Throws UsageError naming the flag or keyword (an unknown
@@ -57,6 +59,8 @@ ParetoOptions ResolveParetoOptions(const Model& model, const GivenOptions& given
                                    int threads);
 SensitivityOptions ResolveSensitivityOptions(const Model& model, const GivenOptions& given,
                                              Spelling spelling, int threads);
+FitOptions ResolveFitOptions(const Model& model, const GivenOptions& given, Spelling spelling,
+                             int threads);
 // The refinement runs on the search's threads.
 RefineOptions ResolveRefineOptions(const Model& model, int threads);
 

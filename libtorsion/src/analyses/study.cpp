@@ -118,6 +118,11 @@ std::string GivenProblem(const SensitivityOptions& defaults, const std::string& 
   return ProblemOf(defaults, key, text);
 }
 
+std::string GivenProblem(const FitOptions& defaults, const std::string& key,
+                         const std::string& text) {
+  return ProblemOf(defaults, key, text);
+}
+
 ParetoOptions ResolveParetoOptions(const Model& model, const GivenOptions& given, Spelling spelling,
                                    int threads) {
   return WithGiven(model.spec().study.pareto.options, given, spelling, threads);
@@ -126,6 +131,11 @@ ParetoOptions ResolveParetoOptions(const Model& model, const GivenOptions& given
 SensitivityOptions ResolveSensitivityOptions(const Model& model, const GivenOptions& given,
                                              Spelling spelling, int threads) {
   return WithGiven(model.spec().study.sensitivity.options, given, spelling, threads);
+}
+
+FitOptions ResolveFitOptions(const Model& model, const GivenOptions& given, Spelling spelling,
+                             int threads) {
+  return WithGiven(model.spec().study.fit.options, given, spelling, threads);
 }
 
 RefineOptions ResolveRefineOptions(const Model& model, int threads) {

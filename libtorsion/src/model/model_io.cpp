@@ -545,8 +545,9 @@ const std::vector<Field<StudySpec::Fit>> kFitSchema = Rows<StudySpec::Fit>(
          ArrayJson(R"({"type":"string","minLength":1})", 1)},
         {"loss", false,
          [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Fit& f) {
-           const std::string expected = "expected none, {huber: δ} or {cauchy: δ} (δ > 0, in "
-                                        "standard deviations), found ";
+           const std::string expected =
+               "expected none, {huber: δ} or {cauchy: δ} (δ > 0, in "
+               "standard deviations), found ";
            if (v.IsScalar() && v.as<std::string>() == "none") {
              f.options.loss = FitOptions::Loss::kNone;
              return;

@@ -1,0 +1,252 @@
+#include "fit_outputs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "app_support.hpp"
+#include "torsion/enum_names.hpp"
+#include "torsion/model_io.hpp"
+#include "torsion/order_response.hpp"
+
+namespace torsion::fit {
+namespace {
+
+using app::FormatNumber;
+using Json = nlohmann::ordered_json;
+
+Json ByName(const std::vector<std::string>& names, const std::vector<double>& values) {
+  Json out = Json::object();
+  for (std::size_t j = 0; j < names.size() && j < values.size(); ++j) out[names[j]] = values[j];
+  return out;
+}
+
+std::string Unit(const std::string& signal) {
+  const auto ends = [&](const std::string& tail) {
+    return signal.size() > tail.size() &&
+           signal.compare(signal.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  return ends(".torque") ? "N·m" : ends(".angle") ? "rad" : "rad/s";
+}
+
+// The (signal, order) curves the data hold, in the order of their first rows.
+std::vector<std::pair<int, double>> Curves(const std::vector<OrderPoint>& points) {
+  std::vector<std::pair<int, double>> curves;
+  for (const OrderPoint& p : points)
+    if (std::find(curves.begin(), curves.end(), std::pair{p.signal, p.order}) == curves.end())
+      curves.emplace_back(p.signal, p.order);
+  return curves;
+}
+
+std::vector<double> Parameters(const FitRun& run, const std::vector<double>& values) {
+  std::vector<double> params = run.setup->parameters;
+  for (std::size_t j = 0; j < run.fitted.size(); ++j) params[run.fitted[j]] = values[j];
+  return params;
+}
+
+// The fitted and the starting model over 301 speeds spanning each curve's data.
+std::string CurvesCsv(const FitRun& run) {
+  const Model& model = *run.setup->model;
+  std::ostringstream csv;
+  csv << "speed_rpm,signal,order,fitted,initial\n";
+  const std::vector<double> fitted = Parameters(run, run.result.estimates),
+                            initial = Parameters(run, run.result.initial);
+  for (const auto& [signal, order] : Curves(run.points)) {
+    double low = INFINITY, high = -INFINITY;
+    for (const OrderPoint& p : run.points)
+      if (p.signal == signal && p.order == order)
+        low = std::min(low, p.speed_rpm), high = std::max(high, p.speed_rpm);
+    std::vector<double> speeds;
+    for (int i = 0; i <= 300; ++i) speeds.push_back(low + (high - low) * i / 300.0);
+    const OrderResponse a =
+        ComputeOrderResponse(model.Assemble(fitted.data(), {signal}), speeds, {order});
+    const OrderResponse b =
+        ComputeOrderResponse(model.Assemble(initial.data(), {signal}), speeds, {order});
+    for (std::size_t i = 0; i < speeds.size(); ++i)
+      csv << FormatNumber(speeds[i]) << "," << model.signal_names()[signal] << ","
+          << FormatNumber(order) << "," << FormatNumber(a.amplitude[0][0][i]) << ","
+          << FormatNumber(b.amplitude[0][0][i]) << "\n";
+  }
+  return csv.str();
+}
+
+std::string PointsCsv(const FitRun& run) {
+  const Model& model = *run.setup->model;
+  const auto fitted = OrderResponsesAt(model, Parameters(run, run.result.estimates), run.points);
+  const auto initial = OrderResponsesAt(model, Parameters(run, run.result.initial), run.points);
+  std::ostringstream csv;
+  csv << "speed_rpm,signal,order,amplitude,phase,sigma,fitted_amplitude,fitted_phase,"
+         "initial_amplitude,residual,file,line\n";
+  for (std::size_t p = 0; p < run.points.size(); ++p) {
+    const OrderPoint& point = run.points[p];
+    csv << FormatNumber(point.speed_rpm) << "," << model.signal_names()[point.signal] << ","
+        << FormatNumber(point.order) << "," << FormatNumber(point.amplitude) << ","
+        << (point.has_phase ? FormatNumber(point.phase) : "") << ","
+        << (point.has_sigma ? FormatNumber(point.sigma) : "") << "," << FormatNumber(fitted[p][0])
+        << "," << FormatNumber(fitted[p][1]) << "," << FormatNumber(initial[p][0]) << ","
+        << FormatNumber((fitted[p][0] - point.amplitude) / point.sigma) << "," << point.mark.file
+        << "," << point.mark.line << "\n";
+  }
+  return csv.str();
+}
+
+void Plots(const FitRun& run, const std::string& dir) {
+  const Model& model = *run.setup->model;
+  const std::string scenario = app::ScenarioLabel(run.setup->scenario);
+  int k = 0;
+  std::ostringstream residuals;
+  residuals << "set title '" << model.name() << ": residuals of the fit (" << scenario
+            << ")' noenhanced\nset xlabel 'engine speed [rpm]'\nset ylabel '"
+            << (run.result.sigma_given ? "(fitted - measured) / sigma"
+                                       : "fitted - measured amplitude")
+            << "' noenhanced\nset datafile separator ','\nset key outside right\n"
+            << "set xzeroaxis\nplot ";
+  for (const auto& [signal, order] : Curves(run.points)) {
+    const std::string& name = model.signal_names()[signal];
+    const std::string q = FormatNumber(order);
+    const std::string select = "(strcol(2) eq '" + name + "' && $3 == " + q + ")";
+    std::ostringstream plot;
+    plot << "set title '" << model.name() << ": " << name << ", order " << q << " (" << scenario
+         << ")' noenhanced\nset xlabel 'engine speed [rpm]'\nset ylabel 'amplitude of order " << q
+         << " [" << Unit(name) << "]' noenhanced\nset datafile separator ','\n"
+         << "set logscale y\nplot 'fit.csv' using 1:(" << select
+         << " ? $4 : 1/0) skip 1 with points pt 7 ps 0.6 " << app::CurveColour(0)
+         << " title 'measured', 'fit_curves.csv' using 1:(" << select
+         << " ? $4 : 1/0) skip 1 with lines lw 2 " << app::CurveColour(1)
+         << " title 'fitted', '' using 1:(" << select << " ? $5 : 1/0) skip 1 with lines lw 1 dt 2 "
+         << app::CurveColour(7) << " title 'start'\n";
+    app::RenderPlot(dir, "fit_" + name + "_order" + q, plot.str());
+    residuals << (k ? ", " : "") << "'fit.csv' using 1:(" << select
+              << " ? $10 : 1/0) skip 1 with points pt 7 ps 0.5 " << app::CurveColour(k)
+              << " title '" << name << " order " << q << "' noenhanced";
+    ++k;
+  }
+  app::RenderPlot(dir, "fit_residuals", residuals.str() + "\n");
+}
+
+}  // namespace
+
+Json FitJson(const FitRun& run) {
+  const FitResult& r = run.result;
+  const Analysis& setup = *run.setup;
+  Json out;
+  out["model"] = setup.model->name();
+  out["model_file"] = setup.model->spec().file;
+  out["scenario"] = app::ScenarioLabel(setup.scenario);
+  out["data"] = run.data_files;
+  out["points"] = run.points.size();
+  out["residuals"] = r.residuals;
+  out["parameters"] = r.names;
+  out["estimates"] = ByName(r.names, r.estimates);
+  if (r.standard_errors.empty()) {
+    out["standard_errors"] = nullptr;
+    out["intervals"] = nullptr;
+    out["correlation"] = nullptr;
+  } else {
+    out["standard_errors"] = ByName(r.names, r.standard_errors);
+    Json intervals = Json::object();
+    for (std::size_t j = 0; j < r.names.size(); ++j)
+      intervals[r.names[j]] = {r.intervals[j][0], r.intervals[j][1]};
+    out["intervals"] = intervals;
+    out["correlation"] = r.correlation;
+  }
+  out["confidence"] = 0.95;
+  out["sigma_given"] = r.sigma_given;
+  out["residual_scale"] = r.residual_scale;
+  out["condition"] = std::isfinite(r.condition) ? Json(r.condition) : Json(nullptr);
+  if (r.unidentified.empty()) {
+    out["unidentified"] = nullptr;
+  } else {
+    out["unidentified"] = {{"message", r.unidentified},
+                           {"direction", ByName(r.names, r.direction)}};
+  }
+  std::vector<std::string> at_bound;
+  for (std::size_t j = 0; j < r.names.size(); ++j)
+    if (r.at_bound[j]) at_bound.push_back(r.names[j]);
+  out["at_bound"] = at_bound;
+  out["initial"] = ByName(r.names, r.initial);
+  Json bounds = Json::object();
+  for (std::size_t j = 0; j < r.names.size(); ++j) bounds[r.names[j]] = {r.lower[j], r.upper[j]};
+  out["bounds"] = bounds;
+  out["cost"] = r.cost;
+  out["residual_rms"] = r.residual_rms;
+  out["iterations"] = r.starts[r.best_start].iterations;
+  out["converged"] = r.converged;
+  out["loss"] = run.options.loss == FitOptions::Loss::kNone
+                    ? Json("none")
+                    : Json{{ToString(run.options.loss), run.options.loss_scale}};
+  out["jacobian"] = run.options.exact_jacobian ? "exact" : "differences";
+  out["best_start"] = r.best_start;
+  Json starts = Json::array();
+  for (const FitStart& s : r.starts)
+    starts.push_back({{"from", ByName(r.names, s.from)},
+                      {"to", ByName(r.names, s.to)},
+                      {"cost", std::isfinite(s.cost) ? Json(s.cost) : Json(nullptr)},
+                      {"iterations", s.iterations},
+                      {"converged", s.converged},
+                      {"termination", s.termination}});
+  out["starts"] = starts;
+  return out;
+}
+
+void WriteFitFiles(const FitRun& run, const std::string& dir) {
+  const Analysis& setup = *run.setup;
+  app::WriteFileAtomic(dir + "/fit.json", FitJson(run).dump(2) + "\n");
+  app::WriteFileAtomic(dir + "/fit.csv", PointsCsv(run));
+  app::WriteFileAtomic(dir + "/fit_curves.csv", CurvesCsv(run));
+  std::vector<std::pair<std::string, double>> nominals;
+  for (std::size_t j = 0; j < run.fitted.size(); ++j)
+    nominals.emplace_back(run.result.names[j], run.result.estimates[j]);
+  std::string files;
+  for (const std::string& f : run.data_files) files += " " + f;
+  const std::string header = "# " + setup.model->name() + " with " +
+                             std::to_string(nominals.size()) +
+                             " nominal values fitted by torsion-fit to" + files + " (scenario " +
+                             app::ScenarioLabel(setup.scenario) +
+                             "); estimates, errors and intervals: fit.json beside this file.\n";
+  app::WriteFileAtomic(dir + "/fitted.yaml",
+                       ModelTextWith(setup.model->spec().file, header,
+                                     setup.model->name() + "_fitted", nominals, dir));
+  Plots(run, dir);
+}
+
+void PrintFit(const FitRun& run) {
+  const FitResult& r = run.result;
+  std::cout << run.setup->model->name() << ", scenario " << app::ScenarioLabel(run.setup->scenario)
+            << ": " << run.points.size() << " points (" << r.residuals << " residuals), "
+            << r.names.size() << " parameters, " << r.starts.size()
+            << " starts (best: " << r.best_start << ", " << r.starts[r.best_start].iterations
+            << " iterations)\n";
+  std::cout << "  " << std::left << std::setw(10) << "parameter" << std::right << std::setw(13)
+            << "start" << std::setw(13) << "estimate" << std::setw(12) << "std. error"
+            << std::setw(28) << "95% interval"
+            << "\n";
+  for (std::size_t j = 0; j < r.names.size(); ++j) {
+    std::cout << "  " << std::left << std::setw(10) << r.names[j] << std::right
+              << std::setprecision(6) << std::setw(13) << r.initial[j] << std::setw(13)
+              << r.estimates[j];
+    if (!r.standard_errors.empty())
+      std::cout << std::setw(12) << std::setprecision(3) << r.standard_errors[j] << "    ["
+                << std::setprecision(6) << std::setw(10) << r.intervals[j][0] << ", "
+                << std::setw(10) << r.intervals[j][1] << "]";
+    std::cout << (r.at_bound[j] ? "  (on its bound)" : "") << "\n";
+  }
+  std::cout << std::setprecision(6) << "  cost " << r.cost << ", residual rms " << r.residual_rms
+            << (r.sigma_given ? " (in sigmas)" : "") << "\n";
+  if (!r.unidentified.empty()) std::cerr << "warning: " << r.unidentified << "\n";
+  if (!r.converged)
+    std::cerr << "warning: the best start did not converge: " << r.starts[r.best_start].termination
+              << "\n";
+  for (std::size_t j = 0; j < r.names.size(); ++j)
+    if (r.at_bound[j])
+      std::cerr << "warning: " << r.names[j] << " ended on its bound [" << r.lower[j] << ", "
+                << r.upper[j] << "]: the data ask for a value beyond it, and its interval is "
+                << "that of a free parameter\n";
+}
+
+}  // namespace torsion::fit
