@@ -10,6 +10,7 @@ function(torsion_add_test name)
     TORSION_SIM="$<TARGET_FILE:torsion-sim>"
     TORSION_OPT="$<TARGET_FILE:torsion-opt>"
     TORSION_GSA="$<TARGET_FILE:torsion-gsa>"
+    TORSION_FIT="$<TARGET_FILE:torsion-fit>"
     TORSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
@@ -33,6 +34,9 @@ torsion_add_test(speed_table_test)
 torsion_add_test(runup_test)
 torsion_add_test(order_response_test)
 torsion_add_test(calibration_test)
+torsion_add_test(order_data_test)
+torsion_add_test(torsion_fit_test nlohmann_json::nlohmann_json)
+add_dependencies(torsion_fit_test torsion-fit torsion-sim)
 torsion_add_test(profile_test)
 torsion_add_test(evaluator_test)
 torsion_add_test(published_designs_test)
