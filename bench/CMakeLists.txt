@@ -13,3 +13,9 @@ target_include_directories(evaluate_loop PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_executable(nonlinear_bench nonlinear_bench.cpp)
 target_link_libraries(nonlinear_bench PRIVATE torsion::torsion benchmark::benchmark)
 target_compile_definitions(nonlinear_bench PRIVATE TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# Calibration: the fit of psptsTMF's couplings to order data, exact Jacobian against differences.
+add_executable(calibration_bench calibration_bench.cpp)
+target_link_libraries(calibration_bench PRIVATE torsion::torsion torsion::internal benchmark::benchmark yaml-cpp)
+target_compile_definitions(calibration_bench PRIVATE TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_include_directories(calibration_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -17,12 +17,6 @@ double MatrixStep(double x) { return 1e-3 * (x != 0.0 ? std::abs(x) : 1.0); }
 // The step of the residuals' central differences (∛ε relative: truncation and rounding balanced).
 double ResidualStep(double x) { return 6e-6 * std::max(std::abs(x), 1e-3); }
 
-const Eigen::VectorXcd* HarmonicOf(const Network& net, double order) {
-  for (const auto& h : net.harmonics)
-    if (h.order == order) return &h.torque;
-  return nullptr;
-}
-
 }  // namespace
 
 OrderResiduals::OrderResiduals(const Model& model, std::vector<double> base,
@@ -55,6 +49,35 @@ std::vector<double> OrderResiduals::Parameters(const double* x) const {
   return params;
 }
 
+namespace {
+
+// The derivatives of a network's matrices, torques and output rows along one parameter, from
+// the network assembled at x + h and at x − h.
+struct NetworkDerivative {
+  Eigen::MatrixXd K, M, C;
+  std::vector<Eigen::VectorXcd> harmonics;
+  std::vector<Eigen::RowVectorXd> angle, speed;
+
+  NetworkDerivative(const Network& plus, const Network& minus, double h) {
+    const double scale = 1.0 / (2.0 * h);
+    K = (plus.K - minus.K) * scale, M = (plus.M - minus.M) * scale, C = (plus.C - minus.C) * scale;
+    for (std::size_t k = 0; k < plus.harmonics.size(); ++k)
+      harmonics.push_back((plus.harmonics[k].torque - minus.harmonics[k].torque) * scale);
+    for (std::size_t o = 0; o < plus.outputs.size(); ++o) {
+      angle.push_back((plus.outputs[o].angle - minus.outputs[o].angle) * scale);
+      speed.push_back((plus.outputs[o].speed - minus.outputs[o].speed) * scale);
+    }
+  }
+};
+
+int HarmonicIndex(const Network& net, double order) {
+  for (std::size_t k = 0; k < net.harmonics.size(); ++k)
+    if (net.harmonics[k].order == order) return static_cast<int>(k);
+  return -1;
+}
+
+}  // namespace
+
 void OrderResiduals::Solve(const double* x, std::vector<Complex>& z,
                            std::vector<std::vector<Complex>>* dz) const {
   const int np = parameter_count();
@@ -74,12 +97,21 @@ void OrderResiduals::Solve(const double* x, std::vector<Complex>& z,
     dz->assign(points_.size(), std::vector<Complex>(np));
   }
   z.assign(points_.size(), Complex());
+  // Pendulums and tabled torques make every matrix a function of the speed: then the networks
+  // and their derivatives are made at each speed, else once.
   const bool at_speed = net.SpeedDependent();
+  const auto derivatives = [&](double rpm) {
+    std::vector<NetworkDerivative> d;
+    for (int j = 0; dz && j < np; ++j)
+      d.push_back(at_speed ? NetworkDerivative(plus[j].AtSpeed(rpm), minus[j].AtSpeed(rpm), step[j])
+                           : NetworkDerivative(plus[j], minus[j], step[j]));
+    return d;
+  };
+  std::vector<NetworkDerivative> d = at_speed ? std::vector<NetworkDerivative>() : derivatives(0);
   for (const Speed& speed : speeds_) {
-    const auto at = [&](const Network& n) { return at_speed ? n.AtSpeed(speed.rpm) : n; };
-    const Network a = at(net);
-    std::vector<Network> ap, am;
-    for (int j = 0; dz && j < np; ++j) ap.push_back(at(plus[j])), am.push_back(at(minus[j]));
+    const Network speed_net = at_speed ? net.AtSpeed(speed.rpm) : Network();
+    const Network& a = at_speed ? speed_net : net;
+    if (at_speed) d = derivatives(speed.rpm);
     const double omega = AngularSpeed(speed.rpm);
     std::vector<double> done;  // the orders solved at this speed
     for (int first : speed.points) {
@@ -87,29 +119,26 @@ void OrderResiduals::Solve(const double* x, std::vector<Complex>& z,
       if (std::find(done.begin(), done.end(), order) != done.end()) continue;
       done.push_back(order);
       const double w = order * omega;
-      const auto dynamic = [&](const Network& n) -> Eigen::MatrixXcd {
-        return (n.K - w * w * n.M).cast<Complex>() + kI * w * n.C.cast<Complex>();
-      };
-      const auto row = [&](const Network& n, int o) -> Eigen::RowVectorXcd {
-        const Network::Output& out = n.outputs[o];
-        return out.angle.cast<Complex>() + kI * w * out.speed.cast<Complex>();
-      };
-      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(dynamic(a));
-      const Eigen::VectorXcd X = lu.solve(*HarmonicOf(a, order));
+      const int h = HarmonicIndex(a, order);
+      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu((a.K - w * w * a.M).cast<Complex>() +
+                                                     kI * w * a.C.cast<Complex>());
+      const Eigen::VectorXcd X = lu.solve(a.harmonics[h].torque);
       std::vector<Eigen::VectorXcd> dX;
       for (int j = 0; dz && j < np; ++j) {
-        const double scale = 1.0 / (2.0 * step[j]);
-        const Eigen::MatrixXcd dH = (dynamic(ap[j]) - dynamic(am[j])) * scale;
-        const Eigen::VectorXcd dF = (*HarmonicOf(ap[j], order) - *HarmonicOf(am[j], order)) * scale;
-        dX.push_back(lu.solve(dF - dH * X));
+        const Eigen::MatrixXcd dH =
+            (d[j].K - w * w * d[j].M).cast<Complex>() + kI * w * d[j].C.cast<Complex>();
+        dX.push_back(lu.solve(d[j].harmonics[h] - dH * X));
       }
       for (int p : speed.points) {
         if (points_[p].order != order) continue;
         const int o = output_of_point_[p];
-        z[p] = kI * (row(a, o) * X)(0);
+        const Eigen::RowVectorXcd row =
+            a.outputs[o].angle.cast<Complex>() + kI * w * a.outputs[o].speed.cast<Complex>();
+        z[p] = kI * (row * X)(0);
         for (int j = 0; dz && j < np; ++j) {
-          const Eigen::RowVectorXcd drow = (row(ap[j], o) - row(am[j], o)) / (2.0 * step[j]);
-          (*dz)[p][j] = kI * ((drow * X)(0) + (row(a, o) * dX[j])(0));
+          const Eigen::RowVectorXcd drow =
+              d[j].angle[o].cast<Complex>() + kI * w * d[j].speed[o].cast<Complex>();
+          (*dz)[p][j] = kI * ((drow * X)(0) + (row * dX[j])(0));
         }
       }
     }
