@@ -24,8 +24,12 @@ add_executable(torsion-gsa torsion_gsa.cpp gsa/gsa_outputs.cpp)
 target_include_directories(torsion-gsa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gsa)
 target_link_libraries(torsion-gsa PRIVATE torsion_app torsion::plugins)
 
+# torsion-fit; a fit's set-up and record are a library of their own, shared with the Python
+# module's Model.fit.
+add_library(torsion_fit_record STATIC fit/fit_record.cpp fit/fit_setup.cpp)
+target_include_directories(torsion_fit_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fit)
+target_link_libraries(torsion_fit_record PUBLIC torsion_app)
 add_executable(torsion-fit torsion_fit.cpp fit/fit_outputs.cpp)
-target_include_directories(torsion-fit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fit)
-target_link_libraries(torsion-fit PRIVATE torsion_app)
+target_link_libraries(torsion-fit PRIVATE torsion_fit_record)
 
 install(TARGETS torsion-sim torsion-opt torsion-gsa torsion-fit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,7 +2,7 @@
 # __init__.py, its type stub and py.typed — in the build tree at build/python/torsion (tests
 # put build/python on PYTHONPATH), installed into the prefix's site-packages.
 pybind11_add_module(_torsion MODULE module.cpp studies.cpp analysis_keywords.cpp)
-target_link_libraries(_torsion PRIVATE torsion::torsion torsion::plugins)
+target_link_libraries(_torsion PRIVATE torsion::torsion torsion::plugins torsion_fit_record)
 set(TORSION_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/torsion)
 set_target_properties(_torsion PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TORSION_PYTHON_PACKAGE})
 foreach(file __init__.py _torsion.pyi py.typed)

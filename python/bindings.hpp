@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "analysis_keywords.hpp"
@@ -149,7 +150,7 @@ struct PyEvaluator {
   }
 };
 
-// model.pareto(...) and model.sensitivity(...) (studies.cpp).
+// model.pareto(...), model.sensitivity(...) and model.fit(...) (studies.cpp).
 // The studies' option keywords (population=, cov=, …) are those the options structs declare
 // (study_options.hpp), read and checked by the study layer as the programs' flags are.
 py::dict Pareto(const PyModel& model, const std::optional<std::string>& scenario,
@@ -159,6 +160,11 @@ py::dict Sensitivity(const PyModel& model, const std::optional<std::string>& met
                      const std::optional<std::string>& scenario,
                      const std::map<std::string, double>& set, int threads,
                      const py::kwargs& options);
+// Data: order-data CSV files (none: the model's study.fit.data).
+py::dict Fit(const PyModel& model, const std::variant<std::string, std::vector<std::string>>& data,
+             const std::optional<std::vector<std::string>>& parameters,
+             const std::optional<std::string>& scenario, const std::map<std::string, double>& set,
+             const std::optional<std::string>& loss, int threads, const py::kwargs& options);
 // The keywords' help: "population: individuals per generation; …".
 template <typename Options>
 std::string OptionKeywordsDoc() {

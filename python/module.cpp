@@ -327,6 +327,19 @@ void BindModel(py::module_& m) {
             "for Sobol, 'evaluations', 'warnings'}. Keywords over the model's "
             "study.sensitivity:" +
             OptionKeywordsDoc<SensitivityOptions>())
+               .c_str())
+      .def("fit", &Fit, py::arg("data") = std::vector<std::string>{}, py::kw_only(),
+           py::arg("parameters") = py::none(), py::arg("scenario") = py::none(),
+           py::arg("set") = std::map<std::string, double>{}, py::arg("loss") = py::none(),
+           py::arg("threads") = 0,
+           ("Fits design parameters to measured order responses as torsion-fit does: `data` "
+            "one or more CSV files (speed_rpm, signal, order, amplitude[, phase][, sigma]; "
+            "default the model's study.fit.data), `parameters` design parameter names "
+            "(default study.fit.parameters), `loss` 'none', 'huber:δ' or 'cauchy:δ'. Returns "
+            "what fit.json holds: {'estimates', 'standard_errors', 'intervals', 'correlation', "
+            "'unidentified', 'cost', 'residual_rms', 'starts', …}. Keywords over the model's "
+            "study.fit:" +
+            OptionKeywordsDoc<FitOptions>())
                .c_str());
 }
 

@@ -1,7 +1,9 @@
 // The studies from Python: a Pareto search (the model's study.pareto, NSGA-II by default, then
-// its refinement) and global sensitivity indices (M-DRM or Sobol), run by the same plugins as
-// torsion-opt and torsion-gsa, returned as arrays and dicts.
+// its refinement), global sensitivity indices (M-DRM or Sobol) and a calibration, run by the
+// same code as torsion-opt, torsion-gsa and torsion-fit, returned as arrays and dicts.
 #include "bindings.hpp"
+#include "fit_record.hpp"
+#include "fit_setup.hpp"
 #include "register_plugins.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/evaluator_problem.hpp"
@@ -125,6 +127,35 @@ py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method
   out["evaluations"] = r.evaluations;
   out["warnings"] = r.warnings;
   return out;
+}
+
+py::dict Fit(const PyModel& pm, const std::variant<std::string, std::vector<std::string>>& data,
+             const std::optional<std::vector<std::string>>& parameters,
+             const std::optional<std::string>& scenario, const std::map<std::string, double>& set,
+             const std::optional<std::string>& loss, int threads, const py::kwargs& keywords) {
+  const Analysis setup = pm.AnalysisAt(scenario, set);
+  const Model& model = *setup.model;
+  setup.Require({true, true, false, false}, "fit()");
+  fit::FitRun run;
+  run.setup = &setup;
+  std::string list;
+  for (const std::string& name : parameters.value_or(std::vector<std::string>{}))
+    list += (list.empty() ? "" : ",") + name;
+  if (parameters && parameters->empty()) throw UsageError("parameters", "name at least one");
+  run.fitted = fit::FittedParameters(model, list, "parameters");
+  run.options = ResolveFitOptions(model, Given(keywords), Spelling::kKeyword, Threads(threads));
+  if (loss) fit::ApplyLoss(*loss, "loss", run.options);
+  fit::RequireLinear(model, "fit()");
+  const std::vector<std::string> files = std::holds_alternative<std::string>(data)
+                                             ? std::vector<std::string>{std::get<std::string>(data)}
+                                             : std::get<std::vector<std::string>>(data);
+  run.data_files = fit::DataFiles(model, files, "data");
+  run.points = fit::ReadData(model, setup.parameters, run.data_files);
+  {
+    py::gil_scoped_release release;
+    run.result = FitOrderResponses(model, setup.parameters, run.fitted, run.points, run.options);
+  }
+  return py::module_::import("json").attr("loads")(fit::FitJson(run).dump());
 }
 
 }  // namespace torsion::python

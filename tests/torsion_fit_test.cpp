@@ -84,8 +84,9 @@ TEST(TorsionFit, RecoversTheTrueDesignAndWritesAFittedModelThatLoads) {
   EXPECT_EQ(fitted->name(), "psptsTMF_fitted");
   const auto& design = fitted->design_space();
   for (int i = 0; i < design.size(); ++i)
-    if (truth.count(design.names[i]))
+    if (truth.count(design.names[i])) {
       EXPECT_EQ(design.nominal[i], json["estimates"][design.names[i]].get<double>());
+    }
   EXPECT_THAT(Read(dir.path / "fit" / "fitted.yaml"),
               HasSubstr("# primary wheel"));  // comments kept
   EXPECT_TRUE(fs::exists(dir.path / "fit" / "fit_g.torque_order3.gp"));

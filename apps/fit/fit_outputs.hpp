@@ -4,25 +4,12 @@
 // per signal and order and one of the residuals.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
-#include "torsion/analysis.hpp"
-#include "torsion/calibration.hpp"
+#include "fit_record.hpp"
 
 namespace torsion::fit {
 
-struct FitRun {
-  const Analysis* setup = nullptr;
-  std::vector<int> fitted;  // design parameter indices
-  std::vector<std::string> data_files;
-  std::vector<OrderPoint> points;
-  FitOptions options;
-  FitResult result;
-};
-
-nlohmann::ordered_json FitJson(const FitRun& run);
 // Every file into `dir`; fitted.yaml's relative references rebased there.
 void WriteFitFiles(const FitRun& run, const std::string& dir);
 // The table of estimates on stdout; the unidentified combination, a start that did not

@@ -87,5 +87,10 @@ class Model:
     def sensitivity(self, *, method: Optional[str] = None, scenario: Optional[str] = None,
                     set: Dict[str, float] = ..., threads: int = 0,
                     **options: Union[int, float, bool, str, None]) -> Dict[str, Any]: ...
+    # Keywords starts=, max_iterations=, exact_jacobian=: the fields study.fit declares.
+    def fit(self, data: Union[str, Sequence[str]] = ..., *, parameters: Optional[Sequence[str]] = None,
+            scenario: Optional[str] = None, set: Dict[str, float] = ...,
+            loss: Optional[str] = None, threads: int = 0,
+            **options: Union[int, float, bool, str, None]) -> Dict[str, Any]: ...
 
 def load(path: str, set: Dict[str, float] = ...) -> Model: ...

@@ -1,0 +1,29 @@
+// What a fit takes from its caller (torsion-fit's flags, Model.fit's keywords) and from the
+// model's study.fit, checked before any work; `key` is the flag or keyword errors name.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "torsion/model.hpp"
+#include "torsion/order_data.hpp"
+#include "torsion/study_options.hpp"
+
+namespace torsion::fit {
+
+// The fitted parameters: `list` (comma-separated), else study.fit.parameters; each a design
+// parameter, named once, that no scenario sets.
+std::vector<int> FittedParameters(const Model& model, const std::string& list,
+                                  const std::string& key);
+// `files`, else study.fit.data (relative to the model file).
+std::vector<std::string> DataFiles(const Model& model, const std::vector<std::string>& files,
+                                   const std::string& key);
+// none | huber:δ | cauchy:δ over the model's study.fit.loss.
+void ApplyLoss(const std::string& text, const std::string& key, FitOptions& options);
+// Order responses are fitted for linear models only (the harmonic response).
+void RequireLinear(const Model& model, const std::string& key);
+// Every file's rows; a row repeating another file's is refused.
+std::vector<OrderPoint> ReadData(const Model& model, const std::vector<double>& params,
+                                 const std::vector<std::string>& files);
+
+}  // namespace torsion::fit
