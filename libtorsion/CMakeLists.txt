@@ -80,8 +80,12 @@ add_library(torsion
   src/analyses/analysis.cpp
   src/analyses/study.cpp
   # calibration: measured order responses and the fit to them (Ceres)
+  src/calibration/csv_cells.cpp
   src/calibration/order_data.cpp
+  src/calibration/time_data.cpp
+  src/calibration/fit_residuals.cpp
   src/calibration/order_residuals.cpp
+  src/calibration/time_residuals.cpp
   src/calibration/calibration.cpp
 )
 add_library(torsion::torsion ALIAS torsion)

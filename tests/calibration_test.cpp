@@ -206,5 +206,45 @@ TEST(Calibration, APairTheDataSeeOnlyAsASumIsReportedWithItsDirection) {
   EXPECT_LT(std::abs(da + db), 1e-6 * std::abs(da));
 }
 
+TEST(Calibration, ANoisyTimeHistoryGivesTheArcSpringsBreakAndTheFrictionTorque) {
+  // DMF_arc under the high scenario's 3000 N·m: from rest, the twist passes the break x_1 and the
+  // friction T_f holds and slips; ps.torque sampled every 1 ms for 0.4 s at 1000 rpm.
+  const auto model = testing::ShippedModel("DMF_arc");
+  const std::vector<std::string> names = {"x_1", "T_f"};
+  const std::vector<double> truth = {0.10, 45.0};
+  std::vector<double> base = model->ScenarioParameters("high"), true_params = base;
+  for (std::size_t j = 0; j < names.size(); ++j)
+    true_params[model->FindParameter(names[j])] = truth[j];
+  TimeData data;
+  data.signals = {model->FindSignal("ps.torque")};
+  data.step_s = 1e-3;
+  for (int i = 0; i <= 400; ++i) data.time_s.push_back(i * data.step_s);
+  data.values = TimeHistoryAt(*model, true_params, data, 1000.0);
+  double mean = 0, square = 0;
+  for (double v : data.values[0]) mean += v, square += v * v;
+  mean /= data.values[0].size();
+  const double sigma = 0.01 * std::sqrt(square / data.values[0].size() - mean * mean);
+  std::mt19937_64 random(11);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (double& v : data.values[0]) v += noise(random);
+  FitOptions options;
+  options.starts = 2;
+  options.threads = 2;
+  const FitResult r = FitTimeHistory(*model, base, Indices(*model, names), data, 1000.0, options);
+  std::cout << "[ calibration ] DMF_arc time history, 401 samples, noise sigma " << sigma
+            << " N·m (1% of the signal's std): ";
+  for (std::size_t j = 0; j < names.size(); ++j)
+    std::cout << names[j] << " " << r.estimates[j] << " ± " << r.standard_errors[j] << " (true "
+              << truth[j] << ", 95% [" << r.intervals[j][0] << ", " << r.intervals[j][1] << "]) ";
+  std::cout << "residual scale " << r.residual_scale << ", " << r.starts[r.best_start].iterations
+            << " iterations (" << r.starts[r.best_start].termination << ")\n";
+  ASSERT_EQ(r.unidentified, "");
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    EXPECT_LE(r.intervals[j][0], truth[j]) << names[j];
+    EXPECT_GE(r.intervals[j][1], truth[j]) << names[j];
+  }
+  EXPECT_NEAR(r.residual_scale, sigma, 0.15 * sigma);  // the noise's size, estimated
+}
+
 }  // namespace
 }  // namespace torsion

@@ -1,8 +1,8 @@
 // Calibration: the values of some parameters of a model fitted to measured order responses
-// (order_data.hpp) by Ceres' Levenberg–Marquardt within the design's bounds, from several
-// starts, with the covariance of the estimates at the best end point (ceres::Covariance):
-// standard errors, correlations, 95% intervals — and, where the data cannot separate some
-// parameters, the combination they leave undetermined.
+// (order_data.hpp) or to a measured time history (time_data.hpp) by Ceres' Levenberg–Marquardt
+// within the design's bounds, from several starts, with the covariance of the estimates at the best
+// end point (ceres::Covariance): standard errors, correlations, 95% intervals — and, where the data
+// cannot separate some parameters, the combination they leave undetermined.
 #pragma once
 
 #include <array>
@@ -12,6 +12,7 @@
 #include "torsion/model.hpp"
 #include "torsion/order_data.hpp"
 #include "torsion/study_options.hpp"
+#include "torsion/time_data.hpp"
 
 namespace torsion {
 
@@ -58,6 +59,19 @@ struct FitResult {
 FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                             const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
                             const FitOptions& options);
+
+// Fits `fitted` to a measured time history at `speed_rpm`, against the model's own time history
+// from zero relative state (SimulateAnyNetwork: coupling laws included, by the event-locating
+// integrator at a relative tolerance of 1e-10), equal weights, central differences. Throws
+// std::invalid_argument as FitOrderResponses does.
+FitResult FitTimeHistory(const Model& model, const std::vector<double>& base,
+                         const std::vector<int>& fitted, const TimeData& data, double speed_rpm,
+                         const FitOptions& options);
+
+// The model's time history at the data's times, [signal][sample], for `params`.
+std::vector<std::vector<double>> TimeHistoryAt(const Model& model,
+                                               const std::vector<double>& params,
+                                               const TimeData& data, double speed_rpm);
 
 // The model's order responses Z = amplitude·e^{i·phase} at `points` for every parameter's
 // value in `params` (for fit.csv and the plots: the fitted and the starting model).

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "calibration/order_residuals.hpp"
+#include "calibration/time_residuals.hpp"
 #include "torsion/parallel.hpp"
 
 namespace torsion {
@@ -37,7 +38,7 @@ struct Scaling {
 // asked at a new u evaluates all (one solve per speed and order), the others read it.
 class SharedEvaluation {
  public:
-  SharedEvaluation(const OrderResiduals& residuals, const Scaling& scaling, bool exact)
+  SharedEvaluation(const FitResiduals& residuals, const Scaling& scaling, bool exact)
       : residuals_(residuals),
         scaling_(scaling),
         exact_(exact),
@@ -71,7 +72,7 @@ class SharedEvaluation {
   const double* jacobian() const { return jacobian_.data(); }
 
  private:
-  const OrderResiduals& residuals_;
+  const FitResiduals& residuals_;
   const Scaling& scaling_;
   bool exact_;
   std::vector<double> u_, r_, jacobian_;
@@ -111,18 +112,17 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const FitOptions& options) {
 }
 
 // The least-squares problem over u (in `u`'s storage), its blocks reading `shared`.
-std::unique_ptr<ceres::Problem> MakeProblem(const OrderResiduals& residuals, const FitResult& r,
+std::unique_ptr<ceres::Problem> MakeProblem(const FitResiduals& residuals, const FitResult& r,
                                             const Scaling& scaling, SharedEvaluation* shared,
                                             ceres::LossFunction* loss, std::vector<double>& u) {
   ceres::Problem::Options options;
   options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   auto problem = std::make_unique<ceres::Problem>(options);
   const int np = residuals.parameter_count();
-  for (std::size_t p = 0; p < residuals.points().size(); ++p) {
-    const int count = residuals.points()[p].has_phase ? 2 : 1;
-    problem->AddResidualBlock(
-        new PointCost(shared, residuals.first_residual(static_cast<int>(p)), count, np), loss,
-        u.data());
+  int first = 0;
+  for (int count : residuals.blocks()) {
+    problem->AddResidualBlock(new PointCost(shared, first, count, np), loss, u.data());
+    first += count;
   }
   for (int j = 0; j < np; ++j) {
     problem->SetParameterLowerBound(u.data(), j, r.lower[j] / scaling.scale[j]);
@@ -131,7 +131,7 @@ std::unique_ptr<ceres::Problem> MakeProblem(const OrderResiduals& residuals, con
   return problem;
 }
 
-FitStart RunStart(const OrderResiduals& residuals, const FitResult& r, const Scaling& scaling,
+FitStart RunStart(const FitResiduals& residuals, const FitResult& r, const Scaling& scaling,
                   const FitOptions& options, const std::vector<double>& from) {
   const int np = residuals.parameter_count();
   std::vector<double> u(np);
@@ -144,10 +144,11 @@ FitStart RunStart(const OrderResiduals& residuals, const FitResult& r, const Sca
   solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.max_num_iterations = options.max_iterations;
-  // Tight: a noise-free fit should end at the true values to ~1e-10, not at Ceres' 1e-6.
-  solver.function_tolerance = 1e-14;
+  // Tight where the residuals are exact: a noise-free fit should end at the true values to
+  // ~1e-10, not at Ceres' 1e-6.
+  solver.function_tolerance = residuals.tolerance();
   solver.gradient_tolerance = 1e-16;
-  solver.parameter_tolerance = 1e-13;
+  solver.parameter_tolerance = 10 * residuals.tolerance();
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
@@ -171,7 +172,7 @@ std::string Number3(double v) {
 }
 
 // The covariance at the best end point, or what the data leave undetermined.
-void Uncertainty(const OrderResiduals& residuals, const Scaling& scaling, const FitOptions& options,
+void Uncertainty(const FitResiduals& residuals, const Scaling& scaling, const FitOptions& options,
                  FitResult& r) {
   const int np = residuals.parameter_count();
   const int nr = residuals.residual_count();
@@ -251,11 +252,9 @@ void Uncertainty(const OrderResiduals& residuals, const Scaling& scaling, const 
     for (int j = 0; j < np; ++j) r.correlation[i][j] /= r.standard_errors[i] * r.standard_errors[j];
 }
 
-}  // namespace
-
-FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
-                            const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
-                            const FitOptions& options) {
+// The fitted parameters' names, bounds and first start (the model's values within the bounds).
+FitResult Prepared(const Model& model, const std::vector<double>& base,
+                   const std::vector<int>& fitted, const FitOptions& options) {
   std::string invalid;
   if (!options.IsValid(&invalid)) throw std::invalid_argument(invalid);
   const DesignSpace& design = model.design_space();
@@ -271,14 +270,11 @@ FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
     r.upper.push_back(design.upper[index]);
     r.initial.push_back(std::clamp(base[index], design.lower[index], design.upper[index]));
   }
-  const int given = static_cast<int>(
-      std::count_if(points.begin(), points.end(), [](const OrderPoint& p) { return p.has_sigma; }));
-  if (given != 0 && given != static_cast<int>(points.size()))
-    throw std::invalid_argument("sigma is given for " + std::to_string(given) + " of the " +
-                                std::to_string(points.size()) +
-                                " points: give it for every point or for none");
-  r.sigma_given = given != 0;
-  const OrderResiduals residuals(model, base, fitted, points);
+  return r;
+}
+
+// The multi-start fit of `residuals` and the uncertainty at its best end point.
+void Fit(const FitResiduals& residuals, const FitOptions& options, FitResult& r) {
   const int np = residuals.parameter_count();
   r.residuals = residuals.residual_count();
   if (r.residuals <= np)
@@ -318,7 +314,37 @@ FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                          r.estimates[j] >= r.upper[j] - tolerance);
   }
   Uncertainty(residuals, scaling, options, r);
+}
+
+}  // namespace
+
+FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
+                            const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
+                            const FitOptions& options) {
+  FitResult r = Prepared(model, base, fitted, options);
+  const int given = static_cast<int>(
+      std::count_if(points.begin(), points.end(), [](const OrderPoint& p) { return p.has_sigma; }));
+  if (given != 0 && given != static_cast<int>(points.size()))
+    throw std::invalid_argument("sigma is given for " + std::to_string(given) + " of the " +
+                                std::to_string(points.size()) +
+                                " points: give it for every point or for none");
+  r.sigma_given = given != 0;
+  Fit(OrderResiduals(model, base, fitted, points), options, r);
   return r;
+}
+
+FitResult FitTimeHistory(const Model& model, const std::vector<double>& base,
+                         const std::vector<int>& fitted, const TimeData& data, double speed_rpm,
+                         const FitOptions& options) {
+  FitResult r = Prepared(model, base, fitted, options);
+  Fit(TimeResiduals(model, base, fitted, data, speed_rpm, r.lower, r.upper), options, r);
+  return r;
+}
+
+std::vector<std::vector<double>> TimeHistoryAt(const Model& model,
+                                               const std::vector<double>& params,
+                                               const TimeData& data, double speed_rpm) {
+  return TimeResiduals(model, params, {}, data, speed_rpm, {}, {}).Simulated(nullptr);
 }
 
 std::vector<std::array<double, 2>> OrderResponsesAt(const Model& model,

@@ -6,30 +6,11 @@
 #include <map>
 #include <tuple>
 
+#include "calibration/csv_cells.hpp"
 #include "torsion/order_response.hpp"
 
 namespace torsion {
 namespace {
-
-struct Cell {
-  std::string text;
-  int column = 1;  // 1-based, where the cell's text starts
-};
-
-// One CSV line's cells, trimmed of spaces (no quoting: every value is a number or a name).
-std::vector<Cell> SplitCells(const std::string& line) {
-  std::vector<Cell> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = std::min(line.find(',', start), line.size());
-    std::size_t a = start, b = end;
-    while (a < b && (line[a] == ' ' || line[a] == '\t')) ++a;
-    while (b > a && (line[b - 1] == ' ' || line[b - 1] == '\t' || line[b - 1] == '\r')) --b;
-    cells.push_back({line.substr(a, b - a), static_cast<int>(a) + 1});
-    if (end == line.size()) return cells;
-    start = end + 1;
-  }
-}
 
 const std::vector<std::string> kRequired = {"speed_rpm", "signal", "order", "amplitude"};
 const std::vector<std::string> kOptional = {"phase", "sigma"};
@@ -57,10 +38,8 @@ std::vector<OrderPoint> ReadOrderData(const std::string& path, const Model& mode
   bool header = false;
   while (std::getline(in, line)) {
     ++number;
-    const std::vector<Cell> cells = SplitCells(line);
-    if ((cells.size() == 1 && cells[0].text.empty()) ||
-        (!cells.empty() && !cells[0].text.empty() && cells[0].text[0] == '#'))
-      continue;
+    const std::vector<CsvCell> cells = SplitCsvLine(line);
+    if (IsBlankOrComment(cells)) continue;
     const SourceMark row_mark{path, number, 1};
     if (!header) {
       header = true;
@@ -88,7 +67,7 @@ std::vector<OrderPoint> ReadOrderData(const std::string& path, const Model& mode
       throw ModelError(row_mark, "",
                        std::to_string(cells.size()) + " cells where the header has " +
                            std::to_string(column_of.size()));
-    const auto cell = [&](const std::string& name) -> const Cell& {
+    const auto cell = [&](const std::string& name) -> const CsvCell& {
       return cells[column_of.at(name)];
     };
     const auto at = [&](const std::string& name) {

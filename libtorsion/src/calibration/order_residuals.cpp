@@ -14,14 +14,19 @@ constexpr Complex kI(0.0, 1.0);
 
 // The step of the assembly's differences: exact for values entering linearly, whatever it is.
 double MatrixStep(double x) { return 1e-3 * (x != 0.0 ? std::abs(x) : 1.0); }
-// The step of the residuals' central differences (∛ε relative: truncation and rounding balanced).
-double ResidualStep(double x) { return 6e-6 * std::max(std::abs(x), 1e-3); }
+
+std::vector<int> BlockSizes(const std::vector<OrderPoint>& points) {
+  std::vector<int> sizes;
+  for (const OrderPoint& p : points) sizes.push_back(p.has_phase ? 2 : 1);
+  return sizes;
+}
 
 }  // namespace
 
 OrderResiduals::OrderResiduals(const Model& model, std::vector<double> base,
                                std::vector<int> fitted, std::vector<OrderPoint> points)
-    : model_(model),
+    : FitResiduals(static_cast<int>(fitted.size()), BlockSizes(points)),
+      model_(model),
       base_(std::move(base)),
       fitted_(std::move(fitted)),
       points_(std::move(points)) {
@@ -35,8 +40,7 @@ OrderResiduals::OrderResiduals(const Model& model, std::vector<double> base,
     auto s = std::find(signals_.begin(), signals_.end(), point.signal);
     if (s == signals_.end()) s = signals_.insert(signals_.end(), point.signal);
     output_of_point_.push_back(static_cast<int>(s - signals_.begin()));
-    first_.push_back(residual_count_);
-    residual_count_ += point.has_phase ? 2 : 1;
+    first_.push_back(p == 0 ? 0 : first_.back() + blocks()[p - 1]);
     const auto [it, fresh] = speed_index.emplace(point.speed_rpm, static_cast<int>(speeds_.size()));
     if (fresh) speeds_.push_back({point.speed_rpm, {}});
     speeds_[it->second].points.push_back(static_cast<int>(p));
@@ -145,7 +149,7 @@ void OrderResiduals::Solve(const double* x, std::vector<Complex>& z,
   }
 }
 
-void OrderResiduals::Residuals(const std::vector<Complex>& z, double* residuals) const {
+void OrderResiduals::Weighted(const std::vector<Complex>& z, double* residuals) const {
   for (std::size_t p = 0; p < points_.size(); ++p) {
     const OrderPoint& point = points_[p];
     double* r = residuals + first_[p];
@@ -164,32 +168,22 @@ std::vector<Complex> OrderResiduals::Responses(const double* x) const {
   return z;
 }
 
-void OrderResiduals::Evaluate(const double* x, double* residuals, double* jacobian,
-                              bool exact) const {
+double OrderResiduals::DifferenceStep(int, double x) const {
+  return 6e-6 * std::max(std::abs(x), 1e-3);
+}
+
+void OrderResiduals::Residuals(const double* x, double* residuals) const {
+  std::vector<Complex> z;
+  Solve(x, z, nullptr);
+  Weighted(z, residuals);
+}
+
+bool OrderResiduals::ExactJacobian(const double* x, double* residuals, double* jacobian) const {
   const int np = parameter_count();
   std::vector<Complex> z;
-  if (!jacobian || !exact) {
-    Solve(x, z, nullptr);
-    Residuals(z, residuals);
-    if (!jacobian) return;
-    std::vector<double> xs(x, x + np), up(residual_count_), down(residual_count_);
-    for (int j = 0; j < np; ++j) {
-      const double h = ResidualStep(x[j]);
-      xs[j] = x[j] + h;
-      Solve(xs.data(), z, nullptr);
-      Residuals(z, up.data());
-      xs[j] = x[j] - h;
-      Solve(xs.data(), z, nullptr);
-      Residuals(z, down.data());
-      xs[j] = x[j];
-      for (int r = 0; r < residual_count_; ++r)
-        jacobian[r * np + j] = (up[r] - down[r]) / (2.0 * h);
-    }
-    return;
-  }
   std::vector<std::vector<Complex>> dz;
   Solve(x, z, &dz);
-  Residuals(z, residuals);
+  Weighted(z, residuals);
   for (std::size_t p = 0; p < points_.size(); ++p) {
     const OrderPoint& point = points_[p];
     double* row = jacobian + first_[p] * np;
@@ -203,6 +197,7 @@ void OrderResiduals::Evaluate(const double* x, double* residuals, double* jacobi
       }
     }
   }
+  return true;
 }
 
 }  // namespace torsion

@@ -2,7 +2,7 @@
 // value is its signal's order-q response Z = i·row·(K − w²M + iwC)⁻¹·F_q at w = qΩ (row: the
 // signal's angle row + iw·its speed row; Z = amplitude·e^{i·phase}, orders.csv's convention).
 // Residuals are (|Z| − amplitude)/σ, or, where a phase is measured, the real and imaginary
-// parts of (Z − amplitude·e^{i·phase})/σ.
+// parts of (Z − amplitude·e^{i·phase})/σ: a block per point.
 //
 // The exact Jacobian differentiates the solve: dZ = i·(d row·X + row·H⁻¹(dF − dH·X)), one more
 // solve with H's factors per parameter. The derivatives of the assembled matrices (dK, dM, dC,
@@ -14,12 +14,13 @@
 #include <complex>
 #include <vector>
 
+#include "calibration/fit_residuals.hpp"
 #include "torsion/model.hpp"
 #include "torsion/order_data.hpp"
 
 namespace torsion {
 
-class OrderResiduals {
+class OrderResiduals final : public FitResiduals {
  public:
   // `base`: every parameter's value (the scenario's, --set's); `fitted`: the indices of the
   // fitted parameters in it, in the order of x. Throws std::invalid_argument for a model with
@@ -27,28 +28,25 @@ class OrderResiduals {
   OrderResiduals(const Model& model, std::vector<double> base, std::vector<int> fitted,
                  std::vector<OrderPoint> points);
 
-  int residual_count() const { return residual_count_; }
-  int parameter_count() const { return static_cast<int>(fitted_.size()); }
   const std::vector<OrderPoint>& points() const { return points_; }
-  // The first residual of point p (1 residual, or 2 with a phase).
-  int first_residual(int p) const { return first_[p]; }
-
-  // Every residual; with `jacobian` (row-major, residual_count × parameter_count) also their
-  // derivatives: exact, or (exact = false) by central differences of the residuals.
-  void Evaluate(const double* x, double* residuals, double* jacobian, bool exact) const;
   // The model's Z at every point for fitted values x.
   std::vector<std::complex<double>> Responses(const double* x) const;
   // Every parameter's value with x in the fitted places.
   std::vector<double> Parameters(const double* x) const;
 
  private:
+  void Residuals(const double* x, double* residuals) const override;
+  bool ExactJacobian(const double* x, double* residuals, double* jacobian) const override;
+  // ∛ε relative: truncation and rounding balanced.
+  double DifferenceStep(int, double x) const override;
+
   struct Speed {
     double rpm;
     std::vector<int> points;
   };
   void Solve(const double* x, std::vector<std::complex<double>>& z,
              std::vector<std::vector<std::complex<double>>>* dz) const;
-  void Residuals(const std::vector<std::complex<double>>& z, double* residuals) const;
+  void Weighted(const std::vector<std::complex<double>>& z, double* residuals) const;
 
   const Model& model_;
   std::vector<double> base_;
@@ -57,8 +55,7 @@ class OrderResiduals {
   std::vector<int> signals_;          // the signals the points measure, as the network's outputs
   std::vector<int> output_of_point_;  // index into signals_
   std::vector<Speed> speeds_;
-  std::vector<int> first_;
-  int residual_count_ = 0;
+  std::vector<int> first_;  // per point, its first residual (1, or 2 with a phase)
 };
 
 }  // namespace torsion
