@@ -26,10 +26,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> data;
   std::string fit, loss, out;
   std::optional<int> threads;
+  std::optional<double> time_rpm;
   GivenOptions given;  // over the model's study.fit
   cli.add_option("--data", data,
                  "Measured order responses, CSV: speed_rpm,signal,order,amplitude[,phase][,sigma] "
                  "(repeatable; default: the model's study.fit.data)");
+  cli.add_option("--time", time_rpm,
+                 "The data are a time history at this engine speed [rpm]: CSV time_s,SIGNAL,… "
+                 "against the model's from zero relative state (coupling laws included)")
+      ->check(app::FiniteNumber())
+      ->check(app::Within(1e-3, 1e6));
   cli.add_option("--fit", fit,
                  "Design parameters to fit, comma-separated (default: the model's "
                  "study.fit.parameters)");
@@ -50,13 +56,13 @@ int main(int argc, char** argv) {
     run.options =
         ResolveFitOptions(model, given, Spelling::kFlag, threads.value_or(app::DefaultThreads()));
     if (!loss.empty()) fit::ApplyLoss(loss, "--loss", run.options);
-    fit::RequireLinear(model, "MODEL");
-    run.data_files = fit::DataFiles(model, data, "--data");
-    run.points = fit::ReadData(model, setup.parameters, run.data_files);
+    if (!time_rpm) fit::RequireLinear(model, "MODEL");
+    fit::ReadFitData(model, setup.parameters, fit::DataFiles(model, data, "--data"), time_rpm,
+                     "--data", run);
     const std::string dir =
         out.empty() ? app::ResultsDir(model) + "/" + app::ScenarioLabel(setup.scenario) : out;
     app::ClaimResultsFolder(dir, model);
-    run.result = FitOrderResponses(model, setup.parameters, run.fitted, run.points, run.options);
+    fit::RunFit(run);
     fit::WriteFitFiles(run, dir);
     fit::PrintFit(run);
     std::cerr << "wrote " << dir << "/fit.json, fit.csv, fitted.yaml and the plots\n";

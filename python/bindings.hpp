@@ -164,7 +164,8 @@ py::dict Sensitivity(const PyModel& model, const std::optional<std::string>& met
 py::dict Fit(const PyModel& model, const std::variant<std::string, std::vector<std::string>>& data,
              const std::optional<std::vector<std::string>>& parameters,
              const std::optional<std::string>& scenario, const std::map<std::string, double>& set,
-             const std::optional<std::string>& loss, int threads, const py::kwargs& options);
+             const std::optional<std::string>& loss, std::optional<double> time_rpm, int threads,
+             const py::kwargs& options);
 // The keywords' help: "population: individuals per generation; …".
 template <typename Options>
 std::string OptionKeywordsDoc() {

@@ -331,11 +331,13 @@ void BindModel(py::module_& m) {
       .def("fit", &Fit, py::arg("data") = std::vector<std::string>{}, py::kw_only(),
            py::arg("parameters") = py::none(), py::arg("scenario") = py::none(),
            py::arg("set") = std::map<std::string, double>{}, py::arg("loss") = py::none(),
-           py::arg("threads") = 0,
+           py::arg("time_rpm") = py::none(), py::arg("threads") = 0,
            ("Fits design parameters to measured order responses as torsion-fit does: `data` "
             "one or more CSV files (speed_rpm, signal, order, amplitude[, phase][, sigma]; "
             "default the model's study.fit.data), `parameters` design parameter names "
-            "(default study.fit.parameters), `loss` 'none', 'huber:δ' or 'cauchy:δ'. Returns "
+            "(default study.fit.parameters), `loss` 'none', 'huber:δ' or 'cauchy:δ'; with "
+            "`time_rpm` the data are one time history at that speed (time_s, SIGNAL, …), "
+            "fitted against the model's from rest, coupling laws included. Returns "
             "what fit.json holds: {'estimates', 'standard_errors', 'intervals', 'correlation', "
             "'unidentified', 'cost', 'residual_rms', 'starts', …}. Keywords over the model's "
             "study.fit:" +

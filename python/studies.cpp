@@ -1,6 +1,8 @@
 // The studies from Python: a Pareto search (the model's study.pareto, NSGA-II by default, then
 // its refinement), global sensitivity indices (M-DRM or Sobol) and a calibration, run by the
 // same code as torsion-opt, torsion-gsa and torsion-fit, returned as arrays and dicts.
+#include <cmath>
+
 #include "bindings.hpp"
 #include "fit_record.hpp"
 #include "fit_setup.hpp"
@@ -132,7 +134,10 @@ py::dict Sensitivity(const PyModel& pm, const std::optional<std::string>& method
 py::dict Fit(const PyModel& pm, const std::variant<std::string, std::vector<std::string>>& data,
              const std::optional<std::vector<std::string>>& parameters,
              const std::optional<std::string>& scenario, const std::map<std::string, double>& set,
-             const std::optional<std::string>& loss, int threads, const py::kwargs& keywords) {
+             const std::optional<std::string>& loss, std::optional<double> time_rpm, int threads,
+             const py::kwargs& keywords) {
+  if (time_rpm && !(std::isfinite(*time_rpm) && *time_rpm > 0))
+    throw UsageError("time_rpm", "expected an engine speed > 0 [rpm]");
   const Analysis setup = pm.AnalysisAt(scenario, set);
   const Model& model = *setup.model;
   setup.Require({true, true, false, false}, "fit()");
@@ -145,15 +150,15 @@ py::dict Fit(const PyModel& pm, const std::variant<std::string, std::vector<std:
   run.fitted = fit::FittedParameters(model, list, "parameters");
   run.options = ResolveFitOptions(model, Given(keywords), Spelling::kKeyword, Threads(threads));
   if (loss) fit::ApplyLoss(*loss, "loss", run.options);
-  fit::RequireLinear(model, "fit()");
+  if (!time_rpm) fit::RequireLinear(model, "fit()");
   const std::vector<std::string> files = std::holds_alternative<std::string>(data)
                                              ? std::vector<std::string>{std::get<std::string>(data)}
                                              : std::get<std::vector<std::string>>(data);
-  run.data_files = fit::DataFiles(model, files, "data");
-  run.points = fit::ReadData(model, setup.parameters, run.data_files);
+  fit::ReadFitData(model, setup.parameters, fit::DataFiles(model, files, "data"), time_rpm, "data",
+                   run);
   {
     py::gil_scoped_release release;
-    run.result = FitOrderResponses(model, setup.parameters, run.fitted, run.points, run.options);
+    fit::RunFit(run);
   }
   return py::module_::import("json").attr("loads")(fit::FitJson(run).dump());
 }

@@ -123,13 +123,65 @@ void Plots(const FitRun& run, const std::string& dir) {
   app::RenderPlot(dir, "fit_residuals", residuals.str() + "\n");
 }
 
+// Every sample of every signal: measured, the fitted model's, the starting model's.
+std::string TimeCsv(const FitRun& run) {
+  const Model& model = *run.setup->model;
+  const TimeData& data = run.time_data;
+  const auto fitted =
+      TimeHistoryAt(model, Parameters(run, run.result.estimates), data, *run.time_rpm);
+  const auto initial =
+      TimeHistoryAt(model, Parameters(run, run.result.initial), data, *run.time_rpm);
+  std::ostringstream csv;
+  csv << "time_s,signal,measured,fitted,initial,residual\n";
+  for (std::size_t s = 0; s < data.signals.size(); ++s)
+    for (std::size_t i = 0; i < data.time_s.size(); ++i)
+      csv << FormatNumber(data.time_s[i]) << "," << model.signal_names()[data.signals[s]] << ","
+          << FormatNumber(data.values[s][i]) << "," << FormatNumber(fitted[s][i]) << ","
+          << FormatNumber(initial[s][i]) << "," << FormatNumber(fitted[s][i] - data.values[s][i])
+          << "\n";
+  return csv.str();
+}
+
+void TimePlots(const FitRun& run, const std::string& dir) {
+  const Model& model = *run.setup->model;
+  const std::string title = model.name() + ": fit to the time history at " +
+                            FormatNumber(*run.time_rpm) + " rpm (" +
+                            app::ScenarioLabel(run.setup->scenario) + ")";
+  std::ostringstream residuals;
+  residuals << "set title '" << title << ", residuals' noenhanced\nset xlabel 'time [s]'\n"
+            << "set ylabel 'fitted - measured' noenhanced\nset datafile separator ','\n"
+            << "set key outside right\nset xzeroaxis\nplot ";
+  for (std::size_t s = 0; s < run.time_data.signals.size(); ++s) {
+    const std::string& name = model.signal_names()[run.time_data.signals[s]];
+    const std::string select = "(strcol(2) eq '" + name + "')";
+    std::ostringstream plot;
+    plot << "set title '" << title << "' noenhanced\nset xlabel 'time [s]'\nset ylabel '" << name
+         << " [" << Unit(name) << "]' noenhanced\nset datafile separator ','\n"
+         << "set key outside right\nplot 'fit.csv' using 1:(" << select
+         << " ? $3 : 1/0) skip 1 with points pt 7 ps 0.4 " << app::CurveColour(0)
+         << " title 'measured', '' using 1:(" << select << " ? $4 : 1/0) skip 1 with lines lw 2 "
+         << app::CurveColour(1) << " title 'fitted', '' using 1:(" << select
+         << " ? $5 : 1/0) skip 1 with lines lw 1 dt 2 " << app::CurveColour(7)
+         << " title 'start'\n";
+    app::RenderPlot(dir, "fit_" + name + "_time", plot.str());
+    residuals << (s ? ", " : "") << "'fit.csv' using 1:(" << select
+              << " ? $6 : 1/0) skip 1 with points pt 7 ps 0.4 " << app::CurveColour(s) << " title '"
+              << name << "' noenhanced";
+  }
+  app::RenderPlot(dir, "fit_residuals", residuals.str() + "\n");
+}
+
 }  // namespace
 
 void WriteFitFiles(const FitRun& run, const std::string& dir) {
   const Analysis& setup = *run.setup;
   app::WriteFileAtomic(dir + "/fit.json", FitJson(run).dump(2) + "\n");
-  app::WriteFileAtomic(dir + "/fit.csv", PointsCsv(run));
-  app::WriteFileAtomic(dir + "/fit_curves.csv", CurvesCsv(run));
+  if (run.time_rpm) {
+    app::WriteFileAtomic(dir + "/fit.csv", TimeCsv(run));
+  } else {
+    app::WriteFileAtomic(dir + "/fit.csv", PointsCsv(run));
+    app::WriteFileAtomic(dir + "/fit_curves.csv", CurvesCsv(run));
+  }
   std::vector<std::pair<std::string, double>> nominals;
   for (std::size_t j = 0; j < run.fitted.size(); ++j)
     nominals.emplace_back(run.result.names[j], run.result.estimates[j]);
@@ -143,14 +195,22 @@ void WriteFitFiles(const FitRun& run, const std::string& dir) {
   app::WriteFileAtomic(dir + "/fitted.yaml",
                        ModelTextWith(setup.model->spec().file, header,
                                      setup.model->name() + "_fitted", nominals, dir));
-  Plots(run, dir);
+  if (run.time_rpm)
+    TimePlots(run, dir);
+  else
+    Plots(run, dir);
 }
 
 void PrintFit(const FitRun& run) {
   const FitResult& r = run.result;
   std::cout << run.setup->model->name() << ", scenario " << app::ScenarioLabel(run.setup->scenario)
-            << ": " << run.points.size() << " points (" << r.residuals << " residuals), "
-            << r.names.size() << " parameters, " << r.starts.size()
+            << ": ";
+  if (run.time_rpm)
+    std::cout << "a time history at " << *run.time_rpm << " rpm, " << run.time_data.time_s.size()
+              << " samples (" << r.residuals << " residuals), ";
+  else
+    std::cout << run.points.size() << " points (" << r.residuals << " residuals), ";
+  std::cout << r.names.size() << " parameters, " << r.starts.size()
             << " starts (best: " << r.best_start << ", " << r.starts[r.best_start].iterations
             << " iterations)\n";
   std::cout << "  " << std::left << std::setw(10) << "parameter" << std::right << std::setw(13)

@@ -27,7 +27,14 @@ Json FitJson(const FitRun& run) {
   out["model_file"] = setup.model->spec().file;
   out["scenario"] = app::ScenarioLabel(setup.scenario);
   out["data"] = run.data_files;
-  out["points"] = run.points.size();
+  if (run.time_rpm) {
+    out["kind"] = "time_history";
+    out["speed_rpm"] = *run.time_rpm;
+    out["points"] = run.time_data.time_s.size();
+  } else {
+    out["kind"] = "order_responses";
+    out["points"] = run.points.size();
+  }
   out["residuals"] = r.residuals;
   out["parameters"] = r.names;
   out["estimates"] = ByName(r.names, r.estimates);

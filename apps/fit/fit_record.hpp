@@ -4,6 +4,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,9 @@ struct FitRun {
   const Analysis* setup = nullptr;
   std::vector<int> fitted;  // design parameter indices
   std::vector<std::string> data_files;
-  std::vector<OrderPoint> points;
+  std::vector<OrderPoint> points;  // order data, or
+  std::optional<double> time_rpm;  // a time history at this speed (--time):
+  TimeData time_data;
   FitOptions options;
   FitResult result;
 };

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "torsion/calibration.hpp"
 #include "torsion/enum_names.hpp"
 
 namespace torsion::fit {
@@ -92,8 +93,8 @@ void RequireLinear(const Model& model, const std::string& key) {
   if (model.physics() != NetworkPhysics::kLinear)
     throw UsageError(key, "'" + model.name() +
                               "' has coupling laws: fits of their order responses (the Fourier "
-                              "coefficients of periodic orbits) are not computed yet; linear "
-                              "models only");
+                              "coefficients of periodic orbits) are not computed yet; fit a time "
+                              "history at one speed instead, or a linear model");
 }
 
 std::vector<OrderPoint> ReadData(const Model& model, const std::vector<double>& params,
@@ -104,6 +105,29 @@ std::vector<OrderPoint> ReadData(const Model& model, const std::vector<double>& 
     points.insert(points.end(), more.begin(), more.end());
   }
   return points;
+}
+
+void ReadFitData(const Model& model, const std::vector<double>& params,
+                 const std::vector<std::string>& files, std::optional<double> time_rpm,
+                 const std::string& key, FitRun& run) {
+  run.data_files = files;
+  run.time_rpm = time_rpm;
+  if (!time_rpm) {
+    run.points = ReadData(model, params, files);
+    return;
+  }
+  if (files.size() != 1)
+    throw UsageError(
+        key, "a time history fit takes one data file (" + std::to_string(files.size()) + " given)");
+  run.time_data = ReadTimeData(files[0], model);
+}
+
+void RunFit(FitRun& run) {
+  const Analysis& setup = *run.setup;
+  run.result = run.time_rpm ? FitTimeHistory(*setup.model, setup.parameters, run.fitted,
+                                             run.time_data, *run.time_rpm, run.options)
+                            : FitOrderResponses(*setup.model, setup.parameters, run.fitted,
+                                                run.points, run.options);
 }
 
 }  // namespace torsion::fit

@@ -2,12 +2,15 @@
 // model's study.fit, checked before any work; `key` is the flag or keyword errors name.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fit_record.hpp"
 #include "torsion/model.hpp"
 #include "torsion/order_data.hpp"
 #include "torsion/study_options.hpp"
+#include "torsion/time_data.hpp"
 
 namespace torsion::fit {
 
@@ -20,8 +23,15 @@ std::vector<std::string> DataFiles(const Model& model, const std::vector<std::st
                                    const std::string& key);
 // none | huber:δ | cauchy:δ over the model's study.fit.loss.
 void ApplyLoss(const std::string& text, const std::string& key, FitOptions& options);
+// The fit of run's data (FitOrderResponses or FitTimeHistory) into run.result.
+void RunFit(FitRun& run);
 // Order responses are fitted for linear models only (the harmonic response).
 void RequireLinear(const Model& model, const std::string& key);
+// The data of a fit: order responses from every file (a row repeating another file's is
+// refused), or with `time_rpm` the time history of one file. `key` names the data.
+void ReadFitData(const Model& model, const std::vector<double>& params,
+                 const std::vector<std::string>& files, std::optional<double> time_rpm,
+                 const std::string& key, FitRun& run);
 // Every file's rows; a row repeating another file's is refused.
 std::vector<OrderPoint> ReadData(const Model& model, const std::vector<double>& params,
                                  const std::vector<std::string>& files);

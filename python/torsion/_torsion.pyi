@@ -90,7 +90,7 @@ class Model:
     # Keywords starts=, max_iterations=, exact_jacobian=: the fields study.fit declares.
     def fit(self, data: Union[str, Sequence[str]] = ..., *, parameters: Optional[Sequence[str]] = None,
             scenario: Optional[str] = None, set: Dict[str, float] = ...,
-            loss: Optional[str] = None, threads: int = 0,
+            loss: Optional[str] = None, time_rpm: Optional[float] = None, threads: int = 0,
             **options: Union[int, float, bool, str, None]) -> Dict[str, Any]: ...
 
 def load(path: str, set: Dict[str, float] = ...) -> Model: ...
