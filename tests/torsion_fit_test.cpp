@@ -156,4 +156,47 @@ TEST(TorsionFit, BadFlagsParametersAndDataStopBeforeTheFit) {
   EXPECT_THAT(laws.err, HasSubstr("has coupling laws"));
 }
 
+// DMF_arc (an arc spring's break, friction, backlash) from its own time history at one speed:
+// torsion-sim --time writes the CSV torsion-fit --time reads.
+TEST(TorsionFit, ATimeHistoryFitRecoversACouplingLawsValues) {
+  torsion::testing::TempDir dir("torsion_fit_time");
+  fs::create_directories(dir.path);
+  const CommandResult sim =
+      RunCommand(std::string(TORSION_SIM) + " " + Model("DMF_arc") +
+                 " --scenario high --time 1000 --end 0.2 --set x_1=0.1 --set T_f=45 --out " +
+                 (dir.path / "truth").string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const std::string data = (dir.path / "truth" / "time_1000rpm_high.csv").string();
+  const std::string base = Model("DMF_arc") + " --scenario high --data " + data;
+  const CommandResult run =
+      Fit(base + " --time 1000 --fit x_1,T_f --starts 1 --out " + (dir.path / "fit").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("a time history at 1000 rpm, 201 samples (402 residuals)"));
+  const auto json = nlohmann::json::parse(Read(dir.path / "fit" / "fit.json"));
+  EXPECT_EQ(json["kind"], "time_history");
+  EXPECT_NEAR(json["estimates"]["x_1"].get<double>(), 0.1, 1e-6);
+  EXPECT_NEAR(json["estimates"]["T_f"].get<double>(), 45, 1e-3);
+  EXPECT_TRUE(fs::exists(dir.path / "fit" / "fit_ps.torque_time.gp"));
+  EXPECT_NO_THROW(torsion::LoadModel((dir.path / "fit" / "fitted.yaml").string()));
+  // Bad time data, at their place; order data are not a time history.
+  std::ofstream(dir.path / "uneven.csv") << "time_s,ps.torque\n0,1\n0.001,2\n0.0025,3\n";
+  std::ofstream(dir.path / "unknown.csv") << "time_s,ps.torq\n0,1\n0.001,2\n";
+  std::ofstream(dir.path / "orders.csv") << "speed_rpm,signal,order,amplitude\n1000,g.torque,3,1\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"uneven.csv", "uneven.csv:4:1: time_s: times step evenly from a multiple of the step"},
+      {"unknown.csv", "unknown.csv:1:8: unknown signal column 'ps.torq' (did you mean"},
+      {"orders.csv", "orders.csv:1:1: missing column 'time_s'"},
+  };
+  for (const auto& [file, message] : cases) {
+    const CommandResult bad =
+        Fit(Model("DMF_arc") + " --time 1000 --fit T_f --data " + (dir.path / file).string() +
+            " --out " + (dir.path / "bad").string());
+    EXPECT_EQ(bad.status, 2) << file;
+    EXPECT_THAT(bad.err, HasSubstr(message)) << file;
+  }
+  const CommandResult two = Fit(base + " --data " + data + " --time 1000 --fit T_f");
+  EXPECT_EQ(two.status, 2);
+  EXPECT_THAT(two.err, HasSubstr("a time history fit takes one data file (2 given)"));
+}
+
 }  // namespace

@@ -23,6 +23,16 @@ TimeData ReadTimeData(const std::string& path, const Model& model) {
     if (IsBlankOrComment(cells)) continue;
     if (!header) {
       header = true;
+      const auto has = [&](const std::string& name) {
+        return std::any_of(cells.begin(), cells.end(),
+                           [&](const CsvCell& cell) { return cell.text == name; });
+      };
+      if (!has("time_s"))
+        throw ModelError({path, number, 1}, "",
+                         std::string("missing column 'time_s'") +
+                             (has("speed_rpm") ? " (these look like order data: give them "
+                                                 "without --time)"
+                                               : ""));
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const SourceMark at{path, number, cells[c].column};
         const std::string& name = cells[c].text;
