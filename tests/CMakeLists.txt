@@ -64,7 +64,7 @@ torsion_add_test(hostile_inputs_test)
 add_dependencies(hostile_inputs_test torsion-sim torsion-opt torsion-gsa)
 torsion_add_test(interrupt_cleanup_test torsion_app)
 torsion_add_test(flag_values_test)
-add_dependencies(flag_values_test torsion-sim torsion-opt torsion-gsa)
+add_dependencies(flag_values_test torsion-sim torsion-opt torsion-gsa torsion-fit)
 
 # The installed CMake package, used by an out-of-tree project (examples/consumer). Not under
 # sanitizers: the consumer is built with plain flags.

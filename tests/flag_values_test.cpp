@@ -1,4 +1,4 @@
-// Every numeric flag of the three programs reads its value as a model file reads a number: a
+// Every numeric flag of the four programs reads its value as a model file reads a number: a
 // finite decimal. NaN, infinities, hexadecimal, overflow and text are refused at parse time
 // with exit 2 and the flag named, before any model is read; a good value passes the flag.
 #include <gmock/gmock.h>
@@ -27,12 +27,13 @@ struct Flag {
 };
 
 std::vector<Flag> NumericFlags() {
-  const std::string sim = TORSION_SIM, opt = TORSION_OPT, gsa = TORSION_GSA;
+  const std::string sim = TORSION_SIM, opt = TORSION_OPT, gsa = TORSION_GSA, fit = TORSION_FIT;
   return {{sim, "--time", "1000"},     {sim, "--end", "2"},
           {sim, "--step", "1e-3"},     {sim, "--speed", "1200"},
           {sim, "--duration", "5"},    {sim, "--tolerance", "1e-9"},
           {opt, "--time-rpm", "1200"}, {opt, "--checkpoint-every", "0.5"},
-          {gsa, "--cov", "0.1"},       {gsa, "--tolerance", "1e-8"}};
+          {gsa, "--cov", "0.1"},       {gsa, "--tolerance", "1e-8"},
+          {fit, "--time", "1000"},     {fit, "--starts", "4"}};
 }
 
 const std::vector<std::string> kBadValues = {"nan",  "NaN",   "-nan", "inf",   "-inf",
@@ -95,7 +96,7 @@ struct Domain {
 };
 
 std::vector<Domain> Domains() {
-  const std::string sim = TORSION_SIM, opt = TORSION_OPT, gsa = TORSION_GSA;
+  const std::string sim = TORSION_SIM, opt = TORSION_OPT, gsa = TORSION_GSA, fit = TORSION_FIT;
   const double any = std::numeric_limits<double>::quiet_NaN();
   return {{sim, "--time", 1e-3, 1e5, false},      {sim, "--end", 1e-6, 1e4, false},
           {sim, "--step", 1e-7, 10, false},       {sim, "--speed", 1e-3, 1e5, false},
@@ -104,11 +105,13 @@ std::vector<Domain> Domains() {
           {opt, "--population", 4, 1e5, true},    {opt, "--generations", 0, 1e6, true},
           {opt, "--seed", 0, 2147483647.0, true}, {gsa, "--cov", 0, 1, false},
           {gsa, "--points", 1, 64, true},         {gsa, "--samples", 16, 4194304, true},
-          {gsa, "--bootstrap", 0, 1e5, true},     {gsa, "--tolerance", any, any, false}};
+          {gsa, "--bootstrap", 0, 1e5, true},     {gsa, "--tolerance", any, any, false},
+          {fit, "--time", 1e-3, 1e6, false},      {fit, "--starts", 1, 1e4, true},
+          {fit, "--max-iterations", 1, 1e5, true}};
 }
 
 // How many values: 60, or TORSION_GENERATED_FLAG_VALUES (CI's sanitizer build sets 20: there
-// each of the 16 flags' runs costs a quarter of a second, 235 s for 60 values).
+// each of the 19 flags' runs costs a quarter of a second, 235 s for 60 values).
 int GeneratedCount() {
   const char* given = std::getenv("TORSION_GENERATED_FLAG_VALUES");
   return given ? std::max(16, std::atoi(given)) : 60;
