@@ -110,8 +110,8 @@ std::vector<Domain> Domains() {
           {fit, "--max-iterations", 1, 1e5, true}};
 }
 
-// How many values: 60, or TORSION_GENERATED_FLAG_VALUES (CI's sanitizer build sets 20: there
-// each of the 19 flags' runs costs a quarter of a second, 235 s for 60 values).
+// How many values: 60, or TORSION_GENERATED_FLAG_VALUES (CI's sanitizer build sets 16: there
+// each of the 19 flags' runs costs a quarter of a second, 101 s for 20 values).
 int GeneratedCount() {
   const char* given = std::getenv("TORSION_GENERATED_FLAG_VALUES");
   return given ? std::max(16, std::atoi(given)) : 60;
