@@ -9,7 +9,6 @@
 #include "fit_setup.hpp"
 #include "interrupt_cleanup.hpp"
 #include "torsion/calibration.hpp"
-#include "torsion/enum_names.hpp"
 #include "torsion/study.hpp"
 
 using namespace torsion;

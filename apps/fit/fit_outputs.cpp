@@ -38,9 +38,7 @@ std::vector<std::pair<int, double>> Curves(const std::vector<OrderPoint>& points
 }
 
 std::vector<double> Parameters(const FitRun& run, const std::vector<double>& values) {
-  std::vector<double> params = run.setup->parameters;
-  for (std::size_t j = 0; j < run.fitted.size(); ++j) params[run.fitted[j]] = values[j];
-  return params;
+  return WithFitted(run.setup->parameters, run.fitted, values.data());
 }
 
 // The fitted and the starting model over 301 speeds spanning each curve's data.

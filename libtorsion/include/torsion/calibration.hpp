@@ -73,6 +73,10 @@ std::vector<std::vector<double>> TimeHistoryAt(const Model& model,
                                                const std::vector<double>& params,
                                                const TimeData& data, double speed_rpm);
 
+// Every parameter's value: `base` with x[j] in the place fitted[j].
+std::vector<double> WithFitted(std::vector<double> base, const std::vector<int>& fitted,
+                               const double* x);
+
 // The model's order responses Z = amplitude·e^{i·phase} at `points` for every parameter's
 // value in `params` (for fit.csv and the plots: the fitted and the starting model).
 std::vector<std::array<double, 2>> OrderResponsesAt(const Model& model,

@@ -318,6 +318,12 @@ void Fit(const FitResiduals& residuals, const FitOptions& options, FitResult& r)
 
 }  // namespace
 
+std::vector<double> WithFitted(std::vector<double> base, const std::vector<int>& fitted,
+                               const double* x) {
+  for (std::size_t j = 0; j < fitted.size(); ++j) base[fitted[j]] = x[j];
+  return base;
+}
+
 FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                             const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
                             const FitOptions& options) {

@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "torsion/calibration.hpp"
+
 namespace torsion {
 namespace {
 
@@ -47,12 +49,6 @@ OrderResiduals::OrderResiduals(const Model& model, std::vector<double> base,
   }
 }
 
-std::vector<double> OrderResiduals::Parameters(const double* x) const {
-  std::vector<double> params = base_;
-  for (std::size_t j = 0; j < fitted_.size(); ++j) params[fitted_[j]] = x[j];
-  return params;
-}
-
 namespace {
 
 // The derivatives of a network's matrices, torques and output rows along one parameter, from
@@ -85,7 +81,7 @@ int HarmonicIndex(const Network& net, double order) {
 void OrderResiduals::Solve(const double* x, std::vector<Complex>& z,
                            std::vector<std::vector<Complex>>* dz) const {
   const int np = parameter_count();
-  const std::vector<double> params = Parameters(x);
+  const std::vector<double> params = WithFitted(base_, fitted_, x);
   const Network net = model_.Assemble(params.data(), signals_);
   std::vector<Network> plus, minus;
   std::vector<double> step;

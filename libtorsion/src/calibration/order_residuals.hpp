@@ -31,8 +31,6 @@ class OrderResiduals final : public FitResiduals {
   const std::vector<OrderPoint>& points() const { return points_; }
   // The model's Z at every point for fitted values x.
   std::vector<std::complex<double>> Responses(const double* x) const;
-  // Every parameter's value with x in the fitted places.
-  std::vector<double> Parameters(const double* x) const;
 
  private:
   void Residuals(const double* x, double* residuals) const override;

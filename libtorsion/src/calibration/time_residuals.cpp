@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "torsion/calibration.hpp"
 #include "torsion/time_history.hpp"
 
 namespace torsion {
@@ -21,8 +22,7 @@ TimeResiduals::TimeResiduals(const Model& model, std::vector<double> base, std::
       upper_(std::move(upper)) {}
 
 std::vector<std::vector<double>> TimeResiduals::Simulated(const double* x) const {
-  std::vector<double> params = base_;
-  for (std::size_t j = 0; x && j < fitted_.size(); ++j) params[fitted_[j]] = x[j];
+  const std::vector<double> params = x ? WithFitted(base_, fitted_, x) : base_;
   const Network net = model_.Assemble(params.data(), data_.signals);
   const double end = (data_.first + static_cast<double>(data_.time_s.size()) - 1) * data_.step_s;
   const TimeHistory history = SimulateAnyNetwork(net, speed_rpm_, end, data_.step_s, 1e-10);
