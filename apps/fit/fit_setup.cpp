@@ -43,9 +43,8 @@ std::vector<int> FittedParameters(const Model& model, const std::string& list,
   const auto& spec = model.spec().study.fit;
   const std::vector<std::string> names = list.empty() ? spec.parameters : SplitList(list);
   if (names.empty())
-    throw UsageError("--fit",
-                     "name the parameters to fit (--fit k_ps,c_ps or the model's "
-                     "study.fit.parameters)");
+    throw UsageError(key, "name the parameters to fit (" + key +
+                              " k_ps,c_ps or the model's study.fit.parameters)");
   std::vector<int> out;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const int index = model.FindParameter(names[i]);
@@ -83,9 +82,8 @@ std::vector<std::string> DataFiles(const Model& model, const std::vector<std::st
   for (const std::string& file : model.spec().study.fit.data)
     out.push_back(std::filesystem::path(file).is_absolute() ? file : (folder / file).string());
   if (out.empty())
-    throw UsageError("--data",
-                     "give the measured order responses (--data FILE.csv or the "
-                     "model's study.fit.data)");
+    throw UsageError(key, "give the measured order responses (" + key +
+                              " FILE.csv or the model's study.fit.data)");
   return out;
 }
 

@@ -49,7 +49,9 @@ def test_fit_keywords_are_checked_before_the_fit(tmp_path):
         model.fit(data, parameters=["k_ps"], startz=3)
     with pytest.raises(torsion.UsageError, match="loss: expected none, huber"):
         model.fit(data, parameters=["k_ps"], loss="huber")
-    with pytest.raises(torsion.UsageError, match="data: give the measured order responses"):
+    with pytest.raises(torsion.UsageError, match="^data: give the measured order responses"):
         model.fit(parameters=["k_ps"])
+    with pytest.raises(torsion.UsageError, match="^parameters: name the parameters to fit"):
+        model.fit(data)
     with pytest.raises(torsion.ModelError, match="nothere.csv: cannot read the data file"):
         model.fit(str(tmp_path / "nothere.csv"), parameters=["k_ps"])
