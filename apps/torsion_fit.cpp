@@ -55,7 +55,6 @@ int main(int argc, char** argv) {
     run.options =
         ResolveFitOptions(model, given, Spelling::kFlag, threads.value_or(app::DefaultThreads()));
     if (!loss.empty()) fit::ApplyLoss(loss, "--loss", run.options);
-    if (!time_rpm) fit::RequireLinear(model, "MODEL");
     fit::ReadFitData(model, setup.parameters, fit::DataFiles(model, data, "--data"), time_rpm,
                      "--data", run);
     const std::string dir =

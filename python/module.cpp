@@ -173,11 +173,17 @@ py::dict OrderResponseOf(const PyModel& m, const std::optional<std::vector<doubl
   OrderResponse r;
   {
     py::gil_scoped_release release;
-    r = ComputeOrderResponse(net, setup.speeds.Speeds(), order_list);
+    r = ComputeOrderResponse(net, setup.speeds.Speeds(), order_list,
+                             setup.solver.integrator_tolerance);
   }
   py::dict out;
   out["speed_rpm"] = ToArray(r.speeds_rpm);
   out["orders"] = r.orders;
+  if (!r.orbits.empty()) {
+    std::vector<std::string> orbits;
+    for (const OrbitStatus& status : r.orbits) orbits.push_back(status.Name());
+    out["orbit"] = orbits;
+  }
   for (std::size_t o = 0; o < names.size(); ++o) {
     const auto matrix = [&](const std::vector<std::vector<double>>& rows) {
       Array a({rows.size(), r.speeds_rpm.size()});

@@ -150,7 +150,6 @@ py::dict Fit(const PyModel& pm, const std::variant<std::string, std::vector<std:
   run.fitted = fit::FittedParameters(model, list, "parameters");
   run.options = ResolveFitOptions(model, Given(keywords), Spelling::kKeyword, Threads(threads));
   if (loss) fit::ApplyLoss(*loss, "loss", run.options);
-  if (!time_rpm) fit::RequireLinear(model, "fit()");
   const std::vector<std::string> files = std::holds_alternative<std::string>(data)
                                              ? std::vector<std::string>{std::get<std::string>(data)}
                                              : std::get<std::vector<std::string>>(data);

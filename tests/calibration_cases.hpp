@@ -32,15 +32,19 @@ inline std::vector<int> Indices(const Model& model, const std::vector<std::strin
   return out;
 }
 
-// The order responses of `signal` at the model's speeds for `truth`, as measured points.
+// The order responses of `signal` at the model's speeds (or `speeds`) for `truth` (over the
+// nominal values, or `base`), as measured points.
 inline std::vector<OrderPoint> Synthetic(const Model& model, const std::vector<std::string>& names,
                                          const std::vector<double>& truth,
-                                         const std::string& signal, bool phase) {
-  std::vector<double> params = model.NominalParameters();
+                                         const std::string& signal, bool phase,
+                                         std::vector<double> base = {},
+                                         std::vector<double> speeds = {}) {
+  std::vector<double> params = base.empty() ? model.NominalParameters() : std::move(base);
+  if (speeds.empty()) speeds = model.speeds().Speeds();
   for (std::size_t j = 0; j < names.size(); ++j) params[model.FindParameter(names[j])] = truth[j];
   const int s = model.FindSignal(signal);
   const Network net = model.Assemble(params.data(), {s});
-  const std::vector<double> orders = ExcitedOrders(net), speeds = model.speeds().Speeds();
+  const std::vector<double> orders = ExcitedOrders(net);
   const OrderResponse r = ComputeOrderResponse(net, speeds, orders);
   std::vector<OrderPoint> points;
   for (std::size_t q = 0; q < orders.size(); ++q)

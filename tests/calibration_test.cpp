@@ -206,6 +206,34 @@ TEST(Calibration, APairTheDataSeeOnlyAsASumIsReportedWithItsDirection) {
   EXPECT_LT(std::abs(da + db), 1e-6 * std::abs(da));
 }
 
+// DMF_arc under the high scenario's 3000 N·m (the mean twist past the break x_1, the friction
+// sticking and slipping): its order-3 responses are the Fourier coefficients of its periodic
+// orbits, the Jacobian central differences of them.
+TEST(Calibration, NoiseFreeOrderDataOfCouplingLawsGiveTheTrueValuesBack) {
+  const auto model = testing::ShippedModel("DMF_arc");
+  const std::vector<std::string> names = {"x_1", "T_f", "c_ps"};
+  const std::vector<double> truth = {0.10, 45.0, 40.0};
+  std::vector<double> speeds;
+  for (double rpm = 600; rpm <= 2000; rpm += 50) speeds.push_back(rpm);
+  const std::vector<double> base = model->ScenarioParameters("high");
+  std::vector<OrderPoint> points =
+      Synthetic(*model, names, truth, "ps.torque", false, base, speeds);
+  const std::vector<OrderPoint> g =
+      Synthetic(*model, names, truth, "g.torque", false, base, speeds);
+  points.insert(points.end(), g.begin(), g.end());
+  FitOptions options;
+  options.starts = 1;
+  const FitResult r = FitOrderResponses(*model, base, Indices(*model, names), points, options);
+  const FitStart& first = r.starts[0];
+  std::cout << "[ calibration ] DMF_arc (high), x_1, T_f, c_ps from " << points.size()
+            << " order-3 amplitudes of its orbits, central differences: from the model's values "
+            << first.iterations << " iterations, worst relative error "
+            << WorstRelative(r.estimates, truth) << ", cost " << r.cost << "\n";
+  EXPECT_TRUE(first.converged);
+  EXPECT_LT(WorstRelative(r.estimates, truth), 1e-6);
+  EXPECT_EQ(r.unidentified, "");
+}
+
 TEST(Calibration, ANoisyTimeHistoryGivesTheArcSpringsBreakAndTheFrictionTorque) {
   // DMF_arc under the high scenario's 3000 N·m: from rest, the twist passes the break x_1 and the
   // friction T_f holds and slips; ps.torque sampled every 1 ms for 0.4 s at 1000 rpm.

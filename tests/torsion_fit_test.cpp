@@ -150,10 +150,27 @@ TEST(TorsionFit, BadFlagsParametersAndDataStopBeforeTheFit) {
     EXPECT_THAT(run.err, HasSubstr(message)) << args;
   }
   EXPECT_FALSE(fs::exists(dir.path / "out" / "fit.json"));
-  const CommandResult laws =
-      Fit(Model("DMF_arc") + " --data " + data + " --fit x_1 --out " + (dir.path / "arc").string());
-  EXPECT_EQ(laws.status, 2);
-  EXPECT_THAT(laws.err, HasSubstr("has coupling laws"));
+}
+
+// DMF_arc's order responses (its periodic orbits' coefficients, with their `orbit` column) as
+// torsion-sim --sweep --orders writes them, as the data of torsion-fit.
+TEST(TorsionFit, OrderDataOfCouplingLawsRecoverTheirValues) {
+  torsion::testing::TempDir dir("torsion_fit_orbits");
+  fs::create_directories(dir.path);
+  const CommandResult sim =
+      RunCommand(std::string(TORSION_SIM) + " " + Model("DMF_arc") +
+                 " --scenario high --sweep --orders 3 --set x_1=0.1 --set T_f=45 --out " +
+                 (dir.path / "truth").string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const CommandResult run = Fit(Model("DMF_arc") + " --scenario high --data " +
+                                (dir.path / "truth" / "orders.csv").string() +
+                                " --fit x_1,T_f --starts 1 --out " + (dir.path / "fit").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto json = nlohmann::json::parse(Read(dir.path / "fit" / "fit.json"));
+  EXPECT_EQ(json["jacobian"], "differences");
+  EXPECT_NEAR(json["estimates"]["x_1"].get<double>(), 0.1, 1e-7);
+  EXPECT_NEAR(json["estimates"]["T_f"].get<double>(), 45, 1e-5);
+  EXPECT_TRUE(fs::exists(dir.path / "fit" / "fit_ps.torque_order3.gp"));
 }
 
 // DMF_arc (an arc spring's break, friction, backlash) from its own time history at one speed:

@@ -411,9 +411,21 @@ TEST(TorsionSim, SweepOrdersWritesOrderResponses) {
   EXPECT_EQ(idle.status, 2);
   EXPECT_THAT(idle.err, HasSubstr("--orders: no torque of the model excites order 4.5 (its "
                                   "orders: 3)"));
-  const CommandResult laws = Sim(Model("DMF_arc") + " --sweep --orders 3");
-  EXPECT_EQ(laws.status, 2);
-  EXPECT_THAT(laws.err, HasSubstr("--orders: order responses of a model with coupling laws"));
+  // With coupling laws, the periodic orbits' coefficients and each speed's orbit.
+  const fs::path arc = tmp.path / "arc";
+  const CommandResult laws =
+      Sim(Model("DMF_arc") + " --sweep --orders 3 --scenario high --out " + arc.string());
+  ASSERT_EQ(laws.status, 0) << laws.err;
+  std::ifstream in(arc / "orders.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "speed_rpm,signal,order,amplitude,phase,orbit");
+  int lines = 0, periodic = 0;
+  for (; std::getline(in, line); ++lines)
+    periodic += line.size() > 9 && line.compare(line.size() - 9, 9, ",periodic") == 0;
+  EXPECT_EQ(periodic, lines);
+  EXPECT_EQ(lines % 141, 0);
+  EXPECT_GT(lines, 0);
   const CommandResult both = Sim(Model("DMF_arc") + " --sweep --continuation --orders 3");
   EXPECT_EQ(both.status, 2);
   EXPECT_THAT(both.err, HasSubstr("--orders: has no effect with --continuation"));

@@ -75,7 +75,7 @@ Json FitJson(const FitRun& run) {
   out["loss"] = run.options.loss == FitOptions::Loss::kNone
                     ? Json("none")
                     : Json{{ToString(run.options.loss), run.options.loss_scale}};
-  out["jacobian"] = run.options.exact_jacobian ? "exact" : "differences";
+  out["jacobian"] = r.exact_jacobian ? "exact" : "differences";
   out["best_start"] = r.best_start;
   Json starts = Json::array();
   for (const FitStart& s : r.starts)

@@ -87,14 +87,6 @@ std::vector<std::string> DataFiles(const Model& model, const std::vector<std::st
   return out;
 }
 
-void RequireLinear(const Model& model, const std::string& key) {
-  if (model.physics() != NetworkPhysics::kLinear)
-    throw UsageError(key, "'" + model.name() +
-                              "' has coupling laws: fits of their order responses (the Fourier "
-                              "coefficients of periodic orbits) are not computed yet; fit a time "
-                              "history at one speed instead, or a linear model");
-}
-
 std::vector<OrderPoint> ReadData(const Model& model, const std::vector<double>& params,
                                  const std::vector<std::string>& files) {
   std::vector<OrderPoint> points;

@@ -25,8 +25,6 @@ std::vector<std::string> DataFiles(const Model& model, const std::vector<std::st
 void ApplyLoss(const std::string& text, const std::string& key, FitOptions& options);
 // The fit of run's data (FitOrderResponses or FitTimeHistory) into run.result.
 void RunFit(FitRun& run);
-// Order responses are fitted for linear models only (the harmonic response).
-void RequireLinear(const Model& model, const std::string& key);
 // The data of a fit: order responses from every file (a row repeating another file's is
 // refused), or with `time_rpm` the time history of one file. `key` names the data.
 void ReadFitData(const Model& model, const std::vector<double>& params,

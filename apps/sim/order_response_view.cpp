@@ -18,20 +18,26 @@ void WriteOrderResponse(const Analysis& setup, const std::string& orders_text,
   const std::vector<double> orders = ParseOrders(orders_text, net);
   if (const std::string why = WhyNoOrderResponse(net, orders); !why.empty())
     throw UsageError("--orders", why);
-  const OrderResponse r = ComputeOrderResponse(net, setup.speeds.Speeds(), orders);
+  const OrderResponse r =
+      ComputeOrderResponse(net, setup.speeds.Speeds(), orders, setup.solver.integrator_tolerance);
+  // With coupling laws, the `orbit` of each speed as the sweep names it (periodic, subharmonic:K,
+  // aperiodic): what the coefficients are of.
+  const bool orbits = !r.orbits.empty();
   std::ostringstream csv;
-  csv << "speed_rpm,signal,order,amplitude,phase\n";
+  csv << "speed_rpm,signal,order,amplitude,phase" << (orbits ? ",orbit" : "") << "\n";
   // By signal, then order, then speed: each curve's rows together (the plot draws them so).
   for (std::size_t o = 0; o < net.outputs.size(); ++o)
     for (std::size_t q = 0; q < orders.size(); ++q)
       for (std::size_t i = 0; i < r.speeds_rpm.size(); ++i)
         csv << FormatNumber(r.speeds_rpm[i]) << "," << net.outputs[o].name << ","
             << FormatNumber(orders[q]) << "," << FormatNumber(r.amplitude[o][q][i]) << ","
-            << FormatNumber(r.phase[o][q][i]) << "\n";
+            << FormatNumber(r.phase[o][q][i]) << (orbits ? "," + r.orbits[i].Name() : std::string())
+            << "\n";
   WriteFileAtomic(dir + "/orders.csv", csv.str());
   // The coupling torques' orders against speed, one curve each (gnuplot picks the rows).
   std::ostringstream plot;
-  plot << "set title '" << model.name() << ": order responses (" << ScenarioLabel(setup.scenario)
+  plot << "set title '" << model.name() << ": order responses"
+       << (orbits ? " of the periodic orbits" : "") << " (" << ScenarioLabel(setup.scenario)
        << ")' noenhanced\nset xlabel 'engine speed [rpm]'\n"
        << "set ylabel 'amplitude of the order [N·m]'\nset logscale y\n"
        << "set datafile separator ','\nplot ";

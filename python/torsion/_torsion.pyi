@@ -75,6 +75,7 @@ class Model:
               orders: Optional[Sequence[float]] = None, signals: Optional[Sequence[str]] = None,
               scenario: Optional[str] = None, set: Dict[str, float] = ...,
               design: Optional[ArrayLike] = None, tolerance: float = 1e-9) -> Dict[str, Any]: ...
+    # With coupling laws, the periodic orbits' coefficients and result["orbit"] per speed.
     def order_response(self, *, orders: Optional[Sequence[float]] = None,
                        signals: Optional[Sequence[str]] = None, scenario: Optional[str] = None,
                        set: Dict[str, float] = ...,

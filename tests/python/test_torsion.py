@@ -233,8 +233,24 @@ def test_order_response_is_torsion_sim_orders(tmp_path):
     assert checked == 2 * 2 * len(result["speed_rpm"])
     with pytest.raises(torsion.UsageError, match="orders: no torque of the model excites order 4.5"):
         torsion.load(model_path("DMF")).order_response(orders=[4.5])
-    with pytest.raises(torsion.UsageError, match="orders: order responses of a model with coupling"):
-        torsion.load(model_path("DMF_arc")).order_response()
+    # With coupling laws: the periodic orbits' coefficients, and each speed's orbit.
+    status, _, err = run(app("torsion-sim"), model_path("DMF_arc"), "--scenario", "high",
+                         "--sweep", "--orders", "3", "--out", str(tmp_path / "arc"))
+    assert status == 0, err
+    lines = open(tmp_path / "arc" / "orders.csv").read().split()
+    assert lines[0] == "speed_rpm,signal,order,amplitude,phase,orbit"
+    result = torsion.load(model_path("DMF_arc")).order_response(scenario="high")
+    assert result["orbit"] == ["periodic"] * len(result["speed_rpm"])
+    checked = 0
+    for speed, signal, _, amplitude, phase, orbit in (line.split(",") for line in lines[1:]):
+        if signal not in result:
+            continue
+        checked += 1
+        i = list(result["speed_rpm"]).index(float(speed))
+        assert result[signal]["amplitude"][0][i] == float(amplitude)
+        assert result[signal]["phase"][0][i] == float(phase)
+        assert orbit == result["orbit"][i]
+    assert checked == 2 * len(result["speed_rpm"])  # ps.torque and g.torque
 
 
 def test_pareto_is_torsion_opts_front_and_independent_of_threads(tmp_path):

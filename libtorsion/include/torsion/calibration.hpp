@@ -51,11 +51,16 @@ struct FitResult {
   std::vector<FitStart> starts;
   int best_start = 0;
   bool converged = false;  // the best start's
+  // The Jacobian was the data's exact one (order responses of a linear model, asked for); else
+  // central differences.
+  bool exact_jacobian = false;
 };
 
 // Fits `fitted` (indices of design parameters) to `points`, the other parameters at `base`.
-// Throws std::invalid_argument for what cannot be fitted (a model with coupling laws, a fixed
-// parameter, fewer residuals than parameters, sigmas given for some points only).
+// With coupling laws, the order responses are the Fourier coefficients of the periodic orbits
+// (order_response.hpp), differentiated by central differences. Throws std::invalid_argument for
+// what cannot be fitted (a fixed parameter, fewer residuals than parameters, sigmas given for some
+// points only).
 FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                             const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
                             const FitOptions& options);

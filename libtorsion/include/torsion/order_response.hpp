@@ -1,13 +1,17 @@
 // Order responses: per engine speed, the steady-state amplitude and phase of each engine order in
 // each output — what order tracking of a measured speed or torque gives on a test bench, and what
 // a model is fitted to (torsion-sim --sweep --orders writes them as orders.csv). For a linear
-// network, exact: the harmonic response (K − (qΩ)²M + iqΩC)⁻¹·F_q of order q's torques.
+// network, exact: the harmonic response (K − (qΩ)²M + iqΩC)⁻¹·F_q of order q's torques. With
+// coupling laws: the Fourier coefficients of the steady protocol's orbit at each speed
+// (periodic_orbit.hpp: exact for piecewise-linear laws, integrated for smooth ones), the orbits
+// continued speed after speed along the grid as a sweep does.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "torsion/network.hpp"
+#include "torsion/periodic_orbit.hpp"
 
 namespace torsion {
 
@@ -16,18 +20,24 @@ struct OrderResponse {
   // [output][order][speed]: the output's order-q part is amplitude·sin(q·φ_e + phase), φ_e the
   // engine angle — the convention of the model file's harmonics. Orders no torque excites are 0.
   std::vector<std::vector<std::vector<double>>> amplitude, phase;
+  // Per speed, how its orbit was found (networks with coupling laws; empty for linear ones): a
+  // subharmonic orbit's coefficients are over its whole period, an aperiodic speed's over the
+  // periods marched (what order tracking of a long record gives).
+  std::vector<OrbitStatus> orbits;
 };
 
-// Throws std::invalid_argument for a network with coupling laws (their orbits' Fourier
-// coefficients are not computed here) or one the steady state cannot solve at some speed.
+// Throws std::invalid_argument for an order no torque excites in a network with coupling laws,
+// or where the steady state cannot be solved at some speed. `integrator_tolerance`: CVODES's, for
+// smooth laws.
 OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>& speeds_rpm,
-                                   const std::vector<double>& orders);
+                                   const std::vector<double>& orders,
+                                   double integrator_tolerance = 1e-8);
 
 // The orders some harmonic torque of `net` excites, ascending.
 std::vector<double> ExcitedOrders(const Network& net);
 
-// Why no order response of these orders is computed ("" if it is): coupling laws, or an order
-// no torque excites (its response would be 0: asked for, a mistake). For the callers' messages.
+// Why no order response of these orders is computed ("" if it is): an order no torque excites
+// (its response would be 0: asked for, a mistake). For the callers' messages.
 std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders);
 
 }  // namespace torsion

@@ -50,6 +50,13 @@ class PeriodicOrbitSolver final : public ResponseSolver {
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
   // Per speed of the last Compute() (one) or ComputeGrid().
   const std::vector<OrbitStatus>* speed_statuses() const override { return &statuses_; }
+  // After Prepare(), before computing: the orbits' Fourier coefficients at these orders are
+  // taken too (exact for piecewise-linear laws, integrated for smooth ones). Throws
+  // std::invalid_argument for an order no harmonic of the network excites.
+  void SetOrders(const std::vector<double>& orders);
+  // Per speed, (output, order): the output's order-q part is Re(Y·e^{iqΩt}), Y = (2/T)·∫(y − r)·
+  // e^{−iqΩt} dt over the orbit's period T (an aperiodic speed: over the periods marched).
+  const std::vector<Eigen::MatrixXcd>& order_parts() const { return order_parts_; }
 
  private:
   double tolerance_;
@@ -57,6 +64,8 @@ class PeriodicOrbitSolver final : public ResponseSolver {
   int states_ = 0;         // the orbit's unknowns
   Eigen::MatrixXd rigid_;  // the rigid states of its free parts (floquet.hpp)
   std::vector<OrbitStatus> statuses_;
+  std::vector<int> fourier_;  // the harmonic whose state carries each order of SetOrders()
+  std::vector<Eigen::MatrixXcd> order_parts_;
 };
 
 }  // namespace torsion

@@ -10,6 +10,65 @@
 #include "torsion/steady_state.hpp"
 
 namespace torsion {
+namespace {
+
+// Re(Y·e^{iqΩt}) = |Y|·sin(qΩt + arg(iY)): the model file's convention.
+void Write(OrderResponse& r, int output, std::size_t order, std::size_t speed,
+           std::complex<double> y) {
+  r.amplitude[output][order][speed] = std::abs(y);
+  r.phase[output][order][speed] = std::arg(std::complex<double>(0.0, 1.0) * y);
+}
+
+std::invalid_argument Unsolved(double speed_rpm) {
+  return std::invalid_argument("the steady state cannot be solved at " + ShortestText(speed_rpm) +
+                               " rpm");
+}
+
+void LinearResponse(const Network& net, OrderResponse& r) {
+  const int outputs = static_cast<int>(net.outputs.size());
+  SteadyStateSolver solver;
+  std::vector<SignalStats> stats(outputs);
+  for (std::size_t i = 0; i < r.speeds_rpm.size(); ++i) {
+    const Network at = net.AtSpeed(r.speeds_rpm[i]);  // pendulums and tabled orders at this speed
+    if (!solver.Prepare(at)) throw Unsolved(r.speeds_rpm[i]);
+    solver.Compute(r.speeds_rpm[i], stats.data());
+    for (std::size_t q = 0; q < r.orders.size(); ++q)
+      for (int o = 0; o < outputs; ++o) {
+        // The torques of one order on several nodes (an engine's throws) add as phasors.
+        std::complex<double> y = 0.0;
+        for (std::size_t h = 0; h < at.harmonics.size(); ++h)
+          if (at.harmonics[h].order == r.orders[q]) y += solver.amplitude(o, static_cast<int>(h));
+        Write(r, o, q, i, y);
+      }
+  }
+}
+
+void OrbitResponse(const Network& net, double tolerance, OrderResponse& r) {
+  const int outputs = static_cast<int>(net.outputs.size());
+  PeriodicOrbitSolver solver(tolerance);
+  std::vector<SignalStats> stats(outputs * r.speeds_rpm.size());
+  // A speed-dependent network is a network per speed: no continuation between them.
+  const bool per_speed = net.SpeedDependent();
+  const std::size_t runs = per_speed ? r.speeds_rpm.size() : 1;
+  for (std::size_t run = 0; run < runs; ++run) {
+    const Network at = per_speed ? net.AtSpeed(r.speeds_rpm[run]) : Network{};
+    const std::vector<double> speeds =
+        per_speed ? std::vector<double>{r.speeds_rpm[run]} : r.speeds_rpm;
+    if (!solver.Prepare(per_speed ? at : net)) throw Unsolved(speeds.front());
+    solver.SetOrders(r.orders);
+    solver.ComputeGrid(speeds, stats.data());
+    for (std::size_t k = 0; k < speeds.size(); ++k) {
+      const std::size_t i = run + k;
+      r.orbits.push_back((*solver.speed_statuses())[k]);
+      const Eigen::MatrixXcd& parts = solver.order_parts()[k];
+      if (!parts.allFinite()) throw Unsolved(r.speeds_rpm[i]);
+      for (std::size_t q = 0; q < r.orders.size(); ++q)
+        for (int o = 0; o < outputs; ++o) Write(r, o, q, i, parts(o, static_cast<Eigen::Index>(q)));
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<double> ExcitedOrders(const Network& net) {
   std::set<double> orders;
@@ -18,9 +77,6 @@ std::vector<double> ExcitedOrders(const Network& net) {
 }
 
 std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders) {
-  if (!net.IsLinear())
-    return "order responses of a model with coupling laws (the Fourier coefficients of its "
-           "periodic orbits) are not computed yet: linear models only";
   const std::vector<double> excited = ExcitedOrders(net);
   for (double q : orders) {
     if (std::find(excited.begin(), excited.end(), q) != excited.end()) continue;
@@ -33,35 +89,16 @@ std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& or
 }
 
 OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>& speeds_rpm,
-                                   const std::vector<double>& orders) {
-  if (!net.IsLinear())
-    throw std::invalid_argument(
-        "order responses of a network with coupling laws (the Fourier coefficients of its "
-        "periodic orbits) are not computed yet: linear networks only");
-  const int outputs = static_cast<int>(net.outputs.size());
-  OrderResponse r{speeds_rpm, orders, {}, {}};
+                                   const std::vector<double>& orders, double integrator_tolerance) {
+  OrderResponse r{speeds_rpm, orders, {}, {}, {}};
   const std::vector<std::vector<double>> zeros(orders.size(),
                                                std::vector<double>(speeds_rpm.size(), 0.0));
-  r.amplitude.assign(outputs, zeros);
-  r.phase.assign(outputs, zeros);
-  SteadyStateSolver solver;
-  std::vector<SignalStats> stats(outputs);
-  for (std::size_t i = 0; i < speeds_rpm.size(); ++i) {
-    const Network at = net.AtSpeed(speeds_rpm[i]);  // pendulums and tabled orders at this speed
-    if (!solver.Prepare(at))
-      throw std::invalid_argument("the steady state cannot be solved at " +
-                                  ShortestText(speeds_rpm[i]) + " rpm");
-    solver.Compute(speeds_rpm[i], stats.data());
-    for (std::size_t q = 0; q < orders.size(); ++q)
-      for (std::size_t h = 0; h < at.harmonics.size(); ++h) {
-        if (at.harmonics[h].order != orders[q]) continue;
-        for (int o = 0; o < outputs; ++o) {
-          // Re(Y·e^{iqΩt}) = |Y|·sin(qΩt + arg(iY)).
-          const std::complex<double> y = solver.amplitude(o, static_cast<int>(h));
-          r.amplitude[o][q][i] = std::abs(y);
-          r.phase[o][q][i] = std::arg(std::complex<double>(0.0, 1.0) * y);
-        }
-      }
+  r.amplitude.assign(net.outputs.size(), zeros);
+  r.phase.assign(net.outputs.size(), zeros);
+  if (net.IsLinear()) {
+    LinearResponse(net, r);
+  } else {
+    OrbitResponse(net, integrator_tolerance, r);
   }
   return r;
 }

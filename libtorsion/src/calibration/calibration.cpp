@@ -308,6 +308,7 @@ void Fit(const FitResiduals& residuals, const FitOptions& options, FitResult& r)
   r.estimates = best.to;
   r.cost = best.cost;
   r.converged = best.converged;
+  r.exact_jacobian = options.exact_jacobian && residuals.HasExactJacobian();
   for (int j = 0; j < np; ++j) {
     const double tolerance = 1e-9 * (r.upper[j] - r.lower[j]);
     r.at_bound.push_back(r.estimates[j] <= r.lower[j] + tolerance ||

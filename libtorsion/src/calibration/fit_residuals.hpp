@@ -20,6 +20,9 @@ class FitResiduals {
   // residuals' own accuracy resolves.
   virtual double tolerance() const { return 1e-14; }
 
+  // Whether Evaluate(…, exact = true) gives the data's exact Jacobian.
+  virtual bool HasExactJacobian() const { return false; }
+
   // Every residual; with `jacobian` (row-major, residual_count × parameter_count) also their
   // derivatives: exact where the data have it and `exact`, else central differences.
   void Evaluate(const double* x, double* residuals, double* jacobian, bool exact) const;

@@ -14,6 +14,9 @@ namespace {
 
 const std::vector<std::string> kRequired = {"speed_rpm", "signal", "order", "amplitude"};
 const std::vector<std::string> kOptional = {"phase", "sigma"};
+// Known and not read: what orders.csv of torsion-sim adds for a model with coupling laws, so that
+// a model's own order responses are data as written.
+const std::vector<std::string> kIgnored = {"orbit"};
 
 }  // namespace
 
@@ -29,6 +32,7 @@ std::vector<OrderPoint> ReadOrderData(const std::string& path, const Model& mode
 
   std::vector<std::string> known = kRequired;
   known.insert(known.end(), kOptional.begin(), kOptional.end());
+  known.insert(known.end(), kIgnored.begin(), kIgnored.end());
   std::map<std::string, int> column_of;  // column name → cell index
   std::vector<OrderPoint> points;
   std::map<std::tuple<double, int, double>, SourceMark> seen;
@@ -50,7 +54,7 @@ std::vector<OrderPoint> ReadOrderData(const std::string& path, const Model& mode
                            "unknown column '" + cells[c].text + "'" +
                                DidYouMean(cells[c].text, known) +
                                " (the columns: speed_rpm, signal, order, amplitude and "
-                               "optionally phase, sigma)");
+                               "optionally phase, sigma; orbit is not read)");
         if (column_of.count(cells[c].text))
           throw ModelError(at, "", "column '" + cells[c].text + "' appears twice");
         column_of[cells[c].text] = static_cast<int>(c);

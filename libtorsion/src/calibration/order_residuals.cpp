@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "torsion/calibration.hpp"
+#include "torsion/order_response.hpp"
 
 namespace torsion {
 namespace {
@@ -31,11 +32,8 @@ OrderResiduals::OrderResiduals(const Model& model, std::vector<double> base,
       model_(model),
       base_(std::move(base)),
       fitted_(std::move(fitted)),
-      points_(std::move(points)) {
-  if (model_.physics() != NetworkPhysics::kLinear)
-    throw std::invalid_argument(
-        "fits to order responses of a model with coupling laws are not computed yet: fit its "
-        "time history (--time RPM), or linear models only");
+      points_(std::move(points)),
+      linear_(model_.physics() == NetworkPhysics::kLinear) {
   std::map<double, int> speed_index;
   for (std::size_t p = 0; p < points_.size(); ++p) {
     const OrderPoint& point = points_[p];
@@ -46,7 +44,12 @@ OrderResiduals::OrderResiduals(const Model& model, std::vector<double> base,
     const auto [it, fresh] = speed_index.emplace(point.speed_rpm, static_cast<int>(speeds_.size()));
     if (fresh) speeds_.push_back({point.speed_rpm, {}});
     speeds_[it->second].points.push_back(static_cast<int>(p));
+    if (std::find(orders_.begin(), orders_.end(), point.order) == orders_.end())
+      orders_.push_back(point.order);
   }
+  // Ascending: the periodic orbits of coupling laws are continued from speed to speed.
+  std::sort(speeds_.begin(), speeds_.end(),
+            [](const Speed& a, const Speed& b) { return a.rpm < b.rpm; });
 }
 
 namespace {
@@ -70,19 +73,37 @@ struct NetworkDerivative {
   }
 };
 
-int HarmonicIndex(const Network& net, double order) {
+// The torques of one order, on every node they act on (an engine's throws add as phasors).
+Eigen::VectorXcd OrderTorque(const Network& net, double order,
+                             const std::vector<Eigen::VectorXcd>& torques) {
+  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(net.dofs());
   for (std::size_t k = 0; k < net.harmonics.size(); ++k)
-    if (net.harmonics[k].order == order) return static_cast<int>(k);
-  return -1;
+    if (net.harmonics[k].order == order) f += torques[k];
+  return f;
 }
 
 }  // namespace
+
+void OrderResiduals::SolveOrbits(const Network& net, std::vector<Complex>& z) const {
+  std::vector<double> rpm;
+  for (const Speed& speed : speeds_) rpm.push_back(speed.rpm);
+  const OrderResponse r = ComputeOrderResponse(net, rpm, orders_, kOrbitTolerance);
+  z.assign(points_.size(), Complex());
+  for (std::size_t i = 0; i < speeds_.size(); ++i)
+    for (int p : speeds_[i].points) {
+      const std::size_t q =
+          std::find(orders_.begin(), orders_.end(), points_[p].order) - orders_.begin();
+      const int o = output_of_point_[p];
+      z[p] = std::polar(r.amplitude[o][q][i], r.phase[o][q][i]);
+    }
+}
 
 void OrderResiduals::Solve(const double* x, std::vector<Complex>& z,
                            std::vector<std::vector<Complex>>* dz) const {
   const int np = parameter_count();
   const std::vector<double> params = WithFitted(base_, fitted_, x);
   const Network net = model_.Assemble(params.data(), signals_);
+  if (!net.IsLinear()) return SolveOrbits(net, z);  // differentiated by differences
   std::vector<Network> plus, minus;
   std::vector<double> step;
   if (dz) {
@@ -119,15 +140,16 @@ void OrderResiduals::Solve(const double* x, std::vector<Complex>& z,
       if (std::find(done.begin(), done.end(), order) != done.end()) continue;
       done.push_back(order);
       const double w = order * omega;
-      const int h = HarmonicIndex(a, order);
+      std::vector<Eigen::VectorXcd> torques;
+      for (const auto& harmonic : a.harmonics) torques.push_back(harmonic.torque);
       const Eigen::PartialPivLU<Eigen::MatrixXcd> lu((a.K - w * w * a.M).cast<Complex>() +
                                                      kI * w * a.C.cast<Complex>());
-      const Eigen::VectorXcd X = lu.solve(a.harmonics[h].torque);
+      const Eigen::VectorXcd X = lu.solve(OrderTorque(a, order, torques));
       std::vector<Eigen::VectorXcd> dX;
       for (int j = 0; dz && j < np; ++j) {
         const Eigen::MatrixXcd dH =
             (d[j].K - w * w * d[j].M).cast<Complex>() + kI * w * d[j].C.cast<Complex>();
-        dX.push_back(lu.solve(d[j].harmonics[h] - dH * X));
+        dX.push_back(lu.solve(OrderTorque(a, order, d[j].harmonics) - dH * X));
       }
       for (int p : speed.points) {
         if (points_[p].order != order) continue;
@@ -165,7 +187,7 @@ std::vector<Complex> OrderResiduals::Responses(const double* x) const {
 }
 
 double OrderResiduals::DifferenceStep(int, double x) const {
-  return 6e-6 * std::max(std::abs(x), 1e-3);
+  return (linear_ ? 6e-6 : kOrbitStep) * std::max(std::abs(x), 1e-3);
 }
 
 void OrderResiduals::Residuals(const double* x, double* residuals) const {
@@ -175,6 +197,7 @@ void OrderResiduals::Residuals(const double* x, double* residuals) const {
 }
 
 bool OrderResiduals::ExactJacobian(const double* x, double* residuals, double* jacobian) const {
+  if (!linear_) return false;
   const int np = parameter_count();
   std::vector<Complex> z;
   std::vector<std::vector<Complex>> dz;

@@ -21,8 +21,12 @@ void Silent(int, const char*, const char*, char*, void*) {}
 
 }  // namespace
 
-CvodesIntegration::CvodesIntegration(HybridSystem& system, double tolerance, double max_step)
-    : system_(system), quads_(2 * system.outputs() + 3) {
+CvodesIntegration::CvodesIntegration(HybridSystem& system, double tolerance, double max_step,
+                                     std::vector<double> fourier_omegas)
+    : system_(system),
+      quads_(2 * system.outputs() + 3 +
+             2 * system.outputs() * static_cast<int>(fourier_omegas.size())),
+      fourier_omegas_(std::move(fourier_omegas)) {
   if (SUNContext_Create(nullptr, &context_) != 0) throw std::runtime_error("SUNContext_Create");
   y_ = N_VNew_Serial(system.size(), context_);
   q_ = N_VNew_Serial(quads_, context_);
@@ -238,6 +242,14 @@ int CvodesIntegration::QuadFn(sunrealtype t, N_Vector y, N_Vector dq, void* data
     rates[no + o] = z * z;
   }
   system.PowerRates(t, state, rates + 2 * no, rates + 2 * no + 1, rates + 2 * no + 2);
+  double* fourier = rates + 2 * no + 3;
+  for (int o = 0; o < no; ++o) {
+    const double z = self->outputs_[o] - system.reference()(o);
+    for (double omega : self->fourier_omegas_) {
+      *fourier++ = z * std::cos(omega * t);
+      *fourier++ = z * std::sin(omega * t);
+    }
+  }
   return 0;
 }
 

@@ -2,8 +2,10 @@
 // analytic Jacobians) of a HybridSystem, the regime switched at every event and the
 // integration restarted there, with quadratures: for each output o, ∫(y_o − r_o) and
 // ∫(y_o − r_o)² (r the reference outputs), then the engine's work, the absorbed work and
-// friction's share of it. The engine of the nonlinear integrator (nonlinear_integrator.hpp)
-// and of the periodic orbits of smooth laws (periodic_orbit.hpp).
+// friction's share of it, and on request the Fourier integrals ∫(y_o − r_o)·cos(ωt) and
+// ·sin(ωt) at given frequencies (per output, per frequency, cos then sin). The engine of the
+// nonlinear integrator (nonlinear_integrator.hpp) and of the periodic orbits of smooth laws
+// (periodic_orbit.hpp).
 //
 // On request it carries the state's derivative with respect to the start state (CVODES forward
 // sensitivities, ṡ = J·s with the analytic Jacobian), and at every event the saltation
@@ -25,7 +27,8 @@ namespace torsion::internal {
 
 class CvodesIntegration {
  public:
-  CvodesIntegration(HybridSystem& system, double tolerance, double max_step);
+  CvodesIntegration(HybridSystem& system, double tolerance, double max_step,
+                    std::vector<double> fourier_omegas = {});
   ~CvodesIntegration();
   CvodesIntegration(const CvodesIntegration&) = delete;
   CvodesIntegration& operator=(const CvodesIntegration&) = delete;
@@ -65,6 +68,7 @@ class CvodesIntegration {
 
   HybridSystem& system_;
   int quads_;
+  std::vector<double> fourier_omegas_;
   SUNContext context_ = nullptr;
   N_Vector y_ = nullptr, q_ = nullptr;
   N_Vector* ys_ = nullptr;  // the sensitivities' columns, when tracked

@@ -3,12 +3,15 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <optional>
+#include <stdexcept>
 #include <type_traits>
 
 #include "solvers/nonlinear/floquet.hpp"
 #include "solvers/nonlinear/piecewise_march.hpp"
 #include "solvers/nonlinear/smooth_march.hpp"
+#include "torsion/error.hpp"
 
 namespace torsion {
 namespace {
@@ -48,8 +51,10 @@ class Shooting {
  public:
   // `rigid`: the rigid states of the network's free parts (floquet.hpp), left out of the
   // multipliers.
+  // `fourier`: the harmonics whose orders' Fourier coefficients the orbit gives too.
   template <class Kind>
-  Shooting(const Network& net, double speed_rpm, double tolerance, Kind kind, const MatrixXd& rigid)
+  Shooting(const Network& net, double speed_rpm, double tolerance, Kind kind, const MatrixXd& rigid,
+           const std::vector<int>& fourier)
       : march_(MakeMarch(net, speed_rpm, tolerance, kind)),
         rigid_(rigid),
         dofs_(net.dofs()),
@@ -62,11 +67,14 @@ class Shooting {
     // whose steady state is an equilibrium, of any period — one revolution is taken.
     commensurate_ = period_ > 0 || net.harmonics.empty();
     if (!(period_ > 0)) period_ = 60.0 / speed_rpm;
+    if (!fourier.empty()) march_.SetFourier(fourier);
   }
 
   // The stable orbit from `start` (or the march's statistics if there is none); `start`
-  // becomes the orbit's state at t = 0, the next speed's start.
-  OrbitStatus Solve(VectorXd& start, SignalStats* stats) {
+  // becomes the orbit's state at t = 0, the next speed's start. `parts` (outputs × the Fourier
+  // harmonics) gets the orbit's complex amplitudes at their orders.
+  OrbitStatus Solve(VectorXd& start, SignalStats* stats, Eigen::MatrixXcd* parts) {
+    parts_ = parts;
     OrbitStatus status;
     VectorXd x = start;
     // Period P from the guess; if that fails, P again from the settled motion, then 2P … 4P.
@@ -111,6 +119,7 @@ class Shooting {
     } else {
       for (int o = 0; o < march_.system().outputs(); ++o)
         stats[o] = SignalStats{std::nan(""), std::nan("")};
+      if (parts_) parts_->setConstant(std::nan(""));
     }
     return status;
   }
@@ -173,13 +182,19 @@ class Shooting {
     return march_.end_state();
   }
 
-  // The statistics of the last march, over its k periods.
+  // The statistics of the last march, over its k periods, and its Fourier coefficients
+  // Y = (2/T)·∫(y − r)·e^{−iωt} dt: the part Re(Y·e^{iωt}).
   void WriteStats(int k, SignalStats* stats) const {
     const double window = k * period_;
     const auto& reference = march_.system().reference();
     for (int o = 0; o < march_.system().outputs(); ++o)
       stats[o] = StatsFromMoments(reference(o), march_.sum()(o) / window,
                                   march_.sum_of_squares()(o) / window);
+    if (!parts_) return;
+    const MatrixXd& f = march_.fourier();
+    for (Eigen::Index o = 0; o < parts_->rows(); ++o)
+      for (Eigen::Index h = 0; h < parts_->cols(); ++h)
+        (*parts_)(o, h) = std::complex<double>(f(o, 2 * h), -f(o, 2 * h + 1)) * (2.0 / window);
   }
 
   March march_;
@@ -188,6 +203,7 @@ class Shooting {
   double step_tolerance_;
   double period_ = 0.0;
   bool commensurate_ = true;  // the forcing repeats after period_
+  Eigen::MatrixXcd* parts_ = nullptr;
 };
 
 }  // namespace
@@ -206,10 +222,24 @@ PeriodicOrbitSolver::PeriodicOrbitSolver(double integrator_tolerance)
 
 bool PeriodicOrbitSolver::Prepare(const Network& net) {
   net_ = &net;
+  fourier_.clear();
   if (!(net.M.allFinite() && net.K.allFinite() && net.C.allFinite())) return false;
   states_ = internal::HybridSystem(net).size();  // [θ; θ̇], and the LuGre bristles' z
   rigid_ = internal::RigidStates(net, states_);
   return true;
+}
+
+void PeriodicOrbitSolver::SetOrders(const std::vector<double>& orders) {
+  fourier_.clear();
+  for (double q : orders) {
+    const auto& h = net_->harmonics;
+    const auto it =
+        std::find_if(h.begin(), h.end(), [&](const auto& one) { return one.order == q; });
+    if (it == h.end())
+      throw std::invalid_argument("no torque excites order " + ShortestText(q) +
+                                  ": its state is not in the march");
+    fourier_.push_back(static_cast<int>(it - h.begin()));
+  }
 }
 
 void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
@@ -219,6 +249,7 @@ void PeriodicOrbitSolver::Compute(double speed_rpm, SignalStats* stats) {
 void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) {
   const int outputs = static_cast<int>(net_->outputs.size());
   statuses_.assign(speeds_rpm.size(), OrbitStatus{});
+  order_parts_.assign(speeds_rpm.size(), Eigen::MatrixXcd::Zero(outputs, fourier_.size()));
   VectorXd start = VectorXd::Zero(states_), before;
   auto solve = [&](auto kind) {
     using March = typename decltype(kind)::March;
@@ -230,8 +261,9 @@ void PeriodicOrbitSolver::ComputeGrid(const std::vector<double>& speeds_rpm, Sig
         guess += (start - before) *
                  ((speeds_rpm[i] - speeds_rpm[i - 1]) / (speeds_rpm[i - 1] - speeds_rpm[i - 2]));
       before = start;
-      Shooting<March> shooting(*net_, speeds_rpm[i], tolerance_, kind.tag, rigid_);
-      statuses_[i] = shooting.Solve(guess, stats + i * outputs);
+      Shooting<March> shooting(*net_, speeds_rpm[i], tolerance_, kind.tag, rigid_, fourier_);
+      statuses_[i] =
+          shooting.Solve(guess, stats + i * outputs, fourier_.empty() ? nullptr : &order_parts_[i]);
       start = guess;
     }
   };

@@ -5,7 +5,9 @@
 // the state's derivative with respect to that start — the product of the pieces' transition
 // matrices and, at every event, the saltation matrix I + (f⁺ − f⁻)·nᵀ/(nᵀf⁻) (f the vector
 // field before and after, n the event function's gradient): over one forcing period, the
-// monodromy matrix of the orbit.
+// monodromy matrix of the orbit. On request it integrates the outputs against the forcing's own
+// cos and sin states as well: a window's Fourier coefficients at those orders, exact as its
+// sums are (Gram integrals of the pieces, the same recurrences).
 #pragma once
 
 #include <Eigen/Dense>
@@ -141,6 +143,9 @@ struct Regime {
   std::vector<Rows> roots_after;       // roots_after[j] = roots·(I + e[j]), j ≤ kLevels
   std::vector<Rows> mean;              // mean[j] = outputs·∫ e^{as} ds over a piece
   std::vector<std::vector<Mat>> gram;  // gram[j][o] = ∫ e^{aᵀs} c_oᵀ c_o e^{as} ds
+  // fourier[j][2·(o·F + f) + c] = ∫ e^{aᵀs} c_oᵀ e_fcᵀ e^{as} ds, e_fc picking the cos (c = 0)
+  // or sin (c = 1) state of the f-th harmonic asked for (SetFourier): the Fourier integrals.
+  std::vector<std::vector<Mat>> fourier;
   PieceSums<N> part, total;
   std::unique_ptr<RegimeBound> bound;  // built at the first attempt to finish in this regime
 };
@@ -341,7 +346,7 @@ class PiecewiseMarch {
   void Rewind(double start, double duration) {
     start_ = start, end_ = start + duration, settled_at_ = end_;
     for (auto& [key, r] : cache_) r.part.Clear(), r.total.Clear();
-    s1_.setZero(), s2_.setZero();
+    s1_.setZero(), s2_.setZero(), fourier_.setZero();
     events_ = periods_ = periods_repeated_ = part_periods_ = 0;
     last_end_.reset();
     next_period_end_ = period_ > 0 ? period_ : std::numeric_limits<double>::infinity();
@@ -349,6 +354,14 @@ class PiecewiseMarch {
   // Only for a march that walks every step (finish = false): the closed-form finish and the
   // copied periods do not carry it.
   void TrackMonodromy(bool track) { track_ = track; }
+  // Before the first Solve(): fourier() then holds ∫ (y_o − r_o)·cos(Ω_h t) and ·sin(Ω_h t)
+  // over the window for these harmonics h (indices into the network's harmonics).
+  void SetFourier(std::vector<int> harmonics) {
+    fourier_harmonics_ = std::move(harmonics);
+    fourier_ = MatrixXd::Zero(system_.outputs(), 2 * fourier_harmonics_.size());
+  }
+  // [output][2f + c]: c = 0 the cos integral, 1 the sin integral of the f-th harmonic asked for.
+  const MatrixXd& fourier() const { return fourier_; }
   // The deviation from the origin at the window's end, and its derivative with respect to the
   // start.
   const VectorXd& end_state() const { return end_state_; }
@@ -481,6 +494,10 @@ class PiecewiseMarch {
     for (int o = 0; o < no; ++o)
       gram[o] = r.gram.back()[o] + phi.transpose() * r.gram.back()[o] * phi;
     r.gram.push_back(std::move(gram));
+    std::vector<Mat> fourier(r.fourier.back().size());
+    for (std::size_t k = 0; k < fourier.size(); ++k)
+      fourier[k] = r.fourier.back()[k] + phi.transpose() * r.fourier.back()[k] * phi;
+    r.fourier.push_back(std::move(fourier));
     r.part.AddLevel(size);
     r.total.AddLevel(size);
   }
@@ -524,6 +541,14 @@ class PiecewiseMarch {
       const Mat q = r.outputs.row(o).transpose() * r.outputs.row(o);
       r.gram[0][o] = q * d + (a.transpose() * q + q * a) * (d * d / 2);
     }
+    r.fourier.assign(1, {});
+    for (int o = 0; o < no; ++o)
+      for (int h : fourier_harmonics_)
+        for (int c = 0; c < 2; ++c) {
+          Mat q = Mat::Zero(size, size);
+          q.col(one + 1 + 2 * h + c) = r.outputs.row(o).transpose();
+          r.fourier[0].push_back(q * d + (a.transpose() * q + q * a) * (d * d / 2));
+        }
     r.part.AddLevel(size);
     r.total.AddLevel(size);
     while (static_cast<int>(r.e.size()) <= kLevels) AddLevel(r);
@@ -639,6 +664,9 @@ class PiecewiseMarch {
         if (!r.total.used[j]) continue;
         s1_ += r.mean[j] * r.total.sum[j];
         for (int o = 0; o < no; ++o) s2_(o) += r.gram[j][o].cwiseProduct(r.total.outer[j]).sum();
+        for (Eigen::Index k = 0; k < fourier_.size(); ++k)
+          fourier_(k / fourier_.cols(), k % fourier_.cols()) +=
+              r.fourier[j][k].cwiseProduct(r.total.outer[j]).sum();
       }
     }
   }
@@ -662,6 +690,8 @@ class PiecewiseMarch {
   std::vector<double> big_omega_;
   std::map<std::vector<int>, R> cache_;
   VectorXd s1_, s2_;
+  std::vector<int> fourier_harmonics_;
+  MatrixXd fourier_;  // outputs × 2·fourier_harmonics_
   long events_ = 0;
   bool track_ = false;
   Eigen::Matrix<double, N, Eigen::Dynamic> jacobian_;  // ∂ζ/∂y0
