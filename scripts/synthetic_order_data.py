@@ -22,6 +22,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("model")
+    parser.add_argument("--scenario", help="the model's scenario (default: its first)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="the true design's values (repeatable)")
     parser.add_argument("--orders", required=True, help="orders to measure: 1.5,3 or FROM:TO:STEP")
@@ -36,6 +37,8 @@ def main():
         sys.exit("--noise: expected a share >= 0")
     with tempfile.TemporaryDirectory() as folder:
         command = [args.sim, args.model, "--sweep", "--orders", args.orders, "--out", folder]
+        if args.scenario:
+            command += ["--scenario", args.scenario]
         for value in args.set:
             command += ["--set", value]
         done = subprocess.run(command, capture_output=True, text=True)

@@ -236,6 +236,16 @@ void PrintFit(const FitRun& run) {
       std::cerr << "warning: " << r.names[j] << " ended on its bound [" << r.lower[j] << ", "
                 << r.upper[j] << "]: the data ask for a value beyond it, and its interval is "
                 << "that of a free parameter\n";
+  if (!r.aperiodic_rpm.empty()) {
+    std::string list;
+    for (double rpm : r.aperiodic_rpm) list += (list.empty() ? "" : ", ") + FormatNumber(rpm);
+    std::cerr << "warning: at " << r.aperiodic_rpm.size() << " measured speed"
+              << (r.aperiodic_rpm.size() > 1 ? "s" : "") << " (" << list
+              << " rpm) the fitted model has no periodic orbit: its order responses there are "
+                 "averages over 200 periods of an aperiodic motion (a rattling gap, say), not "
+                 "smooth in the parameters, and may have stalled the fit; leave those speeds out "
+                 "of the data\n";
+  }
 }
 
 }  // namespace torsion::fit

@@ -64,6 +64,7 @@ Json FitJson(const FitRun& run) {
   for (std::size_t j = 0; j < r.names.size(); ++j)
     if (r.at_bound[j]) at_bound.push_back(r.names[j]);
   out["at_bound"] = at_bound;
+  out["aperiodic_rpm"] = r.aperiodic_rpm;
   out["initial"] = ByName(r.names, r.initial);
   Json bounds = Json::object();
   for (std::size_t j = 0; j < r.names.size(); ++j) bounds[r.names[j]] = {r.lower[j], r.upper[j]};

@@ -54,6 +54,10 @@ struct FitResult {
   // The Jacobian was the data's exact one (order responses of a linear model, asked for); else
   // central differences.
   bool exact_jacobian = false;
+  // Order data of a model with coupling laws: the measured speeds at which the fitted model has
+  // no periodic orbit. Its coefficients there are averages over the periods marched (chaotic
+  // rattle, say): not smooth in the parameters, they can stall the fit.
+  std::vector<double> aperiodic_rpm;
 };
 
 // Fits `fitted` (indices of design parameters) to `points`, the other parameters at `base`.

@@ -336,7 +336,9 @@ FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                                 std::to_string(points.size()) +
                                 " points: give it for every point or for none");
   r.sigma_given = given != 0;
-  Fit(OrderResiduals(model, base, fitted, points), options, r);
+  const OrderResiduals residuals(model, base, fitted, points);
+  Fit(residuals, options, r);
+  r.aperiodic_rpm = residuals.AperiodicSpeeds(r.estimates.data());
   return r;
 }
 

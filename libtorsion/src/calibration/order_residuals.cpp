@@ -84,10 +84,25 @@ Eigen::VectorXcd OrderTorque(const Network& net, double order,
 
 }  // namespace
 
-void OrderResiduals::SolveOrbits(const Network& net, std::vector<Complex>& z) const {
+std::vector<double> OrderResiduals::Rpm() const {
   std::vector<double> rpm;
   for (const Speed& speed : speeds_) rpm.push_back(speed.rpm);
-  const OrderResponse r = ComputeOrderResponse(net, rpm, orders_, kOrbitTolerance);
+  return rpm;
+}
+
+std::vector<double> OrderResiduals::AperiodicSpeeds(const double* x) const {
+  if (linear_) return {};
+  const std::vector<double> params = WithFitted(base_, fitted_, x);
+  const OrderResponse r = ComputeOrderResponse(model_.Assemble(params.data(), signals_), Rpm(),
+                                               orders_, kOrbitTolerance);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < speeds_.size(); ++i)
+    if (r.orbits[i].kind == OrbitStatus::Kind::kAperiodic) out.push_back(speeds_[i].rpm);
+  return out;
+}
+
+void OrderResiduals::SolveOrbits(const Network& net, std::vector<Complex>& z) const {
+  const OrderResponse r = ComputeOrderResponse(net, Rpm(), orders_, kOrbitTolerance);
   z.assign(points_.size(), Complex());
   for (std::size_t i = 0; i < speeds_.size(); ++i)
     for (int p : speeds_[i].points) {

@@ -37,6 +37,9 @@ class OrderResiduals final : public FitResiduals {
   bool HasExactJacobian() const override { return linear_; }
   // The model's Z at every point for fitted values x.
   std::vector<std::complex<double>> Responses(const double* x) const;
+  // The measured speeds at which the model, for fitted values x, has no periodic orbit
+  // (aperiodic: a rattling gap, say); none for a linear model.
+  std::vector<double> AperiodicSpeeds(const double* x) const;
 
  private:
   void Residuals(const double* x, double* residuals) const override;
@@ -53,6 +56,7 @@ class OrderResiduals final : public FitResiduals {
   };
   void Solve(const double* x, std::vector<std::complex<double>>& z,
              std::vector<std::vector<std::complex<double>>>* dz) const;
+  std::vector<double> Rpm() const;  // the measured speeds, ascending
   void SolveOrbits(const Network& net, std::vector<std::complex<double>>& z) const;
   void Weighted(const std::vector<std::complex<double>>& z, double* residuals) const;
 
