@@ -9,6 +9,7 @@ add_library(torsion_core
   src/core/pareto.cpp
   src/core/hypervolume.cpp
   src/core/quadrature.cpp
+  src/core/crank_train.cpp
 )
 add_library(torsion::core ALIAS torsion_core)
 target_include_directories(torsion_core PUBLIC

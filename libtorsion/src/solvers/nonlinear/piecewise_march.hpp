@@ -710,8 +710,14 @@ class PiecewiseMarch {
 
 // solve(std::integral_constant<int, N>()) with N the size of ζ = [θ; θ̇; 1; cos, sin per
 // harmonic] for the common small networks (fixed-size Eigen products), else Eigen::Dynamic.
+// Sanitized builds take Dynamic alone: the march's code is the same template, and the fixed
+// sizes' unrolled products took two minutes of each instrumented compile.
 template <class Solve>
 void DispatchOnStateSize(const Network& net, Solve&& solve) {
+#ifdef TORSION_SANITIZED
+  (void)net;
+  solve(std::integral_constant<int, Eigen::Dynamic>());
+#else
   switch (2 * net.dofs() + 1 + 2 * static_cast<int>(net.harmonics.size())) {
     case 5: solve(std::integral_constant<int, 5>()); break;
     case 7: solve(std::integral_constant<int, 7>()); break;
@@ -719,6 +725,7 @@ void DispatchOnStateSize(const Network& net, Solve&& solve) {
     case 11: solve(std::integral_constant<int, 11>()); break;
     default: solve(std::integral_constant<int, Eigen::Dynamic>()); break;
   }
+#endif
 }
 
 }  // namespace torsion::internal
