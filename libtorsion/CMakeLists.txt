@@ -40,6 +40,7 @@ add_library(torsion
   src/model/model_compiler.cpp
   src/model/model_structure.cpp
   src/model/model_pendulums.cpp
+  src/model/model_engines.cpp
   src/model/model_shafts.cpp
   src/model/model_modal_damping.cpp
   src/model/protocol.cpp

@@ -3,11 +3,13 @@
 // Immutable and shared by threads; Assemble() turns a parameter vector into a Network.
 #pragma once
 
+#include <complex>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "torsion/crank_train.hpp"
 #include "torsion/model_spec.hpp"
 #include "torsion/network.hpp"
 
@@ -74,7 +76,9 @@ class Model {
   // Centrifugal pendulums or torques tabled against the speed: the network, and so every
   // response, depends on the engine speed (Network::AtSpeed; solvers prepare each speed on its
   // own).
-  bool speed_dependent() const { return !pendulums_.empty() || tabled_torques_; }
+  bool speed_dependent() const {
+    return !pendulums_.empty() || tabled_torques_ || oscillating_masses_;
+  }
   // Centrifugal pendulums: the modes themselves change with the speed.
   bool has_pendulums() const { return !pendulums_.empty(); }
 
@@ -113,6 +117,22 @@ class Model {
   // Per pendulum, m·R·r·Ω²·φ² of the shape's swing at this engine speed.
   std::vector<double> PendulumStrain(const double* params, const Eigen::VectorXd& shape,
                                      double speed_rpm) const;
+
+  // Each engine's excitation at these values (torsion-sim --excitation): its cylinders' throws
+  // and firing angles, one cylinder's harmonics (gas scaled by the load; the oscillating mass's
+  // per ω²) and the inertia its reciprocating mass adds to each throw (m·r²/2 per cylinder).
+  struct EngineExcitation {
+    std::string name;
+    std::vector<std::string> sources;  // per cylinder: its throw, or cylinder<k> on a rigid crank
+    std::vector<double> firing;        // per cylinder: its firing angle [rad of crank angle]
+    CrankTrain crank;
+    EngineCycle cycle = EngineCycle::kFourStroke;
+    double mass = 0.0, load = 1.0;
+    CylinderHarmonics one;
+    std::vector<double> pressure_pa;  // over the cycle (kCycleSamples); empty: tangential data
+    double added_inertia = 0.0;       // per cylinder [kg·m²]
+  };
+  std::vector<EngineExcitation> EngineExcitations(const double* params) const;
 
   // The linear network of one parameter vector, with the given signals as outputs.
   Network Assemble(const double* params, const std::vector<int>& signals) const;
@@ -186,6 +206,17 @@ class Model {
     enum class Kind { kCouplingTorque, kAngle, kSpeed } kind;
     int index;
   };
+  // An engine (EngineSpec): per cylinder its throw's dof and firing angle; the trace or the
+  // tangential harmonics (c − i·s [bar] per order).
+  struct Engine {
+    std::vector<int> dofs;
+    std::vector<std::string> sources;
+    std::vector<double> firing;
+    ValueRef bore, stroke, conrod, mass, load;
+    std::vector<double> orders;
+    std::vector<double> pressure_pa;
+    std::vector<std::complex<double>> tangential;
+  };
 
   Model() = default;  // made by ModelCompiler (model/model_compiler.hpp)
   void AddModalDamping(const double* params, Network& net) const;
@@ -197,6 +228,7 @@ class Model {
   // m·R·r·σ² per pendulum: its stiffness per (rad/s)² of engine speed (σ: its node's factor).
   std::vector<double> PendulumStiffnessPerSpeed(const double* params) const;
   void StampPendulums(const double* params, Network& net) const;
+  void StampEngines(const double* params, Network& net) const;
   static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
   // The mean-speed factor of every node (1 at the shafts, divided by each gear ratio on the
   // way): a coupling joining nodes of different mean speeds would wind up. "" if none does.
@@ -230,6 +262,8 @@ class Model {
   std::vector<std::pair<int, TimeProfile>> profiles_;  // per torque with a profile: its dof
   std::vector<Harmonic> harmonics_;
   bool tabled_torques_ = false;  // a torque value given as a table against the speed
+  std::vector<Engine> engines_;
+  bool oscillating_masses_ = false;  // an engine's reciprocating mass is not a literal 0
   std::vector<std::string> signal_names_;
   std::vector<Signal> signals_;
   std::vector<Objective> objectives_;

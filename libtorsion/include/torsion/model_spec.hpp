@@ -3,11 +3,13 @@
 // Built by LoadModelSpec (model_io.hpp) or directly in code (tests, optimizers).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "torsion/coupling_law.hpp"
+#include "torsion/crank_train.hpp"
 #include "torsion/error.hpp"
 #include "torsion/friction_law.hpp"
 #include "torsion/objective_kind.hpp"
@@ -157,6 +159,32 @@ struct TorqueSpec {
   SourceMark mark;
 };
 
+// An engine's cylinders as a torque source (crank_train.hpp): each cylinder's gas torque from a
+// pressure trace over its cycle (or tabled tangential-pressure harmonics) and its oscillating
+// mass's, on its throw, shifted by its firing angle.
+struct EngineSpec {
+  std::string name;
+  std::vector<std::string> throws;  // nodes in cylinder order; one node: a rigid crank
+  std::vector<SourceMark> throw_marks;
+  SourceMark throws_mark;
+  std::vector<int> firing_order;  // cylinder numbers 1 … N in firing sequence
+  SourceMark firing_order_mark;
+  std::vector<double> firing_angles;  // [°] per cylinder in cylinder order; empty: even firing
+  SourceMark firing_angles_mark;
+  EngineCycle cycle = EngineCycle::kFourStroke;
+  ValueSpec bore, stroke, conrod;                         // m
+  ValueSpec reciprocating_mass = ValueSpec::Number(0.0);  // kg per cylinder
+  ValueSpec load = ValueSpec::Number(1.0);                // scales the gas torque
+  double max_order = 12.0;
+  // One of: a pressure trace over the crankcase [°, bar] from firing TDC over one cycle …
+  std::vector<double> pressure_degrees, pressure_bar;
+  // … or the tangential pressure's harmonics [bar]: p_t = Σ s·sin(qφ) + c·cos(qφ).
+  std::vector<double> tangential_orders;
+  std::vector<std::array<double, 2>> tangential_coefficients;  // [sin, cos]
+  SourceMark source_mark;                                      // the pressure or tangential key
+  SourceMark mark;
+};
+
 struct ScenarioSpec {
   std::string name;
   std::vector<ParameterSpec> values;  // overrides of parameters
@@ -234,6 +262,7 @@ struct ModelSpec {
   std::vector<PendulumSpec> pendulums;
   ModalDampingSpec damping;
   std::vector<TorqueSpec> torques;
+  std::vector<EngineSpec> engines;
   std::vector<DesignParameterSpec> design;
   std::vector<ScenarioSpec> scenarios;
   // torques, speeds, protocol and objectives are needed only by the analyses that use them (a

@@ -46,6 +46,9 @@ struct Network {
   struct Harmonic {
     double order = 0.0;       // multiple of the engine's mean speed
     Eigen::VectorXcd torque;  // complex amplitude per inertia node [N·m]
+    // Per (rad/s)² of engine speed [N·m·s²], added by AtSpeed: the oscillating masses of an
+    // engine's cylinders. Empty if none.
+    Eigen::VectorXcd torque_speed;
   };
   // An output signal y = angle·θ + speed·θ̇ (a coupling torque, an angle, a speed), plus the
   // torque of law `law` when it is one (angle and speed are then zero).
@@ -88,7 +91,11 @@ struct Network {
 
   bool IsLinear() const { return laws.empty(); }
   // Does K or a torque depend on the engine speed (pendulums, tables)?
-  bool SpeedDependent() const { return K_speed.size() > 0 || !speed_torques.empty(); }
+  bool SpeedDependent() const {
+    return K_speed.size() > 0 || !speed_torques.empty() ||
+           std::any_of(harmonics.begin(), harmonics.end(),
+                       [](const Harmonic& h) { return h.torque_speed.size() > 0; });
+  }
   // The network at one engine speed: K(ω) folded into K and the tabled torques into the
   // torques, no K_speed or speed_torques left.
   Network AtSpeed(double speed_rpm) const;

@@ -79,8 +79,9 @@ std::unique_ptr<Evaluator::Workspace> Evaluator::MakeWorkspace() const {
 }
 
 bool Evaluator::SolveGrid(const double* params, Workspace& ws) const {
-  if (model_->physics() != NetworkPhysics::kLinear && !model_->LawViolation(params).empty())
-    return false;  // e.g. breaks out of order
+  if ((model_->physics() != NetworkPhysics::kLinear || !model_->spec().engines.empty()) &&
+      !model_->LawViolation(params).empty())
+    return false;  // e.g. breaks out of order, a conrod shorter than the crank radius
   const Network net = model_->Assemble(params, signals_);
   // (A free part whose mean torques do not balance leaves the rotating frame.)
   if (!net.MeanTorqueBalanced() || !ws.solver->Prepare(net)) return false;

@@ -140,6 +140,14 @@ void Model::CheckPhysical(const std::vector<double>& params) const {
 }
 
 std::string Model::LawViolation(const double* params, const ValueSpec** where) const {
+  for (std::size_t i = 0; i < engines_.size(); ++i) {
+    const Engine& e = engines_[i];
+    const CrankTrain crank{e.bore.Get(params), e.stroke.Get(params), e.conrod.Get(params)};
+    if (const std::string problem = crank.Problem(); !problem.empty()) {
+      if (where) *where = &spec_.engines[i].conrod;
+      return problem;
+    }
+  }
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
     const Coupling& c = couplings_[i];
     const CouplingSpec& spec = spec_.couplings[i];
@@ -258,6 +266,7 @@ Network Model::AssembleNodes(const double* params, const std::vector<int>& signa
         std::complex<double>(0.0, -h.amplitude.Get(params)) * std::polar(1.0, h.phase.Get(params));
   }
   StampPendulums(params, net);
+  StampEngines(params, net);
   for (int signal : signals) {
     Network::Output out{signal_names_[signal], Eigen::RowVectorXd::Zero(n),
                         Eigen::RowVectorXd::Zero(n)};

@@ -21,6 +21,7 @@ std::shared_ptr<const Model> ModelCompiler::Run() {
   CompilePendulums();
   CompileGears();
   CompileTorques();
+  CompileEngines();
   CompileModalDamping();
   CheckMassless();
   CheckScenarios();

@@ -21,7 +21,8 @@ class ModelCompiler : private Model {
 
  private:
   // The passes of Run, in order (model_compiler.cpp, and beside their elements:
-  // model_pendulums.cpp, model_shafts.cpp, model_modal_damping.cpp, model_structure.cpp).
+  // model_pendulums.cpp, model_engines.cpp, model_shafts.cpp, model_modal_damping.cpp,
+  // model_structure.cpp).
   void CompileParameters();
   void CompileNodes();
   void CompileCouplings();
@@ -30,6 +31,7 @@ class ModelCompiler : private Model {
   void CompilePendulums();
   void CompileGears();
   void CompileTorques();
+  void CompileEngines();
   void CompileModalDamping();
   void CheckMassless() const;
   void CheckScenarios() const;

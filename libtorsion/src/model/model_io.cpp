@@ -400,6 +400,195 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
      ObjectJson(kProfileSchema)},  // (exactly one key: the loader's FinishProfile)
 };
 
+// ---- engines ---------------------------------------------------------------------------------
+
+// A list of numbers, each read by ReadNumber.
+std::vector<double> ReadNumbers(const Context& ctx, const YAML::Node& v, const std::string& path,
+                                std::size_t min_items) {
+  if (!v.IsSequence() || v.size() < min_items)
+    ctx.Fail(v, path,
+             "expected a list of at least " + std::to_string(min_items) + " numbers, found " +
+                 Describe(v));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out.push_back(ReadNumber(ctx, v[i], path + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+const std::vector<Field<EngineSpec>> kPressureSchema = {
+    {"table", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       if (!v.IsSequence() || v.size() < 2)
+         ctx.Fail(v, path,
+                  "expected a list of rows [crank_deg, bar] over one cycle, found " + Describe(v));
+       for (std::size_t i = 0; i < v.size(); ++i) {
+         const std::string row = path + "[" + std::to_string(i) + "]";
+         if (!v[i].IsSequence() || v[i].size() != 2)
+           ctx.Fail(v[i], row, "expected a row [crank_deg, bar], found " + Describe(v[i]));
+         const double angle = ReadNumber(ctx, v[i][0], row);
+         if (i == 0 && angle != 0)
+           ctx.Fail(v[i][0], row, "the table starts at firing TDC, 0°: found " + Describe(v[i][0]));
+         if (i > 0 && !(angle > e.pressure_degrees.back()))
+           ctx.Fail(v[i][0], row,
+                    "crank angles must increase: " + Describe(v[i][0]) + " follows " +
+                        ShortestText(e.pressure_degrees.back()));
+         e.pressure_degrees.push_back(angle);
+         e.pressure_bar.push_back(ReadNumber(ctx, v[i][1], row));
+       }
+     },
+     ArrayJson(ArrayJson(kNumberJson, 2, 2), 2)},
+};
+
+const std::vector<Field<EngineSpec>> kTangentialSchema = {
+    {"orders", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       e.tangential_orders = ReadNumbers(ctx, v, path, 1);
+       for (std::size_t i = 0; i < e.tangential_orders.size(); ++i)
+         if (!(e.tangential_orders[i] > 0))
+           ctx.Fail(v[i], path + "[" + std::to_string(i) + "]",
+                    "an order is positive, found " + Describe(v[i]));
+     },
+     ArrayJson(R"({"type":"number","exclusiveMinimum":0})", 1)},
+    {"coefficients", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       if (!v.IsSequence())
+         ctx.Fail(v, path, "expected a list of [sin, cos], found " + Describe(v));
+       for (std::size_t i = 0; i < v.size(); ++i) {
+         const std::string row = path + "[" + std::to_string(i) + "]";
+         const std::vector<double> pair = ReadNumbers(ctx, v[i], row, 2);
+         if (pair.size() != 2)
+           ctx.Fail(v[i], row, "expected [sin, cos] [bar], found " + Describe(v[i]));
+         e.tangential_coefficients.push_back({pair[0], pair[1]});
+       }
+     },
+     ArrayJson(ArrayJson(kNumberJson, 2, 2), 1)},
+};
+
+const std::vector<Field<EngineSpec>> kEngineSchema = {
+    {"throws", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       e.throws_mark = ctx.MarkOf(v);
+       if (!v.IsSequence() || v.size() == 0)
+         ctx.Fail(v, path,
+                  "expected a list of nodes (the throws in cylinder order), found " + Describe(v));
+       for (std::size_t i = 0; i < v.size(); ++i) {
+         e.throws.push_back(ReadName(ctx, v[i], path + "[" + std::to_string(i) + "]"));
+         e.throw_marks.push_back(ctx.MarkOf(v[i]));
+       }
+     },
+     ArrayJson(kNameJson, 1)},
+    {"firing_order", true,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       e.firing_order_mark = ctx.MarkOf(v);
+       if (!v.IsSequence() || v.size() == 0)
+         ctx.Fail(v, path,
+                  "expected the cylinders' numbers in firing sequence, found " + Describe(v));
+       for (std::size_t i = 0; i < v.size(); ++i)
+         e.firing_order.push_back(ReadInt(ctx, v[i], path + "[" + std::to_string(i) + "]"));
+       std::vector<int> sorted = e.firing_order;
+       std::sort(sorted.begin(), sorted.end());
+       for (std::size_t i = 0; i < sorted.size(); ++i)
+         if (sorted[i] != static_cast<int>(i) + 1)
+           ctx.Fail(v, path,
+                    "the firing order must name each of the cylinders 1 … " +
+                        std::to_string(sorted.size()) + " once, found " + Describe(v));
+     },
+     ArrayJson(R"({"type":"integer","minimum":1})", 1)},
+    {"firing_angles", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       e.firing_angles_mark = ctx.MarkOf(v);
+       e.firing_angles = ReadNumbers(ctx, v, path, 1);
+     },
+     ArrayJson(kNumberJson, 1)},
+    {"cycle", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       const auto cycle = Parse<EngineCycle>(ReadString(ctx, v, path));
+       if (!cycle)
+         ctx.Fail(v, path, "expected " + NameList<EngineCycle>() + ", found " + Describe(v));
+       e.cycle = *cycle;
+     },
+     EnumJson<EngineCycle>()},
+    Member("bore", true, ReadValue, &EngineSpec::bore),
+    Member("stroke", true, ReadValue, &EngineSpec::stroke),
+    Member("conrod", true, ReadValue, &EngineSpec::conrod),
+    Member("reciprocating_mass", false, ReadValue, &EngineSpec::reciprocating_mass),
+    Member("load", false, ReadValue, &EngineSpec::load),
+    {"max_order", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       e.max_order = ReadNumber(ctx, v, path);
+       if (!(e.max_order >= 0.5 && e.max_order <= 100))
+         ctx.Fail(v, path, "the highest order is 0.5 … 100, found " + Describe(v));
+     },
+     R"({"type":"number","minimum":0.5,"maximum":100})"},
+    {"pressure", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       e.source_mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kPressureSchema, e);
+     },
+     ObjectJson(kPressureSchema)},
+    {"tangential", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
+       e.source_mark = ctx.MarkOf(v);
+       ReadBlock(ctx, v, path, kTangentialSchema, e);
+       if (e.tangential_coefficients.size() != e.tangential_orders.size())
+         ctx.Fail(v, path,
+                  std::to_string(e.tangential_orders.size()) + " orders and " +
+                      std::to_string(e.tangential_coefficients.size()) +
+                      " coefficient rows: give one [sin, cos] per order");
+     },
+     ObjectJson(kTangentialSchema)},
+};
+
+void FinishEngine(const Context& ctx, const YAML::Node& block, const std::string& path,
+                  EngineSpec& e) {
+  if (block["pressure"] && block["tangential"])
+    ctx.Fail(block["tangential"], Join(path, "tangential"),
+             "give the pressure trace or the tangential harmonics, not both");
+  if (!block["pressure"] && !block["tangential"])
+    ctx.Fail(block, path,
+             "missing key 'pressure' ({table: [[crank_deg, bar], …]}) or "
+             "'tangential' ({orders, coefficients})");
+  const std::size_t cylinders = e.firing_order.size();
+  if (e.throws.size() != 1 && e.throws.size() != cylinders)
+    ctx.Fail(block["throws"], Join(path, "throws"),
+             std::to_string(e.throws.size()) + " throws for " + std::to_string(cylinders) +
+                 " cylinders in the firing order: give one node per cylinder, or one for a "
+                 "rigid crank");
+  if (!e.firing_angles.empty() && e.firing_angles.size() != cylinders)
+    ctx.Fail(block["firing_angles"], Join(path, "firing_angles"),
+             std::to_string(e.firing_angles.size()) + " firing angles for " +
+                 std::to_string(cylinders) + " cylinders: one per cylinder, in cylinder order");
+  const double cycle_degrees = e.cycle == EngineCycle::kFourStroke ? 720 : 360;
+  for (std::size_t i = 0; i < e.firing_angles.size(); ++i)
+    if (!(e.firing_angles[i] >= 0 && e.firing_angles[i] < cycle_degrees))
+      ctx.Fail(block["firing_angles"][i],
+               Join(path, "firing_angles") + "[" + std::to_string(i) + "]",
+               "a firing angle is 0 ≤ ψ < " + ShortestText(cycle_degrees) +
+                   "° (the cycle), found " + ShortestText(e.firing_angles[i]));
+  if (block["pressure"] && e.pressure_degrees.back() != cycle_degrees) {
+    const YAML::Node table = block["pressure"]["table"];
+    ctx.Fail(table[table.size() - 1][0], Join(path, "pressure.table"),
+             std::string("the table must span one ") + ToString(e.cycle) + " cycle, 0 … " +
+                 ShortestText(cycle_degrees) + "°: it ends at " +
+                 ShortestText(e.pressure_degrees.back()) + "°");
+  }
+  const double step = e.cycle == EngineCycle::kFourStroke ? 0.5 : 1.0;
+  for (std::size_t i = 0; i < e.tangential_orders.size(); ++i) {
+    const double q = e.tangential_orders[i];
+    if (std::abs(q / step - std::round(q / step)) > 1e-9)
+      ctx.Fail(block["tangential"]["orders"][i],
+               Join(path, "tangential.orders") + "[" + std::to_string(i) + "]",
+               std::string("a ") + ToString(e.cycle) + " cycle has the orders " +
+                   (step == 0.5 ? "0.5, 1, 1.5, …" : "1, 2, 3, …") + ", found " + ShortestText(q));
+  }
+  // Literal lengths here, at their place (each one's sign: the compiler; parameters: when
+  // their values are known, Model::LawViolation).
+  if (e.stroke.parameter.empty() && e.conrod.parameter.empty() && e.stroke.number > 0 &&
+      !(e.conrod.number > 0.5 * e.stroke.number))
+    ctx.Fail(block["conrod"], Join(path, "conrod"),
+             CrankTrain{1.0, e.stroke.number, e.conrod.number}.Problem());
+}
+
 const std::vector<Field<SpeedGrid>> kSpeedsSchema = OwnRows<SpeedGrid>();
 void FinishSpeeds(const Context& ctx, const YAML::Node& block, const std::string& path,
                   SpeedGrid& grid) {
@@ -638,6 +827,7 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
      },
      ObjectJson(kModalDampingSchema)},
     Entries("torques", false, kTorqueSchema, &ModelSpec::torques),
+    Entries("engines", false, kEngineSchema, &ModelSpec::engines, FinishEngine),
     Entries("design", false, kDesignSchema, &ModelSpec::design),
     {"scenarios", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {

@@ -83,7 +83,11 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
   K = map.transpose() * K * map;
   if (K_speed.size() > 0) K_speed = map.transpose() * K_speed * map;
   mean_torque = map.transpose() * mean_torque;
-  for (auto& h : harmonics) h.torque = map.transpose().cast<std::complex<double>>() * h.torque;
+  for (auto& h : harmonics) {
+    h.torque = map.transpose().cast<std::complex<double>>() * h.torque;
+    if (h.torque_speed.size() > 0)
+      h.torque_speed = map.transpose().cast<std::complex<double>>() * h.torque_speed;
+  }
   for (auto& o : outputs) {
     o.angle = o.angle * map;
     o.speed = o.speed * map;
@@ -97,10 +101,15 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
 Network Network::AtSpeed(double speed_rpm) const {
   Network at = *this;
   if (!SpeedDependent()) return at;
+  const double omega = AngularSpeed(speed_rpm);
   if (K_speed.size() > 0) {
-    const double omega = AngularSpeed(speed_rpm);
     at.K += omega * omega * K_speed;
     at.K_speed.resize(0, 0);
+  }
+  for (auto& h : at.harmonics) {
+    if (h.torque_speed.size() == 0) continue;
+    h.torque += omega * omega * h.torque_speed;
+    h.torque_speed.resize(0);
   }
   for (const SpeedTorque& t : speed_torques) {
     const double amplitude = t.amplitude.At(speed_rpm);
