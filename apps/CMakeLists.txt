@@ -10,7 +10,8 @@ if(TORSION_MPI)
 endif()
 
 add_executable(torsion-sim torsion_sim.cpp sim/modal_views.cpp sim/runup_view.cpp
-               sim/frequency_response_view.cpp sim/order_response_view.cpp)
+               sim/frequency_response_view.cpp sim/order_response_view.cpp
+               sim/excitation_view.cpp)
 target_link_libraries(torsion-sim PRIVATE torsion_app)
 
 # torsion-opt, by job: planning and the folder guard, running a study, writing its results, the

@@ -11,6 +11,7 @@
 
 #include "app_support.hpp"
 #include "interrupt_cleanup.hpp"
+#include "sim/excitation_view.hpp"
 #include "sim/frequency_response_view.hpp"
 #include "sim/modal_views.hpp"
 #include "sim/order_response_view.hpp"
@@ -332,7 +333,7 @@ int Law(const Analysis& setup, const std::string& coupling, const std::string& o
 // ---- The command line ------------------------------------------------------------------------
 
 // What torsion-sim does: one action per run, chosen by its flag (none: evaluate the design).
-enum class Action { kEvaluate, kModes, kCampbell, kSweep, kLaw, kRunUp, kTime };
+enum class Action { kEvaluate, kModes, kCampbell, kSweep, kLaw, kRunUp, kTime, kExcitation };
 
 // Each action's flag and the flags it takes besides the model options every action takes
 // (MODEL, --scenario, --set): the one statement of which flag goes with which action. A flag
@@ -344,7 +345,7 @@ struct ActionFlags {
 };
 // The action as messages name it: its flag, or what the evaluation is.
 constexpr const char* kEvaluationName =
-    "an evaluation (no --modes, --campbell, --sweep, --law, --runup or --time)";
+    "an evaluation (no --modes, --campbell, --sweep, --law, --runup, --time or --excitation)";
 std::string NameOf(const ActionFlags& row) { return *row.flag ? row.flag : kEvaluationName; }
 const std::vector<ActionFlags>& Actions() {
   static const std::vector<ActionFlags> actions = {
@@ -359,6 +360,7 @@ const std::vector<ActionFlags>& Actions() {
       {Action::kTime,
        "--time",
        {"--duration", "--solver", "--tolerance", "--end", "--step", "--out"}},
+      {Action::kExcitation, "--excitation", {"--speed", "--out"}},
       {Action::kEvaluate,
        "",
        {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--json"}},
@@ -373,6 +375,7 @@ const std::vector<std::string> kModifiers = {
 struct SimFlags {
   app::ModelOptions model;
   bool schema = false, json = false, modes = false, sweep = false, campbell = false;
+  bool excitation = false;
   bool continuation = false;
   std::string orders, runup, law, out;
   double modes_rpm = 0, time_rpm = 0, time_end = 0, time_step = 1e-3;
@@ -391,9 +394,13 @@ void AddFlags(CLI::App& cli, SimFlags& f) {
   cli.add_flag("--campbell", f.campbell,
                "Campbell diagram: natural frequencies, engine orders and their crossings in the "
                "speed range, with each mode's energy per node and coupling (CSV + plot)");
+  cli.add_flag("--excitation", f.excitation,
+               "Each engine's excitation per order: every cylinder's torque and their "
+               "phase-summed torque (excitation.csv + bar plot), one cylinder over its cycle");
   cli.add_option("--speed", f.modes_rpm,
                  "With --modes, for a model with centrifugal pendulums (whose modes change "
-                 "with the speed): the engine speed [rpm] (default: the grid's lowest)")
+                 "with the speed), or with --excitation (the oscillating masses' torque grows "
+                 "with its square): the engine speed [rpm] (default: the grid's lowest)")
       ->check(app::Within(1e-3, 1e5));
   cli.add_option(
       "--orders", f.orders,
@@ -499,6 +506,10 @@ int Run(Action action, const SimFlags& f, const Analysis& setup) {
         throw UsageError("--step", "more than 2e7 samples: raise --step or lower --end");
       return Time(setup, f.time_rpm, end, f.time_step, f.model.solver == "exact", f.out);
     }
+    case Action::kExcitation:
+      return app::ExcitationView(
+          setup, f.modes_rpm > 0 ? std::optional<double>(f.modes_rpm) : std::nullopt,
+          OutDir(f.out, setup));
     case Action::kEvaluate: break;
   }
   setup.Require(AnalysisNeeds::Evaluation(), kEvaluationName);

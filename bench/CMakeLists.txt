@@ -19,3 +19,7 @@ add_executable(calibration_bench calibration_bench.cpp)
 target_link_libraries(calibration_bench PRIVATE torsion::torsion torsion::internal benchmark::benchmark yaml-cpp)
 target_compile_definitions(calibration_bench PRIVATE TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_include_directories(calibration_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+add_executable(engine_bench engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE torsion::torsion benchmark::benchmark yaml-cpp)
+target_compile_definitions(engine_bench PRIVATE TORSION_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -24,8 +24,8 @@ std::string PressureTable() {
   std::ostringstream rows;
   for (int deg = 0; deg <= 720; deg += 5) {
     const double from_peak = std::remainder((deg - 8) * kPi / 180, 4 * kPi);
-    rows << (deg ? ", " : "") << "[" << deg << ", " << 1 + 150 * std::exp(-std::pow(from_peak / 0.45, 2))
-         << "]";
+    rows << (deg ? ", " : "") << "[" << deg << ", "
+         << 1 + 150 * std::exp(-std::pow(from_peak / 0.45, 2)) << "]";
   }
   return "{table: [" + rows.str() + "]}";
 }
@@ -74,8 +74,8 @@ TEST(Engine, FourInlineCylindersAddTheEvenOrders) {
     if (major) worst_major = std::max(worst_major, std::abs(ratio - 4.0));
     if (!major) worst_minor = std::max(worst_minor, ratio);
   }
-  std::cout << "[ engine ] 4 cylinders, firing 1-3-4-2: orders 2, 4, … at 4× one to "
-            << worst_major << ", the others at most " << worst_minor << "× one\n";
+  std::cout << "[ engine ] 4 cylinders, firing 1-3-4-2: orders 2, 4, … at 4× one to " << worst_major
+            << ", the others at most " << worst_minor << "× one\n";
   EXPECT_LT(worst_major, 1e-12);
   EXPECT_LT(worst_minor, 1e-12);
 }
@@ -98,8 +98,8 @@ std::string Crankshaft(const std::string& excitation) {
   for (int i = 0; i < 8; ++i)
     m << "k" << i << ": {between: [n" << i << ", n" << i + 1 << "], stiffness: " << kK[i]
       << ", damping: 30}, ";
-  m << "load: {between: [n8, g], stiffness: 2e5, damping: 100}}\n" << excitation
-    << "speeds: {from: 500, to: 3000, points: 26}\n";
+  m << "load: {between: [n8, g], stiffness: 2e5, damping: 100}}\n"
+    << excitation << "speeds: {from: 500, to: 3000, points: 26}\n";
   return m.str();
 }
 
@@ -124,8 +124,9 @@ TEST(Engine, TangentialHarmonicsAreTheHarmonicsTypedOut) {
     for (int q = 0; q < 8; ++q) {
       const double psi = place[c] * 2 * kPi / 3;
       torques << (q ? ", " : "") << "{order: " << kOrders[q]
-              << ", amplitude: " << std::setprecision(17) << area_radius * std::hypot(kSin[q], kCos[q])
-              << ", phase: " << std::remainder(std::atan2(kCos[q], kSin[q]) - kOrders[q] * psi, 2 * kPi) << "}";
+              << ", amplitude: " << std::setprecision(17)
+              << area_radius * std::hypot(kSin[q], kCos[q]) << ", phase: "
+              << std::remainder(std::atan2(kCos[q], kSin[q]) - kOrders[q] * psi, 2 * kPi) << "}";
     }
     torques << "]}";
   }
@@ -133,7 +134,8 @@ TEST(Engine, TangentialHarmonicsAreTheHarmonicsTypedOut) {
   const auto typed = testing::ModelFromText(Crankshaft(torques.str()));
   auto response = [](const Model& m) {
     std::vector<int> signals;
-    for (int i = 0; i < 8; ++i) signals.push_back(m.FindSignal("k" + std::to_string(i) + ".torque"));
+    for (int i = 0; i < 8; ++i)
+      signals.push_back(m.FindSignal("k" + std::to_string(i) + ".torque"));
     return ComputeOrderResponse(m.Assemble(m.NominalParameters().data(), signals),
                                 m.speeds().Speeds(), {kOrders, kOrders + 8});
   };
@@ -142,8 +144,9 @@ TEST(Engine, TangentialHarmonicsAreTheHarmonicsTypedOut) {
   const Network nb = typed->Assemble(typed->NominalParameters().data(), {});
   double forcing = 0.0;
   for (int q = 0; q < 8; ++q)
-    forcing = std::max(forcing, (na.harmonics[q].torque - nb.harmonics[q].torque).cwiseAbs().maxCoeff() /
-                                    nb.harmonics[q].torque.cwiseAbs().maxCoeff());
+    forcing =
+        std::max(forcing, (na.harmonics[q].torque - nb.harmonics[q].torque).cwiseAbs().maxCoeff() /
+                              nb.harmonics[q].torque.cwiseAbs().maxCoeff());
   // Relative to each order's largest shaft torque: a minor order nearly cancels in some shafts,
   // whose torques are then differences of the cylinders' (round-off relative to the torques).
   double worst = 0.0;
@@ -166,7 +169,8 @@ TEST(Engine, TangentialHarmonicsAreTheHarmonicsTypedOut) {
 }
 
 TEST(Engine, TheReciprocatingMassAddsInertiaAndATorqueInOmegaSquared) {
-  const auto model = testing::ModelFromText(RigidCrank("[1, 5, 3, 6, 2, 4]", "reciprocating_mass: 2.4, "));
+  const auto model =
+      testing::ModelFromText(RigidCrank("[1, 5, 3, 6, 2, 4]", "reciprocating_mass: 2.4, "));
   const auto plain = testing::ModelFromText(RigidCrank("[1, 5, 3, 6, 2, 4]"));
   EXPECT_TRUE(model->speed_dependent());
   EXPECT_FALSE(plain->speed_dependent());
@@ -179,7 +183,8 @@ TEST(Engine, TheReciprocatingMassAddsInertiaAndATorqueInOmegaSquared) {
   // Order 6 (a major one): 6 × (gas + ω²·inertia) of one cylinder; order 2 cancels.
   const std::size_t six = 11, two = 3;
   ASSERT_EQ(at.harmonics[six].order, 6.0);
-  EXPECT_LT(std::abs(at.harmonics[six].torque(0) - 6.0 * (x.one.gas[six] + omega * omega * x.one.inertia[six])),
+  EXPECT_LT(std::abs(at.harmonics[six].torque(0) -
+                     6.0 * (x.one.gas[six] + omega * omega * x.one.inertia[six])),
             1e-10 * std::abs(at.harmonics[six].torque(0)));
   EXPECT_LT(std::abs(at.harmonics[two].torque(0)), 1e-9);
   EXPECT_EQ(at.harmonics[six].torque_speed.size(), 0);
@@ -203,10 +208,12 @@ TEST(Engine, BadEngineKeysStopAtTheirLineAndColumn) {
        "test.yaml:12:44: engines.e.pressure.table: the table must span one 4stroke cycle, 0 … "
        "720°: it ends at 700°"},
       {"    throws: [c]\n    firing_order: [1]\n    bore: 0.13\n    stroke: -0.16\n"
-       "    conrod: 0.255\n" + table,
+       "    conrod: 0.255\n" +
+           table,
        "test.yaml:10:13: engines.e.stroke: the stroke of engine 'e' must be positive"},
       {"    throws: [c]\n    firing_order: [1]\n    bore: 0.13\n    stroke: 0.16\n"
-       "    conrod: 0.08\n" + table,
+       "    conrod: 0.08\n" +
+           table,
        "test.yaml:11:13: engines.e.conrod: the conrod (0.08 m) must be longer than the crank "
        "radius"},
       {"    throws: [v]\n    firing_order: [1]\n" + geometry + table,

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
@@ -78,8 +79,9 @@ TEST(TorsionSim, AModalOnlyModelGivesModesAndEachOtherAnalysisNamesWhatItNeeds) 
   };
   for (const Refusal& r : std::vector<Refusal>{
            {"",
-            "torques: an evaluation (no --modes, --campbell, --sweep, --law, --runup or "
-            "--time) needs torques that drive the network, and the model has no 'torques'"},
+            "torques: an evaluation (no --modes, --campbell, --sweep, --law, --runup, --time or "
+            "--excitation) needs torques that drive the network (or engines), and the model has "
+            "no 'torques'"},
            {"--sweep", "torques: --sweep needs torques that drive the network"},
            {"--time 1000 --end 1", "torques: --time needs torques"},
            {"--runup 800:2000:20", "torques: --runup needs torques"},
@@ -568,3 +570,48 @@ TEST(TorsionSim, BadInputExitsWithStatusTwoAndALocation) {
 }
 
 }  // namespace
+
+// --excitation: every cylinder's torque and their sum per order; on the six-cylinder crankshaft
+// the orders 3, 6, 9, 12 carry six cylinders' torque, the others none; the oscillating masses'
+// part grows with the speed's square (order 2 of one cylinder, where the gas torque is small
+// beside it at high speed, changes); a model without engines is refused.
+TEST(TorsionSim, ExcitationWritesEachCylinderAndTheirSum) {
+  torsion::testing::TempDir tmp("sim_excitation");
+  auto rows_at = [&](const std::string& rpm) {
+    const fs::path dir = tmp.path / rpm;
+    const CommandResult run =
+        Sim(Model("crankshaft_6cyl") + " --excitation --speed " + rpm + " --out " + dir.string());
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_THAT(run.out, HasSubstr("adding 0.00591458 kg·m² to each throw"));
+    EXPECT_TRUE(fs::exists(dir / "excitation_orders.gp"));
+    EXPECT_TRUE(fs::exists(dir / "excitation_cycle.csv"));
+    std::ifstream in(dir / "excitation.csv");
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "order,source,amplitude,phase");
+    std::map<std::pair<double, std::string>, double> amplitude;
+    while (std::getline(in, line)) {
+      std::stringstream cells(line);
+      std::string order, source, value;
+      std::getline(cells, order, ',');
+      std::getline(cells, source, ',');
+      std::getline(cells, value, ',');
+      amplitude[{std::stod(order), source}] = std::stod(value);
+    }
+    return amplitude;
+  };
+  const auto low = rows_at("1000"), high = rows_at("2500");
+  EXPECT_EQ(low.size(), 24u * 7u);  // 24 orders × (6 cylinders + sum)
+  for (double q : {3.0, 6.0, 9.0, 12.0})
+    EXPECT_NEAR(low.at({q, "sum"}), 6 * low.at({q, "c1"}), 1e-9 * low.at({q, "sum"})) << q;
+  for (double q : {0.5, 1.0, 4.5, 7.5})
+    EXPECT_LT(low.at({q, "sum"}), 1e-9 * low.at({q, "c1"})) << q;
+  EXPECT_NE(low.at({2.0, "c1"}), high.at({2.0, "c1"}));
+  const CommandResult none =
+      Sim(Model("DMF") + " --excitation --out " + (tmp.path / "dmf").string());
+  EXPECT_EQ(none.status, 2);
+  EXPECT_THAT(none.err, HasSubstr("--excitation: 'DMF' has no engines"));
+  const CommandResult stray = Sim(Model("crankshaft_6cyl") + " --excitation --orders 3");
+  EXPECT_EQ(stray.status, 2);
+  EXPECT_THAT(stray.err, HasSubstr("--orders: has no effect with --excitation"));
+}

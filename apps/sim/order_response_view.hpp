@@ -1,6 +1,7 @@
 // torsion-sim --sweep --orders LIST: per speed, signal and order, the steady-state amplitude and
-// phase of that engine order (orders.csv: speed_rpm, signal, order, amplitude, phase — what order
-// tracking on a test bench measures), and a plot of the coupling torques' orders against speed.
+// phase of that engine order (orders.csv: speed_rpm, signal, order, amplitude, phase and, with
+// coupling laws, each speed's orbit — what order tracking on a test bench measures), and a plot
+// of the coupling torques' orders against speed.
 #pragma once
 
 #include <string>
@@ -9,7 +10,7 @@
 
 namespace torsion::app {
 
-// Refuses (UsageError at --orders) a model with coupling laws or an order no torque excites,
+// Refuses (UsageError at --orders) an order no torque excites,
 // before any work; then writes DIR/orders.csv and orders.png.
 void WriteOrderResponse(const Analysis& setup, const std::string& orders, const std::string& dir);
 

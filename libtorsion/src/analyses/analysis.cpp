@@ -18,7 +18,8 @@ void Analysis::Require(const AnalysisNeeds& needs, const std::string& analysis) 
     throw ModelError(SourceMark{spec.file, 0, 0}, key,
                      analysis + " needs " + what + ", and the model has no '" + key + "'");
   };
-  if (needs.torques && spec.torques.empty()) lacks("torques", "torques that drive the network");
+  if (needs.torques && spec.torques.empty() && spec.engines.empty())
+    lacks("torques", "torques that drive the network (or engines)");
   if (needs.speeds && !speeds_given) lacks("speeds", "a speed grid (the model's, or --speeds)");
   if (needs.protocol && !protocol_given)
     lacks("protocol", "a protocol (the model's, or --protocol)");

@@ -58,16 +58,18 @@ CylinderHarmonics CylinderTorqueHarmonics(const CrankTrain& crank, EngineCycle c
   const int n = kCycleSamples;
   const double cycle_angle = CycleAngle(cycle);
   std::vector<double> gas(n, 0.0), inertia(n, 0.0);
-  for (int k = 0; k < n; ++k) {
+  // (Either part absent, its transform is skipped: a model's networks are made per design.)
+  const bool has_gas = !pressure_pa.empty(), has_mass = mass != 0.0;
+  for (int k = 0; k < n && (has_gas || has_mass); ++k) {
     const double theta = cycle_angle * k / n, lever = crank.Lever(theta);
-    if (!pressure_pa.empty()) gas[k] = pressure_pa[k] * crank.area() * lever;
-    inertia[k] = mass * crank.AccelerationPerOmega2(theta) * lever;
+    if (has_gas) gas[k] = pressure_pa[k] * crank.area() * lever;
+    if (has_mass) inertia[k] = mass * crank.AccelerationPerOmega2(theta) * lever;
   }
   // The cycle's k-th harmonic is engine order q = k·2π/cycle: its coefficient (2/N)·Σ y e^{−ikφ}.
   Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> gas_spectrum, inertia_spectrum;
-  fft.fwd(gas_spectrum, gas);
-  fft.fwd(inertia_spectrum, inertia);
+  std::vector<std::complex<double>> gas_spectrum(n / 2 + 1), inertia_spectrum(n / 2 + 1);
+  if (has_gas) fft.fwd(gas_spectrum, gas);
+  if (has_mass) fft.fwd(inertia_spectrum, inertia);
   CylinderHarmonics h;
   h.orders = orders;
   h.gas_mean = gas_spectrum[0].real() / n;

@@ -249,7 +249,7 @@ Network Model::AssembleNodes(const double* params, const std::vector<int>& signa
     auto it = net.harmonics.begin();
     while (it != net.harmonics.end() && it->order != h.order) ++it;
     if (it == net.harmonics.end()) {
-      net.harmonics.push_back(Network::Harmonic{h.order, Eigen::VectorXcd::Zero(n)});
+      net.harmonics.push_back(Network::Harmonic{h.order, Eigen::VectorXcd::Zero(n), {}});
       it = net.harmonics.end() - 1;
     }
     if (!h.amplitude_table.empty() || !h.phase_table.empty()) {

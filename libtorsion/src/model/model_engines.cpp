@@ -38,8 +38,8 @@ void internal::ModelCompiler::CompileEngines() {
     engine.firing.assign(cylinders, 0.0);
     for (std::size_t k = 0; k < cylinders; ++k) {
       const int cylinder = e.firing_order[k] - 1;
-      engine.firing[cylinder] = e.firing_angles.empty() ? cycle * k / cylinders
-                                                        : e.firing_angles[cylinder] * kPi / 180;
+      engine.firing[cylinder] =
+          e.firing_angles.empty() ? cycle * k / cylinders : e.firing_angles[cylinder] * kPi / 180;
     }
     engine.bore = ResolveValue(e.bore, true, false, "bore" + of);
     engine.stroke = ResolveValue(e.stroke, true, false, "stroke" + of);
@@ -101,7 +101,7 @@ void Model::StampEngines(const double* params, Network& net) const {
       auto it = net.harmonics.begin();
       while (it != net.harmonics.end() && it->order != e.orders[q]) ++it;
       if (it == net.harmonics.end()) {
-        net.harmonics.push_back(Network::Harmonic{e.orders[q], Eigen::VectorXcd::Zero(n)});
+        net.harmonics.push_back(Network::Harmonic{e.orders[q], Eigen::VectorXcd::Zero(n), {}});
         it = net.harmonics.end() - 1;
       }
       if (oscillating_masses_ && it->torque_speed.size() == 0)
