@@ -69,8 +69,14 @@ int ExcitationView(const Analysis& setup, std::optional<double> rpm, const std::
     const double cycle = CycleAngle(e.cycle);
     for (int k = 0; k < kCycleSamples; k += kCycleSamples / (cycle == 4 * kPi ? 720 : 360)) {
       const double theta = cycle * k / kCycleSamples, lever = e.crank.Lever(theta);
-      const double gas =
-          e.pressure_pa.empty() ? std::nan("") : e.pressure_pa[k] * e.crank.area() * lever;
+      // Tabled tangential harmonics: the cycle is their sum.
+      double gas = e.one.gas_mean;
+      if (e.pressure_pa.empty()) {
+        for (std::size_t q = 0; q < e.one.orders.size(); ++q)
+          gas += (e.one.gas[q] * std::polar(1.0, e.one.orders[q] * theta)).real();
+      } else {
+        gas = e.pressure_pa[k] * e.crank.area() * lever;
+      }
       const double inertia = e.mass * e.crank.AccelerationPerOmega2(theta) * lever * omega * omega;
       cycle_csv << FormatNumber(theta * 180 / kPi) << "," << e.name << "," << FormatNumber(gas)
                 << "," << FormatNumber(inertia) << "," << FormatNumber(gas + inertia) << "\n";
