@@ -190,6 +190,25 @@ TEST(Engine, TheReciprocatingMassAddsInertiaAndATorqueInOmegaSquared) {
   EXPECT_EQ(at.harmonics[six].torque_speed.size(), 0);
 }
 
+// With the geometry literal the harmonics are taken once at compile time and scaled per design;
+// with a parameter they are taken per design: the same network either way.
+TEST(Engine, LiteralAndParameterGeometryGiveTheSameNetwork) {
+  const auto literal = testing::ModelFromText(
+      RigidCrank("[1, 5, 3, 6, 2, 4]", "reciprocating_mass: 2.4, load: 0.7, "));
+  std::string text = RigidCrank("[1, 5, 3, 6, 2, 4]", "reciprocating_mass: m, load: L, ");
+  text.replace(text.find("bore: 0.13"), 10, "bore: B");
+  text.replace(text.find("nodes:"), 0, "parameters: {B: 0.13, m: 2.4, L: 0.7}\n");
+  const auto parameter = testing::ModelFromText(text);
+  const Network a = literal->Assemble(literal->NominalParameters().data(), {}).AtSpeed(1800);
+  const Network b = parameter->Assemble(parameter->NominalParameters().data(), {}).AtSpeed(1800);
+  double worst = std::abs(a.mean_torque(0) - b.mean_torque(0)) / std::abs(a.mean_torque(0));
+  for (std::size_t q = 0; q < a.harmonics.size(); ++q)
+    worst = std::max(worst, std::abs(a.harmonics[q].torque(0) - b.harmonics[q].torque(0)) /
+                                std::abs(a.harmonics[11].torque(0)));
+  EXPECT_LT(worst, 1e-14);
+  EXPECT_EQ(a.M(0, 0), b.M(0, 0));
+}
+
 TEST(Engine, BadEngineKeysStopAtTheirLineAndColumn) {
   const std::string head =
       "format: 1\nname: bad\nnodes: {c: {inertia: 1.2}, d: {inertia: 1}, v: {shaft: engine}}\n"

@@ -5,6 +5,7 @@
 
 #include <complex>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -216,6 +217,8 @@ class Model {
     std::vector<double> orders;
     std::vector<double> pressure_pa;
     std::vector<std::complex<double>> tangential;
+    // With the geometry literal: one cylinder's harmonics at load 1 and unit mass.
+    std::optional<CylinderHarmonics> unit;
   };
 
   Model() = default;  // made by ModelCompiler (model/model_compiler.hpp)
@@ -229,6 +232,9 @@ class Model {
   std::vector<double> PendulumStiffnessPerSpeed(const double* params) const;
   void StampPendulums(const double* params, Network& net) const;
   void StampEngines(const double* params, Network& net) const;
+  // One cylinder of engine `e` at these values (gas scaled by the load, the oscillating mass's
+  // part per ω²).
+  CylinderHarmonics CylinderOf(const Engine& e, EngineCycle cycle, const double* params) const;
   static CouplingLaw MakeLaw(const Coupling& coupling, const double* params);
   // The mean-speed factor of every node (1 at the shafts, divided by each gear ratio on the
   // way): a coupling joining nodes of different mean speeds would wind up. "" if none does.

@@ -56,8 +56,32 @@ void internal::ModelCompiler::CompileEngines() {
       for (const auto& [sine, cosine] : e.tangential_coefficients)
         engine.tangential.push_back(std::complex<double>(cosine, -sine));
     }
+    if (e.bore.parameter.empty() && e.stroke.parameter.empty() && e.conrod.parameter.empty())
+      engine.unit =
+          CylinderTorqueHarmonics(CrankTrain{e.bore.number, e.stroke.number, e.conrod.number},
+                                  e.cycle, engine.pressure_pa, 1.0, engine.orders);
     engines_.push_back(std::move(engine));
   }
+}
+
+// The gas torque is linear in the load and the oscillating masses' in the mass: with the
+// geometry literal, both are taken once (load 1, mass 1) and a design only scales them.
+CylinderHarmonics Model::CylinderOf(const Engine& e, EngineCycle cycle,
+                                    const double* params) const {
+  const double load = e.load.Get(params), mass = e.mass.Get(params);
+  CylinderHarmonics h =
+      e.unit ? *e.unit
+             : CylinderTorqueHarmonics(
+                   CrankTrain{e.bore.Get(params), e.stroke.Get(params), e.conrod.Get(params)},
+                   cycle, e.pressure_pa, 1.0, e.orders);
+  h.gas_mean *= load;
+  for (std::size_t q = 0; q < e.orders.size(); ++q) h.gas[q] *= load, h.inertia[q] *= mass;
+  if (!e.tangential.empty()) {  // T_q = A·r·p_t,q
+    const CrankTrain crank{e.bore.Get(params), e.stroke.Get(params), e.conrod.Get(params)};
+    const double scale = crank.area() * crank.radius() * kPascalPerBar * load;
+    for (std::size_t q = 0; q < e.orders.size(); ++q) h.gas[q] = scale * e.tangential[q];
+  }
+  return h;
 }
 
 std::vector<Model::EngineExcitation> Model::EngineExcitations(const double* params) const {
@@ -75,11 +99,7 @@ std::vector<Model::EngineExcitation> Model::EngineExcitations(const double* para
     x.load = e.load.Get(params);
     x.pressure_pa = e.pressure_pa;
     for (double& p : x.pressure_pa) p *= x.load;
-    x.one = CylinderTorqueHarmonics(x.crank, x.cycle, x.pressure_pa, x.mass, e.orders);
-    if (!e.tangential.empty()) {  // T_q = A·r·p_t,q
-      const double scale = x.crank.area() * x.crank.radius() * kPascalPerBar * x.load;
-      for (std::size_t q = 0; q < e.orders.size(); ++q) x.one.gas[q] = scale * e.tangential[q];
-    }
+    x.one = CylinderOf(e, spec.cycle, params);
     x.added_inertia = 0.5 * x.mass * x.crank.radius() * x.crank.radius();
     out.push_back(std::move(x));
   }
@@ -89,13 +109,13 @@ std::vector<Model::EngineExcitation> Model::EngineExcitations(const double* para
 void Model::StampEngines(const double* params, Network& net) const {
   if (engines_.empty()) return;
   const int n = net.dofs();
-  const std::vector<EngineExcitation> excitations = EngineExcitations(params);
   for (std::size_t i = 0; i < engines_.size(); ++i) {
     const Engine& e = engines_[i];
-    const EngineExcitation& x = excitations[i];
+    const CylinderHarmonics one = CylinderOf(e, spec_.engines[i].cycle, params);
+    const double radius = 0.5 * e.stroke.Get(params);
     for (std::size_t c = 0; c < e.dofs.size(); ++c) {
-      net.M(e.dofs[c], e.dofs[c]) += x.added_inertia;
-      net.mean_torque(e.dofs[c]) += x.one.gas_mean;
+      net.M(e.dofs[c], e.dofs[c]) += 0.5 * e.mass.Get(params) * radius * radius;
+      net.mean_torque(e.dofs[c]) += one.gas_mean;
     }
     for (std::size_t q = 0; q < e.orders.size(); ++q) {
       auto it = net.harmonics.begin();
@@ -109,8 +129,8 @@ void Model::StampEngines(const double* params, Network& net) const {
       // Cylinder c's torque is the first one's ψ_c later: T(φ − ψ_c), T_q·e^{−iqψ_c}.
       for (std::size_t c = 0; c < e.dofs.size(); ++c) {
         const std::complex<double> shift = std::polar(1.0, -e.orders[q] * e.firing[c]);
-        it->torque(e.dofs[c]) += x.one.gas[q] * shift;
-        if (oscillating_masses_) it->torque_speed(e.dofs[c]) += x.one.inertia[q] * shift;
+        it->torque(e.dofs[c]) += one.gas[q] * shift;
+        if (oscillating_masses_) it->torque_speed(e.dofs[c]) += one.inertia[q] * shift;
       }
     }
   }
