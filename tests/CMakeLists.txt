@@ -87,6 +87,12 @@ add_test(NAME ModelSchema.ShippedModelsValidMalformedRefused
                  $<TARGET_FILE:torsion-sim> ${PROJECT_SOURCE_DIR}/models
                  ${PROJECT_SOURCE_DIR}/docs/model.schema.json)
 
+# docs/reference/model.md and cli.md are made from the loader's key tables and the programs'
+# option tables; a key or flag added without regenerating them fails here.
+add_test(NAME Docs.ReferenceIsCurrent
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reference_docs.py
+                 ${PROJECT_BINARY_DIR} --check)
+
 # The Python module (python/) under pytest: against torsion-sim, torsion-opt and torsion-gsa.
 if(TARGET _torsion)
   add_test(NAME Python.ModuleAgreesWithTheApps

@@ -153,7 +153,43 @@ void PrintWarnings(const Model& model) {
   for (const auto& w : model.warnings()) std::cerr << "warning: " << w << "\n";
 }
 
+namespace {
+
+std::string MarkdownCell(std::string text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+// The options of `app` in the order declared, as docs/reference/cli.md shows them: a section
+// per program, made by scripts/reference_docs.py from each program's own option table.
+std::string OptionsMarkdown(const CLI::App& app, const std::string& program) {
+  std::ostringstream out;
+  out << "## " << program << "\n\n" << app.get_description() << "\n\n";
+  out << "| option | value | meaning |\n|---|---|---|\n";
+  for (const CLI::Option* option : app.get_options()) {
+    const bool positional = option->get_positional();
+    std::string name = positional ? option->get_name(true) : option->get_name(false, true);
+    const std::string type = option->get_type_name();
+    std::string value = option->get_expected_min() == 0 ? "" : type;
+    if (option->get_items_expected_max() > 1) value += " …";
+    out << "| `" << MarkdownCell(name) << "` | "
+        << (value.empty() ? "" : "`" + MarkdownCell(value) + "`") << " | "
+        << MarkdownCell(option->get_description()) << (option->get_required() ? " (required)" : "")
+        << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
 int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  app.add_flag("--options-markdown",
+               "Print this program's options as a Markdown table (docs/reference/cli.md) and exit");
+  if (argc == 2 && std::string(argv[1]) == "--options-markdown") {
+    std::cout << OptionsMarkdown(app, std::filesystem::path(argv[0]).filename().string());
+    return 0;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -108,7 +108,8 @@ std::string ScenarioLabel(const std::string& scenario);
 void PrintWarnings(const Model& model);
 
 // Runs `body` and maps errors to exit statuses: ModelError and bad options → 2 (message on
-// stderr), anything else → 1; then waits for the plots queued by RenderPlot.
+// stderr), anything else → 1; then waits for the plots queued by RenderPlot. `PROGRAM
+// --options-markdown` alone prints the program's options as Markdown instead (OptionsMarkdown).
 int Main(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 // Whether this process writes results (files, plots, folder locks): all but the MPI workers.

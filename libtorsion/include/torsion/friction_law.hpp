@@ -15,10 +15,14 @@ namespace torsion {
 struct FrictionValue {
   const char* key;      // its key in the block
   const char* meaning;  // in messages: "friction torque" (of coupling 'ps')
+  const char* unit;     // for the model reference: "N·m"
   bool positive;        // > 0; else ≥ 0
   // −1: required; else the block may leave it out and it is then the value at this index
   // (Coulomb's `static` is its `torque` unless given).
   int absent_as = -1;
+
+  // One line for the schema and the model reference: "friction torque, >= 0 [N·m]".
+  std::string Doc() const;
 };
 
 // A smooth law at slip rate v and internal state z: T_f and, for a law with a state, ż, with

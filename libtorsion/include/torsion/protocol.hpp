@@ -28,7 +28,8 @@ struct Protocol {
     visit(p.start_s, OptionInfo{"start", Domain::Closed(0, 1e5),
                                 "transient: where the statistics window starts [s]"});
     visit(p.duration_s, OptionInfo{"duration", Domain::Closed(0, 1e5).OpenBelow(),
-                                   "transient: the statistics window's length [s]"});
+                                   "transient: the statistics window's length [s]; a model file's "
+                                   "transient protocol gives it"});
   }
   std::optional<Violation> Check() const;  // the domains (a steady protocol has no window)
 };

@@ -8,7 +8,8 @@ const FrictionLaw& CoulombFriction() {
   static const FrictionLaw law = {
       "coulomb",
       "Coulomb friction: ±torque while sliding, up to ±static while stuck",
-      {{"torque", "friction torque", false}, {"static", "static friction torque", false, 0}},
+      {{"torque", "friction torque", "N·m", false},
+       {"static", "static friction torque", "N·m", false, 0}},
       /*sliding=*/0,
       /*holding=*/1,
       /*sticks=*/true,

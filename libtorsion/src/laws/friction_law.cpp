@@ -26,4 +26,8 @@ std::string FrictionLawNames() {
   return QuotedList(names);
 }
 
+std::string FrictionValue::Doc() const {
+  return std::string(meaning) + (positive ? ", > 0" : ", >= 0") + " [" + unit + "]";
+}
+
 }  // namespace torsion

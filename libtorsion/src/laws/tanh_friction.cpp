@@ -22,7 +22,7 @@ const FrictionLaw& TanhFriction() {
   static const FrictionLaw law = {
       "tanh",
       "smooth friction: torque·tanh(v/speed)",
-      {{"torque", "friction torque", false}, {"speed", "tanh speed", true}},
+      {{"torque", "friction torque", "N·m", false}, {"speed", "tanh speed ε", "rad/s", true}},
       /*sliding=*/kTorque,
       /*holding=*/-1,
       /*sticks=*/false,

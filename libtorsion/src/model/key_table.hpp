@@ -24,6 +24,10 @@ struct Field {
   std::function<void(const Context& ctx, const YAML::Node& value, const std::string& path, T& out)>
       read;
   std::string json;  // the JSON Schema of the value, for editors (ModelSchemaJson)
+  // One line for editors and the model reference (docs/reference/model.md): what the value
+  // means, in which unit ("[N·m/rad]"), and what holds when the key is left out.
+  std::string doc = "";
+  std::string default_json = "";  // the default as JSON ("0", "\"consistent\""); "" if none
 };
 
 template <typename V>
@@ -54,12 +58,29 @@ std::string EnumJson() {
   return R"({"enum":[)" + list + "]}";
 }
 
+inline std::string JsonText(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
+// A value's schema with its doc and default in front, so an editor shows them on hover.
+template <typename T>
+std::string DocumentedJson(const Field<T>& field) {
+  if (field.doc.empty() && field.default_json.empty()) return field.json;
+  std::string front = "{";
+  if (!field.doc.empty()) front += R"("description":)" + JsonText(field.doc) + ",";
+  if (!field.default_json.empty()) front += R"("default":)" + field.default_json + ",";
+  return front + field.json.substr(1);
+}
+
 // A block: its keys, the required ones, and no other key.
 template <typename T>
 std::string ObjectJson(const std::vector<Field<T>>& schema) {
   std::string properties, required;
   for (const auto& field : schema) {
-    properties += (properties.empty() ? "\"" : ",\"") + std::string(field.key) + "\":" + field.json;
+    properties += (properties.empty() ? "\"" : ",\"") + std::string(field.key) +
+                  "\":" + DocumentedJson(field);
     if (field.required)
       required += (required.empty() ? "\"" : ",\"") + std::string(field.key) + "\"";
   }
@@ -83,18 +104,15 @@ std::string ReaderJson(Reader<V> reader) {
 // A key read by `reader` straight into a member of the block's struct, or into a member of one
 // of its members (study.pareto.population → StudySpec::Pareto::options.population).
 template <typename T, typename V>
-Field<T> Member(const char* key, bool required, Reader<V> reader, V T::*member) {
-  return {key, required,
+Field<T> Member(const char* key, bool required, Reader<V> reader, V T::*member, const char* doc,
+                const char* default_json = "") {
+  return {key,
+          required,
           [reader, member](const Context& ctx, const YAML::Node& v, const std::string& path,
                            T& out) { out.*member = reader(ctx, v, path); },
-          ReaderJson(reader)};
-}
-template <typename T, typename O, typename V>
-Field<T> Member(const char* key, bool required, Reader<V> reader, O T::*outer, V O::*inner) {
-  return {key, required,
-          [reader, outer, inner](const Context& ctx, const YAML::Node& v, const std::string& path,
-                                 T& out) { (out.*outer).*inner = reader(ctx, v, path); },
-          ReaderJson(reader)};
+          ReaderJson(reader),
+          doc,
+          default_json};
 }
 
 // Cross-key rules and the struct's own Check(), after every key is read.
@@ -134,45 +152,38 @@ void ReadNamedEntries(const Context& ctx, const YAML::Node& node, const std::str
 // A key whose value is a block of its own, read by `schema` into a member.
 template <typename T, typename B>
 Field<T> Block(const char* key, bool required, const std::vector<Field<B>>& schema, B T::*member,
-               Finish<B> finish = nullptr) {
+               Finish<B> finish, const char* doc) {
   return {
       key, required,
       [&schema, member, finish](const Context& ctx, const YAML::Node& v, const std::string& path,
                                 T& out) { ReadBlock(ctx, v, path, schema, out.*member, finish); },
-      ObjectJson(schema)};
+      ObjectJson(schema), doc};
 }
 
 // A key whose value is a mapping of named entries, each read by `schema`.
 template <typename T, typename E>
 Field<T> Entries(const char* key, bool required, const std::vector<Field<E>>& schema,
-                 std::vector<E> T::*member, Finish<E> finish = nullptr) {
+                 std::vector<E> T::*member, Finish<E> finish, const char* doc) {
   return {key, required,
           [&schema, member, finish](const Context& ctx, const YAML::Node& v,
                                     const std::string& path, T& out) {
             ReadNamedEntries(ctx, v, path, schema, out.*member, finish);
           },
-          MapJson(ObjectJson(schema))};
+          MapJson(ObjectJson(schema)), doc};
 }
 
 // ---- Rows from an options struct's declarations (option_fields.hpp) --------------------------
 
-inline std::string JsonText(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
-}
-
-// The JSON Schema of a declared field of type V: its type, its domain and its doc.
+// The JSON Schema of a declared field of type V: its type and its domain.
 template <typename V>
 std::string OptionJson(const OptionInfo& info) {
-  std::string type;
   if constexpr (std::is_enum_v<V>) {
-    type = EnumJson<V>();
+    return EnumJson<V>();
   } else if constexpr (std::is_same_v<V, bool>) {
-    type = R"({"type":"boolean"})";
+    return R"({"type":"boolean"})";
   } else {
     const Domain& d = info.domain;
-    type = std::is_integral_v<V> ? R"({"type":"integer")" : R"({"type":"number")";
+    std::string type = std::is_integral_v<V> ? R"({"type":"integer")" : R"({"type":"number")";
     if (std::isfinite(d.low))
       type +=
           std::string(d.low_open ? R"(,"exclusiveMinimum":)" : R"(,"minimum":)") + LimitText(d.low);
@@ -180,10 +191,20 @@ std::string OptionJson(const OptionInfo& info) {
       type += std::string(d.high_open ? R"(,"exclusiveMaximum":)" : R"(,"maximum":)") +
               LimitText(d.high);
     if (d.even) type += R"(,"multipleOf":2)";
-    type += "}";
+    return type + "}";
   }
-  // {"description": …} beside the type, so an editor shows the doc on hover.
-  return R"({"description":)" + JsonText(info.doc) + R"(,"allOf":[)" + type + "]}";
+}
+
+// A declared field's default as JSON.
+template <typename V>
+std::string DefaultJson(const V& value) {
+  if constexpr (std::is_enum_v<V>) {
+    return JsonText(ToString(value));
+  } else if constexpr (std::is_same_v<V, bool>) {
+    return value ? "true" : "false";
+  } else {
+    return LimitText(static_cast<double>(value));
+  }
 }
 
 // A declared field's value from the file; its domain is checked with the struct's Check().
@@ -222,7 +243,7 @@ std::vector<Field<T>> DeclaredRows(Get get) {
                if (key == field.key) value = ReadOption<V>(ctx, v, path);
            });
          },
-         OptionJson<V>(info)});
+         OptionJson<V>(info), info.doc, info.required ? "" : DefaultJson(prototype)});
   });
   return rows;
 }

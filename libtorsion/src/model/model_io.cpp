@@ -25,7 +25,9 @@ using namespace internal;
 // (model_spec.hpp and the options headers) and limits those of their Check(), which a table's
 // `finish` step calls.
 const std::vector<Field<DesignParameterSpec>> kDesignSchema = {
-    Member("nominal", true, ReadNumber, &DesignParameterSpec::nominal),
+    Member("nominal", true, ReadNumber, &DesignParameterSpec::nominal,
+           "the design's value where a study starts and a single evaluation is made; outside the "
+           "bounds: a warning"),
     {"bounds", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, DesignParameterSpec& d) {
        if (!v.IsSequence() || v.size() != 2)
@@ -34,11 +36,14 @@ const std::vector<Field<DesignParameterSpec>> kDesignSchema = {
        d.upper = ReadNumber(ctx, v[1], path);
        if (d.lower > d.upper) ctx.Fail(v, path, "lower bound exceeds upper bound");
      },
-     ArrayJson(kNumberJson, 2, 2)},
+     ArrayJson(kNumberJson, 2, 2),
+     "[lower, upper]: the interval searched by optimizers and sampled by sensitivity methods"},
 };
 
 const std::vector<Field<NodeSpec>> kNodeSchema = {
-    Member("inertia", false, ReadValue, &NodeSpec::inertia),
+    Member("inertia", false, ReadValue, &NodeSpec::inertia,
+           "a wheel's inertia [kg·m²]; a literal 0 is a massless node, condensed out statically "
+           "(its couplings linear springs without damping, no torque on it); give this or shaft"),
     {"shaft", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, NodeSpec& n) {
        n.is_shaft = true;
@@ -46,7 +51,9 @@ const std::vector<Field<NodeSpec>> kNodeSchema = {
          ctx.Fail(v, path,
                   "the only prescribed motion is 'engine' (turns at the engine's mean speed)");
      },
-     R"({"enum":["engine"]})"},
+     R"({"enum":["engine"]})",
+     "prescribed motion: 'engine' turns at the engine's mean speed, the ground of the rotating "
+     "frame; give this or inertia"},
 };
 void FinishNode(const Context& ctx, const YAML::Node& block, const std::string& path, NodeSpec&) {
   if (static_cast<bool>(block["inertia"]) == static_cast<bool>(block["shaft"]))
@@ -70,12 +77,12 @@ const std::vector<Field<StagesSpec>> kStagesSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StagesSpec& s) {
        s.breaks = ReadValues(ctx, v, path);
      },
-     kValuesJson},
+     kValuesJson, "the coast side's break twists, positive and increasing [rad]"},
     {"stiffness", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StagesSpec& s) {
        s.stiffness = ReadValues(ctx, v, path);
      },
-     kValuesJson},
+     kValuesJson, "the coast side's slopes, one more than breaks [N·m/rad]"},
 };
 void FinishStages(const Context& ctx, const YAML::Node& block, const std::string& path,
                   StagesSpec& s) {
@@ -92,19 +99,23 @@ const std::vector<Field<CouplingSpec>> kSpringSchema = {
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
        c.spring.breaks = ReadValues(ctx, v, path);
      },
-     kValuesJson},
+     kValuesJson,
+     "twists x_1 < x_2 < … where the slope changes, positive [rad]; the characteristic is "
+     "continuous and odd unless coast is given"},
     {"stiffness", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
        c.spring.stiffness = ReadValues(ctx, v, path);
      },
-     kValuesJson},
+     kValuesJson, "slopes k_1 (|x| <= x_1), k_2 (up to x_2), …: one more than breaks [N·m/rad]"},
     {"coast", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
        c.has_coast = true;
        c.coast.mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kStagesSchema, c.coast, FinishStages);
      },
-     ObjectJson(kStagesSchema)},
+     ObjectJson(kStagesSchema),
+     "a characteristic of its own for x < 0 (coast), as breaks and stiffness; default: the "
+     "drive side mirrored"},
 };
 void FinishSpring(const Context& ctx, const YAML::Node& block, const std::string& path,
                   CouplingSpec& c) {
@@ -117,7 +128,8 @@ void FinishSpring(const Context& ctx, const YAML::Node& block, const std::string
 std::vector<Field<FrictionSpec>> FrictionSchema(const FrictionLaw& law) {
   std::vector<Field<FrictionSpec>> schema = {
       {"law", true, [](const Context&, const YAML::Node&, const std::string&, FrictionSpec&) {},
-       std::string(R"({"const":")") + law.name + R"("})"}};  // read before the table is chosen
+       std::string(R"({"const":")") + law.name + R"("})",  // read before the table is chosen
+       law.doc}};
   for (std::size_t i = 0; i < law.values.size(); ++i)
     schema.push_back(
         {law.values[i].key, law.values[i].absent_as < 0,
@@ -125,7 +137,11 @@ std::vector<Field<FrictionSpec>> FrictionSchema(const FrictionLaw& law) {
            f.values[i] = ReadValue(ctx, v, path);
            f.given[i] = true;
          },
-         kValueJson});
+         kValueJson,
+         law.values[i].Doc() +
+             (law.values[i].absent_as >= 0
+                  ? std::string("; default: ") + law.values[law.values[i].absent_as].key
+                  : std::string())});
   return schema;
 }
 
@@ -169,22 +185,28 @@ Field<T> Between() {
             c.from_mark = ctx.MarkOf(v[0]);
             c.to_mark = ctx.MarkOf(v[1]);
           },
-          ArrayJson(kNameJson, 2, 2)};
+          ArrayJson(kNameJson, 2, 2),
+          "[a, b]: the two nodes joined; the twist is x = θ_a − θ_b and the torque acts from a "
+          "to b"};
 }
 
 const std::vector<Field<ShaftSpec>> kShaftSchema = {
-    Member("length", true, ReadValue, &ShaftSpec::length),
-    Member("outer_diameter", true, ReadValue, &ShaftSpec::outer_diameter),
-    Member("inner_diameter", false, ReadValue, &ShaftSpec::inner_diameter),
-    Member("shear_modulus", true, ReadValue, &ShaftSpec::shear_modulus),
-    Member("density", true, ReadValue, &ShaftSpec::density),
+    Member("length", true, ReadValue, &ShaftSpec::length, "the shaft's length [m]"),
+    Member("outer_diameter", true, ReadValue, &ShaftSpec::outer_diameter, "outer diameter D [m]"),
+    Member("inner_diameter", false, ReadValue, &ShaftSpec::inner_diameter,
+           "inner diameter d of a hollow shaft [m]; J_p = π(D⁴ − d⁴)/32", "0"),
+    Member("shear_modulus", true, ReadValue, &ShaftSpec::shear_modulus,
+           "shear modulus G [Pa]: the stiffness is G·J_p/L"),
+    Member("density", true, ReadValue, &ShaftSpec::density,
+           "density ρ [kg/m³]: the shaft's own inertia is ρ·J_p·L"),
     {"elements", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ShaftSpec& s) {
        s.elements = ReadInt(ctx, v, path);
        if (s.elements < 1 || s.elements > 200)
          ctx.Fail(v, path, "a shaft has 1 to 200 elements, found " + Describe(v));
      },
-     R"({"type":"integer","minimum":1,"maximum":200})"},
+     R"({"type":"integer","minimum":1,"maximum":200})",
+     "finite elements; the internal nodes are NAME.1, NAME.2, … (signals of their own)", "1"},
     {"mass", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ShaftSpec& s) {
        const std::string kind = ReadString(ctx, v, path);
@@ -192,32 +214,42 @@ const std::vector<Field<ShaftSpec>> kShaftSchema = {
          ctx.Fail(v, path, "expected consistent or lumped, found " + Describe(v));
        s.lumped = kind == "lumped";
      },
-     R"({"enum":["consistent","lumped"]})"},
+     R"({"enum":["consistent","lumped"]})",
+     "each element's inertia: consistent, ρJ_pL_e/6·[[2,1],[1,2]]; lumped, half at each end",
+     R"("consistent")"},
 };
 
 const std::vector<Field<CouplingSpec>> kCouplingSchema = {
     Between<CouplingSpec>(),
-    Member("stiffness", false, ReadValue, &CouplingSpec::stiffness),
+    Member("stiffness", false, ReadValue, &CouplingSpec::stiffness,
+           "a linear spring K·x [N·m/rad]; a coupling has one of stiffness, spring or shaft"),
     {"spring", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
        ReadBlock(ctx, v, path, kSpringSchema, c, FinishSpring);
      },
-     ObjectJson(kSpringSchema)},
+     ObjectJson(kSpringSchema),
+     "a staged spring S(x) instead of stiffness: slopes between break twists"},
     {"shaft", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
        c.has_shaft = true;
        c.shaft.mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kShaftSchema, c.shaft);
      },
-     ObjectJson(kShaftSchema)},
-    Member("damping", false, ReadValue, &CouplingSpec::damping),
+     ObjectJson(kShaftSchema),
+     "a uniform (hollow) shaft from its geometry instead of stiffness; linear"},
+    Member("damping", false, ReadValue, &CouplingSpec::damping,
+           "a viscous damper C·ẋ [N·m·s/rad]; with backlash, in contact only", "0"),
     {"backlash", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, CouplingSpec& c) {
        c.has_backlash = true;
        c.backlash = ReadValue(ctx, v, path);
      },
-     kValueJson},
-    {"friction", false, ReadFriction, FrictionJson()},
+     kValueJson,
+     "total gap b >= 0 [rad] (Modelica's ElastoBacklash): no torque for |x| <= b/2, "
+     "S(x ∓ b/2) + C·ẋ beyond",
+     "0"},
+    {"friction", false, ReadFriction, FrictionJson(),
+     "friction in parallel with the spring and damper: one law's block"},
 };
 void FinishCoupling(const Context& ctx, const YAML::Node& block, const std::string& path,
                     CouplingSpec&) {
@@ -245,13 +277,19 @@ const std::vector<Field<ModalDampingSpec>> kModalDampingSchema = {
        d.ratios =
            d.per_mode ? ReadValues(ctx, v, path) : std::vector<ValueSpec>{ReadValue(ctx, v, path)};
      },
-     R"({"oneOf":[)" + kValueJson + "," + kValuesJson + "]}"},
+     R"({"oneOf":[)" + kValueJson + "," + kValuesJson + "]}",
+     "modal damping ratio ζ of every elastic mode, or [ζ_1, ζ_2, …] lowest mode first: "
+     "C = M·Φ·diag(2ζω)·Φᵀ·M from the undamped modes (of the linearized network with coupling "
+     "laws), added to the dampers"},
 };
 
 const std::vector<Field<GearSpec>> kGearSchema = {
     Between<GearSpec>(),
-    Member("ratio", true, ReadValue, &GearSpec::ratio),
-    Member("reverses", false, ReadBool, &GearSpec::reverses),
+    Member("ratio", true, ReadValue, &GearSpec::ratio,
+           "i > 0: θ_a = i·θ_b, T_b = i·T_a, b turns at a's mean speed / i; a constant or a "
+           "fixed parameter (scenarios select the gear)"),
+    Member("reverses", false, ReadBool, &GearSpec::reverses,
+           "true for a stage whose output turns against its input (θ_a = −i·θ_b)", "false"),
 };
 
 // A value that may follow the engine speed: a number, a parameter, or {table: [[rpm, v], …]}.
@@ -284,12 +322,16 @@ const std::string kSpeedValueJson =
     ArrayJson(ArrayJson(kNumberJson, 2, 2), 2) + R"(},"required":["table"],)" +
     R"("additionalProperties":false}]})";
 template <typename T>
-Field<T> SpeedValue(const char* key, bool required, ValueSpec T::*member) {
-  return {key, required,
+Field<T> SpeedValue(const char* key, bool required, ValueSpec T::*member, const char* doc,
+                    const char* default_json = "") {
+  return {key,
+          required,
           [member](const Context& ctx, const YAML::Node& v, const std::string& path, T& out) {
             out.*member = ReadSpeedValue(ctx, v, path);
           },
-          kSpeedValueJson};
+          kSpeedValueJson,
+          doc,
+          default_json};
 }
 
 // `profile:` of a torque: {step: {at, value}}, {ramp: {start, end, value}} or
@@ -301,13 +343,13 @@ struct RampSpec {
   double start = 0, end = 0, value = 0;
 };
 const std::vector<Field<StepSpec>> kStepSchema = {
-    Member("at", true, ReadNumber, &StepSpec::at),
-    Member("value", true, ReadNumber, &StepSpec::value),
+    Member("at", true, ReadNumber, &StepSpec::at, "when the step comes, >= 0 [s]"),
+    Member("value", true, ReadNumber, &StepSpec::value, "the torque from then on [N·m]"),
 };
 const std::vector<Field<RampSpec>> kRampSchema = {
-    Member("start", true, ReadNumber, &RampSpec::start),
-    Member("end", true, ReadNumber, &RampSpec::end),
-    Member("value", true, ReadNumber, &RampSpec::value),
+    Member("start", true, ReadNumber, &RampSpec::start, "when the ramp starts, >= 0 [s]"),
+    Member("end", true, ReadNumber, &RampSpec::end, "when it reaches its value, after start [s]"),
+    Member("value", true, ReadNumber, &RampSpec::value, "the torque from end on [N·m]"),
 };
 const std::vector<Field<TimeProfile>> kProfileSchema = {
     {"step", false,
@@ -317,7 +359,7 @@ const std::vector<Field<TimeProfile>> kProfileSchema = {
        if (!(step.at >= 0)) ctx.Fail(v["at"], Join(path, "at"), "must not be negative");
        p = TimeProfile::Step(step.at, step.value);
      },
-     ObjectJson(kStepSchema)},
+     ObjectJson(kStepSchema), "0 before at, value from then on"},
     {"ramp", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TimeProfile& p) {
        RampSpec ramp;
@@ -327,7 +369,7 @@ const std::vector<Field<TimeProfile>> kProfileSchema = {
          ctx.Fail(v["end"], Join(path, "end"), "must come after 'start' (a jump is a step)");
        p = TimeProfile::Ramp(ramp.start, ramp.end, ramp.value);
      },
-     ObjectJson(kRampSchema)},
+     ObjectJson(kRampSchema), "0 before start, linear to value at end, value after"},
     {"table", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TimeProfile& p) {
        if (!v.IsSequence() || v.size() == 0)
@@ -342,7 +384,9 @@ const std::vector<Field<TimeProfile>> kProfileSchema = {
            ctx.Fail(v[i][0], row, problem);
        }
      },
-     ArrayJson(ArrayJson(kNumberJson, 2, 2), 1)},
+     ArrayJson(ArrayJson(kNumberJson, 2, 2), 1),
+     "rows [time s, torque N·m], times increasing: linear between rows, the end values "
+     "outside"},
 };
 void FinishProfile(const Context& ctx, const YAML::Node& block, const std::string& path,
                    TimeProfile&) {
@@ -355,11 +399,14 @@ const std::vector<Field<PendulumSpec>> kPendulumSchema = {
        p.node = ReadName(ctx, v, path);
        p.node_mark = ctx.MarkOf(v);
      },
-     kNameJson},
-    Member("mass", true, ReadValue, &PendulumSpec::mass),
-    Member("radius", true, ReadValue, &PendulumSpec::radius),
-    Member("length", true, ReadValue, &PendulumSpec::length),
-    Member("damping", false, ReadValue, &PendulumSpec::damping),
+     kNameJson, "the inertia node that carries it"},
+    Member("mass", true, ReadValue, &PendulumSpec::mass, "the pendulum's mass [kg]"),
+    Member("radius", true, ReadValue, &PendulumSpec::radius,
+           "radius R of its pivot on the node [m]"),
+    Member("length", true, ReadValue, &PendulumSpec::length,
+           "its swing length r [m]: tuned to the order √(R/r) of the node's speed"),
+    Member("damping", false, ReadValue, &PendulumSpec::damping,
+           "a viscous damper on the swing [N·m·s/rad]", "0"),
 };
 
 const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
@@ -368,9 +415,13 @@ const std::vector<Field<HarmonicSpec>> kHarmonicSchema = {
        h.order = ReadNumber(ctx, v, path);
        if (!(h.order > 0)) ctx.Fail(v, path, "must be positive");
      },
-     R"({"type":"number","exclusiveMinimum":0})"},
-    SpeedValue("amplitude", true, &HarmonicSpec::amplitude),
-    SpeedValue("phase", false, &HarmonicSpec::phase),
+     R"({"type":"number","exclusiveMinimum":0})",
+     "q: the harmonic's frequency is q times the engine speed"},
+    SpeedValue("amplitude", true, &HarmonicSpec::amplitude,
+               "amplitude [N·m]: amplitude·sin(q·ω·t + phase); a value or {table: [[rpm, N·m], "
+               "…]}"),
+    SpeedValue("phase", false, &HarmonicSpec::phase,
+               "phase [rad]; a value or {table: [[rpm, rad], …]}", "0"),
 };
 
 const std::vector<Field<TorqueSpec>> kTorqueSchema = {
@@ -379,8 +430,9 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
        t.node = ReadName(ctx, v, path);
        t.node_mark = ctx.MarkOf(v);
      },
-     kNameJson},
-    SpeedValue("mean", false, &TorqueSpec::mean),
+     kNameJson, "the inertia node it acts on"},
+    SpeedValue("mean", false, &TorqueSpec::mean,
+               "mean torque [N·m]; a value or {table: [[rpm, N·m], …]}", "0"),
     {"harmonics", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
        if (!v.IsSequence()) ctx.Fail(v, path, "expected a list, found " + Describe(v));
@@ -391,13 +443,15 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
          t.harmonics.push_back(h);
        }
      },
-     ArrayJson(ObjectJson(kHarmonicSchema), 0)},
+     ArrayJson(ObjectJson(kHarmonicSchema), 0),
+     "the periodic part: a list of {order, amplitude, phase}", "[]"},
     {"profile", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
        t.profile_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kProfileSchema, t.profile, FinishProfile);
      },
-     ObjectJson(kProfileSchema)},  // (exactly one key: the loader's FinishProfile)
+     ObjectJson(kProfileSchema),  // (exactly one key: the loader's FinishProfile)
+     "a torque over time, added in time histories and run-ups only: one of step, ramp, table"},
 };
 
 // ---- engines ---------------------------------------------------------------------------------
@@ -436,7 +490,9 @@ const std::vector<Field<EngineSpec>> kPressureSchema = {
          e.pressure_bar.push_back(ReadNumber(ctx, v[i][1], row));
        }
      },
-     ArrayJson(ArrayJson(kNumberJson, 2, 2), 2)},
+     ArrayJson(ArrayJson(kNumberJson, 2, 2), 2),
+     "rows [crank angle °, cylinder pressure bar] from firing TDC, 0°, to the cycle's end "
+     "(720° or 360°), angles increasing: linear between rows"},
 };
 
 const std::vector<Field<EngineSpec>> kTangentialSchema = {
@@ -448,7 +504,8 @@ const std::vector<Field<EngineSpec>> kTangentialSchema = {
            ctx.Fail(v[i], path + "[" + std::to_string(i) + "]",
                     "an order is positive, found " + Describe(v[i]));
      },
-     ArrayJson(R"({"type":"number","exclusiveMinimum":0})", 1)},
+     ArrayJson(R"({"type":"number","exclusiveMinimum":0})", 1),
+     "the orders q of the harmonics: 0.5, 1, 1.5, … (4-stroke) or 1, 2, … (2-stroke)"},
     {"coefficients", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
        if (!v.IsSequence())
@@ -461,7 +518,9 @@ const std::vector<Field<EngineSpec>> kTangentialSchema = {
          e.tangential_coefficients.push_back({pair[0], pair[1]});
        }
      },
-     ArrayJson(ArrayJson(kNumberJson, 2, 2), 1)},
+     ArrayJson(ArrayJson(kNumberJson, 2, 2), 1),
+     "[sin, cos] per order [bar]: tangential pressure p_t = Σ sin·sin(qθ) + cos·cos(qθ), "
+     "torque p_t·A·r"},
 };
 
 const std::vector<Field<EngineSpec>> kEngineSchema = {
@@ -476,7 +535,8 @@ const std::vector<Field<EngineSpec>> kEngineSchema = {
          e.throw_marks.push_back(ctx.MarkOf(v[i]));
        }
      },
-     ArrayJson(kNameJson, 1)},
+     ArrayJson(kNameJson, 1),
+     "the inertia nodes of the throws in cylinder order, or one node for a rigid crank"},
     {"firing_order", true,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
        e.firing_order_mark = ctx.MarkOf(v);
@@ -493,13 +553,16 @@ const std::vector<Field<EngineSpec>> kEngineSchema = {
                     "the firing order must name each of the cylinders 1 … " +
                         std::to_string(sorted.size()) + " once, found " + Describe(v));
      },
-     ArrayJson(R"({"type":"integer","minimum":1})", 1)},
+     ArrayJson(R"({"type":"integer","minimum":1})", 1),
+     "the cylinders' numbers (1 … n) in firing sequence; its length is the cylinder count"},
     {"firing_angles", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
        e.firing_angles_mark = ctx.MarkOf(v);
        e.firing_angles = ReadNumbers(ctx, v, path, 1);
      },
-     ArrayJson(kNumberJson, 1)},
+     ArrayJson(kNumberJson, 1),
+     "each cylinder's firing angle in cylinder order, 0 <= ψ < the cycle [°]; default: even "
+     "firing in the firing order"},
     {"cycle", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
        const auto cycle = Parse<EngineCycle>(ReadString(ctx, v, path));
@@ -507,25 +570,32 @@ const std::vector<Field<EngineSpec>> kEngineSchema = {
          ctx.Fail(v, path, "expected " + NameList<EngineCycle>() + ", found " + Describe(v));
        e.cycle = *cycle;
      },
-     EnumJson<EngineCycle>()},
-    Member("bore", true, ReadValue, &EngineSpec::bore),
-    Member("stroke", true, ReadValue, &EngineSpec::stroke),
-    Member("conrod", true, ReadValue, &EngineSpec::conrod),
-    Member("reciprocating_mass", false, ReadValue, &EngineSpec::reciprocating_mass),
-    Member("load", false, ReadValue, &EngineSpec::load),
+     EnumJson<EngineCycle>(),
+     "4stroke: a 720° cycle, orders 0.5, 1, …; 2stroke: 360°, orders 1, 2, …", R"("4stroke")"},
+    Member("bore", true, ReadValue, &EngineSpec::bore, "cylinder bore [m]"),
+    Member("stroke", true, ReadValue, &EngineSpec::stroke,
+           "piston stroke, twice the crank radius [m]"),
+    Member("conrod", true, ReadValue, &EngineSpec::conrod,
+           "connecting-rod length, longer than the crank radius [m]"),
+    Member("reciprocating_mass", false, ReadValue, &EngineSpec::reciprocating_mass,
+           "oscillating mass per cylinder [kg]: its torque ∝ ω²; m·r²/2 is added to the throw",
+           "0"),
+    Member("load", false, ReadValue, &EngineSpec::load,
+           "a factor on the pressure (or the tangential coefficients)", "1"),
     {"max_order", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
        e.max_order = ReadNumber(ctx, v, path);
        if (!(e.max_order >= 0.5 && e.max_order <= 100))
          ctx.Fail(v, path, "the highest order is 0.5 … 100, found " + Describe(v));
      },
-     R"({"type":"number","minimum":0.5,"maximum":100})"},
+     R"({"type":"number","minimum":0.5,"maximum":100})",
+     "the highest order of a pressure trace's harmonics kept", "12"},
     {"pressure", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
        e.source_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kPressureSchema, e);
      },
-     ObjectJson(kPressureSchema)},
+     ObjectJson(kPressureSchema), "the cylinder pressure over one cycle; give this or tangential"},
     {"tangential", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
        e.source_mark = ctx.MarkOf(v);
@@ -536,7 +606,8 @@ const std::vector<Field<EngineSpec>> kEngineSchema = {
                       std::to_string(e.tangential_coefficients.size()) +
                       " coefficient rows: give one [sin, cos] per order");
      },
-     ObjectJson(kTangentialSchema)},
+     ObjectJson(kTangentialSchema),
+     "the tangential-pressure harmonics of one cylinder instead of a pressure trace"},
 };
 
 void FinishEngine(const Context& ctx, const YAML::Node& block, const std::string& path,
@@ -617,7 +688,9 @@ std::vector<Field<ObjectiveSpec>> ObjectiveRows() {
                         o.signal = ReadString(ctx, v, path);
                         o.signal_mark = ctx.MarkOf(v);
                       },
-                      R"({"type":"string"})"});
+                      R"({"type":"string"})",
+                      std::string("the objective is ") + kind->what() +
+                          ": COUPLING.torque, NODE.angle or NODE.speed"});
     else
       rows.push_back({kind->key(), false,
                       [kind](const Context& ctx, const YAML::Node& v, const std::string& path,
@@ -625,7 +698,8 @@ std::vector<Field<ObjectiveSpec>> ObjectiveRows() {
                         o.kind = kind;
                         o.parameters = ReadNames(ctx, v, path, 1, &o.parameter_marks);
                       },
-                      ArrayJson(kNameJson, 1)});
+                      ArrayJson(kNameJson, 1),
+                      std::string("the objective is ") + kind->what() + ": a list of them"});
   }
   rows.push_back(
       {"over", false,
@@ -633,8 +707,10 @@ std::vector<Field<ObjectiveSpec>> ObjectiveRows() {
          if (ReadString(ctx, v, path) != "speeds")
            ctx.Fail(v, path, "the only integration domain is 'speeds'");
        },
-       R"({"enum":["speeds"]})"});
-  rows.push_back(Member("divide_by", false, ReadValue, &ObjectiveSpec::divide_by));
+       R"({"enum":["speeds"]})",
+       "with a signal: integrated over the model's speeds (the trapezoidal rule over rpm)"});
+  rows.push_back(Member("divide_by", false, ReadValue, &ObjectiveSpec::divide_by,
+                        "a divisor of the value (a number or parameter)", "1"));
   return rows;
 }
 const std::vector<Field<ObjectiveSpec>> kObjectiveSchema = ObjectiveRows();
@@ -661,7 +737,7 @@ Field<T> MethodName() {
             step.method = ReadName(ctx, v, path);
             step.method_mark = ctx.MarkOf(v);
           },
-          kNameJson};
+          kNameJson, "the method: a plugin's name (torsion-opt --list-plugins lists them)"};
 }
 
 const std::vector<Field<StudySpec::Sensitivity>> kSensitivitySchema = Rows<StudySpec::Sensitivity>(
@@ -687,7 +763,8 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = Rows<StudySpec::Pare
                      "objective '" + p.objectives[i] +
                          "' is named twice: a front of an objective against itself is one point");
          },
-         ArrayJson(kNameJson, 2)},
+         ArrayJson(kNameJson, 2),
+         "the objectives of the front, two or more, by name; default: all of the model's"},
         {"reference", false,
          [](const Context& ctx, const YAML::Node& v, const std::string& path,
             StudySpec::Pareto& p) {
@@ -696,7 +773,9 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = Rows<StudySpec::Pare
            for (std::size_t i = 0; i < v.size(); ++i)
              p.options.reference.push_back(ReadNumber(ctx, v[i], path));
          },
-         ArrayJson(kNumberJson, 2)},
+         ArrayJson(kNumberJson, 2),
+         "the hypervolume's reference point, one number per objective; default: from the "
+         "front's own extent"},
     },
     OptionRows(&StudySpec::Pareto::options));
 void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string& path,
@@ -706,7 +785,8 @@ void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string
 
 const std::vector<Field<StudySpec::Refine>> kRefineSchema =
     Rows<StudySpec::Refine>({MethodName<StudySpec::Refine>(),
-                             Member("enabled", false, ReadBool, &StudySpec::Refine::enabled)},
+                             Member("enabled", false, ReadBool, &StudySpec::Refine::enabled,
+                                    "refine the front by local optimization", "true")},
                             OptionRows(&StudySpec::Refine::options));
 void FinishRefine(const Context& ctx, const YAML::Node& block, const std::string& path,
                   StudySpec::Refine& r) {
@@ -720,7 +800,7 @@ const std::vector<Field<StudySpec::Fit>> kFitSchema = Rows<StudySpec::Fit>(
            f.parameter_marks.clear();
            f.parameters = ReadNames(ctx, v, path, 1, &f.parameter_marks);
          },
-         ArrayJson(kNameJson, 1)},
+         ArrayJson(kNameJson, 1), "the design parameters to fit (torsion-fit --fit overrides)"},
         {"data", false,
          [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Fit& f) {
            if (!v.IsSequence() || v.size() == 0)
@@ -731,7 +811,9 @@ const std::vector<Field<StudySpec::Fit>> kFitSchema = Rows<StudySpec::Fit>(
              if (f.data.back().empty()) ctx.Fail(v[i], path, "expected a file name");
            }
          },
-         ArrayJson(R"({"type":"string","minLength":1})", 1)},
+         ArrayJson(R"({"type":"string","minLength":1})", 1),
+         "measured data files (order or time data), relative to the model file "
+         "(torsion-fit --data overrides)"},
         {"loss", false,
          [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Fit& f) {
            const std::string expected =
@@ -751,7 +833,10 @@ const std::vector<Field<StudySpec::Fit>> kFitSchema = Rows<StudySpec::Fit>(
            if (!(f.options.loss_scale > 0))
              ctx.Fail(v.begin()->second, Join(path, kind), "the loss's scale δ is > 0");
          },
-         R"({"oneOf":[{"const":"none"},{"type":"object","properties":{"huber":{"type":"number","exclusiveMinimum":0},"cauchy":{"type":"number","exclusiveMinimum":0}},"additionalProperties":false,"minProperties":1,"maxProperties":1}]})"},
+         R"({"oneOf":[{"const":"none"},{"type":"object","properties":{"huber":{"type":"number","exclusiveMinimum":0},"cauchy":{"type":"number","exclusiveMinimum":0}},"additionalProperties":false,"minProperties":1,"maxProperties":1}]})",
+         "a robust loss for outliers: none, {huber: δ} or {cauchy: δ}, δ > 0 in standard "
+         "deviations",
+         R"("none")"},
     },
     OptionRows(&StudySpec::Fit::options));
 void FinishFit(const Context& ctx, const YAML::Node& block, const std::string& path,
@@ -774,22 +859,30 @@ const std::vector<Field<StudySpec::Report>> kReportSchema = {
          ctx.Fail(v, path,
                   "expected a colour, '#rrggbb' or a name such as black, found " + Describe(v));
      },
-     R"({"type":"string","pattern":"^(#[0-9A-Fa-f]{6}|[A-Za-z_][A-Za-z0-9_]*)$"})"},
+     R"({"type":"string","pattern":"^(#[0-9A-Fa-f]{6}|[A-Za-z_][A-Za-z0-9_]*)$"})",
+     "the gnuplot colour of this model's curves, '#rrggbb' or a name; default: gnuplot's "
+     "palette"},
     {"baseline", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, StudySpec::Report& r) {
        r.baseline = ReadString(ctx, v, path);
        r.baseline_mark = ctx.MarkOf(v);
        if (r.baseline.empty()) ctx.Fail(v, path, "expected a model file name");
      },
-     R"({"type":"string","minLength":1})"},
+     R"({"type":"string","minLength":1})",
+     "a model file, relative to this one, whose nominal design torsion-opt's plots show beside "
+     "the best design; default: this model's nominal design"},
 };
 
 const std::vector<Field<StudySpec>> kStudySchema = {
-    Block("sensitivity", false, kSensitivitySchema, &StudySpec::sensitivity, &FinishSensitivity),
-    Block("pareto", false, kParetoSchema, &StudySpec::pareto, &FinishPareto),
-    Block("refine", false, kRefineSchema, &StudySpec::refine, &FinishRefine),
-    Block("fit", false, kFitSchema, &StudySpec::fit, &FinishFit),
-    Block("report", false, kReportSchema, &StudySpec::report),
+    Block("sensitivity", false, kSensitivitySchema, &StudySpec::sensitivity, &FinishSensitivity,
+          "torsion-gsa's and torsion-opt's sensitivity analysis"),
+    Block("pareto", false, kParetoSchema, &StudySpec::pareto, &FinishPareto,
+          "torsion-opt's multi-objective search"),
+    Block("refine", false, kRefineSchema, &StudySpec::refine, &FinishRefine,
+          "torsion-opt's local refinement of the front"),
+    Block("fit", false, kFitSchema, &StudySpec::fit, &FinishFit, "torsion-fit's calibration"),
+    Block<StudySpec, StudySpec::Report>("report", false, kReportSchema, &StudySpec::report, nullptr,
+                                        "how torsion-opt draws this model"),
 };
 
 void ReadParameters(const Context& ctx, const YAML::Node& node, const std::string& section,
@@ -807,28 +900,43 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
        m.format = ReadInt(ctx, v, path);
        if (m.format != 1) ctx.Fail(v, path, "the only format is 1, found " + Describe(v));
      },
-     R"({"const":1})"},
-    Member("name", true, ReadName, &ModelSpec::name),
-    Member("description", false, ReadString, &ModelSpec::description),
+     R"({"const":1})", "the format's version: 1"},
+    Member("name", true, ReadName, &ModelSpec::name,
+           "the model's name (letters, digits, _): names its results folder"),
+    Member("description", false, ReadString, &ModelSpec::description,
+           "free text (quote it if it holds ': ')"),
     {"parameters", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        ReadParameters(ctx, v, path, m.parameters);
      },
-     MapJson(kNumberJson)},
-    Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode),
-    Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings, FinishCoupling),
-    Entries("gears", false, kGearSchema, &ModelSpec::gears),
-    Entries("pendulums", false, kPendulumSchema, &ModelSpec::pendulums),
+     MapJson(kNumberJson),
+     "NAME: number, fixed named values; any value of the model may name one (scenarios and "
+     "--set override them)"},
+    Entries("nodes", true, kNodeSchema, &ModelSpec::nodes, &FinishNode,
+            "NAME: the network's nodes, each an inertia or a shaft"),
+    Entries("couplings", true, kCouplingSchema, &ModelSpec::couplings, FinishCoupling,
+            "NAME: springs, dampers and their laws between two nodes"),
+    Entries<ModelSpec, GearSpec>("gears", false, kGearSchema, &ModelSpec::gears, nullptr,
+                                 "NAME: rigid gear stages (Modelica's IdealGear); no loops"),
+    Entries<ModelSpec, PendulumSpec>("pendulums", false, kPendulumSchema, &ModelSpec::pendulums,
+                                     nullptr,
+                                     "NAME: centrifugal pendulum absorbers on inertia nodes; "
+                                     "signals NAME.angle and NAME.speed"),
     {"damping", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.damping.given = true;
        m.damping.mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kModalDampingSchema, m.damping);
      },
-     ObjectJson(kModalDampingSchema)},
-    Entries("torques", false, kTorqueSchema, &ModelSpec::torques),
-    Entries("engines", false, kEngineSchema, &ModelSpec::engines, FinishEngine),
-    Entries("design", false, kDesignSchema, &ModelSpec::design),
+     ObjectJson(kModalDampingSchema), "damping of the network's modes"},
+    Entries<ModelSpec, TorqueSpec>("torques", false, kTorqueSchema, &ModelSpec::torques, nullptr,
+                                   "NAME: torque sources, mean + Σ amplitude·sin(order·ω·t + "
+                                   "phase) (+ profile)"),
+    Entries("engines", false, kEngineSchema, &ModelSpec::engines, FinishEngine,
+            "NAME: engines whose cylinders' gas and inertia torques drive their throws"),
+    Entries<ModelSpec, DesignParameterSpec>(
+        "design", false, kDesignSchema, &ModelSpec::design, nullptr,
+        "NAME: design parameters, what optimizers and sensitivity methods vary"),
     {"scenarios", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        ForEachNamed(ctx, v, path,
@@ -839,26 +947,29 @@ const std::vector<Field<ModelSpec>> kModelSchema = {
                       m.scenarios.push_back(s);
                     });
      },
-     MapJson(MapJson(kNumberJson))},
+     MapJson(MapJson(kNumberJson)),
+     "NAME: {PARAMETER: number, …}, named overrides of fixed parameters (--scenario)"},
     {"speeds", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.speeds_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kSpeedsSchema, m.speeds, &FinishSpeeds);
      },
-     ObjectJson(kSpeedsSchema)},
+     ObjectJson(kSpeedsSchema),
+     "the engine-speed grid of sweeps and objectives (a speed is --time's or --speed's)"},
     {"protocol", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.protocol_mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kProtocolSchema, m.protocol, &FinishProtocol);
      },
-     ObjectJson(kProtocolSchema)},
-    Entries("objectives", false, kObjectiveSchema, &ModelSpec::objectives, &FinishObjective),
+     ObjectJson(kProtocolSchema), "how a speed's response is computed: steady or transient"},
+    Entries("objectives", false, kObjectiveSchema, &ModelSpec::objectives, &FinishObjective,
+            "NAME: the quantities studies minimize"),
     {"study", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, ModelSpec& m) {
        m.study.mark = ctx.MarkOf(v);
        ReadBlock(ctx, v, path, kStudySchema, m.study);
      },
-     ObjectJson(kStudySchema)},
+     ObjectJson(kStudySchema), "the defaults of the programs' analyses"},
 };
 
 // The line and column (1-based) of the first character outside comments and blanks, if any.
