@@ -1,6 +1,7 @@
 // torsion-fit: the values of some design parameters fitted to measured order responses, with
 // their standard errors, correlations and 95% intervals, and the fitted model.
-// Command-line contract: README.md ("torsion-fit"). Its results are written by fit/.
+// Command-line contract: docs/guide/programs.md ("torsion-fit"), every flag in
+// docs/reference/cli.md. Its results are written by fit/.
 #include <iostream>
 #include <optional>
 

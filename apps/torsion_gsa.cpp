@@ -1,6 +1,7 @@
 // torsion-gsa: global sensitivity indices of every objective for every design parameter
 // (paper section 3, Figure 2) by M-DRM (eq. 11) or Sobol/Saltelli sampling.
-// Command-line contract: README.md ("torsion-gsa"). Its results are written by gsa/.
+// Command-line contract: docs/guide/programs.md ("torsion-gsa"), every flag in
+// docs/reference/cli.md. Its results are written by gsa/.
 #include <iostream>
 #include <optional>
 

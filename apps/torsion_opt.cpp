@@ -1,8 +1,9 @@
 // torsion-opt: the model's weight–vibration Pareto study (paper Problem WV-PO, eq. 16) for each
 // scenario — NSGA-II search, gradient refinement of the front — with results, plots and, for
 // several models at once, a comparison like the paper's Figure 3 and Tables 1–2.
-// Command-line contract: README.md ("torsion-opt"). The jobs live in opt/: planning and the
-// folder guard (study_plan), one study (study_run), its results (study_outputs), the comparison.
+// Command-line contract: docs/guide/programs.md ("torsion-opt"), every flag in
+// docs/reference/cli.md. The jobs live in opt/: planning and the folder guard (study_plan), one
+// study (study_run), its results (study_outputs), the comparison.
 #include <atomic>
 #include <chrono>
 #include <csignal>

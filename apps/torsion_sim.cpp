@@ -1,5 +1,6 @@
 // torsion-sim: evaluate one design of a model — objectives, modes, speed sweeps, time histories.
-// Command-line contract: README.md ("torsion-sim").
+// Command-line contract: docs/guide/programs.md ("torsion-sim"), every flag in
+// docs/reference/cli.md.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -96,8 +97,9 @@ std::string OutDir(const std::string& out, const Analysis& setup) {
   return out.empty() ? app::ResultsDir(*setup.model) : out;
 }
 
-// A pendulum's swing beyond what its linearization holds to (README: 1.6% at 0.3 rad, growing
-// as its square), warned with the largest swing and where: the results there are approximate.
+// A pendulum's swing beyond what its linearization holds to
+// (docs/guide/speed-dependent-physics.md: 1.6% at 0.3 rad, growing as its square), warned with the
+// largest swing and where: the results there are approximate.
 constexpr double kPendulumLinearSwing = 0.3;  // [rad], amplitude
 
 void WarnOfLargeSwings(const Model& model, const std::vector<double>& speeds,

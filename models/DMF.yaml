@@ -38,7 +38,7 @@ scenarios:
 speeds: {from: 600, to: 2000, points: 141}
 
 # Zero relative initial state, std over [0, 9.3 s]: reproduces the paper's Tables 1–2 within
-# about 2% (README, "Protocols"). {kind: steady} gives the periodic steady state instead.
+# about 2% (docs/guide/protocols.md). {kind: steady} gives the periodic steady state instead.
 protocol: {kind: transient, duration: 9.3}
 
 objectives:            # ∫ std dn over the speed grid (trapezoid), eq. 8–10 and 16

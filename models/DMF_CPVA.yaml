@@ -9,7 +9,7 @@
 # to the radial line). Against order q it acts on its wheel as the inertia m(R+r)²/(1 − (q/n)²):
 # infinite at q = n. Real absorbers are tuned a little above their order (here n = 3.02), so
 # they stay away from their own resonance as the swing grows and the circular path detunes
-# (softens). The linearization holds for swings of a few tenths of a radian (README).
+# (softens). The linearization holds for swings of a few tenths of a radian (docs/guide/speed-dependent-physics.md).
 format: 1
 name: DMF_CPVA
 description: "Dual mass flywheel with a centrifugal pendulum absorber on the secondary wheel"

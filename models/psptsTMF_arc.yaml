@@ -1,8 +1,8 @@
 # psptsTMF_arc — the paper's triple mass flywheel with the nonlinearities of DMF_arc.yaml: the
 # primary–secondary arc spring in two stages with hysteresis friction, and the backlash of the
 # transmission input; the couplings to the tertiary wheel stay linear. With DMF_arc.yaml it
-# redoes the paper's TMF-vs-DMF comparison with stages and friction (README, "Nonlinear
-# couplings"). Values as in DMF_arc.yaml, which says where they come from; the rest as in
+# redoes the paper's TMF-vs-DMF comparison with stages and friction (docs/guide/couplings.md).
+# Values as in DMF_arc.yaml, which says where they come from; the rest as in
 # psptsTMF.yaml. Units: inertia kg·m², stiffness N·m/rad, twist rad, damping N·m·s/rad, torque
 # N·m, speed rpm, time s.
 format: 1

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The ten optimized designs of the reference paper (Tables 1-2) and their published F~1.
 
-Evaluates each with `torsion-sim --json` and prints published vs. ours: the README's table.
+Evaluates each with `torsion-sim --json` and prints published vs. ours: the table of docs/guide/reproducing-the-paper.md.
 Usage: published_designs.py PATH/TO/torsion-sim [extra args]
 """
 import json

@@ -93,11 +93,28 @@ add_test(NAME Docs.ReferenceIsCurrent
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reference_docs.py
                  ${PROJECT_BINARY_DIR} --check)
 
+# Every relative link of README.md and docs/ leads to a file and, with #anchor, a heading.
+add_test(NAME Docs.LinksResolve
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_links_test.py
+                 ${PROJECT_SOURCE_DIR})
+
+# The API reference (Doxygen, the `docs` target): any warning fails it.
+if(TARGET docs)
+  add_test(NAME Docs.ApiReferenceWithoutWarnings
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target docs)
+endif()
+
 # The Python module (python/) under pytest: against torsion-sim, torsion-opt and torsion-gsa.
 if(TARGET _torsion)
   add_test(NAME Python.ModuleAgreesWithTheApps
            COMMAND ${Python_EXECUTABLE} -m pytest -q -s -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  # The documentation's shell blocks marked runnable (README.md, docs/guide/): some use the
+  # Python module.
+  add_test(NAME Docs.RunnableBlocks
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_blocks_test.py
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Docs.RunnableBlocks PROPERTIES TIMEOUT 900)
   set_tests_properties(Python.ModuleAgreesWithTheApps PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TORSION_BUILD_DIR=${PROJECT_BINARY_DIR};TORSION_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 900)

@@ -288,7 +288,7 @@ TEST(HostileInputs, ADamperToGroundBehindAGearIsNamedWithTheWayToWriteIt) {
               HasSubstr("test.yaml:14:3: couplings.wv: coupling 'wv' is a damper alone between "
                         "nodes turning at 0.333333 and 1 × the engine's mean speed: it would carry "
                         "a mean drag torque"));
-  // Written as the README says: to g, geared from the shaft by the same ratio.
+  // Written as docs/guide/drivelines.md says: to g, geared from the shaft by the same ratio.
   yaml.replace(yaml.find("wv: {between: [w, v]"), 20, "wv: {between: [w, g]");
   yaml.replace(yaml.find("gears: {i:"), 10, "gears: {ground: {between: [v, g], ratio: 3}, i:");
   EXPECT_EQ(testing::ModelErrorOf(yaml), "");

@@ -1,6 +1,6 @@
-// End-to-end: the torsion-fit command-line contract (README.md, "torsion-fit"): measured order
-// responses in, fit.json, fit.csv and a fitted.yaml that loads out; study.fit in the model file;
-// every bad flag, parameter or data file refused with exit status 2 before the fit.
+// End-to-end: the torsion-fit command-line contract (docs/guide/programs.md, "torsion-fit"):
+// measured order responses in, fit.json, fit.csv and a fitted.yaml that loads out; study.fit in the
+// model file; every bad flag, parameter or data file refused with exit status 2 before the fit.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

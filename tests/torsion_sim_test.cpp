@@ -1,4 +1,4 @@
-// End-to-end: the torsion-sim command-line contract (README.md, "torsion-sim").
+// End-to-end: the torsion-sim command-line contract (docs/guide/programs.md, "torsion-sim").
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -62,8 +62,9 @@ std::string TotalIndicesPlot(const GsaRun& run) {
   const SensitivityResult& r = run.result;
   const std::string base = Base(run);
   std::ostringstream plot;
-  plot << "set title '" << run.setup->model->name() << ", scenario " << run.setup->scenario
-       << ": total sensitivity indices (" << run.method << ", Figure 2)' noenhanced\n"
+  plot << "set title '" << run.setup->model->name() << ", scenario "
+       << app::ScenarioLabel(run.setup->scenario) << ": total sensitivity indices (" << run.method
+       << ", Figure 2)' noenhanced\n"
        << "set style data histograms\nset style histogram cluster gap 1\nset style fill solid "
           "0.85 border -1\n"
        << "set boxwidth 0.9\nset yrange [0:1]\nset ylabel 'total index'\nset key outside right "
@@ -130,9 +131,9 @@ void PrintGsa(const GsaRun& run, const Json& record, bool json) {
               << "\n";
     return;
   }
-  std::cout << run.setup->model->name() << ", scenario " << run.setup->scenario << ", "
-            << run.method << ", " << r.evaluations << " evaluations, " << std::setprecision(3)
-            << r.seconds << " s\n";
+  std::cout << run.setup->model->name() << ", scenario " << app::ScenarioLabel(run.setup->scenario)
+            << ", " << run.method << ", " << r.evaluations << " evaluations, "
+            << std::setprecision(3) << r.seconds << " s\n";
   std::cout << "total indices  ";
   for (const auto& obj : r.objectives) std::cout << std::setw(8) << obj;
   std::cout << "\n";

@@ -763,8 +763,8 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = Rows<StudySpec::Pare
                      "objective '" + p.objectives[i] +
                          "' is named twice: a front of an objective against itself is one point");
          },
-         ArrayJson(kNameJson, 2),
-         "the objectives of the front, two or more, by name; default: all of the model's"},
+         ArrayJson(kNameJson, 2), "the objectives of the front, two or more, by name",
+         R"(["F1","F2"])"},
         {"reference", false,
          [](const Context& ctx, const YAML::Node& v, const std::string& path,
             StudySpec::Pareto& p) {
@@ -774,8 +774,8 @@ const std::vector<Field<StudySpec::Pareto>> kParetoSchema = Rows<StudySpec::Pare
              p.options.reference.push_back(ReadNumber(ctx, v[i], path));
          },
          ArrayJson(kNumberJson, 2),
-         "the hypervolume's reference point, one number per objective; default: from the "
-         "front's own extent"},
+         "the hypervolume's reference point, one number per objective; default: 1.5 × the "
+         "nominal design's objectives"},
     },
     OptionRows(&StudySpec::Pareto::options));
 void FinishPareto(const Context& ctx, const YAML::Node& block, const std::string& path,

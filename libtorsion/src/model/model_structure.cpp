@@ -268,16 +268,16 @@ std::string Model::SpeedConflict(const double* params, SourceMark* mark, std::st
     if (std::isnan(sa) && std::isnan(sb)) return false;
     if (!std::isnan(sa) && !std::isnan(sb)) {
       if (std::abs(sb - sa / factor) > 1e-12 * std::abs(sb) && conflict.empty()) {
-        conflict = damper
-                       ? what + " is a damper alone between nodes turning at " + number(sa) +
-                             " and " + number(sb) +
-                             " × the engine's mean speed: it would carry a mean drag torque "
-                             "c·Δω, which the model does not include. A damper to ground behind a "
-                             "gear goes to a node geared from a shaft by the same ratio (README, "
-                             "Drivelines)"
-                       : what + " would make '" + b_name + "' turn at " + number(sa / factor) +
-                             " × the engine's mean speed, but another path turns it at " +
-                             number(sb) + " ×: a coupling between them would wind up without bound";
+        conflict =
+            damper ? what + " is a damper alone between nodes turning at " + number(sa) + " and " +
+                         number(sb) +
+                         " × the engine's mean speed: it would carry a mean drag torque "
+                         "c·Δω, which the model does not include. A damper to ground behind a "
+                         "gear goes to a node geared from a shaft by the same ratio (docs/guide/"
+                         "drivelines.md)"
+                   : what + " would make '" + b_name + "' turn at " + number(sa / factor) +
+                         " × the engine's mean speed, but another path turns it at " + number(sb) +
+                         " ×: a coupling between them would wind up without bound";
         *mark = at_mark;
         *key_path = path;
       }
