@@ -80,6 +80,25 @@ if(TORSION_MPI AND NOT MPI_CXX_FOUND)
 endif()
 
 add_subdirectory(libtorsion)
+
+# The API reference of the public headers: `cmake --build build --target docs` writes
+# build/docs/api/html/. A warning fails it (Docs.ApiReferenceWithoutWarnings runs it).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME libtorsion)
+  set(DOXYGEN_PROJECT_BRIEF "Torsional-vibration simulation and optimization of drivetrains")
+  set(DOXYGEN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/docs/api)
+  set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR}/libtorsion/include)
+  set(DOXYGEN_STRIP_FROM_INC_PATH ${PROJECT_SOURCE_DIR}/libtorsion/include)
+  set(DOXYGEN_EXCLUDE_SYMBOLS torsion::internal)  # Model's compiled parts: @cond INTERNAL
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_HAVE_DOT NO)
+  set(DOXYGEN_QUIET YES)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED YES)  # every public class, function and member
+  set(DOXYGEN_WARN_AS_ERROR FAIL_ON_WARNINGS)
+  doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/libtorsion/include/torsion
+                   COMMENT "API reference (Doxygen) into ${PROJECT_BINARY_DIR}/docs/api")
+endif()
 add_subdirectory(plugins)
 add_subdirectory(apps)
 if(TORSION_PYTHON AND pybind11_FOUND)

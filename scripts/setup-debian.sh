@@ -9,7 +9,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libcere
           nlohmann-json3-dev libsundials-dev gnuplot-nox fonts-dejavu-core python3
           python3-yaml python3-jsonschema python3-dev pybind11-dev python3-numpy
           python3-pytest python3-scipy python3-matplotlib libopenmpi-dev openmpi-bin
-          libnlopt-dev libnlopt-cxx-dev)
+          libnlopt-dev libnlopt-cxx-dev doxygen)
 for arg in "$@"; do
   case "$arg" in
     --clang) packages+=(clang-14 libomp-14-dev libclang-rt-14-dev) ;;

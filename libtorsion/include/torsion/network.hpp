@@ -1,12 +1,13 @@
-// Network: one design of a model, assembled. Coordinates q are the angles of the inertia nodes,
-// each relative to a frame turning at its node's mean speed (shaft nodes are ground there;
-// nodes tied by rigid gears share one coordinate, massless nodes are condensed out):
-//   M θ̈ + C θ̇ + K θ + Σ_l g_l T_l = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6),
-// K and C from the linear couplings, T_l the torque of each coupling law (stages, backlash,
-// friction), g_l = e_from − e_to. Solvers of linear networks take only networks without laws.
-// Centrifugal pendulums make K depend on the engine speed ω: K(ω) = K + ω²·K_speed, and torques
-// given as tables against the speed make f_mean and f_h depend on it. Such a network is solved
-// at one speed at a time (AtSpeed).
+/// @file
+/// Network: one design of a model, assembled. Coordinates q are the angles of the inertia nodes,
+/// each relative to a frame turning at its node's mean speed (shaft nodes are ground there;
+/// nodes tied by rigid gears share one coordinate, massless nodes are condensed out):
+///   M θ̈ + C θ̇ + K θ + Σ_l g_l T_l = f_mean + Σ_h Re(f_h · e^{i·order_h·ω·t})   (paper eq. 1–6),
+/// K and C from the linear couplings, T_l the torque of each coupling law (stages, backlash,
+/// friction), g_l = e_from − e_to. Solvers of linear networks take only networks without laws.
+/// Centrifugal pendulums make K depend on the engine speed ω: K(ω) = K + ω²·K_speed, and torques
+/// given as tables against the speed make f_mean and f_h depend on it. Such a network is solved
+/// at one speed at a time (AtSpeed).
 #pragma once
 
 #include <Eigen/Dense>
@@ -23,133 +24,144 @@
 
 namespace torsion {
 
-// Adds a coupling's stiffness or damping `value` between dofs a and b (−1: ground) to m.
+/// Adds a coupling's stiffness or damping `value` between dofs a and b (−1: ground) to m.
 inline void StampCoupling(Eigen::MatrixXd& m, int a, int b, double value) {
   if (a >= 0) m(a, a) += value;
   if (b >= 0) m(b, b) += value;
   if (a >= 0 && b >= 0) m(a, b) -= value, m(b, a) -= value;
 }
 
-// Adds value·gᵀg to m: the stiffness or damping `value` on the twist x = g·q.
+/// Adds value·gᵀg to m: the stiffness or damping `value` on the twist x = g·q.
 inline void StampTwist(Eigen::MatrixXd& m, const Eigen::RowVectorXd& g, double value) {
   m.noalias() += value * g.transpose() * g;
 }
 
-// What the couplings of a network need of a solver.
+/// What the couplings of a network need of a solver.
 enum class NetworkPhysics {
-  kLinear,           // no coupling law: the exact, Van Loan and steady-state solvers
-  kPiecewiseLinear,  // stages, backlash, Coulomb friction: linear between events
-  kSmooth,           // tanh or LuGre friction: only an integrator
+  kLinear,           ///< no coupling law: the exact, Van Loan and steady-state solvers
+  kPiecewiseLinear,  ///< stages, backlash, Coulomb friction: linear between events
+  kSmooth,           ///< tanh or LuGre friction: only an integrator
 };
 
+/// One design of a model, assembled (see the file's description).
 struct Network {
+  /// A harmonic torque of one engine order.
   struct Harmonic {
-    double order = 0.0;       // multiple of the engine's mean speed
-    Eigen::VectorXcd torque;  // complex amplitude per inertia node [N·m]
-    // Per (rad/s)² of engine speed [N·m·s²], added by AtSpeed: the oscillating masses of an
-    // engine's cylinders. Empty if none.
+    double order = 0.0;       ///< multiple of the engine's mean speed
+    Eigen::VectorXcd torque;  ///< complex amplitude per inertia node [N·m]
+    /// Per (rad/s)² of engine speed [N·m·s²], added by AtSpeed: the oscillating masses of an
+    /// engine's cylinders. Empty if none.
     Eigen::VectorXcd torque_speed;
   };
-  // An output signal y = angle·θ + speed·θ̇ (a coupling torque, an angle, a speed), plus the
-  // torque of law `law` when it is one (angle and speed are then zero).
+  /// An output signal y = angle·θ + speed·θ̇ (a coupling torque, an angle, a speed), plus the
+  /// torque of law `law` when it is one (angle and speed are then zero).
   struct Output {
-    std::string name;
-    Eigen::RowVectorXd angle;
-    Eigen::RowVectorXd speed;
-    int law = -1;
+    std::string name;          ///< the signal's name ("ps.torque")
+    Eigen::RowVectorXd angle;  ///< its row over θ
+    Eigen::RowVectorXd speed;  ///< its row over θ̇
+    int law = -1;              ///< the law whose torque it adds; −1: none
   };
 
-  // A torque that follows the engine speed (`{table: …}` in a model), added by AtSpeed.
+  /// A torque that follows the engine speed (`{table: …}` in a model), added by AtSpeed.
   struct SpeedTorque {
-    int harmonic = -1;            // index into `harmonics`; −1: a mean torque
-    Eigen::VectorXd direction;    // per coordinate: its node (ChangeCoordinates maps it)
-    SpeedTable amplitude, phase;  // N·m and rad; one row: a constant
+    int harmonic = -1;          ///< index into `harmonics`; −1: a mean torque
+    Eigen::VectorXd direction;  ///< per coordinate: its node (ChangeCoordinates maps it)
+    SpeedTable amplitude;       ///< against the speed [N·m]; one row: a constant
+    SpeedTable phase;           ///< against the speed [rad]
   };
 
-  // A torque against time (`profile:` of a torque). Time histories and run-ups add it; the
-  // protocols' statistics (steady state, transient window) leave it out.
+  /// A torque against time (`profile:` of a torque). Time histories and run-ups add it; the
+  /// protocols' statistics (steady state, transient window) leave it out.
   struct TimeTorque {
-    Eigen::VectorXd direction;  // per coordinate, as SpeedTorque
-    TimeProfile profile;
+    Eigen::VectorXd direction;  ///< per coordinate, as SpeedTorque
+    TimeProfile profile;        ///< the torque against time
   };
 
-  Eigen::MatrixXd M, C, K;  // n×n: inertia [kg·m²], damping [N·m·s/rad], stiffness [N·m/rad]
-  // n×n stiffness per (rad/s)² of engine speed [N·m·s²/rad]: centrifugal pendulums; empty if none.
+  Eigen::MatrixXd M;  ///< n×n inertia [kg·m²]
+  Eigen::MatrixXd C;  ///< n×n damping [N·m·s/rad]
+  Eigen::MatrixXd K;  ///< n×n stiffness [N·m/rad]
+  /// n×n stiffness per (rad/s)² of engine speed [N·m·s²/rad]: centrifugal pendulums; empty if none.
   Eigen::MatrixXd K_speed;
-  Eigen::VectorXd mean_torque;  // n [N·m]
-  std::vector<Harmonic> harmonics;
-  std::vector<SpeedTorque> speed_torques;
-  std::vector<TimeTorque> time_torques;
-  std::vector<Output> outputs;
-  std::vector<CouplingLaw> laws;
-  // Angles of the inertia nodes = node_map·q, when gears tie nodes together or massless nodes
-  // are condensed out; empty when the degrees of freedom are the nodes themselves.
+  Eigen::VectorXd mean_torque;             ///< n [N·m]
+  std::vector<Harmonic> harmonics;         ///< the harmonic torques
+  std::vector<SpeedTorque> speed_torques;  ///< the torques tabled against the speed
+  std::vector<TimeTorque> time_torques;    ///< the torques against time
+  std::vector<Output> outputs;             ///< the output signals
+  std::vector<CouplingLaw> laws;           ///< the coupling laws (stages, backlash, friction)
+  /// Angles of the inertia nodes = node_map·q, when gears tie nodes together or massless nodes
+  /// are condensed out; empty when the degrees of freedom are the nodes themselves.
   Eigen::MatrixXd node_map;
-  // Rigid-body modes: the parts of the network with no spring path to a shaft (free, or held
-  // only by dampers), each a null direction of K.
+  /// Rigid-body modes: the parts of the network with no spring path to a shaft (free, or held
+  /// only by dampers), each a null direction of K.
   int rigid_modes = 0;
 
+  /// No coupling laws: the linear solvers' domain.
   bool IsLinear() const { return laws.empty(); }
-  // Does K or a torque depend on the engine speed (pendulums, tables)?
+  /// Does K or a torque depend on the engine speed (pendulums, tables)?
   bool SpeedDependent() const {
     return K_speed.size() > 0 || !speed_torques.empty() ||
            std::any_of(harmonics.begin(), harmonics.end(),
                        [](const Harmonic& h) { return h.torque_speed.size() > 0; });
   }
-  // The network at one engine speed: K(ω) folded into K and the tabled torques into the
-  // torques, no K_speed or speed_torques left.
+  /// The network at one engine speed: K(ω) folded into K and the tabled torques into the
+  /// torques, no K_speed or speed_torques left.
   Network AtSpeed(double speed_rpm) const;
+  /// What the laws need of a solver.
   NetworkPhysics Physics() const;
 
+  /// The number of degrees of freedom n.
   int dofs() const { return static_cast<int>(M.rows()); }
-  // From the current coordinates to q with θ = map·q (gears, static condensation): matrices
-  // mapᵀ·X·map, torques mapᵀ·f, output and twist rows ·map; node_map becomes map.
+  /// From the current coordinates to q with θ = map·q (gears, static condensation): matrices
+  /// mapᵀ·X·map, torques mapᵀ·f, output and twist rows ·map; node_map becomes map.
   void ChangeCoordinates(const Eigen::MatrixXd& map);
+  /// The number of states, 2n.
   int states() const { return 2 * dofs(); }
 
-  // First-order form ẋ = A x + B u with x = [θ; θ̇].
+  /// First-order form ẋ = A x + B u with x = [θ; θ̇].
   Eigen::MatrixXd StateMatrix() const;
-  // B·torque = [0; M⁻¹ torque].
+  /// B·torque = [0; M⁻¹ torque].
   Eigen::VectorXcd StateInput(const Eigen::VectorXcd& torque) const;
-  // Output row over x = [θ; θ̇].
+  /// Output row over x = [θ; θ̇].
   Eigen::RowVectorXd OutputRow(int output) const;
-  // Static response to the mean torque: θ_s = K⁻¹ f_mean; with rigid modes, the solution
-  // M-orthogonal to them (StaticSolve).
+  /// Static response to the mean torque: θ_s = K⁻¹ f_mean; with rigid modes, the solution
+  /// M-orthogonal to them (StaticSolve).
   Eigen::VectorXd StaticAngles() const;
-  // The rigid-body modes as M-orthonormal columns (n × rigid_modes), and how much of the mean
-  // torque drives each (Φᵀ f_mean: zero when the mean torques on every free part balance).
+  /// The rigid-body modes as M-orthonormal columns (n × rigid_modes), and how much of the mean
+  /// torque drives each (Φᵀ f_mean: zero when the mean torques on every free part balance).
   Eigen::MatrixXd RigidModes() const;
+  /// Φᵀ f_mean per rigid-body mode.
   Eigen::VectorXd RigidMeanTorque() const;
-  // Do the mean torques balance on every free part (to 1e-9 of the torques' own size)? A part
-  // whose do not would accelerate away from the frame turning at the engine's mean speed.
+  /// Do the mean torques balance on every free part (to 1e-9 of the torques' own size)? A part
+  /// whose do not would accelerate away from the frame turning at the engine's mean speed.
   bool MeanTorqueBalanced() const;
-  // K with every law's spring at its first non-zero slope on the drive side from x = 0: the
-  // stiffness near the static state, for the grounding check and the reference point of the
-  // statistics of nonlinear networks.
+  /// K with every law's spring at its first non-zero slope on the drive side from x = 0: the
+  /// stiffness near the static state, for the grounding check and the reference point of the
+  /// statistics of nonlinear networks.
   Eigen::MatrixXd ReferenceStiffness() const;
-  // The linear network about the reference state: every law's spring at that first slope and
-  // its damper as in contact, friction left out (as if sliding, or as if absent). What modes
-  // of a network with laws mean: the small vibrations about its static state.
+  /// The linear network about the reference state: every law's spring at that first slope and
+  /// its damper as in contact, friction left out (as if sliding, or as if absent). What modes
+  /// of a network with laws mean: the small vibrations about its static state.
   Network Linearized() const;
-  // Every output row over x (outputs × states), and every output at the static response.
+  /// Every output row over x (outputs × states), and every output at the static response.
   Eigen::MatrixXd OutputRows() const;
+  /// Every output at the static response.
   Eigen::VectorXd StaticOutputs() const;
 };
 
-// K θ = f for a stiffness with `rigid` null directions (rigid-body modes): with rigid = 0 by
-// LDLᵀ, else from the generalized eigenvectors of (K, M) without the rigid ones — the solution
-// M-orthogonal to the rigid modes (f's share along them is dropped: check it balances first).
+/// K θ = f for a stiffness with `rigid` null directions (rigid-body modes): with rigid = 0 by
+/// LDLᵀ, else from the generalized eigenvectors of (K, M) without the rigid ones — the solution
+/// M-orthogonal to the rigid modes (f's share along them is dropped: check it balances first).
 Eigen::VectorXd StaticSolve(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
                             const Eigen::VectorXd& f, int rigid);
 
-// The stats of y = y_static + z from the window means of z and z² (what the transient solvers
-// integrate: z has no large static offset, so the variance keeps its digits). Rounding can
-// make the variance slightly negative: it is clipped at 0.
+/// The stats of y = y_static + z from the window means of z and z² (what the transient solvers
+/// integrate: z has no large static offset, so the variance keeps its digits). Rounding can
+/// make the variance slightly negative: it is clipped at 0.
 inline SignalStats StatsFromMoments(double static_value, double mean, double mean_square) {
   return {static_value + mean, std::sqrt(std::max(mean_square - mean * mean, 0.0))};
 }
 
-// ω [rad/s] of an engine speed n [rpm].
+/// ω [rad/s] of an engine speed n [rpm].
 inline double AngularSpeed(double speed_rpm) {
   return speed_rpm * (2.0 * 3.14159265358979323846 / 60.0);
 }

@@ -1,10 +1,11 @@
-// Order responses: per engine speed, the steady-state amplitude and phase of each engine order in
-// each output — what order tracking of a measured speed or torque gives on a test bench, and what
-// a model is fitted to (torsion-sim --sweep --orders writes them as orders.csv). For a linear
-// network, exact: the harmonic response (K − (qΩ)²M + iqΩC)⁻¹·F_q of order q's torques. With
-// coupling laws: the Fourier coefficients of the steady protocol's orbit at each speed
-// (periodic_orbit.hpp: exact for piecewise-linear laws, integrated for smooth ones), the orbits
-// continued speed after speed along the grid as a sweep does.
+/// @file
+/// Order responses: per engine speed, the steady-state amplitude and phase of each engine order in
+/// each output — what order tracking of a measured speed or torque gives on a test bench, and what
+/// a model is fitted to (torsion-sim --sweep --orders writes them as orders.csv). For a linear
+/// network, exact: the harmonic response (K − (qΩ)²M + iqΩC)⁻¹·F_q of order q's torques. With
+/// coupling laws: the Fourier coefficients of the steady protocol's orbit at each speed
+/// (periodic_orbit.hpp: exact for piecewise-linear laws, integrated for smooth ones), the orbits
+/// continued speed after speed along the grid as a sweep does.
 #pragma once
 
 #include <string>
@@ -15,29 +16,32 @@
 
 namespace torsion {
 
+/// The order responses of a network's outputs over speeds.
 struct OrderResponse {
-  std::vector<double> speeds_rpm, orders;
-  // [output][order][speed]: the output's order-q part is amplitude·sin(q·φ_e + phase), φ_e the
-  // engine angle — the convention of the model file's harmonics. Orders no torque excites are 0.
-  std::vector<std::vector<std::vector<double>>> amplitude, phase;
-  // Per speed, how its orbit was found (networks with coupling laws; empty for linear ones): a
-  // subharmonic orbit's coefficients are over its whole period, an aperiodic speed's over the
-  // periods marched (what order tracking of a long record gives).
+  std::vector<double> speeds_rpm;  ///< the speeds [rpm]
+  std::vector<double> orders;      ///< the engine orders
+  /// [output][order][speed]: the output's order-q part is amplitude·sin(q·φ_e + phase), φ_e the
+  /// engine angle — the convention of the model file's harmonics. Orders no torque excites are 0.
+  std::vector<std::vector<std::vector<double>>> amplitude;  ///< see above
+  std::vector<std::vector<std::vector<double>>> phase;      ///< see above [rad]
+  /// Per speed, how its orbit was found (networks with coupling laws; empty for linear ones): a
+  /// subharmonic orbit's coefficients are over its whole period, an aperiodic speed's over the
+  /// periods marched (what order tracking of a long record gives).
   std::vector<OrbitStatus> orbits;
 };
 
-// Throws std::invalid_argument for an order no torque excites in a network with coupling laws,
-// or where the steady state cannot be solved at some speed. `integrator_tolerance`: CVODES's, for
-// smooth laws.
+/// Throws std::invalid_argument for an order no torque excites in a network with coupling laws,
+/// or where the steady state cannot be solved at some speed. `integrator_tolerance`: CVODES's, for
+/// smooth laws.
 OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>& speeds_rpm,
                                    const std::vector<double>& orders,
                                    double integrator_tolerance = 1e-8);
 
-// The orders some harmonic torque of `net` excites, ascending.
+/// The orders some harmonic torque of `net` excites, ascending.
 std::vector<double> ExcitedOrders(const Network& net);
 
-// Why no order response of these orders is computed ("" if it is): an order no torque excites
-// (its response would be 0: asked for, a mistake). For the callers' messages.
+/// Why no order response of these orders is computed ("" if it is): an order no torque excites
+/// (its response would be 0: asked for, a mistake). For the callers' messages.
 std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders);
 
 }  // namespace torsion

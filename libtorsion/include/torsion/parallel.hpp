@@ -1,6 +1,7 @@
-// Work split over threads by index: thread t gets the contiguous range
-// [count·t/threads, count·(t+1)/threads). Which thread computes an item never changes its
-// result, which is how every batch in libtorsion stays bit-identical for any thread count.
+/// @file
+/// Work split over threads by index: thread t gets the contiguous range
+/// [count·t/threads, count·(t+1)/threads). Which thread computes an item never changes its
+/// result, which is how every batch in libtorsion stays bit-identical for any thread count.
 #pragma once
 
 #include <algorithm>
@@ -9,7 +10,7 @@
 
 namespace torsion {
 
-// Calls work(begin, end) on up to `threads` threads (on this one if a single range).
+/// Calls work(begin, end) on up to `threads` threads (on this one if a single range).
 template <typename Work>
 void ParallelRanges(int count, int threads, Work work) {
   threads = std::max(1, std::min(threads, count));

@@ -1,20 +1,21 @@
-// The periodic steady state of a network with coupling laws, by shooting: the unknown is the
-// state x₀ at a forcing period's start, the residual Φ_P(x₀) − x₀, and Newton's matrix the
-// monodromy ∂Φ_P/∂x₀ − I. Piecewise-linear laws (stages, backlash, Coulomb friction): Φ_P is
-// the exact march, event by event, and the monodromy is carried exactly through it (the
-// pieces' transition matrices and the saltation matrix at every event: piecewise_march.hpp) —
-// no harmonic truncation. Smooth laws (tanh, LuGre): Φ_P is the CVODES integration and the
-// monodromy comes from its forward sensitivities (smooth_march.hpp). States are deviations from
-// the static state.
-//
-// Per speed: Newton from the previous speed's orbit (from the static state at the first), a
-// step that does not reduce the residual halved. The Floquet multipliers are the monodromy's
-// eigenvalues (a free part's rigid motion left out: floquet.hpp); an orbit with max |μ| > 1 is
-// unstable and not the steady state. If Newton fails or the orbit is unstable, the motion is
-// marched forward from the start (settling) and shot again: P, then 2P, 3P, 4P (subharmonic
-// orbits). Where no stable orbit of period ≤ 4P exists (a chaotically rattling gap), the
-// statistics are those of the march over kAperiodicPeriods periods after the settling, and the
-// speed is marked aperiodic: never a number taken from an unstable or unconverged orbit.
+/// @file
+/// The periodic steady state of a network with coupling laws, by shooting: the unknown is the
+/// state x₀ at a forcing period's start, the residual Φ_P(x₀) − x₀, and Newton's matrix the
+/// monodromy ∂Φ_P/∂x₀ − I. Piecewise-linear laws (stages, backlash, Coulomb friction): Φ_P is
+/// the exact march, event by event, and the monodromy is carried exactly through it (the
+/// pieces' transition matrices and the saltation matrix at every event: piecewise_march.hpp) —
+/// no harmonic truncation. Smooth laws (tanh, LuGre): Φ_P is the CVODES integration and the
+/// monodromy comes from its forward sensitivities (smooth_march.hpp). States are deviations from
+/// the static state.
+///
+/// Per speed: Newton from the previous speed's orbit (from the static state at the first), a
+/// step that does not reduce the residual halved. The Floquet multipliers are the monodromy's
+/// eigenvalues (a free part's rigid motion left out: floquet.hpp); an orbit with max |μ| > 1 is
+/// unstable and not the steady state. If Newton fails or the orbit is unstable, the motion is
+/// marched forward from the start (settling) and shot again: P, then 2P, 3P, 4P (subharmonic
+/// orbits). Where no stable orbit of period ≤ 4P exists (a chaotically rattling gap), the
+/// statistics are those of the march over kAperiodicPeriods periods after the settling, and the
+/// speed is marked aperiodic: never a number taken from an unstable or unconverged orbit.
 #pragma once
 
 #include <string>
@@ -24,47 +25,54 @@
 
 namespace torsion {
 
+/// How a speed's periodic orbit was found.
 struct OrbitStatus {
-  enum class Kind { kPeriodic, kSubharmonic, kAperiodic };  // in this order: counts index it
-  Kind kind = Kind::kPeriodic;
-  int periods = 1;           // the orbit's period in forcing periods (subharmonic: 2 … 4)
-  double floquet_max = 0.0;  // max |μ| of the orbit used; NaN for aperiodic
-  int newton_iterations = 0;
-  // "periodic", "subharmonic:K", "aperiodic": the sweep's `orbit` column.
+  /// How the orbit was found; in this order: counts index it.
+  enum class Kind { kPeriodic, kSubharmonic, kAperiodic };
+  Kind kind = Kind::kPeriodic;  ///< its kind
+  int periods = 1;              ///< the orbit's period in forcing periods (subharmonic: 2 … 4)
+  double floquet_max = 0.0;     ///< max |μ| of the orbit used; NaN for aperiodic
+  int newton_iterations = 0;    ///< Newton iterations of the shooting
+  /// "periodic", "subharmonic:K", "aperiodic": the sweep's `orbit` column.
   std::string Name() const;
 };
 
+/// The periodic steady state of a network with coupling laws, by shooting (exact for
+/// piecewise-linear laws, CVODES for smooth ones), with its Floquet stability; subharmonics and
+/// aperiodic motion recognized.
 class PeriodicOrbitSolver final : public ResponseSolver {
  public:
-  static constexpr int kMaxPeriods = 4;  // subharmonic orbits tried up to 4P
+  static constexpr int kMaxPeriods = 4;  ///< subharmonic orbits tried up to 4P
+  /// forcing periods marched to settle before shooting is given up
   static constexpr int kSettlePeriods = 200;
+  /// forcing periods over which an aperiodic speed's statistics are taken
   static constexpr int kAperiodicPeriods = 200;
 
-  // `integrator_tolerance`: CVODES's relative tolerance for smooth laws (tanh, LuGre), whose
-  // period map is integrated; piecewise-linear laws are marched exactly.
+  /// `integrator_tolerance`: CVODES's relative tolerance for smooth laws (tanh, LuGre), whose
+  /// period map is integrated; piecewise-linear laws are marched exactly.
   explicit PeriodicOrbitSolver(double integrator_tolerance = 1e-8);
   bool Prepare(const Network& net) override;
   void Compute(double speed_rpm, SignalStats* stats) override;
-  // Speed after speed, each orbit started from the previous speed's (continuation along the
-  // grid): the grid's order matters, its split over threads does not (one grid per call).
+  /// Speed after speed, each orbit started from the previous speed's (continuation along the
+  /// grid): the grid's order matters, its split over threads does not (one grid per call).
   void ComputeGrid(const std::vector<double>& speeds_rpm, SignalStats* stats) override;
-  // Per speed of the last Compute() (one) or ComputeGrid().
+  /// Per speed of the last Compute() (one) or ComputeGrid().
   const std::vector<OrbitStatus>* speed_statuses() const override { return &statuses_; }
-  // After Prepare(), before computing: the orbits' Fourier coefficients at these orders are
-  // taken too (exact for piecewise-linear laws, integrated for smooth ones). Throws
-  // std::invalid_argument for an order no harmonic of the network excites.
+  /// After Prepare(), before computing: the orbits' Fourier coefficients at these orders are
+  /// taken too (exact for piecewise-linear laws, integrated for smooth ones). Throws
+  /// std::invalid_argument for an order no harmonic of the network excites.
   void SetOrders(const std::vector<double>& orders);
-  // Per speed, (output, order): the output's order-q part is Re(Y·e^{iqΩt}), Y = (2/T)·∫(y − r)·
-  // e^{−iqΩt} dt over the orbit's period T (an aperiodic speed: over the periods marched).
+  /// Per speed, (output, order): the output's order-q part is Re(Y·e^{iqΩt}), Y = (2/T)·∫(y − r)·
+  /// e^{−iqΩt} dt over the orbit's period T (an aperiodic speed: over the periods marched).
   const std::vector<Eigen::MatrixXcd>& order_parts() const { return order_parts_; }
 
  private:
   double tolerance_;
   const Network* net_ = nullptr;
-  int states_ = 0;         // the orbit's unknowns
-  Eigen::MatrixXd rigid_;  // the rigid states of its free parts (floquet.hpp)
+  int states_ = 0;         ///< the orbit's unknowns
+  Eigen::MatrixXd rigid_;  ///< the rigid states of its free parts (floquet.hpp)
   std::vector<OrbitStatus> statuses_;
-  std::vector<int> fourier_;  // the harmonic whose state carries each order of SetOrders()
+  std::vector<int> fourier_;  ///< the harmonic whose state carries each order of SetOrders()
   std::vector<Eigen::MatrixXcd> order_parts_;
 };
 

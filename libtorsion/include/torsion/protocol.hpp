@@ -1,4 +1,5 @@
-// How the std of a signal at one speed is defined (README, "Protocols").
+/// @file
+/// How the std of a signal at one speed is defined (docs/guide/protocols.md).
 #pragma once
 
 #include <optional>
@@ -9,16 +10,19 @@
 
 namespace torsion {
 
+/// How the std of a signal at one speed is defined (see the file's description): the model's
+/// `protocol:` block.
 struct Protocol {
+  /// The two definitions.
   enum class Kind {
-    kTransient,  // from zero relative state, statistics over [start_s, start_s + duration_s]
-    kSteady,     // the periodic steady state: std² = Σ_h |A_h|²/2
+    kTransient,  ///< from zero relative state, statistics over [start_s, start_s + duration_s]
+    kSteady,     ///< the periodic steady state: std² = Σ_h |A_h|²/2
   };
-  Kind kind = Kind::kTransient;
-  double start_s = 0.0;     // transient only
-  double duration_s = 9.3;  // transient only
+  Kind kind = Kind::kTransient;  ///< which definition
+  double start_s = 0.0;          ///< transient only
+  double duration_s = 9.3;       ///< transient only
 
-  // The `protocol:` block's keys (option_fields.hpp).
+  /// The `protocol:` block's keys (option_fields.hpp).
   template <typename Self, typename Visit>
   static void Fields(Self& p, Visit&& visit) {
     visit(p.kind, OptionInfo{"kind", Domain::Any(),
@@ -31,11 +35,13 @@ struct Protocol {
                                    "transient: the statistics window's length [s]; a model file's "
                                    "transient protocol gives it"});
   }
-  std::optional<Violation> Check() const;  // the domains (a steady protocol has no window)
+  std::optional<Violation> Check() const;  ///< the domains (a steady protocol has no window)
 };
 
+/// The kinds' names in model files: "transient", "steady".
 template <>
 struct EnumNames<Protocol::Kind> {
+  /// each kind with its name
   static constexpr std::pair<Protocol::Kind, const char*> kTable[] = {
       {Protocol::Kind::kTransient, "transient"}, {Protocol::Kind::kSteady, "steady"}};
 };

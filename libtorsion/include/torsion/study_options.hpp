@@ -1,8 +1,9 @@
-// Options of the analyses: every default, limit and key lives here, once. Each struct declares
-// its fields in Fields() (option_fields.hpp): the model loader reads a `study` block's keys from
-// it and reports a violation at the key's line and column, the programs make their flags and
-// the Python module its keywords from it, and Check() tests its domains before the rules that
-// join two fields. The plugins check the options again before they run.
+/// @file
+/// Options of the analyses: every default, limit and key lives here, once. Each struct declares
+/// its fields in Fields() (option_fields.hpp): the model loader reads a `study` block's keys from
+/// it and reports a violation at the key's line and column, the programs make their flags and
+/// the Python module its keywords from it, and Check() tests its domains before the rules that
+/// join two fields. The plugins check the options again before they run.
 #pragma once
 
 #include <cstdint>
@@ -17,26 +18,29 @@
 
 namespace torsion {
 
-class Distributor;  // distributed.hpp
+class Distributor;  ///< distributed.hpp
 
-// Seeds are read as 31-bit numbers everywhere.
+/// Seeds are read as 31-bit numbers everywhere.
 inline constexpr double kMaxSeed = 2147483647;
 
+/// A Pareto search's options (`study.pareto`; each field's meaning, domain and default: Fields()
+/// and docs/reference/model.md).
 struct ParetoOptions {
-  int population = 100;
-  int generations = 100;
-  double pareto_fraction = 1.0;
-  int elite_count = 4;
-  std::uint64_t seed = 1;
-  int threads = 1;
-  Distributor* ranks = nullptr;  // the processes a batch is spread over; null: this one
-  double crossover_probability = 0.9;
-  double crossover_eta = 20.0;
-  double mutation_probability = -1.0;
-  double mutation_eta = 20.0;
-  std::vector<double> reference;  // hypervolume reference point; empty: none (the study layer
-                                  // puts 1.5 × the nominal design's objectives)
+  int population = 100;                ///< `population`
+  int generations = 100;               ///< `generations`
+  double pareto_fraction = 1.0;        ///< `pareto_fraction`
+  int elite_count = 4;                 ///< `elite_count`
+  std::uint64_t seed = 1;              ///< `seed`
+  int threads = 1;                     ///< evaluation threads (a run setting)
+  Distributor* ranks = nullptr;        ///< the processes a batch is spread over; null: this one
+  double crossover_probability = 0.9;  ///< `crossover_probability`
+  double crossover_eta = 20.0;         ///< `crossover_eta`
+  double mutation_probability = -1.0;  ///< `mutation_probability`
+  double mutation_eta = 20.0;          ///< `mutation_eta`
+  std::vector<double> reference;  ///< hypervolume reference point; empty: none (the study layer
+                                  ///< puts 1.5 × the nominal design's objectives)
 
+  /// Visits every declared field with its OptionInfo (option_fields.hpp).
   template <typename Self, typename Visit>
   static void Fields(Self& o, Visit&& visit) {
     visit(o.population,
@@ -70,26 +74,30 @@ struct ParetoOptions {
           OptionInfo{"mutation_eta", Domain::Above(0), "polynomial mutation distribution index"});
   }
 
+  /// The first field outside its domain, or a rule joining fields that fails.
   std::optional<Violation> Check() const;
-  bool IsValid(std::string* error) const;  // false with Check()'s message
+  bool IsValid(std::string* error) const;  ///< false with Check()'s message
 };
 
+/// A front's local refinement options (`study.refine`; each field: Fields() and
+/// docs/reference/model.md).
 struct RefineOptions {
-  int objective = 0;   // the objective to lower (F̃1)
-  int constraint = 1;  // kept from rising; must be affine in the design (F̃2)
-  int max_iterations = 25;
-  double function_tolerance = 1e-7;
-  bool anchor = true;
-  int gap_points = 10;
-  int threads = 1;
-  Distributor* ranks = nullptr;  // the processes the points are spread over; null: this one
-  // Polled before each point (from any thread): once true, the points not yet begun are left
-  // as they are (a stop request).
+  int objective = 0;                 ///< the objective to lower (F̃1)
+  int constraint = 1;                ///< kept from rising; must be affine in the design (F̃2)
+  int max_iterations = 25;           ///< `max_iterations`
+  double function_tolerance = 1e-7;  ///< `function_tolerance`
+  bool anchor = true;                ///< `anchor`
+  int gap_points = 10;               ///< `gap_points`
+  int threads = 1;                   ///< evaluation threads (a run setting)
+  Distributor* ranks = nullptr;      ///< the processes the points are spread over; null: this one
+  /// Polled before each point (from any thread): once true, the points not yet begun are left
+  /// as they are (a stop request).
   std::function<bool()> stop;
-  // Called after each point is done: points done, points to do (the front's, then with the
-  // anchor and gap points). One call at a time, from the refinement's threads; not over MPI.
+  /// Called after each point is done: points done, points to do (the front's, then with the
+  /// anchor and gap points). One call at a time, from the refinement's threads; not over MPI.
   std::function<void(int done, int total)> progress;
 
+  /// Visits every declared field with its OptionInfo (option_fields.hpp).
   template <typename Self, typename Visit>
   static void Fields(Self& o, Visit&& visit) {
     visit(o.max_iterations, OptionInfo{"max_iterations", Domain::Closed(1, 100000),
@@ -109,23 +117,29 @@ struct RefineOptions {
                          .RunSetting());
   }
 
+  /// The first field outside its domain.
   std::optional<Violation> Check() const;
+  /// False with Check()'s message.
   bool IsValid(std::string* error) const;
 };
 
+/// A sensitivity analysis's options (`study.sensitivity`; each field: Fields() and
+/// docs/reference/model.md).
 struct SensitivityOptions {
+  /// How the inputs are distributed.
   enum class Distribution { kNormal, kUniform };
-  Distribution distribution = Distribution::kNormal;
-  double cov = 0.1;
-  int points = 5;
-  int intervals = 1;
-  std::vector<double> cut_point;  // M-DRM cut point; empty: the input means
-  int samples = 4096;
-  int bootstrap = 200;
-  std::uint64_t seed = 1;
-  int threads = 1;
-  Distributor* ranks = nullptr;  // the processes the samples are spread over; null: this one
+  Distribution distribution = Distribution::kNormal;  ///< `distribution`
+  double cov = 0.1;                                   ///< `cov`
+  int points = 5;                                     ///< `points`
+  int intervals = 1;                                  ///< `intervals`
+  std::vector<double> cut_point;                      ///< M-DRM cut point; empty: the input means
+  int samples = 4096;                                 ///< `samples`
+  int bootstrap = 200;                                ///< `bootstrap`
+  std::uint64_t seed = 1;                             ///< `seed`
+  int threads = 1;                                    ///< evaluation threads (a run setting)
+  Distributor* ranks = nullptr;  ///< the processes the samples are spread over; null: this one
 
+  /// Visits every declared field with its OptionInfo (option_fields.hpp).
   template <typename Self, typename Visit>
   static void Fields(Self& o, Visit&& visit) {
     visit(o.distribution,
@@ -155,21 +169,25 @@ struct SensitivityOptions {
               .RunSetting());
   }
 
+  /// The first field outside its domain.
   std::optional<Violation> Check() const;
+  /// False with Check()'s message.
   bool IsValid(std::string* error) const;
 };
 
-// A calibration's solver (torsion-fit, study.fit). The robust loss is read as `loss:
-// {huber: δ}` or `{cauchy: δ}` (δ in standard deviations of a residual), not by Fields().
+/// A calibration's solver (torsion-fit, study.fit). The robust loss is read as `loss:
+/// {huber: δ}` or `{cauchy: δ}` (δ in standard deviations of a residual), not by Fields().
 struct FitOptions {
+  /// The robust loss of the residuals.
   enum class Loss { kNone, kHuber, kCauchy };
-  int starts = 8;
-  int max_iterations = 200;
-  bool exact_jacobian = true;
-  Loss loss = Loss::kNone;
-  double loss_scale = 1.0;
-  int threads = 1;
+  int starts = 8;              ///< `starts`
+  int max_iterations = 200;    ///< `max_iterations`
+  bool exact_jacobian = true;  ///< `exact_jacobian`
+  Loss loss = Loss::kNone;     ///< `loss`'s kind
+  double loss_scale = 1.0;     ///< `loss`'s δ, in standard deviations
+  int threads = 1;             ///< threads the starts run on (a run setting)
 
+  /// Visits every declared field with its OptionInfo (option_fields.hpp).
   template <typename Self, typename Visit>
   static void Fields(Self& o, Visit&& visit) {
     // Order responses have local minima where a resonance is matched by the wrong mode.
@@ -191,20 +209,26 @@ struct FitOptions {
             .RunSetting());
   }
 
+  /// The first field outside its domain.
   std::optional<Violation> Check() const;
+  /// False with Check()'s message.
   bool IsValid(std::string* error) const;
 };
 
+/// The losses' names: "none", "huber", "cauchy".
 template <>
 struct EnumNames<FitOptions::Loss> {
+  /// each loss with its name
   static constexpr std::pair<FitOptions::Loss, const char*> kTable[] = {
       {FitOptions::Loss::kNone, "none"},
       {FitOptions::Loss::kHuber, "huber"},
       {FitOptions::Loss::kCauchy, "cauchy"}};
 };
 
+/// The distributions' names: "normal", "uniform".
 template <>
 struct EnumNames<SensitivityOptions::Distribution> {
+  /// each distribution with its name
   static constexpr std::pair<SensitivityOptions::Distribution, const char*> kTable[] = {
       {SensitivityOptions::Distribution::kNormal, "normal"},
       {SensitivityOptions::Distribution::kUniform, "uniform"}};
