@@ -91,6 +91,7 @@ std::string ObjectJson(const std::vector<Field<T>>& schema) {
 // What each reader takes.
 template <typename V>
 std::string ReaderJson(Reader<V> reader) {
+  if constexpr (std::is_enum_v<V>) return EnumJson<V>();
   if constexpr (std::is_same_v<V, double>) return kNumberJson;
   if constexpr (std::is_same_v<V, int>) return R"({"type":"integer"})";
   if constexpr (std::is_same_v<V, std::uint64_t>) return R"({"type":"integer","minimum":0})";

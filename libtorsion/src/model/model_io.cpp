@@ -563,15 +563,9 @@ const std::vector<Field<EngineSpec>> kEngineSchema = {
      ArrayJson(kNumberJson, 1),
      "each cylinder's firing angle in cylinder order, 0 <= ψ < the cycle [°]; default: even "
      "firing in the firing order"},
-    {"cycle", false,
-     [](const Context& ctx, const YAML::Node& v, const std::string& path, EngineSpec& e) {
-       const auto cycle = Parse<EngineCycle>(ReadString(ctx, v, path));
-       if (!cycle)
-         ctx.Fail(v, path, "expected " + NameList<EngineCycle>() + ", found " + Describe(v));
-       e.cycle = *cycle;
-     },
-     EnumJson<EngineCycle>(),
-     "4stroke: a 720° cycle, orders 0.5, 1, …; 2stroke: 360°, orders 1, 2, …", R"("4stroke")"},
+    Member("cycle", false, ReadOption<EngineCycle>, &EngineSpec::cycle,
+           "4stroke: a 720° cycle, orders 0.5, 1, …; 2stroke: 360°, orders 1, 2, …",
+           R"("4stroke")"),
     Member("bore", true, ReadValue, &EngineSpec::bore, "cylinder bore [m]"),
     Member("stroke", true, ReadValue, &EngineSpec::stroke,
            "piston stroke, twice the crank radius [m]"),
@@ -629,7 +623,9 @@ void FinishEngine(const Context& ctx, const YAML::Node& block, const std::string
     ctx.Fail(block["firing_angles"], Join(path, "firing_angles"),
              std::to_string(e.firing_angles.size()) + " firing angles for " +
                  std::to_string(cylinders) + " cylinders: one per cylinder, in cylinder order");
-  const double cycle_degrees = e.cycle == EngineCycle::kFourStroke ? 720 : 360;
+  // The cycle's order step (0.5 or 1, its first order) and its length in crank degrees.
+  const double step = CycleOrders(e.cycle, 1.0).front();
+  const double cycle_degrees = 360.0 / step;
   for (std::size_t i = 0; i < e.firing_angles.size(); ++i)
     if (!(e.firing_angles[i] >= 0 && e.firing_angles[i] < cycle_degrees))
       ctx.Fail(block["firing_angles"][i],
@@ -643,7 +639,6 @@ void FinishEngine(const Context& ctx, const YAML::Node& block, const std::string
                  ShortestText(cycle_degrees) + "°: it ends at " +
                  ShortestText(e.pressure_degrees.back()) + "°");
   }
-  const double step = e.cycle == EngineCycle::kFourStroke ? 0.5 : 1.0;
   for (std::size_t i = 0; i < e.tangential_orders.size(); ++i) {
     const double q = e.tangential_orders[i];
     if (std::abs(q / step - std::round(q / step)) > 1e-9)
