@@ -136,7 +136,9 @@ int Sweep(const Analysis& setup, const std::string& out) {
   csv << "speed_rpm";
   for (int s : signals) csv << "," << names[s] << "_std," << names[s] << "_mean";
   // The steady protocol on a network with coupling laws: how each speed's orbit was found.
-  if (!orbits.empty()) csv << ",orbit,floquet_max,newton_iterations";
+  if (!orbits.empty())
+    csv << ",orbit,floquet_max,newton_iterations,jump,settle_periods,window_periods,"
+           "window_tolerance";
   csv << "\n";
   for (std::size_t i = 0; i < evaluator.speeds().size(); ++i) {
     csv << FormatNumber(evaluator.speeds()[i]);
@@ -146,7 +148,8 @@ int Sweep(const Analysis& setup, const std::string& out) {
       const OrbitStatus& o = orbits[i];
       csv << "," << o.Name() << ","
           << (std::isnan(o.floquet_max) ? "" : FormatNumber(o.floquet_max)) << ","
-          << o.newton_iterations;
+          << o.newton_iterations << "," << o.jump << "," << o.settle_periods << ","
+          << o.window_periods << "," << FormatNumber(o.window_tolerance);
     }
     csv << "\n";
   }
@@ -535,7 +538,7 @@ int main(int argc, char** argv) {
     const Action action = ChooseAction(cli).action;
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
     if ((action == Action::kTime || action == Action::kRunUp) && !cli.count("--tolerance"))
-      f.model.tolerance = 1e-9;
+      f.model.tolerance = app::kTimeHistoryTolerance;
     const Analysis setup = app::LoadAnalysis(f.model);
     CheckSolver(cli, action, f, setup);
     app::PrintWarnings(*setup.model);

@@ -136,15 +136,23 @@ struct PyEvaluator {
     // The steady protocol on a network with coupling laws: how each speed's orbit was found.
     if (!orbits.empty()) {
       std::vector<std::string> kind;
-      std::vector<double> floquet, iterations;
+      std::vector<double> floquet, iterations, jump, settle, window, agree;
       for (const auto& o : orbits) {
         kind.push_back(o.Name());
         floquet.push_back(o.floquet_max);
         iterations.push_back(o.newton_iterations);
+        jump.push_back(o.jump);
+        settle.push_back(o.settle_periods);
+        window.push_back(o.window_periods);
+        agree.push_back(o.window_tolerance);
       }
       out["orbit"] = kind;
       out["floquet_max"] = ToArray(floquet);
       out["newton_iterations"] = ToArray(iterations);
+      out["jump"] = ToArray(jump);
+      out["settle_periods"] = ToArray(settle);
+      out["window_periods"] = ToArray(window);
+      out["window_tolerance"] = ToArray(agree);
     }
     return out;
   }

@@ -246,7 +246,9 @@ void BindEvaluator(py::module_& m) {
            "Mean and std of every signal (or the given ones) at every speed: {'speeds_rpm', "
            "'mean': {signal: array}, 'std': {signal: array}}, as torsion-sim --sweep writes; "
            "under the steady protocol with coupling laws also 'orbit' (periodic, "
-           "subharmonic:K, aperiodic), 'floquet_max' (NaN if aperiodic), 'newton_iterations'.");
+           "subharmonic:K, aperiodic), 'floquet_max' (NaN if aperiodic), 'newton_iterations', "
+           "'jump' (1: not reached from the previous speed's orbit), 'settle_periods', and an "
+           "aperiodic speed's 'window_periods' and 'window_tolerance', as the sweep's CSV.");
 }
 
 void BindModel(py::module_& m) {

@@ -60,7 +60,7 @@ TEST(FrequencyResponse, LinearInFactIsTheClosedFormAtEveryPoint) {
   ASSERT_EQ(laws.Physics(), NetworkPhysics::kPiecewiseLinear);
   const FrequencyResponse r = TraceFrequencyResponse(laws, Range(600, 2000));
   ASSERT_TRUE(r.complete) << r.ended;
-  EXPECT_TRUE(r.folds.empty());
+  EXPECT_TRUE(r.Of(Bifurcation::Kind::kFold).empty());
   EXPECT_DOUBLE_EQ(r.points.front().speed_rpm, 600);
   EXPECT_NEAR(r.points.back().speed_rpm, 2000, 1e-9);
   SteadyStateSolver closed;
@@ -96,13 +96,14 @@ TEST(FrequencyResponse, HardeningSpringFoldsWhereTheSweepsJump) {
       model->Assemble(model->NominalParameters().data(), {model->FindSignal("g.torque")});
   const FrequencyResponse r = TraceFrequencyResponse(net, Range(600, 2500));
   ASSERT_TRUE(r.complete) << r.ended;
-  ASSERT_EQ(r.folds.size(), 2u);
-  const double upper = r.folds[0].speed_rpm, lower = r.folds[1].speed_rpm;
+  const std::vector<Bifurcation> folds = r.Of(Bifurcation::Kind::kFold);
+  ASSERT_EQ(folds.size(), 2u);
+  const double upper = folds[0].at.speed_rpm, lower = folds[1].at.speed_rpm;
   EXPECT_GT(upper, lower);  // the branch goes up to the right, turns back, turns again
   // Stable outside the folds, unstable (max |μ| > 1) between them.
   for (std::size_t i = 0; i < r.points.size(); ++i) {
-    const bool between = static_cast<int>(i) >= r.folds[0].after_point &&
-                         static_cast<int>(i) < r.folds[1].after_point;
+    const bool between =
+        static_cast<int>(i) >= folds[0].after_point && static_cast<int>(i) < folds[1].after_point;
     EXPECT_EQ(r.points[i].stable, !between) << i << " at " << r.points[i].speed_rpm << " rpm";
     if (between) {
       EXPECT_GT(r.points[i].floquet_max, 1.0);
@@ -143,6 +144,84 @@ TEST(FrequencyResponse, HardeningSpringFoldsWhereTheSweepsJump) {
   std::cout << "[ hardening ] outside the folds, worst rel. std against the fixed-speed orbit "
             << worst << "\n";
   EXPECT_LT(worst, 1e-9);
+}
+
+// Two inertias, the second on a gap to the engine shaft (c_a 3, order 2 of 12 N·m): between
+// about 503 and 552 rpm a complex pair of multipliers lies outside the unit circle — the
+// period-1 orbit is unstable and the motion quasi-periodic. The continuation locates both
+// crossings as Neimark–Sacker points; the grid sweep, independently, finds no stable orbit of
+// period ≤ 4P between them (aperiodic) and a stable period-1 orbit just outside.
+TEST(FrequencyResponse, AComplexPairLeavesTheCircleAtNeimarkSackerPoints) {
+  const Network net = NetworkOf(R"(format: 1
+name: gap
+nodes: {p: {inertia: 0.3}, s: {inertia: 0.1}, v: {shaft: engine}}
+couplings:
+  ca: {between: [p, s], stiffness: 3000, damping: 3}
+  g: {between: [s, v], stiffness: 20000, damping: 0, backlash: 0.004}
+torques: {e: {on: p, mean: 20, harmonics: [{order: 2, amplitude: 12}]}}
+speeds: {from: 200, to: 900, points: 71}
+protocol: {kind: steady}
+objectives: {F1: {std_of: g.torque, over: speeds}}
+)");
+  const FrequencyResponse r = TraceFrequencyResponse(net, Range(200, 900));
+  ASSERT_TRUE(r.complete) << r.ended;
+  std::vector<double> ns;
+  for (const auto& b : r.Of(Bifurcation::Kind::kNeimarkSacker))
+    if (b.at.speed_rpm > 490 && b.at.speed_rpm < 560) ns.push_back(b.at.speed_rpm);
+  ASSERT_EQ(ns.size(), 2u);
+  std::cout << std::setprecision(10) << "[ gap ] Neimark–Sacker points at " << ns[0] << " and "
+            << ns[1] << " rpm\n";
+  EXPECT_NEAR(ns[0], 502.7, 1.0);
+  EXPECT_NEAR(ns[1], 551.7, 1.0);
+  double largest = 0.0;
+  for (const auto& p : r.points) {
+    if (p.speed_rpm <= ns[0] + 0.5 || p.speed_rpm >= ns[1] - 0.5) continue;
+    EXPECT_FALSE(p.stable) << p.speed_rpm;
+    ASSERT_FALSE(p.multipliers.empty());
+    EXPECT_GT(std::abs(p.multipliers[0].imag()), 1e-3) << "a complex pair at " << p.speed_rpm;
+    largest = std::max(largest, p.floquet_max);
+  }
+  EXPECT_GT(largest, 1.3);
+  PeriodicOrbitSolver sweep;
+  ASSERT_TRUE(sweep.Prepare(net));
+  const std::vector<double> speeds = {490, 520, 530, 540, 570};
+  std::vector<SignalStats> stats(speeds.size());
+  sweep.ComputeGrid(speeds, stats.data());
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const bool inside = speeds[i] > ns[0] && speeds[i] < ns[1];
+    EXPECT_EQ((*sweep.speed_statuses())[i].kind,
+              inside ? OrbitStatus::Kind::kAperiodic : OrbitStatus::Kind::kPeriodic)
+        << speeds[i];
+  }
+}
+
+// A Coulomb coupling stuck all period (a family of orbits at each speed: any stuck twist within
+// the friction's reach) until the torque it must hold reaches its 10 N·m; the branch goes on
+// over the family's edge into slip, through to the range's end, and agrees with the grid
+// sweep's fixed-speed orbits wherever a point of the branch falls on the grid.
+TEST(FrequencyResponse, FollowsAStuckFrictionCouplingIntoSlip) {
+  const Network net = NetworkOf(R"(format: 1
+name: stuck
+nodes: {p: {inertia: 0.3}, s: {inertia: 0.2}, v: {shaft: engine}}
+couplings:
+  ps: {between: [p, s], stiffness: 2000, damping: 1, friction: {law: coulomb, torque: 10}}
+  g: {between: [s, v], stiffness: 10000, damping: 5}
+torques: {e: {on: p, mean: 0, harmonics: [{order: 2, amplitude: 40}]}}
+speeds: {from: 300, to: 1800, points: 31}
+protocol: {kind: steady}
+objectives: {F1: {std_of: g.torque, over: speeds}}
+)");
+  const FrequencyResponse r = TraceFrequencyResponse(net, Range(300, 1800));
+  ASSERT_TRUE(r.complete) << r.ended;
+  EXPECT_EQ(r.points.back().speed_rpm, 1800);
+  int past_edge = 0;
+  for (const auto& p : r.points) past_edge += p.speed_rpm > 1460;
+  EXPECT_GT(past_edge, 3);
+  PeriodicOrbitSolver sweep;
+  ASSERT_TRUE(sweep.Prepare(net));
+  SignalStats at_end;
+  sweep.Compute(1800, &at_end);
+  EXPECT_LT(Relative(r.points.back().stats[0].std, at_end.std), 1e-9);
 }
 
 TEST(FrequencyResponse, RefusesWhatItCannotFollow) {

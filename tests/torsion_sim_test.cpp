@@ -32,6 +32,15 @@ std::string Model(const std::string& name) {
   return std::string(TORSION_MODELS_DIR) + "/" + name + ".yaml";
 }
 
+// The fields of a CSV line (no quoting in the programs' tables).
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
 TEST(TorsionSim, JsonEvaluationWithSet) {
   const CommandResult run =
       Sim(Model("psptsTMF") + " --scenario high --set J_p=1.44 --set J_s=0.11 --json");
@@ -213,19 +222,33 @@ TEST(TorsionSim, SteadySweepOfCouplingLawsNamesEachSpeedsOrbit) {
   std::ifstream sweep(dir / "sweep_low.csv");
   std::string header;
   std::getline(sweep, header);
-  EXPECT_THAT(header, HasSubstr(",orbit,floquet_max,newton_iterations"));
+  EXPECT_THAT(header, HasSubstr(",orbit,floquet_max,newton_iterations,jump,settle_periods,"
+                                "window_periods,window_tolerance"));
+  const std::vector<std::string> names = Fields(header);
+  auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
   int rows = 0;
   for (std::string line; std::getline(sweep, line); ++rows) {
-    // The last three fields: the orbit's kind, max |μ| (stable: ≤ 1; empty if aperiodic) and
-    // the Newton iterations.
-    const auto last = line.rfind(','), middle = line.rfind(',', last - 1),
-               first = line.rfind(',', middle - 1);
-    const std::string kind = line.substr(first + 1, middle - first - 1);
-    const std::string mu = line.substr(middle + 1, last - middle - 1);
+    // Per speed: the orbit's kind, max |μ| (stable: ≤ 1; empty if aperiodic), the Newton
+    // iterations, whether it jumped from the previous speed's branch, the periods marched to
+    // settle; an aperiodic speed's window and how nearly its halves agree.
+    const std::vector<std::string> f = Fields(line);
+    ASSERT_EQ(f.size(), names.size()) << line;
+    const std::string kind = f[column("orbit")];
     EXPECT_TRUE(kind == "periodic" || kind.rfind("subharmonic:", 0) == 0 || kind == "aperiodic")
         << line;
-    if (kind != "aperiodic") EXPECT_LE(std::stod(mu), 1.0 + 1e-6) << line;
-    EXPECT_GE(std::stoi(line.substr(last + 1)), 0) << line;
+    if (kind != "aperiodic") EXPECT_LE(std::stod(f[column("floquet_max")]), 1.0 + 1e-6) << line;
+    EXPECT_GE(std::stoi(f[column("newton_iterations")]), 0) << line;
+    EXPECT_TRUE(f[column("jump")] == "0" || f[column("jump")] == "1") << line;
+    if (rows == 0) EXPECT_EQ(f[column("jump")], "0") << "the first speed has no neighbour";
+    const int window = std::stoi(f[column("window_periods")]);
+    if (kind == "aperiodic") {
+      EXPECT_GE(window, 200) << line;  // PeriodicOrbitSolver::kAperiodicPeriods
+      EXPECT_GE(std::stod(f[column("window_tolerance")]), 0.0) << line;
+    } else {
+      EXPECT_EQ(window, 0) << line;
+    }
   }
   EXPECT_EQ(rows, 15);
   // The evaluation's JSON counts the speeds of each kind.
@@ -250,22 +273,31 @@ TEST(TorsionSim, ContinuationWritesTheFrequencyResponse) {
   const std::string model = Model("hardening_spring");
   const CommandResult run = Sim(model + " --sweep --continuation --out " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_THAT(run.err, HasSubstr("2 fold(s) at 1585.21 rpm, 1000.52 rpm"));
+  EXPECT_THAT(run.err, HasSubstr("2 fold(s) at 1585.21354"));
   std::ifstream csv(dir / "frequency_response.csv");
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header,
-            "speed_rpm,g.torque_std,stable,fold,period_doubling,floquet_max,"
-            "newton_iterations");
+            "speed_rpm,g.torque_std,g.torque_mean,m.angle_std,m.angle_mean,m.speed_std,"
+            "m.speed_mean,stable,fold,period_doubling,floquet_max,newton_iterations,"
+            "neimark_sacker,bifurcation,mu1_abs,mu1_arg,mu2_abs,mu2_arg,mu3_abs,mu3_arg,"
+            "start_m.angle,start_m.speed");
+  const std::vector<std::string> names = Fields(header);
   int rows = 0, folds = 0, unstable = 0;
+  std::vector<double> located;
   for (std::string line; std::getline(csv, line); ++rows) {
-    std::vector<std::string> fields;
-    std::stringstream in(line);
-    for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
-    ASSERT_EQ(fields.size(), 7u) << line;
-    unstable += fields[2] == "0";
-    folds += fields[3] == "1";
+    const std::vector<std::string> f = Fields(line);
+    ASSERT_EQ(f.size(), names.size()) << line;
+    unstable += f[7] == "0";
+    folds += f[8] == "1";
+    // A located fold's own row, at the speed to full precision.
+    if (f[13] == "fold") located.push_back(std::stod(f[0]));
   }
+  ASSERT_EQ(located.size(), 2u);
+  // The folds as a second, independent method located them (the values of issue 40's
+  // acceptance), to 1e-7.
+  EXPECT_NEAR(located[0], 1585.2135479, 1e-7 * 1585.2135479);
+  EXPECT_NEAR(located[1], 1000.5221064, 1e-7 * 1000.5221064);
   EXPECT_GT(rows, 100);
   EXPECT_EQ(folds, 2);
   EXPECT_GT(unstable, 0);

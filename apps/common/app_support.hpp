@@ -44,6 +44,11 @@ struct ModelOptions {
   void AddTo(CLI::App& app, bool model_required = true);
 };
 
+// The integrator's relative tolerance of a time history or run-up when none is given: they are
+// sampled finely, so tighter than the evaluations' default (torsion-sim --time, torsion-opt's
+// time figure).
+inline constexpr double kTimeHistoryTolerance = 1e-9;
+
 // Loads the model and applies the options (torsion::ResolveAnalysis). Throws ModelError on bad
 // input (exit status 2).
 Analysis LoadAnalysis(const ModelOptions& options);

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "plots.hpp"
 #include "torsion/frequency_response.hpp"
@@ -13,13 +14,13 @@ namespace {
 
 // Where a sweep lands when it falls off the branch at a fold: the other stable part of the
 // branch at the fold's speed (its points i − 1, i bracket it), or −1 if there is none.
-int JumpTarget(const FrequencyResponse& r, const Fold& fold) {
+int JumpTarget(const FrequencyResponse& r, const Bifurcation& fold) {
   for (std::size_t i = 1; i < r.points.size(); ++i) {
     const auto &a = r.points[i - 1], &b = r.points[i];
     const bool near_fold =
         static_cast<int>(i) >= fold.after_point - 1 && static_cast<int>(i) <= fold.after_point + 1;
     if (near_fold || !a.stable || !b.stable) continue;
-    if ((a.speed_rpm - fold.speed_rpm) * (b.speed_rpm - fold.speed_rpm) <= 0)
+    if ((a.speed_rpm - fold.at.speed_rpm) * (b.speed_rpm - fold.at.speed_rpm) <= 0)
       return static_cast<int>(i);
   }
   return -1;
@@ -51,6 +52,43 @@ void WriteBlocks(const FrequencyResponse& r, int output, const std::string& name
   }
 }
 
+// frequency_response.csv: a row per point of the branch, and a row per located bifurcation
+// between the two points that bracket it (its `bifurcation` cell named, the points' empty).
+std::string ResponseCsv(const Model& model, const Network& net, const FrequencyResponse& r) {
+  std::ostringstream csv;
+  csv << "speed_rpm";
+  for (const auto& o : net.outputs) csv << "," << o.name << "_std," << o.name << "_mean";
+  csv << ",stable,fold,period_doubling,floquet_max,newton_iterations,neimark_sacker,bifurcation";
+  for (int k = 1; k <= kShownMultipliers; ++k) csv << ",mu" << k << "_abs,mu" << k << "_arg";
+  for (const auto& state : {"angle", "speed"})
+    for (const auto& node : model.dof_names()) csv << ",start_" << node << "." << state;
+  csv << "\n";
+  auto row = [&](const ResponsePoint& p, const std::string& bifurcation) {
+    csv << FormatNumber(p.speed_rpm);
+    for (const auto& s : p.stats) csv << "," << FormatNumber(s.std) << "," << FormatNumber(s.mean);
+    csv << "," << p.stable << "," << p.fold << "," << p.period_doubling << ","
+        << FormatNumber(p.floquet_max) << "," << p.newton_iterations << "," << p.neimark_sacker
+        << "," << bifurcation;
+    for (int k = 0; k < kShownMultipliers; ++k) {
+      if (k < static_cast<int>(p.multipliers.size()))
+        csv << "," << FormatNumber(std::abs(p.multipliers[k])) << ","
+            << FormatNumber(std::arg(p.multipliers[k]));
+      else
+        csv << ",,";
+    }
+    for (Eigen::Index i = 0; i < p.start.size(); ++i) csv << "," << FormatNumber(p.start(i));
+    csv << "\n";
+  };
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    for (; next < r.bifurcations.size() && r.bifurcations[next].after_point == static_cast<int>(i);
+         ++next)
+      row(r.bifurcations[next].at, r.bifurcations[next].Name());
+    row(r.points[i], "");
+  }
+  return csv.str();
+}
+
 }  // namespace
 
 int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
@@ -64,7 +102,10 @@ int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
                      "a model with centrifugal pendulums or torque tables changes its network "
                      "with the speed, which the continuation does not follow: --sweep alone");
   RequireForcedAnalysis(setup);
-  const Network net = model.Assemble(setup.parameters.data(), CouplingSignals(model));
+  // Every signal of the model (its outputs in the order of its signal names).
+  std::vector<int> signals(model.signal_names().size());
+  for (std::size_t i = 0; i < signals.size(); ++i) signals[i] = static_cast<int>(i);
+  const Network net = model.Assemble(setup.parameters.data(), signals);
   ContinuationOptions options;
   options.from_rpm = setup.speeds.from_rpm;
   options.to_rpm = setup.speeds.to_rpm;
@@ -83,17 +124,7 @@ int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
   if (traced >= 20) std::cerr << "\r" << std::string(48, ' ') << "\r";
 
   const std::string base = "frequency_response";
-  std::ostringstream csv;
-  csv << "speed_rpm";
-  for (const auto& o : net.outputs) csv << "," << o.name << "_std";
-  csv << ",stable,fold,period_doubling,floquet_max,newton_iterations\n";
-  for (const auto& p : r.points) {
-    csv << FormatNumber(p.speed_rpm);
-    for (const auto& s : p.stats) csv << "," << FormatNumber(s.std);
-    csv << "," << p.stable << "," << p.fold << "," << p.period_doubling << ","
-        << FormatNumber(p.floquet_max) << "," << p.newton_iterations << "\n";
-  }
-  WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+  WriteFileAtomic(dir + "/" + base + ".csv", ResponseCsv(model, net, r));
 
   // The coupling torques' std against speed, like the sweep's plot.
   std::ostringstream plot;
@@ -102,10 +133,11 @@ int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset logscale y\n"
        << "set xrange [" << FormatNumber(options.from_rpm) << ":" << FormatNumber(options.to_rpm)
        << "]\nset key inside top right opaque box\n";
-  int unstable = 0, doublings = 0;
-  for (const auto& p : r.points) unstable += !p.stable, doublings += p.period_doubling;
+  int unstable = 0;
+  for (const auto& p : r.points) unstable += !p.stable;
+  const std::vector<Bifurcation> folds = r.Of(Bifurcation::Kind::kFold);
   std::vector<std::string> series;
-  for (std::size_t o = 0; o < net.outputs.size(); ++o) {
+  for (const int o : CouplingSignals(model)) {
     const std::string block = "s" + std::to_string(o);
     WriteBlocks(r, static_cast<int>(o), block, plot);
     const std::string colour = CurveColour(static_cast<int>(o));
@@ -116,48 +148,48 @@ int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
       series.push_back("$" + block + "_unstable using 1:2 with lines lw 2 dt 2 " + colour +
                        " notitle");
     // A sweep falls off the branch at a fold and jumps to the other stable part.
-    for (const auto& fold : r.folds) {
+    for (const auto& fold : folds) {
       const int target = JumpTarget(r, fold);
       if (target < 0) continue;
-      plot << "set arrow from " << FormatNumber(fold.speed_rpm) << ","
-           << FormatNumber(fold.stats[o].std) << " to " << FormatNumber(fold.speed_rpm) << ","
-           << FormatNumber(StdAt(r, target, static_cast<int>(o), fold.speed_rpm))
+      plot << "set arrow from " << FormatNumber(fold.at.speed_rpm) << ","
+           << FormatNumber(fold.at.stats[o].std) << " to " << FormatNumber(fold.at.speed_rpm) << ","
+           << FormatNumber(StdAt(r, target, o, fold.at.speed_rpm))
            << " head filled size screen 0.012,20 lw 1.5 " << colour << "\n";
     }
   }
   if (unstable > 0) series.push_back("NaN with lines lw 2 dt 2 lc rgb 'black' title 'unstable'");
-  if (!r.folds.empty()) {
-    plot << "$folds << EOD\n";
-    for (const auto& fold : r.folds)
-      for (const auto& s : fold.stats)
-        plot << FormatNumber(fold.speed_rpm) << "," << FormatNumber(s.std) << "\n";
+  // The bifurcations as points on every coupling's curve, a legend entry per kind.
+  using Kind = Bifurcation::Kind;
+  for (const auto& [kind, style, title] :
+       {std::tuple{Kind::kFold, "pt 7 ps 1.3", "fold (arrow: the jump of a sweep)"},
+        std::tuple{Kind::kPeriodDoubling, "pt 6 ps 1.6 lw 2", "period doubling"},
+        std::tuple{Kind::kNeimarkSacker, "pt 4 ps 1.4 lw 2", "Neimark–Sacker (torus)"}}) {
+    const std::vector<Bifurcation> found = r.Of(kind);
+    if (found.empty()) continue;
+    const std::string block = "$" + found[0].Name();
+    plot << block << " << EOD\n";
+    for (const auto& b : found)
+      for (const int o : CouplingSignals(model))
+        plot << FormatNumber(b.at.speed_rpm) << "," << FormatNumber(b.at.stats[o].std) << "\n";
     plot << "EOD\n";
-    series.push_back(
-        "$folds using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'fold (arrow: the jump "
-        "of a sweep)'");
-  }
-  if (doublings > 0) {
-    plot << "$doublings << EOD\n";
-    for (const auto& p : r.points)
-      if (p.period_doubling)
-        for (const auto& s : p.stats)
-          plot << FormatNumber(p.speed_rpm) << "," << FormatNumber(s.std) << "\n";
-    plot << "EOD\n";
-    series.push_back(
-        "$doublings using 1:2 with points pt 6 ps 1.6 lw 2 lc rgb 'black' title 'period "
-        "doubling'");
+    series.push_back(block + " using 1:2 with points " + style + " lc rgb 'black' title '" + title +
+                     "'");
   }
   plot << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
   plot << "\n";
   RenderPlot(dir, base, plot.str());
 
-  std::cerr << "frequency response: " << r.points.size() << " points, " << unstable << " unstable, "
-            << r.folds.size() << " fold(s)";
-  for (std::size_t i = 0; i < r.folds.size(); ++i)
-    std::cerr << (i ? ", " : " at ") << std::fixed << std::setprecision(2) << r.folds[i].speed_rpm
-              << std::defaultfloat << " rpm";
-  std::cerr << ", " << doublings << " period doubling(s)\n";
+  std::cerr << "frequency response: " << r.points.size() << " points, " << unstable << " unstable";
+  for (const auto kind : {Kind::kFold, Kind::kPeriodDoubling, Kind::kNeimarkSacker}) {
+    const std::vector<Bifurcation> found = r.Of(kind);
+    Bifurcation named;
+    named.kind = kind;
+    std::cerr << ", " << found.size() << " " << named.Name() << "(s)";
+    for (std::size_t i = 0; i < found.size(); ++i)
+      std::cerr << (i ? ", " : " at ") << FormatNumber(found[i].at.speed_rpm) << " rpm";
+  }
+  std::cerr << "\n";
   std::cerr << "wrote " << dir << "/" << base << ".csv and " << base << ".png\n";
   if (!r.complete) {
     std::cerr << "warning: the branch stopped at "

@@ -158,7 +158,9 @@ def test_steady_orbits_are_torsion_sim_steady_sweep(tmp_path):
     column = header.index("g.torque_std")
     assert np.array_equal(sweep["std"]["g.torque"], [float(r[column]) for r in rows])
     assert sweep["orbit"] == [r[header.index("orbit")] for r in rows]
-    assert list(sweep["newton_iterations"]) == [float(r[-1]) for r in rows]
+    for name in ("newton_iterations", "jump", "settle_periods", "window_periods",
+                 "window_tolerance"):
+        assert list(sweep[name]) == [float(r[header.index(name)]) for r in rows], name
     stable = [mu for mu, kind in zip(sweep["floquet_max"], sweep["orbit"]) if kind != "aperiodic"]
     assert stable and max(stable) <= 1 + 1e-6
     # A linear model's sweep has no orbits.

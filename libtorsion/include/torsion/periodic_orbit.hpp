@@ -8,14 +8,22 @@
 /// monodromy comes from its forward sensitivities (smooth_march.hpp). States are deviations from
 /// the static state.
 ///
-/// Per speed: Newton from the previous speed's orbit (from the static state at the first), a
-/// step that does not reduce the residual halved. The Floquet multipliers are the monodromy's
-/// eigenvalues (a free part's rigid motion left out: floquet.hpp); an orbit with max |μ| > 1 is
-/// unstable and not the steady state. If Newton fails or the orbit is unstable, the motion is
-/// marched forward from the start (settling) and shot again: P, then 2P, 3P, 4P (subharmonic
-/// orbits). Where no stable orbit of period ≤ 4P exists (a chaotically rattling gap), the
-/// statistics are those of the march over kAperiodicPeriods periods after the settling, and the
-/// speed is marked aperiodic: never a number taken from an unstable or unconverged orbit.
+/// Per speed, stable orbits of period ≤ 4P are sought from every start in turn, and the first
+/// found is the answer:
+///  1. the previous speed's orbit (its period; moved on by a secant along the grid);
+///  2. the motion marched on from there until it repeats: blocks of periods, each followed by
+///     the change of the state over 1 … 4 periods, while that change keeps shrinking (a slowly
+///     decaying transient after a jump off a fold, or a passage near the orbit that vanished
+///     there, is not chaos); Newton whenever the motion repeats to 1e-3, then P … 4P from where
+///     the march stopped. A march whose finite-time Lyapunov estimate grows (a chaotic rattle)
+///     stops early.
+/// Newton stops at its step tolerance, or where the period map's own noise leaves it (an
+/// integrated map: its steps no longer shrink, and are below 1e-7). The Floquet multipliers are
+/// the monodromy's eigenvalues (a free part's rigid motion left out: floquet.hpp); an orbit with
+/// max |μ| > 1 is unstable and not the steady state. Where no stable orbit is found, the speed
+/// is aperiodic and its statistics those of a window of periods grown (doubled) until its two
+/// halves agree to kWindowTolerance (or kMaxWindowPeriods is reached: the agreement reached is
+/// reported): never a number taken from an unstable or unconverged orbit.
 #pragma once
 
 #include <string>
@@ -33,6 +41,15 @@ struct OrbitStatus {
   int periods = 1;              ///< the orbit's period in forcing periods (subharmonic: 2 … 4)
   double floquet_max = 0.0;     ///< max |μ| of the orbit used; NaN for aperiodic
   int newton_iterations = 0;    ///< Newton iterations of the shooting
+  /// Not reached from the previous speed's orbit: the motion changed branch (a jump off a fold,
+  /// into or out of a subharmonic or aperiodic range). Never at a grid's first speed.
+  bool jump = false;
+  int settle_periods = 0;  ///< forcing periods marched to settle before the orbit was found
+  /// Aperiodic: the forcing periods its statistics are taken over, and how far the statistics
+  /// of the window's two halves differ (the largest over the outputs of |Δmean| and |Δstd|, as a
+  /// fraction of the output's RMS). 0 for orbits.
+  int window_periods = 0;
+  double window_tolerance = 0.0;  ///< see window_periods
   /// "periodic", "subharmonic:K", "aperiodic": the sweep's `orbit` column.
   std::string Name() const;
 };
@@ -43,10 +60,13 @@ struct OrbitStatus {
 class PeriodicOrbitSolver final : public ResponseSolver {
  public:
   static constexpr int kMaxPeriods = 4;  ///< subharmonic orbits tried up to 4P
-  /// forcing periods marched to settle before shooting is given up
-  static constexpr int kSettlePeriods = 200;
-  /// forcing periods over which an aperiodic speed's statistics are taken
+  /// the most forcing periods marched to settle before shooting is given up
+  static constexpr int kMaxSettlePeriods = 3000;
+  /// an aperiodic speed's statistics: over a window of at least kAperiodicPeriods forcing
+  /// periods, doubled until its halves agree to kWindowTolerance or it reaches kMaxWindowPeriods
   static constexpr int kAperiodicPeriods = 200;
+  static constexpr int kMaxWindowPeriods = 6400;    ///< see kAperiodicPeriods
+  static constexpr double kWindowTolerance = 0.01;  ///< see kAperiodicPeriods
 
   /// `integrator_tolerance`: CVODES's relative tolerance for smooth laws (tanh, LuGre), whose
   /// period map is integrated; piecewise-linear laws are marched exactly.

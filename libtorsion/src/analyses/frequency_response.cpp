@@ -8,6 +8,7 @@
 
 #include "solvers/nonlinear/floquet.hpp"
 #include "solvers/nonlinear/piecewise_march.hpp"
+#include "torsion/error.hpp"
 
 namespace torsion {
 namespace {
@@ -29,6 +30,13 @@ constexpr double kSpeedDifference = 1e-6;
 // A fold is located to this fraction of the step that brackets it.
 constexpr double kFoldTolerance = 1e-10;
 constexpr int kMaxFoldIterations = 60;
+// Over a corner of the branch: at most this many periods marched, until the state repeats to
+// kCornerRepeat, then as many Newton iterations at the fixed speed.
+constexpr int kCornerPeriods = 500;
+constexpr double kCornerRepeat = 1e-9;
+constexpr int kCornerNewtonIterations = 40;
+// A multiplier is real when its imaginary part is below this fraction of its modulus.
+constexpr double kRealMultiplier = 1e-9;
 // Φ' − I is singular along a family of orbits when its singular value is below this fraction of
 // its largest (a stuck coupling's multiplier is 1 to rounding).
 constexpr double kFamilyRank = 1e-10;
@@ -109,6 +117,7 @@ struct Converged {
   MatrixXd monodromy;
   std::vector<SignalStats> stats;
   int iterations = 0;
+  bool family = false;  // one of a family of orbits at its speed (a coupling stuck all period)
 };
 
 template <int N>
@@ -136,6 +145,10 @@ class Continuation {
     Append(*point, nullptr, &out);
     if (options_.on_point) options_.on_point(out.points.back());
     double ds = kFirstStep;
+    // The orbit of the shortest step whose tangent turned too far: where every step turns, the
+    // branch has a corner (a friction coupling stuck all period begins to slip: the family of
+    // stuck orbits ends at its edge), and the branch goes on from that orbit.
+    std::optional<Converged> turned;
     while (static_cast<int>(out.points.size()) < options_.max_points) {
       const VectorXd w = scale_.Weights();
       const VectorXd y = w.cwiseProduct(point->z);
@@ -144,15 +157,31 @@ class Continuation {
         const VectorXd guess = (y + ds * point->tangent).cwiseQuotient(w);
         next = Correct(guess, point->tangent, point->tangent, w);
       }
-      if (!next || next->tangent.dot(point->tangent) < kMinTangentCosine) {
+      if (next && next->tangent.dot(point->tangent) < kMinTangentCosine) {
+        turned = std::move(next);
+        next.reset();
+      }
+      bool corner = false;
+      if (!next && (ds < kMinStep || point->family)) {
+        // The family's edge at once (halving the step only walks up to it).
+        if (turned && ds < kMinStep) {
+          next = std::move(turned);
+        } else {
+          next = StepOverCorner(*point, along, w, ds);
+        }
+        turned.reset();
+        corner = bool(next);
+      }
+      if (!next) {
         if (ds < kMinStep) {
-          out.ended = "the branch could not be followed beyond " +
-                      std::to_string(point->z(2 * n_)) + " rpm";
+          out.ended =
+              "the branch could not be followed beyond " + ShortestText(point->z(2 * n_)) + " rpm";
           return out;
         }
         ds /= 2;
         continue;
       }
+      turned.reset();
       const double rpm = next->z(2 * n_);
       if ((rpm - options_.to_rpm) * up > 0) {  // past the end: the orbit at the end itself
         const double t = (options_.to_rpm - point->z(2 * n_)) / (rpm - point->z(2 * n_));
@@ -175,6 +204,7 @@ class Continuation {
       if (options_.on_point) options_.on_point(out.points.back());
       if (next->iterations <= 3) ds = std::min(1.5 * ds, kMaxStep);
       if (next->iterations >= 7) ds /= 2;
+      if (corner) ds = std::max(ds, kFirstStep / 10);  // past the corner: smooth again
       point = std::move(next);
     }
     out.ended = "stopped after " + std::to_string(options_.max_points) + " points";
@@ -202,6 +232,57 @@ class Continuation {
     return std::nullopt;
   }
 
+  // Where the corrector fails at every step length, the branch may have a corner that it cannot
+  // bend around: a coupling stuck all period leaves a family of orbits, and where its members
+  // begin to slip only the family's edge goes on (the corrector holds the family coordinate,
+  // and Newton's minimum-norm step does not move along it). There, the motion a little further
+  // on at a fixed speed, marched until it repeats (the slip finds its own offset), its orbit by
+  // Newton, and the branch's tangent from it.
+  std::optional<Converged> StepOverCorner(const Converged& from, const VectorXd& along,
+                                          const VectorXd& w, double ds) {
+    const int m = 2 * n_;
+    const double direction = from.tangent(m) >= 0 ? 1.0 : -1.0;
+    for (const double fraction : {std::max(ds, 1e-5), 1e-4, 1e-3, 1e-2, 3e-2}) {
+      const double rpm = from.z(m) + direction * fraction * std::abs(scale_.range);
+      VectorXd x = from.z.head(m);
+      bool repeats = false;
+      for (int p = 0; p < kCornerPeriods && !repeats; ++p) {
+        if (!map_.Run(rpm, x, false)) return std::nullopt;
+        repeats = internal::StateChange(x, map_.end(), n_) <= kCornerRepeat;
+        x = map_.end();
+      }
+      if (auto c = Correct(Join(x, rpm), along, from.tangent, w)) return c;
+      // Where the orbit grazes a switch (a stuck coupling about to slip) the period map has a
+      // kink the bordered corrector stalls at: Newton at the fixed speed, as the grid sweep.
+      if (repeats || FixedSpeedNewton(rpm, x)) return Finish(Join(x, rpm), 0, from.tangent, w);
+    }
+    return std::nullopt;
+  }
+
+  // Newton on Φ(x) − x at one speed from x: minimum-norm steps, halved until the residual falls
+  // (the grid sweep's, periodic_orbit.cpp); true with x the orbit.
+  bool FixedSpeedNewton(double rpm, VectorXd& x) {
+    if (!map_.Run(rpm, x, true)) return false;
+    VectorXd residual = map_.end() - x;
+    MatrixXd jacobian = map_.monodromy();
+    for (int it = 0; it < kCornerNewtonIterations; ++it) {
+      const MatrixXd lhs = jacobian - MatrixXd::Identity(x.size(), x.size());
+      const VectorXd step = lhs.completeOrthogonalDecomposition().solve(-residual);
+      if (!step.allFinite()) return false;
+      if (internal::StateChange(x, x + step, n_) <= kCorrectorTolerance) return true;
+      bool reduced = false;
+      for (int h = 0; h <= 8 && !reduced; ++h) {
+        const VectorXd trial = x + std::ldexp(1.0, -h) * step;
+        if (!map_.Run(rpm, trial, true)) continue;
+        const VectorXd trial_residual = map_.end() - trial;
+        reduced = trial_residual.norm() < residual.norm();
+        if (reduced) x = trial, residual = trial_residual, jacobian = map_.monodromy();
+      }
+      if (!reduced) return false;
+    }
+    return false;
+  }
+
   // Newton on [Φ(x; rpm) − x; constraintᵀ(y − y_guess)] = 0 from the guess (y = w∘z), then the
   // branch's tangent there, oriented along `previous`.
   std::optional<Converged> Correct(const VectorXd& guess, const VectorXd& constraint,
@@ -227,24 +308,33 @@ class Continuation {
       if (!step.allFinite()) return std::nullopt;
       z += step.cwiseQuotient(w);
       if (step.cwiseAbs().maxCoeff() > kCorrectorTolerance) continue;
-      // Converged: the orbit's own period once more, for its monodromy and statistics.
-      Converged c;
-      c.z = z;
-      c.iterations = it;
-      if (!(z(m) > 0) || !map_.Run(z(m), z.head(m), true)) return std::nullopt;
-      c.monodromy = map_.monodromy();
-      c.stats = map_.stats();
-      if (!map_.SpeedDerivative(z(m), z.head(m), &speed_derivative)) return std::nullopt;
-      const MatrixXd t = Bordered(c.monodromy, speed_derivative, w, previous);
-      VectorXd unit = VectorXd::Zero(t.rows());
-      unit(m) = 1.0;
-      c.tangent = t.completeOrthogonalDecomposition().solve(unit);
-      if (!c.tangent.allFinite() || c.tangent.norm() == 0) return std::nullopt;
-      c.tangent.normalize();
-      if (c.tangent.dot(previous) < 0) c.tangent = -c.tangent;
-      return c;
+      return Finish(z, it, previous, w);
     }
     return std::nullopt;
+  }
+
+  // The converged orbit z = (x, rpm): its own period once more, for its monodromy and
+  // statistics, and the branch's tangent there, oriented along `previous`.
+  std::optional<Converged> Finish(const VectorXd& z, int iterations, const VectorXd& previous,
+                                  const VectorXd& w) {
+    const int m = 2 * n_;
+    Converged c;
+    c.z = z;
+    c.iterations = iterations;
+    VectorXd speed_derivative;
+    if (!(z(m) > 0) || !map_.Run(z(m), z.head(m), true)) return std::nullopt;
+    c.monodromy = map_.monodromy();
+    c.stats = map_.stats();
+    if (!map_.SpeedDerivative(z(m), z.head(m), &speed_derivative)) return std::nullopt;
+    const MatrixXd t = Bordered(c.monodromy, speed_derivative, w, previous);
+    c.family = t.rows() > m + 1;
+    VectorXd unit = VectorXd::Zero(t.rows());
+    unit(m) = 1.0;
+    c.tangent = t.completeOrthogonalDecomposition().solve(unit);
+    if (!c.tangent.allFinite() || c.tangent.norm() == 0) return std::nullopt;
+    c.tangent.normalize();
+    if (c.tangent.dot(previous) < 0) c.tangent = -c.tangent;
+    return c;
   }
 
   // [(Φ' − I)·W⁻¹, ∂R/∂rpm / w_rpm; rowᵀ; family rows] in the scaled unknowns. A coupling
@@ -269,26 +359,40 @@ class Continuation {
     return a;
   }
 
-  void Append(Converged& c, const Converged* before, FrequencyResponse* out) {
+  // The point of a converged orbit.
+  ResponsePoint PointOf(const Converged& c) const {
     const int m = 2 * n_;
-    const Eigen::VectorXcd mu = c.monodromy.eigenvalues();
     ResponsePoint p;
     p.speed_rpm = c.z(m);
     p.stats = c.stats;
-    p.floquet_max = internal::ElasticFloquetMax(c.monodromy, rigid_);
+    p.start = c.z.head(m);
+    const Eigen::VectorXcd mu = internal::ElasticMultipliers(c.monodromy, rigid_);
+    p.floquet_max = mu.size() ? std::abs(mu(0)) : 0.0;
+    for (Eigen::Index k = 0; k < std::min<Eigen::Index>(mu.size(), kShownMultipliers); ++k)
+      p.multipliers.push_back(mu(k));
     p.stable = p.floquet_max <= 1.0 + internal::kStableMargin;
     p.newton_iterations = c.iterations;
-    int below_minus_one = 0;
-    for (const auto& v : mu) below_minus_one += std::abs(v.imag()) <= 1e-9 && v.real() < -1.0;
+    return p;
+  }
+
+  void Append(Converged& c, const Converged* before, FrequencyResponse* out) {
+    const int m = 2 * n_;
+    ResponsePoint p = PointOf(c);
+    const int after = static_cast<int>(out->points.size());
     if (before) {
-      p.period_doubling = below_minus_one != below_minus_one_;
-      // The speed turns where the tangent's speed component changes sign.
-      if (c.tangent(m) * before->tangent(m) < 0) {
-        p.fold = true;
-        out->folds.push_back(LocateFold(*before, c, static_cast<int>(out->points.size())));
-      }
+      using Kind = Bifurcation::Kind;
+      // The speed turns where the tangent's speed component changes sign; a multiplier crosses
+      // where its test function does.
+      p.fold = c.tangent(m) * before->tangent(m) < 0;
+      p.period_doubling =
+          (Test(Kind::kPeriodDoubling, c) > 0) != (Test(Kind::kPeriodDoubling, *before) > 0);
+      p.neimark_sacker =
+          (Test(Kind::kNeimarkSacker, c) > 0) != (Test(Kind::kNeimarkSacker, *before) > 0);
+      for (const auto& [kind, crossed] :
+           {std::pair{Kind::kFold, p.fold}, std::pair{Kind::kPeriodDoubling, p.period_doubling},
+            std::pair{Kind::kNeimarkSacker, p.neimark_sacker}})
+        if (crossed) out->bifurcations.push_back(Locate(kind, *before, c, after));
     }
-    below_minus_one_ = below_minus_one;
     out->points.push_back(std::move(p));
     // The scale grows with the orbits (the tangent is rescaled with it).
     const VectorXd w_before = scale_.Weights();
@@ -299,24 +403,41 @@ class Continuation {
     }
   }
 
-  // Between two points whose tangents' speed components have opposite signs: the point of the
-  // branch where that component is zero, by regula falsi (Illinois) on the arclength from `a`
-  // (each trial a corrector solve on the plane at that distance along a's tangent).
-  Fold LocateFold(const Converged& a, const Converged& b, int after) {
-    const int m = 2 * n_;
+  // The test function that changes sign at a bifurcation of this kind: the tangent's speed
+  // component (fold); |μ| − 1 of the most negative real multiplier (period doubling; −1 if
+  // there is none), of the largest complex pair (Neimark–Sacker; −1 if none).
+  double Test(Bifurcation::Kind kind, const Converged& c) const {
+    if (kind == Bifurcation::Kind::kFold) return c.tangent(2 * n_);
+    const Eigen::VectorXcd mu = internal::ElasticMultipliers(c.monodromy, rigid_);
+    double g = -1.0;
+    for (const auto& v : mu) {
+      const bool real = std::abs(v.imag()) <= kRealMultiplier * std::max(1.0, std::abs(v));
+      if (kind == Bifurcation::Kind::kPeriodDoubling && real && v.real() < 0)
+        g = std::max(g, -v.real() - 1.0);
+      if (kind == Bifurcation::Kind::kNeimarkSacker && !real) g = std::max(g, std::abs(v) - 1.0);
+    }
+    return g;
+  }
+
+  // Between two points whose test functions have opposite signs: the point of the branch where
+  // it is zero, by regula falsi (Illinois) on the arclength from `a` (each trial a corrector
+  // solve on the plane at that distance along a's tangent).
+  Bifurcation Locate(Bifurcation::Kind kind, const Converged& a, const Converged& b, int after) {
     const VectorXd w = scale_.Weights();
     const VectorXd y = w.cwiseProduct(a.z);
-    double s_lo = 0.0, f_lo = a.tangent(m);
-    double s_hi = a.tangent.dot(w.cwiseProduct(b.z) - y), f_hi = b.tangent(m);
+    double s_lo = 0.0, f_lo = Test(kind, a);
+    double s_hi = a.tangent.dot(w.cwiseProduct(b.z) - y), f_hi = Test(kind, b);
     std::optional<Converged> found;
     int side = 0;
-    for (int it = 0; it < kMaxFoldIterations && s_hi - s_lo > kFoldTolerance * s_hi; ++it) {
+    for (int it = 0;
+         it < kMaxFoldIterations && s_hi - s_lo > kFoldTolerance * s_hi && (f_lo > 0) != (f_hi > 0);
+         ++it) {
       const double s = s_hi - f_hi * (s_hi - s_lo) / (f_hi - f_lo);
       std::optional<Converged> trial =
           Correct((y + s * a.tangent).cwiseQuotient(w), a.tangent, a.tangent, w);
       if (!trial) break;  // the last trial (or b) stands
       found = std::move(trial);
-      const double f = found->tangent(m);
+      const double f = Test(kind, *found);
       if (f == 0.0) break;
       if ((f > 0) == (f_lo > 0)) {
         s_lo = s, f_lo = f;
@@ -328,12 +449,11 @@ class Continuation {
         side = 1;
       }
     }
-    Fold fold;
-    fold.after_point = after;
-    const Converged& at = found ? *found : b;
-    fold.speed_rpm = at.z(m);
-    fold.stats = at.stats;
-    return fold;
+    Bifurcation out;
+    out.kind = kind;
+    out.after_point = after;
+    out.at = PointOf(found ? *found : b);
+    return out;
   }
 
   PeriodMap<N> map_;
@@ -341,10 +461,25 @@ class Continuation {
   int n_;
   MatrixXd rigid_;  // the rigid states of free parts, left out of the multipliers
   Scale scale_;
-  int below_minus_one_ = 0;  // real multipliers below −1 at the last point
 };
 
 }  // namespace
+
+std::string Bifurcation::Name() const {
+  switch (kind) {
+    case Kind::kFold: return "fold";
+    case Kind::kPeriodDoubling: return "period_doubling";
+    case Kind::kNeimarkSacker: return "neimark_sacker";
+  }
+  return "";
+}
+
+std::vector<Bifurcation> FrequencyResponse::Of(Bifurcation::Kind kind) const {
+  std::vector<Bifurcation> out;
+  for (const auto& b : bifurcations)
+    if (b.kind == kind) out.push_back(b);
+  return out;
+}
 
 FrequencyResponse TraceFrequencyResponse(const Network& net, const ContinuationOptions& options) {
   if (net.Physics() == NetworkPhysics::kSmooth)

@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <complex>
 
 #include "torsion/network.hpp"
 
@@ -37,18 +39,33 @@ inline Eigen::MatrixXd RigidStates(const Network& net, int states) {
   return qr.householderQ() * Eigen::MatrixXd::Identity(states, columns);
 }
 
-// The largest |μ| of the elastic motion: of the monodromy on the complement of `rigid`.
-inline double ElasticFloquetMax(const Eigen::MatrixXd& monodromy, const Eigen::MatrixXd& rigid) {
-  if (rigid.cols() == 0) return monodromy.eigenvalues().cwiseAbs().maxCoeff();
+// The multipliers of the elastic motion: the eigenvalues of the monodromy on the complement of
+// `rigid`, largest modulus first.
+inline Eigen::VectorXcd ElasticMultipliers(const Eigen::MatrixXd& monodromy,
+                                           const Eigen::MatrixXd& rigid) {
   const int m = static_cast<int>(monodromy.rows()), r = static_cast<int>(rigid.cols());
-  if (r >= m) return 0.0;
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(rigid);
-  const Eigen::MatrixXd q = qr.householderQ();
-  const Eigen::MatrixXd complement = q.rightCols(m - r);
-  // The rigid subspace is invariant: in the basis [rigid, complement] the monodromy is block
-  // upper triangular, its lower block the map on the quotient.
-  const Eigen::MatrixXd quotient = complement.transpose() * monodromy * complement;
-  return quotient.eigenvalues().cwiseAbs().maxCoeff();
+  Eigen::VectorXcd mu;
+  if (r == 0) {
+    mu = monodromy.eigenvalues();
+  } else if (r < m) {
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(rigid);
+    const Eigen::MatrixXd q = qr.householderQ();
+    const Eigen::MatrixXd complement = q.rightCols(m - r);
+    // The rigid subspace is invariant: in the basis [rigid, complement] the monodromy is block
+    // upper triangular, its lower block the map on the quotient.
+    const Eigen::MatrixXd quotient = complement.transpose() * monodromy * complement;
+    mu = quotient.eigenvalues();
+  }
+  std::sort(mu.begin(), mu.end(), [](const std::complex<double>& a, const std::complex<double>& b) {
+    return std::abs(a) > std::abs(b);
+  });
+  return mu;
+}
+
+// The largest |μ| of the elastic motion (0 for a network that is all rigid motion).
+inline double ElasticFloquetMax(const Eigen::MatrixXd& monodromy, const Eigen::MatrixXd& rigid) {
+  const Eigen::VectorXcd mu = ElasticMultipliers(monodromy, rigid);
+  return mu.size() == 0 ? 0.0 : std::abs(mu(0));
 }
 
 }  // namespace torsion::internal
