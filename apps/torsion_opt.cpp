@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
                  "At most one checkpoint per this many seconds; 0: after every generation "
                  "(default 1)")
       ->check(app::Within(0.0, 86400.0));
-  cli.add_option("--time-rpm", o.time_rpm, "Engine speed of the time-history plot (Figure 6)")
+  cli.add_option("--time-rpm", o.time_rpm, "Engine speed of the time-history plot (time.png)")
       ->check(app::Within(1.0, 1e5));
   return app::Main(cli, argc, argv, [&]() {
     o.threads = threads.value_or(app::DefaultThreads());

@@ -246,11 +246,9 @@ int Time(const Analysis& setup, double rpm, double end_s, double step_s, bool ex
   const Model& model = *setup.model;
   // No balance of the mean torques needed: a time history starts from rest, and a free part
   // under a net mean torque accelerates as a whole, as under a step profile.
-  std::vector<int> signals = app::CouplingSignals(model);
-  const int torques = static_cast<int>(signals.size());
+  const std::vector<int> signals = app::TimeHistorySignals(model);
+  const int torques = static_cast<int>(app::CouplingSignals(model).size());
   const bool laws = model.physics() != NetworkPhysics::kLinear;
-  if (laws)  // the node angles too, for the twists of the loops
-    for (const auto& node : model.dof_names()) signals.push_back(model.FindSignal(node + ".angle"));
   const Network net = model.Assemble(setup.parameters.data(), signals);
   const auto progress = app::ProgressLine(model.name() + " time history");
   const TimeHistory history = SimulateAnyNetwork(

@@ -76,6 +76,48 @@ TEST_F(TorsionOpt, ParetoPointsAreReproducedByTorsionSim) {
   EXPECT_TRUE(fs::exists(dir_ / "a/high/front.gp"));
 }
 
+// The time figure of a model with coupling laws: the best-F1 design's g.torque from rest at
+// 1200 rpm, as torsion-sim --time gives it for the same design (CVODES with the laws' events,
+// at the time histories' tolerance), sample by sample.
+TEST_F(TorsionOpt, TheTimeFigureOfCouplingLawsIsTorsionSimsTimeHistory) {
+  const std::string out = (dir_ / "arc").string();
+  ASSERT_EQ(Shell(std::string(TORSION_OPT) + " " + TORSION_MODELS_DIR +
+                  "/DMF_arc.yaml --scenario low --population 8 --generations 1 --no-refine "
+                  "--quiet --out " +
+                  out),
+            0);
+  const auto summary = nlohmann::json::parse(ReadFile(dir_ / "arc/low/summary.json"));
+  std::string sim = std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR +
+                    "/DMF_arc.yaml --scenario low --time 1200 --end 2 --step 5e-4 --out " + out +
+                    "/sim";
+  for (const auto& [name, value] : summary["best"]["F1"]["design"].items()) {
+    std::ostringstream set;
+    set.precision(17);
+    set << " --set " << name << "=" << value.get<double>();
+    sim += set.str();
+  }
+  ASSERT_EQ(Shell(sim), 0);
+  std::stringstream opt(ReadFile(dir_ / "arc/low/time.csv"));
+  std::stringstream reference(ReadFile(dir_ / "arc/sim/time_1200rpm_low.csv"));
+  std::string a, b;
+  std::getline(opt, a);
+  std::getline(reference, b);
+  ASSERT_EQ(Split(a)[1], "best");
+  const auto names = Split(b);
+  const auto g = std::find(names.begin(), names.end(), "g.torque") - names.begin();
+  int rows = 0;
+  double largest = 0.0, worst = 0.0;
+  while (std::getline(opt, a) && std::getline(reference, b)) {
+    const double mine = std::stod(Split(a)[1]), theirs = std::stod(Split(b)[g]);
+    largest = std::max(largest, std::abs(theirs));
+    worst = std::max(worst, std::abs(mine - theirs));
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4001);
+  EXPECT_GT(largest, 100.0) << "a torque, not the zeros of a network without its laws";
+  EXPECT_EQ(worst, 0.0) << "the same integration of the same outputs";
+}
+
 TEST_F(TorsionOpt, SameSeedSameFrontWithOneAndTwoThreads) {
   ASSERT_EQ(Shell(Opt("DMF", (dir_ / "one").string(), "--threads 1 --seed 5")), 0);
   ASSERT_EQ(Shell(Opt("DMF", (dir_ / "two").string(), "--threads 2 --seed 5")), 0);

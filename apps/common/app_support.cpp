@@ -138,6 +138,13 @@ std::vector<int> CouplingSignals(const Model& model) {
   return signals;
 }
 
+std::vector<int> TimeHistorySignals(const Model& model) {
+  std::vector<int> signals = CouplingSignals(model);
+  if (model.physics() != NetworkPhysics::kLinear)
+    for (const auto& node : model.dof_names()) signals.push_back(model.FindSignal(node + ".angle"));
+  return signals;
+}
+
 void RequireForcedAnalysis(const Analysis& setup) {
   const Model& model = *setup.model;
   if (const std::string problem = model.ForcedAnalysisProblem(setup.parameters.data());

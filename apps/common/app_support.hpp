@@ -100,6 +100,10 @@ std::string ResultsDir(const Model& model);
 
 // The torque signal of every coupling, in the model's order.
 std::vector<int> CouplingSignals(const Model& model);
+// The signals of a time history: the coupling torques, then with coupling laws each node's
+// angle (the twists of the hysteresis loops). torsion-sim --time and torsion-opt's time figure
+// integrate the same outputs, so they give the same numbers.
+std::vector<int> TimeHistorySignals(const Model& model);
 
 // Throws ModelError (at the model's couplings) when the setup's values leave nothing to force
 // a response (a network no spring holds, say): the check an analysis without an Evaluator makes.

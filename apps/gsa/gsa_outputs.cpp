@@ -64,7 +64,7 @@ std::string TotalIndicesPlot(const GsaRun& run) {
   std::ostringstream plot;
   plot << "set title '" << run.setup->model->name() << ", scenario "
        << app::ScenarioLabel(run.setup->scenario) << ": total sensitivity indices (" << run.method
-       << ", Figure 2)' noenhanced\n"
+       << ")' noenhanced\n"
        << "set style data histograms\nset style histogram cluster gap 1\nset style fill solid "
           "0.85 border -1\n"
        << "set boxwidth 0.9\nset yrange [0:1]\nset ylabel 'total index'\nset key outside right "

@@ -65,8 +65,7 @@ void WriteFrontsPlot(const std::vector<StudyResult>& results, const std::string&
                      const std::string& scenario) {
   std::ostringstream plot;
   const StudyResult& first = results.front();
-  plot << "set title 'Pareto fronts, scenario " << app::ScenarioLabel(scenario)
-       << " (Figure 3)' noenhanced\n"
+  plot << "set title 'Pareto fronts, scenario " << app::ScenarioLabel(scenario) << "' noenhanced\n"
        << "set xlabel '" << first.objective_names[first.search_objectives[0]]
        << "' noenhanced\nset ylabel '" << first.objective_names[first.search_objectives[1]]
        << "' noenhanced\n";
@@ -131,8 +130,8 @@ void WriteSweepsAndTimes(const std::vector<StudyResult>& results, const std::str
            {"sweep", wide},
            {"sweep_zoom", range(model.speeds().from_rpm, model.speeds().to_rpm)}}) {
     std::ostringstream p;
-    p << "set title 'std of " << signal << ", best F1 designs, scenario " << label << " (Figure "
-      << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
+    p << "set title 'std of " << signal << ", best F1 designs, scenario " << label
+      << (name == "sweep" ? "" : " (the model speed range)") << "' noenhanced\n"
       << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset xrange " << xrange
       << "\n"
       << (name == "sweep" ? "set logscale y\n" : "")
@@ -147,7 +146,7 @@ void WriteSweepsAndTimes(const std::vector<StudyResult>& results, const std::str
   }
   std::ostringstream tp;
   tp << "set title '" << signal << " from rest, best F1 designs, scenario " << label
-     << " (Figure 6)' noenhanced\nset xlabel 'time [s]'\nset ylabel 'torque [N·m]'\n"
+     << "' noenhanced\nset xlabel 'time [s]'\nset ylabel 'torque [N·m]'\n"
      << "plot 'time.csv' using 1:2 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '"
      << first.baseline_name << "' noenhanced";
   for (std::size_t k = 0; k < results.size(); ++k)

@@ -9,7 +9,7 @@
 #include "mpi_session.hpp"
 #include "torsion/enum_names.hpp"
 #include "torsion/evaluator.hpp"
-#include "torsion/integrator.hpp"
+#include "torsion/time_history.hpp"
 
 namespace torsion::opt {
 namespace {
@@ -32,7 +32,7 @@ std::string Csv(const StudyResult& r) {
 void WriteFrontPlot(const StudyResult& r) {
   std::ostringstream plot;
   plot << "set title '" << r.model->name() << ", scenario " << app::ScenarioLabel(r.scenario)
-       << ": Pareto front (Figure 3)' noenhanced\n"
+       << ": Pareto front' noenhanced\n"
        << "set xlabel '" << r.objective_names[r.search_objectives[0]] << "'\nset ylabel '"
        << r.objective_names[r.search_objectives[1]] << "'\n";
   const int c1 = static_cast<int>(r.design_names.size()) + r.search_objectives[0] + 1;
@@ -62,9 +62,15 @@ struct Curve {
     for (const auto& stats : sweep[0]) std.push_back(stats.std);
     return std;
   }
+  // As torsion-sim --time gives it (coupling laws by CVODES with their events), of the same
+  // outputs: the same numbers.
   std::vector<double> History(double rpm, double end_s) const {
-    return SimulateTimeHistory(model->Assemble(parameters.data(), {signal}), rpm, end_s, kTimeStep)
-        .outputs[0];
+    std::vector<int> signals = app::TimeHistorySignals(*model);
+    auto at = std::find(signals.begin(), signals.end(), signal);
+    if (at == signals.end()) at = signals.insert(signals.end(), signal);
+    return SimulateAnyNetwork(model->Assemble(parameters.data(), signals), rpm, end_s, kTimeStep,
+                              app::kTimeHistoryTolerance)
+        .outputs[at - signals.begin()];
   }
 };
 
@@ -81,8 +87,8 @@ std::string CurvesCsv(const std::string& header, const std::vector<double>& x,
   return csv.str();
 }
 
-// Figures 4–5: std of the signal against speed from a twelfth of the model's lowest speed up
-// (log scale; the paper's 50–2000 rpm for its 600–2000), and over the model's range.
+// Figures 4–5: std of the signal against speed over the curves' grid (log scale; the paper's
+// 50–2000 rpm for its 600–2000), and over the model's range.
 void WriteSweepFiles(const StudyResult& r, const std::string& signal) {
   const std::string& dir = r.plan->dir;
   const bool base = !r.baseline_sweep.empty();
@@ -98,7 +104,8 @@ void WriteSweepFiles(const StudyResult& r, const std::string& signal) {
            {"sweep_zoom", range(grid.from_rpm, grid.to_rpm)}}) {
     std::ostringstream plot;
     plot << "set title '" << r.model->name() << ", scenario " << app::ScenarioLabel(r.scenario)
-         << ": std of " << signal << " (Figure " << (name == "sweep" ? 4 : 5) << ")' noenhanced\n"
+         << ": std of " << signal << (name == "sweep" ? "" : " (the model speed range)")
+         << "' noenhanced\n"
          << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\n"
          << "set xrange " << xrange << "\n"
          << (name == "sweep" ? "set logscale y\n" : "")
@@ -122,7 +129,7 @@ void WriteTimeFiles(const StudyResult& r, const std::string& signal, double time
                                                     time, r.best_time, r.baseline_time));
   std::ostringstream plot;
   plot << "set title '" << r.model->name() << ", scenario " << app::ScenarioLabel(r.scenario)
-       << ": " << signal << " at " << time_rpm << " rpm from rest (Figure 6)' noenhanced\n"
+       << ": " << signal << " at " << time_rpm << " rpm from rest' noenhanced\n"
        << "set xlabel 'time [s]'\nset ylabel 'torque [N·m]'\n";
   if (base)
     plot << "plot 'time.csv' using 1:3 skip 1 with lines lw 1 dt 2 lc rgb 'black' title '"
@@ -151,7 +158,12 @@ void WriteSweepAndTime(StudyResult& r, double time_rpm) {
   if (baseline_signal >= 0)
     base = Curve{&baseline, baseline.ScenarioParameters(r.plan->scenario), baseline_signal};
 
-  const SpeedGrid wide{model.speeds().from_rpm / 12, model.speeds().to_rpm, 391};
+  // A linear model's curves from a twelfth of its lowest speed (closed form: microseconds a
+  // speed); with coupling laws each speed is an orbit to shoot, so its own grid (not 391 speeds
+  // that would cost more than the search).
+  const SpeedGrid wide = model.physics() == NetworkPhysics::kLinear
+                             ? SpeedGrid{model.speeds().from_rpm / 12, model.speeds().to_rpm, 391}
+                             : model.speeds();
   const double end = std::min(model.protocol().start_s + model.protocol().duration_s, 2.0);
   r.sweep_speeds = wide.Speeds();
   r.best_sweep = best.StdOverSpeed(wide);
