@@ -123,14 +123,16 @@ void WarnOfLargeSwings(const Model& model, const std::vector<double>& speeds,
   }
 }
 
-int Sweep(const Analysis& setup, const std::string& out) {
+int Sweep(const Analysis& setup, bool descending, const std::string& out) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
   std::vector<int> signals;
   for (int i = 0; i < static_cast<int>(setup.model->signal_names().size()); ++i)
     signals.push_back(i);
   std::vector<OrbitStatus> orbits;
-  const auto stats = evaluator.Sweep(design.data(), signals, &orbits);
+  const auto stats = evaluator.Sweep(design.data(), signals, &orbits, descending);
+  std::vector<double> speeds = evaluator.speeds();
+  if (descending) std::reverse(speeds.begin(), speeds.end());
   const auto& names = setup.model->signal_names();
   std::ostringstream csv;
   csv << "speed_rpm";
@@ -140,8 +142,8 @@ int Sweep(const Analysis& setup, const std::string& out) {
     csv << ",orbit,floquet_max,newton_iterations,jump,settle_periods,window_periods,"
            "window_tolerance";
   csv << "\n";
-  for (std::size_t i = 0; i < evaluator.speeds().size(); ++i) {
-    csv << FormatNumber(evaluator.speeds()[i]);
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    csv << FormatNumber(speeds[i]);
     for (std::size_t s = 0; s < signals.size(); ++s)
       csv << "," << FormatNumber(stats[s][i].std) << "," << FormatNumber(stats[s][i].mean);
     if (!orbits.empty()) {
@@ -153,7 +155,7 @@ int Sweep(const Analysis& setup, const std::string& out) {
     }
     csv << "\n";
   }
-  WarnOfLargeSwings(*setup.model, evaluator.speeds(), stats);
+  WarnOfLargeSwings(*setup.model, speeds, stats);
   if (!orbits.empty()) {
     const auto counts = OrbitCounts(orbits);
     std::cerr << "steady state: " << counts[0] << " periodic, " << counts[1] << " subharmonic, "
@@ -380,6 +382,7 @@ struct SimFlags {
   bool schema = false, json = false, modes = false, sweep = false, campbell = false;
   bool excitation = false;
   bool continuation = false;
+  bool descending = false;  // --sweep with --speeds FROM:TO:POINTS, FROM > TO: swept down
   std::string orders, runup, law, out;
   double modes_rpm = 0, time_rpm = 0, time_end = 0, time_step = 1e-3;
 };
@@ -497,9 +500,10 @@ int Run(Action action, const SimFlags& f, const Analysis& setup) {
         throw UsageError("--orders",
                          "has no effect with --continuation (which follows the "
                          "model's first harmonic)");
-      if (f.continuation) return app::FrequencyResponseView(setup, OutDir(f.out, setup));
+      if (f.continuation)
+        return app::FrequencyResponseView(setup, f.descending, OutDir(f.out, setup));
       if (!f.orders.empty()) app::WriteOrderResponse(setup, f.orders, OutDir(f.out, setup));
-      return Sweep(setup, f.out);
+      return Sweep(setup, f.descending, f.out);
     case Action::kLaw: return Law(setup, f.law, f.out);
     case Action::kTime: {
       setup.Require(AnalysisNeeds::TimeHistory(), "--time");
@@ -537,6 +541,16 @@ int main(int argc, char** argv) {
     // Time histories are sampled finely: a tighter default than the evaluations' 1e-8.
     if ((action == Action::kTime || action == Action::kRunUp) && !cli.count("--tolerance"))
       f.model.tolerance = app::kTimeHistoryTolerance;
+    // A sweep down: the grid TO…FROM run from FROM, each speed from the one above it.
+    if (action == Action::kSweep && !f.model.speeds.empty()) {
+      const SpeedGrid grid = app::ParseSpeeds(f.model.speeds);
+      if (grid.from_rpm > grid.to_rpm) {
+        f.descending = true;
+        f.model.speeds = f.model.speeds.substr(f.model.speeds.find(':') + 1);
+        f.model.speeds = f.model.speeds.substr(0, f.model.speeds.rfind(':')) + ":" +
+                         ShortestText(grid.from_rpm) + ":" + std::to_string(grid.points);
+      }
+    }
     const Analysis setup = app::LoadAnalysis(f.model);
     CheckSolver(cli, action, f, setup);
     app::PrintWarnings(*setup.model);

@@ -210,6 +210,51 @@ TEST(TorsionSim, SweepAndTimeWriteCsvAndPlotScripts) {
   fs::remove_all(dir);
 }
 
+// --speeds FROM:TO:POINTS with FROM > TO sweeps down: a hardening spring's lower branch from
+// 1020 rpm down to its lower fold (980.64 rpm), where it jumps up (the up-sweep stays on the
+// upper branch to 992 rpm and jumps down at 996). Only a sweep runs down.
+TEST(TorsionSim, ASweepDownFollowsTheOtherSideOfTheHysteresis) {
+  const torsion::testing::TempDir tmp("torsion_sim_down");
+  fs::create_directories(tmp.path);
+  const fs::path model = tmp.path / "hardening.yaml";
+  std::ofstream(model) << R"(format: 1
+name: hardening
+nodes: {p: {inertia: 0.2}, s: {inertia: 0.1}, v: {shaft: engine}}
+couplings:
+  ps: {between: [p, s], damping: 2, spring: {breaks: [0.05], stiffness: [12732, 25464]}}
+  g: {between: [s, v], stiffness: 1e5, damping: 0.1}
+torques: {e: {on: p, mean: 300, harmonics: [{order: 3, amplitude: 500}]}}
+speeds: {from: 940, to: 1020, points: 21}
+protocol: {kind: steady}
+objectives: {F1: {std_of: g.torque, over: speeds}}
+)";
+  std::map<std::string, std::vector<std::pair<double, std::string>>> sweeps;
+  for (const std::string speeds : {"940:1020:21", "1020:940:21"}) {
+    const std::string out = (tmp.path / speeds).string();
+    const CommandResult run = Sim(model.string() + " --sweep --speeds " + speeds + " --out " + out);
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::ifstream csv(fs::path(out) / "sweep_nominal.csv");
+    std::string line;
+    std::getline(csv, line);
+    const std::vector<std::string> names = Fields(line);
+    const auto jump = std::find(names.begin(), names.end(), "jump") - names.begin();
+    while (std::getline(csv, line)) {
+      const std::vector<std::string> f = Fields(line);
+      sweeps[speeds].emplace_back(std::stod(f[0]), f[jump]);
+    }
+  }
+  const auto& down = sweeps["1020:940:21"];
+  ASSERT_EQ(down.size(), 21u);
+  EXPECT_EQ(down.front().first, 1020);
+  EXPECT_EQ(down.back().first, 940);
+  for (const auto& [rpm, jump] : down) EXPECT_EQ(jump, rpm == 980 ? "1" : "0") << rpm;
+  for (const auto& [rpm, jump] : sweeps["940:1020:21"])
+    EXPECT_EQ(jump, rpm == 996 ? "1" : "0") << rpm;
+  const CommandResult evaluation = Sim(model.string() + " --speeds 1020:940:21");
+  EXPECT_EQ(evaluation.status, 2);
+  EXPECT_THAT(evaluation.err, HasSubstr("to > from"));
+}
+
 // The steady protocol on a network with coupling laws: per speed, how its orbit was found.
 TEST(TorsionSim, SteadySweepOfCouplingLawsNamesEachSpeedsOrbit) {
   const fs::path dir =

@@ -73,7 +73,9 @@ void ModelOptions::AddTo(CLI::App& app, bool model_required) {
   app.add_option("--duration", duration_s,
                  Capitalized(DeclaredDoc<Protocol>("duration")) + " (default: the model's)")
       ->check(FiniteNumber());
-  app.add_option("--speeds", speeds, "Speed grid FROM:TO:POINTS [rpm] (default: the model's)");
+  app.add_option("--speeds", speeds,
+                 "Speed grid FROM:TO:POINTS [rpm] (default: the model's); with --sweep, FROM > TO "
+                 "sweeps down from FROM");
   app.add_option("--solver", solver, Capitalized(DeclaredDoc<SolverOptions>("solver")))
       ->check(CLI::IsMember(Names<TransientMethod>()));
   app.add_option("--tolerance", tolerance, Capitalized(DeclaredDoc<SolverOptions>("tolerance")))

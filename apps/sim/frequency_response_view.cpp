@@ -91,7 +91,7 @@ std::string ResponseCsv(const Model& model, const Network& net, const FrequencyR
 
 }  // namespace
 
-int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
+int FrequencyResponseView(const Analysis& setup, bool descending, const std::string& dir) {
   const Model& model = *setup.model;
   if (setup.protocol.kind != Protocol::Kind::kSteady)
     throw UsageError("--continuation",
@@ -107,8 +107,8 @@ int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
   for (std::size_t i = 0; i < signals.size(); ++i) signals[i] = static_cast<int>(i);
   const Network net = model.Assemble(setup.parameters.data(), signals);
   ContinuationOptions options;
-  options.from_rpm = setup.speeds.from_rpm;
-  options.to_rpm = setup.speeds.to_rpm;
+  options.from_rpm = descending ? setup.speeds.to_rpm : setup.speeds.from_rpm;
+  options.to_rpm = descending ? setup.speeds.from_rpm : setup.speeds.to_rpm;
   int traced = 0;
   options.on_point = [&traced](const ResponsePoint& p) {
     if (++traced % 20 == 0)
@@ -131,8 +131,8 @@ int FrequencyResponseView(const Analysis& setup, const std::string& dir) {
   plot << "set title '" << model.name() << ": frequency response by continuation"
        << (setup.scenario.empty() ? "" : " (scenario " + setup.scenario + ")") << "' noenhanced\n"
        << "set xlabel 'engine speed [rpm]'\nset ylabel 'std of torque [N·m]'\nset logscale y\n"
-       << "set xrange [" << FormatNumber(options.from_rpm) << ":" << FormatNumber(options.to_rpm)
-       << "]\nset key inside top right opaque box\n";
+       << "set xrange [" << FormatNumber(setup.speeds.from_rpm) << ":"
+       << FormatNumber(setup.speeds.to_rpm) << "]\nset key inside top right opaque box\n";
   int unstable = 0;
   for (const auto& p : r.points) unstable += !p.stable;
   const std::vector<Bifurcation> folds = r.Of(Bifurcation::Kind::kFold);

@@ -12,6 +12,7 @@ namespace torsion::app {
 
 // 0 when the branch reached the range's other end, 1 when it stopped before (what was traced
 // is written either way).
-int FrequencyResponseView(const Analysis& setup, const std::string& dir);
+// `descending`: traced from the range's top down.
+int FrequencyResponseView(const Analysis& setup, bool descending, const std::string& dir);
 
 }  // namespace torsion::app

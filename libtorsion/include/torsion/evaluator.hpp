@@ -93,9 +93,12 @@ class Evaluator {
 
   /// Mean and std of the given signals (model signal indices) at every speed:
   /// result[signal][speed]. `orbits` (if given): per speed, the periodic orbit the steady
-  /// protocol found on a network with coupling laws (left empty otherwise).
+  /// protocol found on a network with coupling laws (left empty otherwise). `descending`: the
+  /// grid from its highest speed down (each periodic orbit from the one above it: the other
+  /// side of a hysteresis), result and orbits in that order.
   std::vector<std::vector<SignalStats>> Sweep(const double* design, const std::vector<int>& signals,
-                                              std::vector<OrbitStatus>* orbits = nullptr) const;
+                                              std::vector<OrbitStatus>* orbits = nullptr,
+                                              bool descending = false) const;
 
  private:
   /// Assembles the network of `params` and fills ws.grid with the stats of every objective

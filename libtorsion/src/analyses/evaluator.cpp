@@ -288,7 +288,8 @@ std::vector<EvalStatus> Evaluator::EvaluateBatch(const std::vector<double>& desi
 
 std::vector<std::vector<SignalStats>> Evaluator::Sweep(const double* design,
                                                        const std::vector<int>& signals,
-                                                       std::vector<OrbitStatus>* orbits) const {
+                                                       std::vector<OrbitStatus>* orbits,
+                                                       bool descending) const {
   const std::vector<double> params = ParametersOf(design);
   const Network net = model_->Assemble(params.data(), signals);
   auto solver =
@@ -304,7 +305,9 @@ std::vector<std::vector<SignalStats>> Evaluator::Sweep(const double* design,
   // The whole grid in one call, as the objectives are: a periodic orbit continues from the
   // previous speed's.
   std::vector<SignalStats> grid(speeds_.size() * signals.size());
-  solver->ComputeGrid(speeds_, grid.data());
+  const std::vector<double> speeds =
+      descending ? std::vector<double>(speeds_.rbegin(), speeds_.rend()) : speeds_;
+  solver->ComputeGrid(speeds, grid.data());
   for (std::size_t i = 0; i < speeds_.size(); ++i)
     for (std::size_t s = 0; s < signals.size(); ++s) result[s][i] = grid[i * signals.size() + s];
   if (orbits && solver->speed_statuses()) *orbits = *solver->speed_statuses();
