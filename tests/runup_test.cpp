@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <iostream>
+#include <sstream>
 
 #include "test_models.hpp"
 #include "torsion/campbell.hpp"
@@ -143,6 +145,72 @@ TEST(RunUp, ASlowRampApproachesTheSteadySweep) {
               << " rpm) away from resonances, " << near << " near them\n";
     EXPECT_LT(worst, 0.02) << name;  // the pendulum (ζ ≈ 0.2%) remembers its veering longest
   }
+}
+
+// A four-cylinder engine by its cylinders, with oscillating masses whose torque grows as ω²
+// (0.6 kg a cylinder): a slow ramp (60 s, 1000 → 4500 rpm) against the steady state at every
+// speed of its order cuts, orders 2 and 4, within 1% of each order's steady peak (the run-up's
+// own warning's measure; 2.4% at 20 s). Without the ω² torque the ramp's order 2 at 4400 rpm
+// would be the gas torque's alone.
+TEST(RunUp, AnEnginesOscillatingMassesDriveTheRampAsTheSteadyState) {
+  std::ostringstream rows;
+  for (int deg = 0; deg <= 720; deg += 5) {
+    const double from_peak = std::remainder((deg - 8) * kPi / 180, 4 * kPi);
+    rows << (deg ? ", " : "") << "[" << deg << ", "
+         << 1 + 60 * std::exp(-std::pow(from_peak / 0.45, 2)) << "]";
+  }
+  const std::string engine =
+      "format: 1\nname: four\nnodes: {c: {inertia: 0.25}, v: {shaft: engine}}\n"
+      "couplings: {g: {between: [c, v], stiffness: 3e4, damping: 15}}\n"
+      "engines: {e: {throws: [c], firing_order: [1, 3, 4, 2], bore: 0.079, stroke: 0.081, "
+      "conrod: 0.13, reciprocating_mass: MASS, pressure: {table: [" +
+      rows.str() + "]}}}\nspeeds: {from: 1000, to: 4500, points: 36}\n";
+  auto with_mass = [&](const std::string& mass) {
+    std::string text = engine;
+    text.replace(text.find("MASS"), 4, mass);
+    return testing::ModelFromText(text);
+  };
+  const auto model = with_mass("0.6");
+  const auto params = model->NominalParameters();
+  const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+  const RunUpSpec spec{1000, 4500, 60.0, 64};
+  const RunUpHistory history = SimulateRunUp(net, model->FrameInertia(params.data()), spec);
+  const OrderCuts cuts = TrackOrders(history, 0, {2.0, 4.0}, 64);
+  SteadyStateSolver solver;
+  auto harmonic = [&](double order) {
+    for (std::size_t h = 0; h < net.harmonics.size(); ++h)
+      if (net.harmonics[h].order == order) return static_cast<int>(h);
+    return -1;
+  };
+  for (int q = 0; q < 2; ++q) {
+    const int h = harmonic(cuts.orders[q]);
+    ASSERT_GE(h, 0);
+    std::vector<double> steady;
+    for (double rpm : cuts.speed_rpm) {
+      const Network at_speed = net.AtSpeed(rpm);  // the solver keeps it
+      ASSERT_TRUE(solver.Prepare(at_speed));
+      SignalStats stats;
+      solver.Compute(rpm, &stats);
+      steady.push_back(std::abs(solver.amplitude(0, h)));
+    }
+    const double peak = *std::max_element(steady.begin(), steady.end());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < steady.size(); ++i)
+      worst = std::max(worst, std::abs(cuts.amplitude[q][i] - steady[i]) / peak);
+    std::cout << "[ run-up ] four cylinders with oscillating masses, 1000 → 4500 rpm in 60 s: "
+              << "order " << cuts.orders[q] << " of g.torque against the steady state, worst "
+              << worst << " of its peak " << peak << " N·m; at " << cuts.speed_rpm.back() << " rpm "
+              << cuts.amplitude[q].back() << " against " << steady.back() << "\n";
+    EXPECT_LT(worst, 0.01) << "order " << cuts.orders[q];
+  }
+  // The ω² torque matters at the top: the same engine without the masses is another answer.
+  const auto light = with_mass("0");
+  const Network light_net = light->Assemble(params.data(), {light->FindSignal("g.torque")});
+  const Network light_top = light_net.AtSpeed(cuts.speed_rpm.back());
+  ASSERT_TRUE(solver.Prepare(light_top));
+  SignalStats stats;
+  solver.Compute(cuts.speed_rpm.back(), &stats);
+  EXPECT_GT(Relative(cuts.amplitude[0].back(), std::abs(solver.amplitude(0, harmonic(2.0)))), 0.1);
 }
 
 // A driveline without a shaft follows the ramp only if its engine torque grows by J·α, J the

@@ -21,6 +21,8 @@ struct RampSystem {
   Eigen::VectorXd minv_mean, minv_frame;
   std::vector<double> orders;
   std::vector<Eigen::VectorXcd> minv_harmonic;
+  // M⁻¹ times the harmonics' torque per ω² (an engine's oscillating masses), empty for none.
+  std::vector<Eigen::VectorXcd> minv_harmonic_speed;
   struct Tabled {
     int harmonic;
     Eigen::VectorXd minv_direction;
@@ -41,6 +43,9 @@ struct RampSystem {
     for (std::size_t h = 0; h < orders.size(); ++h) {
       const double c = std::cos(orders[h] * angle), sn = std::sin(orders[h] * angle);
       drate += minv_harmonic[h].real() * c - minv_harmonic[h].imag() * sn;
+      if (minv_harmonic_speed[h].size() > 0)
+        drate += omega * omega *
+                 (minv_harmonic_speed[h].real() * c - minv_harmonic_speed[h].imag() * sn);
     }
     for (const Tabled& e : tabled) {
       const double a = e.amplitude->At(rpm);
@@ -153,6 +158,13 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
     minv.real() = m.solve(h.torque.real());
     minv.imag() = m.solve(h.torque.imag());
     system.minv_harmonic.push_back(minv);
+    Eigen::VectorXcd minv_speed;
+    if (h.torque_speed.size() > 0) {
+      minv_speed.resize(n);
+      minv_speed.real() = m.solve(h.torque_speed.real());
+      minv_speed.imag() = m.solve(h.torque_speed.imag());
+    }
+    system.minv_harmonic_speed.push_back(minv_speed);
   }
   for (const auto& t : net.speed_torques)
     system.tabled.push_back({t.harmonic, m.solve(t.direction), &t.amplitude, &t.phase});
