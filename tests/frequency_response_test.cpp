@@ -224,6 +224,33 @@ objectives: {F1: {std_of: g.torque, over: speeds}}
   EXPECT_LT(Relative(r.points.back().stats[0].std, at_end.std), 1e-9);
 }
 
+// Networks that follow the speed — DMF_CPVA's centrifugal pendulums, DMF_engine's six cylinders
+// with their oscillating masses (torque in ω²) — taken at each speed the branch visits: every
+// 25th point against the fixed-speed orbit of the network at its speed.
+TEST(FrequencyResponse, FollowsANetworkThatChangesWithTheSpeed) {
+  for (const char* name : {"DMF_CPVA", "DMF_engine"}) {
+    const auto model = testing::ShippedModel(name);
+    const auto params = model->ScenarioParameters(model->spec().scenarios.front().name);
+    const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+    ASSERT_TRUE(net.SpeedDependent()) << name;
+    const FrequencyResponse r =
+        TraceFrequencyResponse(net, Range(model->speeds().from_rpm, model->speeds().to_rpm));
+    ASSERT_TRUE(r.complete) << name << ": " << r.ended;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < r.points.size(); i += 25) {
+      const Network at_speed = net.AtSpeed(r.points[i].speed_rpm);
+      PeriodicOrbitSolver fixed;
+      ASSERT_TRUE(fixed.Prepare(at_speed));
+      SignalStats s;
+      fixed.Compute(r.points[i].speed_rpm, &s);
+      worst = std::max(worst, Relative(r.points[i].stats[0].std, s.std));
+    }
+    std::cout << "[ speed-dependent ] " << name << ": " << r.points.size()
+              << " points, every 25th against the fixed-speed orbit: worst rel. " << worst << "\n";
+    EXPECT_LT(worst, 1e-9) << name;
+  }
+}
+
 TEST(FrequencyResponse, RefusesWhatItCannotFollow) {
   const Network smooth =
       NetworkOf(OneInertia("stiffness: 20000, friction: {law: tanh, torque: 5, "

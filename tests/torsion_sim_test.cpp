@@ -347,16 +347,17 @@ TEST(TorsionSim, ContinuationWritesTheFrequencyResponse) {
   EXPECT_EQ(folds, 2);
   EXPECT_GT(unstable, 0);
   EXPECT_TRUE(fs::exists(dir / "frequency_response.gp"));
-  // Needs --sweep, the steady protocol, a network that does not change with the speed.
+  // Needs --sweep and the steady protocol.
   EXPECT_EQ(Sim(model + " --continuation").status, 2);
   const CommandResult transient =
       Sim(model + " --sweep --continuation --protocol transient --out " + dir.string());
   EXPECT_EQ(transient.status, 2);
   EXPECT_THAT(transient.err, HasSubstr("--continuation"));
-  EXPECT_EQ(
-      Sim(Model("DMF_CPVA") + " --sweep --continuation --protocol steady --out " + dir.string())
-          .status,
-      2)
+  // Pendulums change the network with the speed: followed, the network taken at each speed.
+  EXPECT_EQ(Sim(Model("DMF_CPVA") + " --sweep --continuation --protocol steady --out " +
+                (dir / "cpva").string())
+                .status,
+            0)
       << "pendulums";
   fs::remove_all(dir);
 }

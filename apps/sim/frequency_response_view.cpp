@@ -97,10 +97,6 @@ int FrequencyResponseView(const Analysis& setup, bool descending, const std::str
     throw UsageError("--continuation",
                      "traces the periodic steady state: it needs the steady protocol "
                      "(--protocol steady, or protocol: {kind: steady} in the model)");
-  if (model.speed_dependent())
-    throw UsageError("--continuation",
-                     "a model with centrifugal pendulums or torque tables changes its network "
-                     "with the speed, which the continuation does not follow: --sweep alone");
   RequireForcedAnalysis(setup);
   // Every signal of the model (its outputs in the order of its signal names).
   std::vector<int> signals(model.signal_names().size());

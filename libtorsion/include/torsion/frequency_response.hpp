@@ -73,8 +73,10 @@ struct ContinuationOptions {
   std::function<void(const ResponsePoint&)> on_point;  ///< after every point (progress)
 };
 
-/// Throws std::invalid_argument for a network the shooting cannot take (smooth laws, free parts,
-/// forcing with no common period).
+/// A network that follows the speed (pendulums, tabled torques, an engine's oscillating masses)
+/// is taken at each speed the branch visits, so ∂/∂rpm includes its change. Throws
+/// std::invalid_argument for a network the shooting cannot take (smooth laws, forcing with no
+/// common period).
 FrequencyResponse TraceFrequencyResponse(const Network& net, const ContinuationOptions& options);
 
 }  // namespace torsion

@@ -52,7 +52,12 @@ class PeriodMap {
     const double period = internal::ForcingPeriod(net_, AngularSpeed(rpm));
     if (!(period > 0)) return false;
     if (!march_ || rpm != rpm_) {
-      march_.emplace(net_, rpm, 0.0, period, /*finish=*/false, 1.0);
+      // A network that follows the speed (pendulums, tabled torques, an engine's oscillating
+      // masses) at this one: so the speed derivative carries its change too.
+      march_.reset();
+      if (net_.SpeedDependent()) at_speed_ = net_.AtSpeed(rpm);
+      march_.emplace(net_.SpeedDependent() ? *at_speed_ : net_, rpm, 0.0, period,
+                     /*finish=*/false, 1.0);
       rpm_ = rpm;
     } else {
       march_->Rewind(0.0, period);
@@ -83,6 +88,7 @@ class PeriodMap {
 
  private:
   const Network& net_;
+  std::optional<Network> at_speed_;  // net_ at rpm_ when it follows the speed
   std::optional<internal::PiecewiseMarch<N>> march_;
   double rpm_ = 0.0, period_ = 0.0;
 };
