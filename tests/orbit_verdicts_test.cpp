@@ -25,19 +25,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 double Relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
-// A hardening two-stage spring between a primary and a secondary wheel, a stiff transmission
-// to the engine shaft: its resonance bends over to an upper fold at 995.44 rpm.
-const char* const kHardening = R"(format: 1
-name: hardening
-nodes: {p: {inertia: 0.2}, s: {inertia: 0.1}, v: {shaft: engine}}
-couplings:
-  ps: {between: [p, s], damping: 2, spring: {breaks: [0.05], stiffness: [12732, 25464]}}
-  g: {between: [s, v], stiffness: 1e5, damping: 0.1}
-torques: {e: {on: p, mean: 300, harmonics: [{order: 3, amplitude: 500}]}}
-speeds: {from: 940, to: 1020, points: 21}
-protocol: {kind: steady}
-objectives: {F1: {std_of: g.torque, over: speeds}}
-)";
+// The hardening two-stage spring of test_models.hpp: upper fold at 995.44 rpm.
+const char* const kHardening = testing::kHardeningTwoStageYaml;
 
 struct Sweep {
   std::vector<double> speeds;
@@ -157,12 +146,7 @@ objectives: {F1: {std_of: g.torque, over: speeds}}
 // statistics over a window whose halves agree to the stated tolerance, the mean transmitted
 // equal to the mean load to it; reached after a march of a few hundred periods, not thousands.
 TEST(OrbitVerdicts, AChaoticRattleStaysAperiodicWithASettledWindow) {
-  ModelSpec spec = testing::ShippedModel("DMF_arc")->spec();
-  spec.protocol.kind = Protocol::Kind::kSteady;
-  for (auto& scenario : spec.scenarios)
-    for (auto& p : scenario.values)
-      if (p.name == "T_m") p.value = 10;
-  const auto model = Model::Compile(spec);
+  const auto model = testing::RattlingDmfArc();
   const std::vector<double> params = model->ScenarioParameters("low");
   const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
   const Sweep s = SweepOf(net, {880, 890});

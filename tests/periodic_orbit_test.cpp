@@ -373,12 +373,7 @@ TEST(PeriodicOrbit, MonodromyIsTheDerivativeOfThePeriodMap) {
 // long window: the subharmonic orbit to 1e-9, the aperiodic (chaotic) motion's std to the
 // sampling noise of 200 periods.
 TEST(PeriodicOrbit, RattlingGapIsReportedAsAperiodicAndSubharmonic) {
-  ModelSpec spec = ShippedModel("DMF_arc")->spec();
-  spec.protocol.kind = Protocol::Kind::kSteady;
-  for (auto& scenario : spec.scenarios)
-    for (auto& p : scenario.values)
-      if (p.name == "T_m") p.value = 10;
-  const auto model = Model::Compile(spec);
+  const auto model = testing::RattlingDmfArc();
   const std::vector<double> params = model->ScenarioParameters("low");
   const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
   PeriodicOrbitSolver shooting;

@@ -42,6 +42,31 @@ inline std::string OneDofYaml(double j, double k, double c, double mean, double 
          "objectives: {F: {std_of: g.torque, over: speeds}}\n";
 }
 
+// A hardening two-stage spring between a primary and a secondary wheel, a stiff transmission to
+// the engine shaft, 940–1020 rpm: its resonance bends over, folds at 995.44 and 980.59 rpm.
+inline const char* const kHardeningTwoStageYaml = R"(format: 1
+name: hardening
+nodes: {p: {inertia: 0.2}, s: {inertia: 0.1}, v: {shaft: engine}}
+couplings:
+  ps: {between: [p, s], damping: 2, spring: {breaks: [0.05], stiffness: [12732, 25464]}}
+  g: {between: [s, v], stiffness: 1e5, damping: 0.1}
+torques: {e: {on: p, mean: 300, harmonics: [{order: 3, amplitude: 500}]}}
+speeds: {from: 940, to: 1020, points: 21}
+protocol: {kind: steady}
+objectives: {F1: {std_of: g.torque, over: speeds}}
+)";
+
+// DMF_arc under the steady protocol with its mean torque at 10 N·m in every scenario: the
+// transmission's gap rattles (subharmonic and chaotic speeds).
+inline std::shared_ptr<const Model> RattlingDmfArc() {
+  ModelSpec spec = ShippedModel("DMF_arc")->spec();
+  spec.protocol.kind = Protocol::Kind::kSteady;
+  for (auto& scenario : spec.scenarios)
+    for (auto& p : scenario.values)
+      if (p.name == "T_m") p.value = 10;
+  return Model::Compile(spec);
+}
+
 // The paper's DMF with a law on each coupling (`ps`, `g`: their keys beside `between` and
 // `damping`), under T_m = `mean` and a 3rd order of 500 N·m, at 29 speeds 600–2000 rpm.
 inline std::string DmfWithLawsYaml(const std::string& ps, const std::string& g, double mean,

@@ -42,10 +42,11 @@ int ExcitationView(const Analysis& setup, std::optional<double> rpm, const std::
               << ", bore " << FormatNumber(e.crank.bore) << " m, stroke "
               << FormatNumber(e.crank.stroke) << " m, conrod " << FormatNumber(e.crank.conrod)
               << " m (r/l " << std::setprecision(4) << e.crank.radius() / e.crank.conrod
-              << "), load " << FormatNumber(e.load) << "\n  mean torque " << std::setprecision(6)
-              << mean << " N·m; reciprocating mass " << FormatNumber(e.mass)
-              << " kg per cylinder, adding " << e.added_inertia
-              << " kg·m² to each throw (its varying part is left out); at " << FormatNumber(speed)
+              << std::setprecision(6) << "), load " << FormatNumber(e.load) << "\n  mean torque "
+              << FormatNumber(mean) << " N·m; reciprocating mass " << FormatNumber(e.mass)
+              << " kg per cylinder, adding " << FormatNumber(e.added_inertia)
+              << " kg·m² per cylinder to its throw (its varying part is left out); at "
+              << FormatNumber(speed)
               << " rpm\n  order   one cylinder [N·m]   sum [N·m]   sum/one\n";
     for (std::size_t q = 0; q < e.one.orders.size(); ++q) {
       const double order = e.one.orders[q];
