@@ -84,8 +84,9 @@ class Shooting {
 
   // The stable orbit from `start` (or the march's statistics if there is none); `start`
   // becomes the orbit's state at t = 0, the next speed's start. `periods` is the previous
-  // speed's orbit's period (1 at a grid's first speed). `parts` (outputs × the Fourier
-  // harmonics) gets the orbit's complex amplitudes at their orders.
+  // speed's orbit's period (0 at a grid's first speed and after an aperiodic one: P is shot
+  // then). `parts` (outputs × the Fourier harmonics) gets the orbit's complex amplitudes at
+  // their orders.
   OrbitStatus Solve(VectorXd& start, int periods, SignalStats* stats, Eigen::MatrixXcd* parts) {
     parts_ = parts;
     stats_ = stats;
