@@ -123,7 +123,37 @@ void WarnOfLargeSwings(const Model& model, const std::vector<double>& speeds,
   }
 }
 
-int Sweep(const Analysis& setup, bool descending, const std::string& out) {
+// --sweep --json: what sweep_<scenario>.csv holds, as arrays over the speeds.
+nlohmann::ordered_json SweepJson(const Analysis& setup, const std::vector<double>& speeds,
+                                 const std::vector<std::vector<SignalStats>>& stats,
+                                 const std::vector<OrbitStatus>& orbits) {
+  nlohmann::ordered_json out;
+  out["model"] = setup.model->name();
+  out["scenario"] = app::ScenarioLabel(setup.scenario);
+  out["protocol"] = ToString(setup.protocol.kind);
+  out["speeds_rpm"] = speeds;
+  const auto& names = setup.model->signal_names();
+  for (std::size_t s = 0; s < stats.size(); ++s) {
+    std::vector<double> std_dev, mean;
+    for (const auto& one : stats[s]) std_dev.push_back(one.std), mean.push_back(one.mean);
+    out["signals"][names[s]] = {{"std", std_dev}, {"mean", mean}};
+  }
+  if (orbits.empty()) return out;
+  nlohmann::ordered_json o;
+  for (const auto& orbit : orbits) {
+    o["orbit"].push_back(orbit.Name());
+    o["floquet_max"].push_back(orbit.floquet_max);  // NaN (aperiodic) is null
+    o["newton_iterations"].push_back(orbit.newton_iterations);
+    o["jump"].push_back(orbit.jump);
+    o["settle_periods"].push_back(orbit.settle_periods);
+    o["window_periods"].push_back(orbit.window_periods);
+    o["window_tolerance"].push_back(orbit.window_tolerance);
+  }
+  out["orbits"] = o;
+  return out;
+}
+
+int Sweep(const Analysis& setup, bool descending, bool json, const std::string& out) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
   std::vector<int> signals;
@@ -164,6 +194,7 @@ int Sweep(const Analysis& setup, bool descending, const std::string& out) {
   const std::string dir = OutDir(out, setup);
   const std::string base = "sweep_" + app::ScenarioLabel(setup.scenario);
   app::WriteFileAtomic(dir + "/" + base + ".csv", csv.str());
+  if (json) std::cout << SweepJson(setup, speeds, stats, orbits).dump(2) << "\n";
   // Like the paper's Figures 4–5: std of each coupling torque against engine speed.
   std::ostringstream plot;
   plot << "set title '" << setup.model->name() << ": std of coupling torques ("
@@ -359,7 +390,7 @@ const std::vector<ActionFlags>& Actions() {
       {Action::kSweep,
        "--sweep",
        {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--out",
-        "--continuation", "--orders"}},
+        "--continuation", "--orders", "--json"}},
       {Action::kLaw, "--law", {"--out"}},
       {Action::kRunUp, "--runup", {"--solver", "--tolerance", "--orders", "--out"}},
       {Action::kTime,
@@ -501,9 +532,9 @@ int Run(Action action, const SimFlags& f, const Analysis& setup) {
                          "has no effect with --continuation (which follows the "
                          "model's first harmonic)");
       if (f.continuation)
-        return app::FrequencyResponseView(setup, f.descending, OutDir(f.out, setup));
+        return app::FrequencyResponseView(setup, f.descending, f.json, OutDir(f.out, setup));
       if (!f.orders.empty()) app::WriteOrderResponse(setup, f.orders, OutDir(f.out, setup));
-      return Sweep(setup, f.descending, f.out);
+      return Sweep(setup, f.descending, f.json, f.out);
     case Action::kLaw: return Law(setup, f.law, f.out);
     case Action::kTime: {
       setup.Require(AnalysisNeeds::TimeHistory(), "--time");

@@ -144,7 +144,7 @@ objectives: {F1: {std_of: g.torque, over: speeds}}
 
 // DMF_arc at 10 N·m: its transmission gap rattles chaotically at 890 rpm. Still aperiodic, its
 // statistics over a window whose halves agree to the stated tolerance, the mean transmitted
-// equal to the mean load to it; reached after a march of a few hundred periods, not thousands.
+// equal to the mean load to it; the settling march stopped by the stationarity of its blocks.
 TEST(OrbitVerdicts, AChaoticRattleStaysAperiodicWithASettledWindow) {
   const auto model = testing::RattlingDmfArc();
   const std::vector<double> params = model->ScenarioParameters("low");
@@ -158,7 +158,9 @@ TEST(OrbitVerdicts, AChaoticRattleStaysAperiodicWithASettledWindow) {
   EXPECT_GE(o.window_periods, PeriodicOrbitSolver::kAperiodicPeriods);
   EXPECT_LE(o.window_tolerance, PeriodicOrbitSolver::kWindowTolerance);
   EXPECT_NEAR(s.stats[1].mean, 10.0, 10.0 * 3 * PeriodicOrbitSolver::kWindowTolerance);
-  EXPECT_LT(o.settle_periods, 1000);
+  // Stopped because the motion no longer drifts, not because the budget ran out (957 periods in
+  // Release, 1653 under the sanitizers' rounding: chaos takes another path).
+  EXPECT_LT(o.settle_periods, PeriodicOrbitSolver::kMaxSettlePeriods);
 }
 
 }  // namespace

@@ -240,6 +240,16 @@ TEST(TorsionSim, ASweepDownFollowsTheOtherSideOfTheHysteresis) {
   for (const auto& [rpm, jump] : down) EXPECT_EQ(jump, rpm == 980 ? "1" : "0") << rpm;
   for (const auto& [rpm, jump] : sweeps["940:1020:21"])
     EXPECT_EQ(jump, rpm == 996 ? "1" : "0") << rpm;
+  // --json: the same on stdout.
+  const CommandResult json =
+      Sim(model.string() + " --sweep --json --out " + (tmp.path / "json").string());
+  ASSERT_EQ(json.status, 0) << json.err;
+  const auto parsed = nlohmann::json::parse(json.out);
+  ASSERT_EQ(parsed["speeds_rpm"].size(), 21u);
+  EXPECT_EQ(parsed["speeds_rpm"][14], 996);
+  EXPECT_EQ(parsed["orbits"]["jump"][14], true);
+  EXPECT_EQ(parsed["orbits"]["orbit"][14], "periodic");
+  EXPECT_NEAR(parsed["signals"]["g.torque"]["std"][14].get<double>(), 779.3395476, 1e-6);
   const CommandResult evaluation = Sim(model.string() + " --speeds 1020:940:21");
   EXPECT_EQ(evaluation.status, 2);
   EXPECT_THAT(evaluation.err, HasSubstr("to > from"));
@@ -306,7 +316,7 @@ TEST(TorsionSim, ContinuationWritesTheFrequencyResponse) {
       fs::temp_directory_path() / ("torsion_sim_continuation_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string model = Model("hardening_spring");
-  const CommandResult run = Sim(model + " --sweep --continuation --out " + dir.string());
+  const CommandResult run = Sim(model + " --sweep --continuation --json --out " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_THAT(run.err, HasSubstr("2 fold(s) at 1585.21354"));
   std::ifstream csv(dir / "frequency_response.csv");
@@ -329,6 +339,13 @@ TEST(TorsionSim, ContinuationWritesTheFrequencyResponse) {
     if (f[13] == "fold") located.push_back(std::stod(f[0]));
   }
   ASSERT_EQ(located.size(), 2u);
+  // --json: the bifurcations as objects, the same speeds.
+  const auto bifurcations = nlohmann::json::parse(run.out)["bifurcations"];
+  ASSERT_EQ(bifurcations.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(bifurcations[k]["kind"], "fold");
+    EXPECT_EQ(bifurcations[k]["speed_rpm"].get<double>(), located[k]);
+  }
   // The folds as a second, independent method located them (the values of issue 40's
   // acceptance), to 1e-7.
   EXPECT_NEAR(located[0], 1585.2135479, 1e-7 * 1585.2135479);
@@ -556,7 +573,7 @@ TEST(TorsionSim, OptionsThatWouldNotActAreRefused) {
   EXPECT_THAT(tolerance.err, HasSubstr("--tolerance"));
   for (const char* args : {" --modes --speeds 600:2000:5", " --modes --solver vanloan",
                            " --time 1200 --solver vanloan", " --time 1200 --speeds 600:2000:5",
-                           " --end 1", " --json --sweep"})
+                           " --end 1", " --json --law ps"})
     EXPECT_EQ(Sim(Model("DMF") + args).status, 2) << args;
   // One action per run; each refusal names the flag and the action.
   EXPECT_THAT(Sim(Model("DMF") + " --modes --sweep").err,

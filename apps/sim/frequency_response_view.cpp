@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
 
@@ -89,9 +90,39 @@ std::string ResponseCsv(const Model& model, const Network& net, const FrequencyR
   return csv.str();
 }
 
+// --continuation --json: the points as arrays along the branch, each bifurcation an object.
+nlohmann::ordered_json ResponseJson(const Analysis& setup, const Network& net,
+                                    const FrequencyResponse& r) {
+  nlohmann::ordered_json out;
+  out["model"] = setup.model->name();
+  out["scenario"] = ScenarioLabel(setup.scenario);
+  auto point = [&](const ResponsePoint& p, nlohmann::ordered_json& into) {
+    into["speed_rpm"].push_back(p.speed_rpm);
+    into["stable"].push_back(p.stable);
+    into["floquet_max"].push_back(p.floquet_max);
+    for (std::size_t o = 0; o < net.outputs.size(); ++o)
+      into["std"][net.outputs[o].name].push_back(p.stats[o].std);
+  };
+  nlohmann::ordered_json points;
+  for (const auto& p : r.points) point(p, points);
+  out["points"] = points;
+  out["bifurcations"] = nlohmann::ordered_json::array();
+  for (const auto& b : r.bifurcations) {
+    nlohmann::ordered_json one = {
+        {"kind", b.Name()}, {"speed_rpm", b.at.speed_rpm}, {"floquet_max", b.at.floquet_max}};
+    for (std::size_t o = 0; o < net.outputs.size(); ++o)
+      one["std"][net.outputs[o].name] = b.at.stats[o].std;
+    out["bifurcations"].push_back(one);
+  }
+  out["complete"] = r.complete;
+  if (!r.complete) out["ended"] = r.ended;
+  return out;
+}
+
 }  // namespace
 
-int FrequencyResponseView(const Analysis& setup, bool descending, const std::string& dir) {
+int FrequencyResponseView(const Analysis& setup, bool descending, bool json,
+                          const std::string& dir) {
   const Model& model = *setup.model;
   if (setup.protocol.kind != Protocol::Kind::kSteady)
     throw UsageError("--continuation",
@@ -121,6 +152,7 @@ int FrequencyResponseView(const Analysis& setup, bool descending, const std::str
 
   const std::string base = "frequency_response";
   WriteFileAtomic(dir + "/" + base + ".csv", ResponseCsv(model, net, r));
+  if (json) std::cout << ResponseJson(setup, net, r).dump(2) << "\n";
 
   // The coupling torques' std against speed, like the sweep's plot.
   std::ostringstream plot;
