@@ -124,6 +124,7 @@ struct Converged {
   std::vector<SignalStats> stats;
   int iterations = 0;
   bool family = false;  // one of a family of orbits at its speed (a coupling stuck all period)
+  Eigen::VectorXcd multipliers;  // of the elastic motion, largest modulus first
 };
 
 template <int N>
@@ -330,6 +331,7 @@ class Continuation {
     VectorXd speed_derivative;
     if (!(z(m) > 0) || !map_.Run(z(m), z.head(m), true)) return std::nullopt;
     c.monodromy = map_.monodromy();
+    c.multipliers = internal::ElasticMultipliers(c.monodromy, rigid_);
     c.stats = map_.stats();
     if (!map_.SpeedDerivative(z(m), z.head(m), &speed_derivative)) return std::nullopt;
     const MatrixXd t = Bordered(c.monodromy, speed_derivative, w, previous);
@@ -372,7 +374,7 @@ class Continuation {
     p.speed_rpm = c.z(m);
     p.stats = c.stats;
     p.start = c.z.head(m);
-    const Eigen::VectorXcd mu = internal::ElasticMultipliers(c.monodromy, rigid_);
+    const Eigen::VectorXcd& mu = c.multipliers;
     p.floquet_max = mu.size() ? std::abs(mu(0)) : 0.0;
     for (Eigen::Index k = 0; k < std::min<Eigen::Index>(mu.size(), kShownMultipliers); ++k)
       p.multipliers.push_back(mu(k));
@@ -414,9 +416,8 @@ class Continuation {
   // there is none), of the largest complex pair (Neimark–Sacker; −1 if none).
   double Test(Bifurcation::Kind kind, const Converged& c) const {
     if (kind == Bifurcation::Kind::kFold) return c.tangent(2 * n_);
-    const Eigen::VectorXcd mu = internal::ElasticMultipliers(c.monodromy, rigid_);
     double g = -1.0;
-    for (const auto& v : mu) {
+    for (const auto& v : c.multipliers) {
       const bool real = std::abs(v.imag()) <= kRealMultiplier * std::max(1.0, std::abs(v));
       if (kind == Bifurcation::Kind::kPeriodDoubling && real && v.real() < 0)
         g = std::max(g, -v.real() - 1.0);
