@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
     fit::FitRun run;
     run.setup = &setup;
     run.fitted = fit::FittedParameters(model, fit, "--fit");
+    std::vector<std::string> set;
+    for (const auto& [name, value] : app::ParseSets(model_options.sets)) set.push_back(name);
+    fit::CheckStarts(model, setup.parameters, run.fitted, set, "--set");
     run.options =
         ResolveFitOptions(model, given, Spelling::kFlag, threads.value_or(app::DefaultThreads()));
     if (!loss.empty()) fit::ApplyLoss(loss, "--loss", run.options);

@@ -42,6 +42,16 @@ std::array<int, 3> OrbitCounts(const std::vector<OrbitStatus>& orbits) {
   return counts;
 }
 
+// The means `mean: balance` gave its torques at the grid's lowest speed, by name.
+std::vector<std::pair<std::string, double>> BalancedMeans(const Analysis& setup) {
+  const Network net =
+      setup.model->Assemble(setup.parameters.data(), {}).AtSpeed(setup.speeds.from_rpm);
+  std::vector<std::pair<std::string, double>> means;
+  for (const auto& t : setup.model->spec().torques)
+    if (t.balance) means.emplace_back(t.name, net.balanced_means[means.size()]);
+  return means;
+}
+
 int Evaluate(const Analysis& setup, bool json) {
   const Evaluator evaluator = setup.MakeEvaluator();
   const std::vector<double> design = setup.Design();
@@ -72,6 +82,7 @@ int Evaluate(const Analysis& setup, bool json) {
       out["orbits"] = {
           {"periodic", counts[0]}, {"subharmonic", counts[1]}, {"aperiodic", counts[2]}};
     }
+    for (const auto& [name, mean] : BalancedMeans(setup)) out["balanced_means"][name] = mean;
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << setup.model->name() << ", scenario " << app::ScenarioLabel(setup.scenario)
@@ -85,6 +96,8 @@ int Evaluate(const Analysis& setup, bool json) {
     for (int i = 0; i < space.size(); ++i)
       std::cout << "  " << std::setw(6) << std::left << space.names[i] << " = "
                 << setup.parameters[i] << "\n";
+    for (const auto& [name, mean] : BalancedMeans(setup))
+      std::cout << "  " << name << ": mean balanced to " << FormatNumber(mean) << " N·m\n";
     for (std::size_t i = 0; i < names.size(); ++i)
       std::cout << "  " << std::setw(6) << std::left << names[i] << " = " << std::setprecision(8)
                 << values[i] << "\n";
@@ -385,8 +398,8 @@ constexpr const char* kEvaluationName =
 std::string NameOf(const ActionFlags& row) { return *row.flag ? row.flag : kEvaluationName; }
 const std::vector<ActionFlags>& Actions() {
   static const std::vector<ActionFlags> actions = {
-      {Action::kModes, "--modes", {"--json", "--speed"}},
-      {Action::kCampbell, "--campbell", {"--speeds", "--orders", "--json", "--out"}},
+      {Action::kModes, "--modes", {"--json", "--speed", "--linearize"}},
+      {Action::kCampbell, "--campbell", {"--speeds", "--orders", "--json", "--out", "--linearize"}},
       {Action::kSweep,
        "--sweep",
        {"--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--out",
@@ -405,8 +418,8 @@ const std::vector<ActionFlags>& Actions() {
 }
 // The flags that act on some actions only (the rows' `takes`).
 const std::vector<std::string> kModifiers = {
-    "--protocol", "--duration", "--speeds", "--solver", "--tolerance", "--json",
-    "--out",      "--end",      "--step",   "--orders", "--speed",     "--continuation"};
+    "--protocol", "--duration", "--speeds", "--solver", "--tolerance",    "--json",     "--out",
+    "--end",      "--step",     "--orders", "--speed",  "--continuation", "--linearize"};
 
 struct SimFlags {
   app::ModelOptions model;
@@ -415,6 +428,7 @@ struct SimFlags {
   bool continuation = false;
   bool descending = false;  // --sweep with --speeds FROM:TO:POINTS, FROM > TO: swept down
   std::string orders, runup, law, out;
+  std::string linearize = "operating-point";
   double modes_rpm = 0, time_rpm = 0, time_end = 0, time_step = 1e-3;
 };
 
@@ -434,6 +448,13 @@ void AddFlags(CLI::App& cli, SimFlags& f) {
   cli.add_flag("--excitation", f.excitation,
                "Each engine's excitation per order: every cylinder's torque and their "
                "phase-summed torque (excitation.csv + bar plot), one cylinder over its cycle");
+  cli.add_option("--linearize", f.linearize,
+                 "With --modes or --campbell, for a model with coupling laws: where each law is "
+                 "linearized — operating-point (the static state under the mean torque, each "
+                 "law on the slope it sits on there) or first-stage (every law at its first "
+                 "contact slope, gaps closed)")
+      ->check(CLI::IsMember({"operating-point", "first-stage"}))
+      ->capture_default_str();
   cli.add_option("--speed", f.modes_rpm,
                  "With --modes, for a model with centrifugal pendulums (whose modes change "
                  "with the speed), or with --excitation (the oscillating masses' torque grows "
@@ -512,16 +533,18 @@ void CheckSolver(const CLI::App& cli, Action action, const SimFlags& f, const An
 int Run(Action action, const SimFlags& f, const Analysis& setup) {
   if (action != Action::kModes && action != Action::kEvaluate)
     app::ClaimResultsFolder(OutDir(f.out, setup), *setup.model);
+  const Linearization at =
+      f.linearize == "first-stage" ? Linearization::kFirstStage : Linearization::kOperatingPoint;
   switch (action) {
     case Action::kModes:
       return app::Modes(
           setup,
           setup.ModesSpeed(f.modes_rpm > 0 ? std::optional<double>(f.modes_rpm) : std::nullopt,
                            "--speed"),
-          f.json);
+          at, f.json);
     case Action::kCampbell:
       setup.Require(AnalysisNeeds::Campbell(), "--campbell");
-      return app::CampbellDiagram(setup, f.orders, f.json, f.out);
+      return app::CampbellDiagram(setup, f.orders, at, f.json, f.out);
     case Action::kRunUp:
       setup.Require(AnalysisNeeds::TimeHistory(), "--runup");
       return app::RunUp(setup, f.runup, f.orders, f.out);

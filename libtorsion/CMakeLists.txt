@@ -48,6 +48,7 @@ add_library(torsion
   src/model/speed_table.cpp
   src/model/time_profile.cpp
   src/model/network.cpp
+  src/model/operating_point.cpp
   # solvers: their interface
   src/solvers/solver.cpp
   # solvers/linear: closed forms, Van Loan, Dormand–Prince

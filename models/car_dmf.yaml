@@ -2,7 +2,8 @@
 # (2nd and 4th orders), a DMF with a two-stage arc spring and hysteresis friction, the gearbox
 # input with its backlash, the gearbox and the final drive (rigid gears, a scenario per gear),
 # the half-shafts, the wheels and tyres, and the car's inertia. Nothing is held by a shaft: the
-# car rolls freely (a rigid-body mode at 0 Hz); the road load takes the engine's mean torque.
+# car rolls freely (a rigid-body mode at 0 Hz); the road load takes the engine's mean torque
+# (`mean: balance`: exactly, through whichever gear the scenario selects).
 #   torsion-sim models/car_dmf.yaml --modes
 #   torsion-sim models/car_dmf.yaml --campbell --scenario second
 #   torsion-sim models/car_dmf.yaml --sweep --scenario second
@@ -31,7 +32,6 @@ parameters:
   c_tyre: 60
   J_car: 126           # the car: 1400 kg · (0.3 m)² [kg·m²]
   T_m: 150             # mean engine torque [N·m]
-  T_road: -1200        # road load at the wheels: −T_m·i_g·i_fd [N·m]
   a_2: 180             # 2nd engine order amplitude [N·m]
   a_4: 40              # 4th engine order amplitude [N·m]
 
@@ -61,7 +61,7 @@ gears:
 torques:
   combustion: {on: engine, mean: T_m, harmonics: [{order: 2, amplitude: a_2},
                                                   {order: 4, amplitude: a_4}]}
-  road: {on: car, mean: T_road}
+  road: {on: car, mean: balance}   # −T_m·i_g·i_fd: what holds the car at the engine's speed
 
 design:
   J_s:   {nominal: 0.04, bounds: [0.02, 0.08]}   # DMF secondary [kg·m²]
@@ -71,12 +71,12 @@ design:
   c_dmf: {nominal: 1.0,  bounds: [0.1, 5]}       # DMF damping [N·m·s/rad]
   T_f:   {nominal: 8,    bounds: [0, 30]}        # hysteresis friction [N·m]
 
-scenarios:             # the gear, and the road load that takes the engine's mean torque in it
-  first: {i_g: 3.6, T_road: -2160}
-  second: {i_g: 2.0, T_road: -1200}
-  third: {i_g: 1.4, T_road: -840}
-  fourth: {i_g: 1.0, T_road: -600}
-  fifth: {i_g: 0.8, T_road: -480}
+scenarios:             # the gear (the road load follows it: `mean: balance`)
+  first: {i_g: 3.6}
+  second: {i_g: 2.0}
+  third: {i_g: 1.4}
+  fourth: {i_g: 1.0}
+  fifth: {i_g: 0.8}
 
 speeds: {from: 800, to: 6000, points: 105}
 protocol: {kind: steady}

@@ -42,13 +42,17 @@ AnalysisKeywords Keywords(const std::optional<std::string>& scenario,
 
 py::list Modes(const PyModel& m, const std::optional<double>& rpm,
                const std::optional<std::string>& scenario, const std::map<std::string, double>& set,
-               const std::optional<Array>& design) {
+               const std::optional<Array>& design, const std::string& linearize) {
   const Analysis setup = m.AnalysisAt(scenario, set, design);
   const Model& model = *setup.model;
   if (rpm) InRange(*rpm, 1e-3, 1e5, "rpm");
+  if (linearize != "operating-point" && linearize != "first-stage")
+    throw py::value_error("linearize: expected 'operating-point' or 'first-stage', found '" +
+                          linearize + "'");
   const Network net = model.Assemble(setup.parameters.data(), {})
-                          .Linearized()
-                          .AtSpeed(setup.ModesSpeed(rpm, "rpm"));
+                          .AtSpeed(setup.ModesSpeed(rpm, "rpm"))
+                          .Linearized(linearize == "first-stage" ? Linearization::kFirstStage
+                                                                 : Linearization::kOperatingPoint);
   const auto modes = ComputeModes(net, net.rigid_modes);
   py::list out;
   for (const auto& mode : modes) {
@@ -287,11 +291,13 @@ void BindModel(py::module_& m) {
           "'integrator') and the integrator's tolerance: torsion-sim's options.")
       .def("modes", &Modes, py::kw_only(), py::arg("rpm") = py::none(),
            py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},
-           py::arg("design") = py::none(),
+           py::arg("design") = py::none(), py::arg("linearize") = "operating-point",
            "Natural frequencies, damping ratios and mode shapes (a list of dicts, as "
-           "torsion-sim --modes --json): of the linearization about the static state for a "
-           "model with coupling laws; rigid-body modes at exactly 0 Hz. rpm: the engine speed "
-           "of a model with centrifugal pendulums (default: the grid's lowest).")
+           "torsion-sim --modes --json): for a model with coupling laws, of the linearization "
+           "about the static state under the mean torque ('operating-point', each law on the "
+           "slope it sits on there) or with every law at its first slope ('first-stage'); "
+           "rigid-body modes at exactly 0 Hz. rpm: the engine speed of a model with "
+           "centrifugal pendulums (default: the grid's lowest).")
       .def("time_history", &TimeHistoryOf, py::arg("rpm"), py::kw_only(),
            py::arg("end") = py::none(), py::arg("step") = 1e-3, py::arg("signals") = py::none(),
            py::arg("scenario") = py::none(), py::arg("set") = std::map<std::string, double>{},

@@ -148,6 +148,9 @@ py::dict Fit(const PyModel& pm, const std::variant<std::string, std::vector<std:
     list += (list.empty() ? "" : ",") + name;
   if (parameters && parameters->empty()) throw UsageError("parameters", "name at least one");
   run.fitted = fit::FittedParameters(model, list, "parameters");
+  std::vector<std::string> given;
+  for (const auto& [name, value] : set) given.push_back(name);
+  fit::CheckStarts(model, setup.parameters, run.fitted, given, "set");
   run.options = ResolveFitOptions(model, Given(keywords), Spelling::kKeyword, Threads(threads));
   if (loss) fit::ApplyLoss(*loss, "loss", run.options);
   const std::vector<std::string> files = std::holds_alternative<std::string>(data)

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -80,6 +82,10 @@ TEST(HostileInputs, AnObjectiveNamedTwiceInTheFrontIsRefusedAtTheSecond) {
 
 // Legal values no one means: warned with their key and place, not refused.
 TEST(HostileInputs, ImplausibleValuesAreWarnedWithTheirKey) {
+  std::string tiny = kBase;
+  tiny.replace(tiny.find("{inertia: 0.5}"), 14, "{inertia: 1e-300}");
+  EXPECT_THAT(Warnings(tiny), HasSubstr("test.yaml:6:16: nodes.s.inertia: 1e-300: an inertia "
+                                        "[kg·m²] no driveline part has"));
   std::string gap = kBase;
   gap.replace(gap.find("stiffness: k, damping: 2}"), 25,
               "stiffness: k, damping: 2, backlash: 1e14}");
@@ -90,6 +96,22 @@ TEST(HostileInputs, ImplausibleValuesAreWarnedWithTheirKey) {
   modal += "damping: {modal: 1.5}\n";
   EXPECT_THAT(Warnings(modal),
               HasSubstr("test.yaml:22:18: damping.modal: a modal damping ratio of 1.5 overdamps"));
+}
+
+// An engine in millimetres is warned at its key; a negative absolute pressure is refused at its
+// row.
+TEST(HostileInputs, AnEngineInMillimetresOrBelowVacuumIsNamed) {
+  std::ifstream in(std::string(TORSION_MODELS_DIR) + "/DMF_engine.yaml");
+  const std::string engine((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bore = engine;
+  bore.replace(bore.find("bore: 0.130"), 11, "bore: 79");
+  EXPECT_THAT(Warnings(bore), HasSubstr("test.yaml:36:11: engines.truck.bore: 79: a bore [m] no "
+                                        "engine has: the crank train's lengths are in metres"));
+  std::string vacuum = engine;
+  vacuum.replace(vacuum.find("[360, 2.515]"), 12, "[360, -0.5]");
+  EXPECT_THAT(testing::ModelErrorOf(vacuum),
+              HasSubstr("engines.truck.pressure.table[40]: an absolute cylinder pressure cannot "
+                        "be negative: found '-0.5' bar"));
 }
 
 // An impossible design is not handed to a solver: its status says so, its objectives are NaN,
@@ -380,6 +402,11 @@ INSTANTIATE_TEST_SUITE_P(
         FlagCase{"speeds_nan", "torsion-sim", "--speeds 600:nan:5", "--speeds: expected a finite"},
         FlagCase{"speeds_one", "torsion-sim", "--speeds 600:2000:1", "--speeds: must satisfy 2 <="},
         FlagCase{"duration_zero", "torsion-sim", "--duration 0", "--duration"},
+        FlagCase{"duration_steady", "torsion-sim", "--protocol steady --duration 5",
+                 "--duration: has no effect with the steady protocol"},
+        FlagCase{"gsa_duration_negative", "torsion-gsa", "--duration -1", "--duration"},
+        FlagCase{"gsa_duration_steady", "torsion-gsa", "--protocol steady --duration 5",
+                 "--duration: has no effect with the steady protocol"},
         FlagCase{"tolerance_huge", "torsion-sim", "--solver integrator --tolerance 0.5",
                  "--tolerance"},
         FlagCase{"two_actions", "torsion-sim", "--modes --sweep", "choose one action"},

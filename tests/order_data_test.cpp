@@ -47,6 +47,9 @@ const Case kCases[] = {
      "2:20: sigma: a standard deviation is > 0"},
     {"MissingCell", "speed_rpm,signal,order,amplitude\n1000,g.torque,3\n",
      "2:1: 3 cells where the header has 4"},
+    // A spreadsheet's byte order mark is read past, and its columns are the editor's.
+    {"ByteOrderMarkThenAnUnknownColumn", "\xEF\xBB\xBFspeed_rpm,signal,order,amplitud\n",
+     "1:24: unknown column 'amplitud' (did you mean 'amplitude'?)"},
 };
 
 class OrderData : public ::testing::TestWithParam<Case> {};
@@ -77,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, OrderData, ::testing::ValuesIn(kCases),
 TEST(OrderDataRows, AWellFormedFileIsReadAndARowOfAnEarlierFileIsADuplicate) {
   const auto model = testing::ShippedModel("psptsTMF");
   const std::string a = Write(
-      "# bench run 3\nsigma, order, speed_rpm, signal, amplitude, phase\n"
+      "\xEF\xBB\xBF# bench run 3\nsigma, order, speed_rpm, signal, amplitude, phase\n"
       "0.5, 3, 1000, g.torque, 120.5, -1.25\n0.5, 3, 1200, ps.torque, 80,\n",
       "good");
   const auto points = ReadOrderData(a, *model, model->NominalParameters());

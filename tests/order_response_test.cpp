@@ -127,16 +127,18 @@ TEST(OrderResponse, ALawWithOneSlopeGivesTheHarmonicResponse) {
   EXPECT_LT(worst, 1e-9);
 }
 
-// The orbit's coefficient of order 3 against the discrete Fourier sum of an independent time
-// history (CVODES with event location, from rest, settled), over its last whole periods: per
-// output, the worst relative difference over the speeds.
+// The orbit's coefficient of `order` against the discrete Fourier sum of an independent time
+// history (CVODES with event location, from rest, settled), over its last whole periods of the
+// forcing's `base` order: per output, the worst relative difference over the speeds.
 std::vector<double> WorstAgainstTimeHistory(const Network& net, const std::vector<double>& speeds,
-                                            double settle_s, double tolerance) {
-  const OrderResponse r = ComputeOrderResponse(net, speeds, {3.0}, tolerance);
+                                            double settle_s, double tolerance, double order = 3.0,
+                                            double base = 3.0) {
+  const OrderResponse r = ComputeOrderResponse(net, speeds, {order}, tolerance);
   std::vector<double> worst(net.outputs.size(), 0.0);
   for (std::size_t i = 0; i < speeds.size(); ++i) {
     EXPECT_EQ(r.orbits[i].kind, OrbitStatus::Kind::kPeriodic) << speeds[i];
-    const double omega = 3.0 * speeds[i] * 2 * kPi / 60, period = 2 * kPi / omega;
+    const double omega = order * speeds[i] * 2 * kPi / 60;
+    const double period = 2 * kPi / (base * speeds[i] * 2 * kPi / 60);
     const int per_period = 2000, periods = 4;
     const double step = period / per_period;
     const double end = (std::ceil(settle_s / period) + periods) * period;
@@ -176,6 +178,30 @@ TEST(OrderResponse, AnOrbitOfStagesFrictionAndBacklashIsItsTimeHistorysFourierSu
   // is off by about jump × step there (a quarter of the step cut it 2.5 to 7 times), the orbit
   // is not.
   EXPECT_LT(worst[0], 1e-3);
+}
+
+TEST(OrderResponse, ASuperharmonicOfAnOrbitIsItsTimeHistorysFourierSum) {
+  // The hardening spring forced at order 2, just below its lower fold (one stable orbit, swinging
+  // into the stiff stage): order 6 is no torque's, but the orbit has it.
+  const auto model = testing::ShippedModel("hardening_spring");
+  const Network net =
+      model->Assemble(model->NominalParameters().data(),
+                      {model->FindSignal("g.torque"), model->FindSignal("m.angle")});
+  EXPECT_EQ(WhyNoOrderResponse(net, {6.0}), "");
+  EXPECT_EQ(WhyNoOrderResponse(net, {3.0}),
+            "order 3 is not a whole multiple of the forcing's base order 2: a periodic orbit has "
+            "no part at it");
+  const OrderResponse r = ComputeOrderResponse(net, {980.0}, {2.0, 6.0});
+  EXPECT_GT(r.amplitude[0][1][0], 1e-3 * r.amplitude[0][0][0]);  // not a rounding residue
+  const std::vector<double> worst = WorstAgainstTimeHistory(net, {980.0}, 14.0, 1e-11, 6.0, 2.0);
+  std::cout << "[ order response ] hardening spring at 980 rpm, order 6 (forced at 2): |6|/|2| "
+            << r.amplitude[0][1][0] / r.amplitude[0][0][0] << ", exact orbit vs. time "
+            << "history's Fourier sum, worst rel. g.torque " << worst[0] << ", m.angle " << worst[1]
+            << "\n";
+  // (Settled for 14 s: ζ = 0.01 at 32 Hz decays by e^−28. The torque's slope jumps at the break:
+  // a sum of samples is off by about that jump × step², the orbit is not.)
+  EXPECT_LT(worst[1], 1e-7);
+  EXPECT_LT(worst[0], 1e-5);
 }
 
 TEST(OrderResponse, AnOrbitOfSmoothFrictionIsItsTimeHistorysFourierSum) {

@@ -128,6 +128,11 @@ TEST(TorsionFit, BadFlagsParametersAndDataStopBeforeTheFit) {
   fs::create_directories(dir.path);
   const std::string data = Measured(dir.path).string();
   std::ofstream(dir.path / "bad.csv") << "speed_rpm,signal,order,amplitude\n1000,g.torque,3,x\n";
+  std::ofstream(dir.path / "one.csv") << "speed_rpm,signal,order,amplitude\n1000,g.torque,3,12\n";
+  std::ofstream(dir.path / "dead.csv")
+      << "speed_rpm,signal,order,amplitude\n1000,g.torque,3,0\n1200,g.torque,3,0\n"
+      << "1400,g.torque,3,0\n";
+  const std::string one = (dir.path / "one.csv").string(), dead = (dir.path / "dead.csv").string();
   const std::string base = Model("psptsTMF") + " --out " + (dir.path / "out").string();
   const std::pair<std::string, std::string> cases[] = {
       {" --data " + data + " --fit k_pss",
@@ -143,6 +148,12 @@ TEST(TorsionFit, BadFlagsParametersAndDataStopBeforeTheFit) {
        (dir.path / "bad.csv").string() + ":2:17: amplitude: 'x' is not a finite number"},
       {" --data " + (dir.path / "none.csv").string() + " --fit k_ps", "cannot read the data file"},
       {" --data " + data + " --fit T_m --scenario high", "'T_m' is a fixed parameter"},
+      {" --data " + data + " --fit k_ps,", "--fit: an empty name in 'k_ps,': a comma too many?"},
+      {" --data " + data + " --fit k_ps --set k_ps=1", "--set k_ps: 1 lies outside the bounds"},
+      {" --data " + one + " --fit k_ps,c_ps",
+       one + ":2:1: 1 measured value(s) (amplitudes and phases) for 2 fitted parameter(s)"},
+      {" --data " + dead + " --fit k_ps",
+       dead + ":2:1: amplitude: every amplitude of g.torque is 0: a dead sensor?"},
   };
   for (const auto& [args, message] : cases) {
     const CommandResult run = Fit(base + args);

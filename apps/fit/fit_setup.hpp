@@ -18,6 +18,11 @@ namespace torsion::fit {
 // parameter, named once, that no scenario sets.
 std::vector<int> FittedParameters(const Model& model, const std::string& list,
                                   const std::string& key);
+// A fitted parameter given a start outside its bounds (`set`: the names --set gave) is refused
+// with a UsageError naming `key` and it, not clipped onto the bound.
+void CheckStarts(const Model& model, const std::vector<double>& params,
+                 const std::vector<int>& fitted, const std::vector<std::string>& set,
+                 const std::string& key);
 // `files`, else study.fit.data (relative to the model file).
 std::vector<std::string> DataFiles(const Model& model, const std::vector<std::string>& files,
                                    const std::string& key);

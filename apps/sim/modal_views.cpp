@@ -83,16 +83,48 @@ bool AboveUndamped(const Mode& m) {
   return std::round(m.damped_frequency_hz * 1e3) > std::round(m.frequency_hz * 1e3);
 }
 
+// The names of the couplings with laws, in the order of Network::laws.
+std::vector<std::string> LawNames(const Model& model) {
+  std::vector<std::string> names;
+  for (const auto& c : model.spec().couplings)
+    if (c.HasLaw()) names.push_back(c.name);
+  return names;
+}
+
+// Where the laws were linearized, and on which slope each sits: "(linearized at the operating
+// point …: ps 38000 N·m/rad at 0.1587 rad, g 100000 N·m/rad at 0.0045 rad; friction left out)".
+std::string LinearizationNote(const Model& model, const LawSlopes& slopes, Linearization at) {
+  const std::vector<std::string> names = LawNames(model);
+  std::ostringstream note;  // six digits: a slope and a twist as a reader compares them
+  note.precision(6);
+  note << (at == Linearization::kOperatingPoint
+               ? "(linearized at the operating point, the static state under the mean torque"
+               : "(linearized with every law at its first contact slope, gaps closed")
+       << ": ";
+  for (std::size_t l = 0; l < names.size(); ++l) {
+    note << (l ? ", " : "") << names[l] << " " << slopes.stiffness[l] << " N·m/rad";
+    if (at == Linearization::kOperatingPoint)
+      note << " at " << slopes.twist[l] << " rad"
+           << (slopes.in_gap[l] ? " (in its gap: its first contact slope)" : "");
+  }
+  note << "; friction left out"
+       << (at == Linearization::kOperatingPoint
+               ? "; --linearize first-stage for every law at its first slope)"
+               : ")");
+  return note.str();
+}
+
 }  // namespace
 
-int Modes(const Analysis& setup, double speed_rpm, bool json) {
-  // A model with coupling laws: the modes of its linearization about the static state; with
-  // centrifugal pendulums, at one engine speed.
-  const Network net =
-      setup.model->Assemble(setup.parameters.data(), {}).Linearized().AtSpeed(speed_rpm);
+int Modes(const Analysis& setup, double speed_rpm, Linearization at, bool json) {
+  // A model with coupling laws: the modes of its linearization about the operating point (or
+  // first contact); with centrifugal pendulums, at one engine speed.
+  const Network nonlinear = setup.model->Assemble(setup.parameters.data(), {}).AtSpeed(speed_rpm);
+  const LawSlopes slopes = nonlinear.Slopes(at);
+  const Network net = nonlinear.Linearized(slopes);
   const auto modes = ComputeModes(net, net.rigid_modes);
-  if (!json && setup.model->physics() != NetworkPhysics::kLinear)
-    std::cout << "(linearized: stages at their first slope, gaps closed, friction left out)\n";
+  if (!json && !nonlinear.laws.empty())
+    std::cout << LinearizationNote(*setup.model, slopes, at) << "\n";
   if (!json && setup.model->has_pendulums())
     std::cout << "(at " << FormatNumber(speed_rpm)
               << " rpm: the centrifugal pendulums make the modes depend on the speed)\n";
@@ -113,6 +145,20 @@ int Modes(const Analysis& setup, double speed_rpm, bool json) {
     }
     nlohmann::ordered_json doc{{"model", setup.model->name()}};
     if (setup.model->has_pendulums()) doc["speed_rpm"] = speed_rpm;
+    if (!nonlinear.laws.empty()) {
+      doc["linearized_at"] =
+          at == Linearization::kOperatingPoint ? "operating-point" : "first-stage";
+      nlohmann::ordered_json laws;
+      const std::vector<std::string> names = LawNames(*setup.model);
+      for (std::size_t l = 0; l < names.size(); ++l) {
+        laws[names[l]] = {{"stiffness", slopes.stiffness[l]}, {"damping", slopes.damping[l]}};
+        if (at == Linearization::kOperatingPoint) {
+          laws[names[l]]["twist"] = slopes.twist[l];
+          laws[names[l]]["in_gap"] = static_cast<bool>(slopes.in_gap[l]);
+        }
+      }
+      doc["laws"] = laws;
+    }
     doc["modes"] = list;
     std::cout << doc.dump(2) << "\n";
     return 0;
@@ -166,21 +212,24 @@ struct CampbellView {
   // Where strain energy lives: the couplings, and the pendulums' centrifugal stiffness.
   std::vector<std::string> springs;
   std::string label, base, cross;  // the scenario, the two CSV files' base names
+  Linearization at;
 };
 
-CampbellView MakeCampbellView(const Analysis& setup, const std::string& orders_text) {
+CampbellView MakeCampbellView(const Analysis& setup, const std::string& orders_text,
+                              Linearization at) {
   const Model& model = *setup.model;
-  const Network net = model.Assemble(setup.parameters.data(), {}).Linearized();
-  CampbellView v{setup, model, ParseOrders(orders_text, net), {}, {}, {}, {}, {}, {}, {}};
-  v.campbell = ComputeCampbell(net, setup.speeds.Speeds(), v.orders);
+  const Network net = model.Assemble(setup.parameters.data(), {});
+  CampbellView v{setup, model, ParseOrders(orders_text, net), {}, {}, {}, {}, {}, {}, {}, at};
+  v.campbell = ComputeCampbell(net, setup.speeds.Speeds(), v.orders, at);
   for (const auto& m : v.campbell.modes) {
-    v.energy.push_back(ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm));
+    v.energy.push_back(
+        ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm, at));
     // A rigid-body mode strains no spring: what the shares would spread is rounding.
     if (m.rigid_body) std::fill(v.energy.back().strain.begin(), v.energy.back().strain.end(), 0.0);
   }
   for (const auto& x : v.campbell.crossings)
     v.crossing_energy.push_back(
-        ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm));
+        ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm, at));
   for (const auto& c : model.spec().couplings) v.springs.push_back(c.name);
   for (const auto& p : model.spec().pendulums) v.springs.push_back(p.name);
   v.label = ScenarioLabel(setup.scenario);
@@ -322,8 +371,10 @@ void PrintCampbell(const CampbellView& v) {
   std::cout << v.model.name() << ": Campbell diagram, scenario " << v.label << ", "
             << setup.speeds.from_rpm << "–" << setup.speeds.to_rpm << " rpm\n";
   if (campbell.speed_dependent)
-    std::cout << "(centrifugal pendulums: the modes change with the speed; listed at "
-              << setup.speeds.from_rpm << " rpm, each crossing's shares at its own speed)\n";
+    std::cout << "(the modes change with the speed; listed at " << setup.speeds.from_rpm
+              << " rpm, each crossing's shares at its own speed)\n";
+  const Network net = v.model.Assemble(setup.parameters.data(), {}).AtSpeed(setup.speeds.from_rpm);
+  if (!net.laws.empty()) std::cout << LinearizationNote(v.model, net.Slopes(v.at), v.at) << "\n";
   for (std::size_t k = 0; k < modes.size(); ++k) {
     std::ostringstream line;
     line << "mode " << std::setw(2) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)
@@ -347,9 +398,9 @@ void PrintCampbell(const CampbellView& v) {
 
 }  // namespace
 
-int CampbellDiagram(const Analysis& setup, const std::string& orders_text, bool json,
-                    const std::string& out) {
-  const CampbellView view = MakeCampbellView(setup, orders_text);
+int CampbellDiagram(const Analysis& setup, const std::string& orders_text, Linearization at,
+                    bool json, const std::string& out) {
+  const CampbellView view = MakeCampbellView(setup, orders_text, at);
   const std::string dir = out.empty() ? ResultsDir(*setup.model) : out;
   WriteCampbellTables(view, dir);
   PlotCampbell(view, dir);

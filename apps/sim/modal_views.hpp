@@ -13,10 +13,11 @@ namespace torsion::app {
 // range "FROM:TO:STEP". Throws ModelError naming --orders.
 std::vector<double> ParseOrders(const std::string& text, const Network& net);
 
-// `speed_rpm`: where a model with centrifugal pendulums is linearized (others ignore it).
-int Modes(const Analysis& setup, double speed_rpm, bool json);
+// `speed_rpm`: where a model with centrifugal pendulums is linearized (others ignore it); `at`:
+// where a model with coupling laws is.
+int Modes(const Analysis& setup, double speed_rpm, Linearization at, bool json);
 // orders: "" (the model's torque orders), a list "2,4,6" or a range "FROM:TO:STEP".
-int CampbellDiagram(const Analysis& setup, const std::string& orders, bool json,
+int CampbellDiagram(const Analysis& setup, const std::string& orders, Linearization at, bool json,
                     const std::string& out);
 
 }  // namespace torsion::app

@@ -1,5 +1,6 @@
 #include "order_response_view.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -35,7 +36,14 @@ void WriteOrderResponse(const Analysis& setup, const std::string& orders_text,
             << "\n";
   WriteFileAtomic(dir + "/orders.csv", csv.str());
   // The coupling torques' orders against speed, one curve each (gnuplot picks the rows).
+  // The log axis spans six decades below the largest amplitude: an order a linear stretch of
+  // the orbit leaves at rounding (1e-15) would otherwise take most of the plot.
+  double largest = 0.0;
+  for (const auto& signal : r.amplitude)
+    for (const auto& order : signal)
+      for (double a : order) largest = std::max(largest, a);
   std::ostringstream plot;
+  if (largest > 0) plot << "set yrange [" << 1e-6 * largest << ":*]\n";
   plot << "set title '" << model.name() << ": order responses"
        << (orbits ? " of the periodic orbits" : "") << " (" << ScenarioLabel(setup.scenario)
        << ")' noenhanced\nset xlabel 'engine speed [rpm]'\n"

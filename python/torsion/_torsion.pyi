@@ -66,7 +66,8 @@ class Model:
                   tolerance: float = 1e-8) -> Evaluator: ...
     def modes(self, *, rpm: Optional[float] = None, scenario: Optional[str] = None,
               set: Dict[str, float] = ...,
-              design: Optional[ArrayLike] = None) -> List[Dict[str, Any]]: ...
+              design: Optional[ArrayLike] = None,
+              linearize: str = "operating-point") -> List[Dict[str, Any]]: ...
     def time_history(self, rpm: float, *, end: Optional[float] = None, step: float = 1e-3,
                      signals: Optional[Sequence[str]] = None, scenario: Optional[str] = None,
                      set: Dict[str, float] = ..., design: Optional[ArrayLike] = None,

@@ -21,6 +21,10 @@ def truck():
 
 
 CASES = [
+    ("keyword_typo", lambda m: m.modes(scenaro="low"), TypeError,
+     "modes\\(\\): unknown keyword 'scenaro' \\(did you mean 'scenario'\\?\\)"),
+    ("keyword_typo_evaluator", lambda m: m.evaluator(tolerence=1e-9), TypeError,
+     "unknown keyword 'tolerence' \\(did you mean 'tolerance'\\?\\)"),
     ("set_nan", lambda m: m.evaluator(set={"J_s": math.nan}), torsion.UsageError,
      "J_s: J_s = nan is not a finite number"),
     ("set_unknown", lambda m: m.evaluator(set={"J_x": 1.0}), torsion.UsageError,

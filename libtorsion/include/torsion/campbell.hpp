@@ -27,10 +27,10 @@ struct ModeEnergy {
 };
 
 /// Energy shares of an undamped mode shape given per inertia node (Mode::shape): ½φ_i(Mφ)_i and
-/// ½Σk·x² over each coupling's springs in the shape (laws at their first slope), and over each
-/// pendulum's swing with its stiffness at `speed_rpm`.
+/// ½Σk·x² over each coupling's springs in the shape (laws at the slopes the modes were taken
+/// with, `at`), and over each pendulum's swing with its stiffness at `speed_rpm`.
 ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape,
-                       double speed_rpm = 0.0);
+                       double speed_rpm = 0.0, Linearization at = Linearization::kOperatingPoint);
 
 /// Where an engine order's line meets a mode's frequency.
 struct CampbellCrossing {
@@ -52,11 +52,13 @@ struct Campbell {
   std::vector<CampbellCrossing> crossings;          ///< by speed
 };
 
-/// The modes at every speed of the grid (once, when the network does not depend on the speed)
-/// and the crossings of every order line with every elastic mode, located between grid speeds
+/// The modes at every speed of the grid (once, when the network does not depend on the speed),
+/// a network with laws linearized `at` each speed's operating point or first contact, and the
+/// crossings of every order line with every elastic mode, located between grid speeds
 /// by linear interpolation of f_mode(n) − order·n/60 (exact for constant f). With pendulums the
 /// modes are sorted by frequency at each speed: where two would cross they veer apart instead.
 Campbell ComputeCampbell(const Network& net, const std::vector<double>& speeds_rpm,
-                         const std::vector<double>& orders);
+                         const std::vector<double>& orders,
+                         Linearization at = Linearization::kOperatingPoint);
 
 }  // namespace torsion

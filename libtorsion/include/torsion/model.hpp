@@ -131,8 +131,10 @@ class Model {
   /// The inertia matrix over the inertia nodes (shafts' own inertia included) and, for a shape
   /// given per node, Σ k·x² over each coupling's springs (a shaft's elements summed).
   Eigen::MatrixXd NodeInertiaMatrix(const double* params) const;
-  /// Per coupling, Σ k·x² of the shape's twists over its springs.
-  std::vector<double> CouplingStrain(const double* params, const Eigen::VectorXd& shape) const;
+  /// Per coupling, Σ k·x² of the shape's twists over its springs; a law's k is its first slope
+  /// or, given `slopes` (Network::Slopes, the laws in the couplings' order), the one there.
+  std::vector<double> CouplingStrain(const double* params, const Eigen::VectorXd& shape,
+                                     const LawSlopes* slopes = nullptr) const;
   /// Per pendulum, m·R·r·Ω²·φ² of the shape's swing at this engine speed.
   std::vector<double> PendulumStrain(const double* params, const Eigen::VectorXd& shape,
                                      double speed_rpm) const;
@@ -218,6 +220,7 @@ class Model {
     int dof;
     ValueRef value;
     SpeedTable table;
+    bool balance = false;  ///< `mean: balance`: value and table unused
   };
   struct Harmonic {
     int dof;

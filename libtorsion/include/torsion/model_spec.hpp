@@ -161,10 +161,13 @@ struct HarmonicSpec {
 
 /// A torque source on a node: mean + Σ amplitude·sin(order·ω·t + phase), plus a profile in time.
 struct TorqueSpec {
-  std::string name;                     ///< its name in the model file
-  std::string node;                     ///< the inertia node it acts on
-  SourceMark node_mark;                 ///< where its `node` stands in the model file
-  ValueSpec mean;                       ///< N·m
+  std::string name;      ///< its name in the model file
+  std::string node;      ///< the inertia node it acts on
+  SourceMark node_mark;  ///< where its `node` stands in the model file
+  ValueSpec mean;        ///< N·m
+  /// `mean: balance`: the mean is what balances the free part the torque acts on (Network::
+  /// BalanceMeanTorque); `mean` then only marks where it stands.
+  bool balance = false;
   std::vector<HarmonicSpec> harmonics;  ///< the periodic part
   TimeProfile profile;                  ///< added in time histories and run-ups only; empty: none
   SourceMark profile_mark;              ///< where its `profile` stands in the model file

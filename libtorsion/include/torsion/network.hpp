@@ -43,6 +43,21 @@ enum class NetworkPhysics {
   kSmooth,           ///< tanh or LuGre friction: only an integrator
 };
 
+/// Where a network with laws is linearized for its modes: at the operating point (the static
+/// state under the mean torque, each law on the slope it sits on there) or with every law at
+/// its first contact slope (the soft first stage of a DMF, gaps closed).
+enum class Linearization { kOperatingPoint, kFirstStage };
+
+/// Per law: the spring's slope and the damper it is linearized with, its twist there, and
+/// whether that twist lies in a gap (no mean torque through the coupling: its first contact
+/// slope is taken instead of none).
+struct LawSlopes {
+  std::vector<double> stiffness;  ///< per law, the slope its spring is linearized with [N·m/rad]
+  std::vector<double> damping;    ///< per law, its damper there [N·m·s/rad]
+  std::vector<double> twist;      ///< per law, its twist there [rad] (the operating point only)
+  std::vector<bool> in_gap;       ///< per law, whether that twist lies in its gap
+};
+
 /// One design of a model, assembled (see the file's description).
 struct Network {
   /// A harmonic torque of one engine order.
@@ -88,6 +103,10 @@ struct Network {
   std::vector<TimeTorque> time_torques;    ///< the torques against time
   std::vector<Output> outputs;             ///< the output signals
   std::vector<CouplingLaw> laws;           ///< the coupling laws (stages, backlash, friction)
+  /// The torques whose mean balances the free parts (`mean: balance`): each one's direction
+  /// over the degrees of freedom, and the mean it was given [N·m] (BalanceMeanTorque).
+  std::vector<Eigen::VectorXd> balance_directions;
+  std::vector<double> balanced_means;  ///< per balancing torque, its mean [N·m]
   /// Angles of the inertia nodes = node_map·q, when gears tie nodes together or massless nodes
   /// are condensed out; empty when the degrees of freedom are the nodes themselves.
   Eigen::MatrixXd node_map;
@@ -108,7 +127,15 @@ struct Network {
   Network AtSpeed(double speed_rpm) const;
   /// What the laws need of a solver.
   NetworkPhysics Physics() const;
+  /// The harmonics' base order as a fraction {g, q}: g/q is the largest order of which every
+  /// harmonic's is a whole multiple, for the smallest denominator q ≤ 120 (half orders: q = 2).
+  /// {0, 1} with no harmonics, or none such.
+  std::pair<long, long> BaseOrder() const;
 
+  /// Gives the balancing torques the means that make Φᵀ f_mean = 0 along every rigid mode Φ (in
+  /// the least-squares sense when they cannot: MeanTorqueBalanced then says so). Model::
+  /// Assemble and AtSpeed (after adding tabled means) call it.
+  void BalanceMeanTorque();
   /// The number of degrees of freedom n.
   int dofs() const { return static_cast<int>(M.rows()); }
   /// From the current coordinates to q with θ = map·q (gears, static condensation): matrices
@@ -138,10 +165,19 @@ struct Network {
   /// stiffness near the static state, for the grounding check and the reference point of the
   /// statistics of nonlinear networks.
   Eigen::MatrixXd ReferenceStiffness() const;
-  /// The linear network about the reference state: every law's spring at that first slope and
-  /// its damper as in contact, friction left out (as if sliding, or as if absent). What modes
-  /// of a network with laws mean: the small vibrations about its static state.
-  Network Linearized() const;
+  /// The static state of the network with its laws under the mean torque: K θ + Σ twistᵀ·S(x)
+  /// = f_mean (friction carrying none of it), M-orthogonal to the rigid modes of a free
+  /// network. Call it on a network at one speed (no K_speed).
+  Eigen::VectorXd OperatingAngles() const;
+  /// The slope and damping each law is linearized with, at the operating point or at first
+  /// contact.
+  LawSlopes Slopes(Linearization at) const;
+  /// The linear network with each law's spring and damper at `slopes`, friction left out (as if
+  /// sliding, or as if absent). What modes of a network with laws mean: the small vibrations
+  /// about a state. A network with no laws is returned as it is.
+  Network Linearized(const LawSlopes& slopes) const;
+  /// The linear network with the slopes `at` gives (Slopes, then Linearized).
+  Network Linearized(Linearization at) const { return Linearized(Slopes(at)); }
   /// Every output row over x (outputs × states), and every output at the static response.
   Eigen::MatrixXd OutputRows() const;
   /// Every output at the static response.

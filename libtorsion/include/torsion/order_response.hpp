@@ -30,18 +30,22 @@ struct OrderResponse {
   std::vector<OrbitStatus> orbits;
 };
 
-/// Throws std::invalid_argument for an order no torque excites in a network with coupling laws,
-/// or where the steady state cannot be solved at some speed. `integrator_tolerance`: CVODES's, for
-/// smooth laws.
+/// Throws std::invalid_argument where the steady state cannot be solved at some speed. With
+/// coupling laws, every order that WhyNoOrderResponse accepts is the orbit's Fourier part.
+/// `integrator_tolerance`: CVODES's, for smooth laws.
 OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>& speeds_rpm,
                                    const std::vector<double>& orders,
                                    double integrator_tolerance = 1e-8);
 
-/// The orders some harmonic torque of `net` excites, ascending.
+/// The orders some harmonic torque of `net` excites, ascending; an order whose torques cancel
+/// to rounding (an engine's firing order on a rigid crank) is none. Torques per (rad/s)² count
+/// at 100 rad/s.
 std::vector<double> ExcitedOrders(const Network& net);
 
-/// Why no order response of these orders is computed ("" if it is): an order no torque excites
-/// (its response would be 0: asked for, a mistake). For the callers' messages.
+/// Why no order response of these orders is computed ("" if it is): for a linear network, an
+/// order no torque excites (its response would be 0: asked for, a mistake); with coupling laws,
+/// one that is not a whole multiple of the forcing's base order (the orbit's superharmonics
+/// are). For the callers' messages.
 std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders);
 
 }  // namespace torsion

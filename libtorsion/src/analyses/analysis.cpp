@@ -83,6 +83,11 @@ Analysis ResolveAnalysis(std::shared_ptr<const Model> model, const AnalysisReque
     a.protocol.kind = *request.protocol;
   }
   if (request.duration_s) a.protocol.duration_s = *request.duration_s;
+  // A window asked for where there is none: refused, not ignored (and never unchecked).
+  if (request.duration_s && a.protocol.kind == Protocol::Kind::kSteady)
+    throw UsageError(keys.duration,
+                     "has no effect with the steady protocol (a periodic orbit has no window): "
+                     "give the transient protocol too, or leave it out");
   FailIf(a.protocol.Check(), keys.duration);
   a.speeds = m.speeds();
   if (request.speeds) {

@@ -5,12 +5,13 @@
 namespace torsion {
 
 ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape,
-                       double speed_rpm) {
+                       double speed_rpm, Linearization at) {
   // φ_i·(Mφ)_i per node: the kinetic energy's share even with a shaft's coupled inertia.
   const Eigen::VectorXd momentum = model.NodeInertiaMatrix(params) * shape;
   ModeEnergy e;
   for (Eigen::Index i = 0; i < shape.size(); ++i) e.kinetic.push_back(shape(i) * momentum(i));
-  e.strain = model.CouplingStrain(params, shape);
+  const LawSlopes slopes = model.Assemble(params, {}).AtSpeed(speed_rpm).Slopes(at);
+  e.strain = model.CouplingStrain(params, shape, &slopes);
   for (const double strain : model.PendulumStrain(params, shape, speed_rpm))
     e.strain.push_back(strain);
   auto normalize = [](std::vector<double>& v) {
@@ -26,7 +27,7 @@ ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::Ve
 }
 
 Campbell ComputeCampbell(const Network& net, const std::vector<double>& speeds_rpm,
-                         const std::vector<double>& orders) {
+                         const std::vector<double>& orders, Linearization lin) {
   Campbell c;
   c.speeds_rpm = speeds_rpm;
   c.orders = orders;
@@ -35,7 +36,7 @@ Campbell ComputeCampbell(const Network& net, const std::vector<double>& speeds_r
   // Modes per speed; one set for all when they do not change.
   std::vector<std::vector<Mode>> at;
   for (std::size_t s = 0; s < (c.speed_dependent ? speeds_rpm.size() : 1); ++s)
-    at.push_back(ComputeModes(net.AtSpeed(speeds_rpm[s]), net.rigid_modes));
+    at.push_back(ComputeModes(net.AtSpeed(speeds_rpm[s]).Linearized(lin), net.rigid_modes));
   auto modes_at = [&](std::size_t s) -> const std::vector<Mode>& {
     return at[c.speed_dependent ? s : 0];
   };

@@ -71,15 +71,41 @@ void OrbitResponse(const Network& net, double tolerance, OrderResponse& r) {
 }  // namespace
 
 std::vector<double> ExcitedOrders(const Network& net) {
+  // An order whose torques cancel (the cylinders of a rigid crank, summed in their firing
+  // order: orders 0.5, 1, 1.5 of a four-cylinder) leaves rounding behind, not an excitation.
+  auto size = [](const Network::Harmonic& h) {
+    double s = h.torque.cwiseAbs().maxCoeff();
+    if (h.torque_speed.size() > 0) s = std::max(s, 1e4 * h.torque_speed.cwiseAbs().maxCoeff());
+    return s;
+  };
+  double largest = 0.0;
+  for (const auto& h : net.harmonics) largest = std::max(largest, size(h));
   std::set<double> orders;
-  for (const auto& h : net.harmonics) orders.insert(h.order);
+  for (const auto& h : net.harmonics)
+    if (size(h) > 1e-9 * largest) orders.insert(h.order);
   return {orders.begin(), orders.end()};
+}
+
+// Is `order` a whole multiple of the base order g/q: order·q/g whole?
+bool OfTheBaseOrder(const Network& net, double order) {
+  const auto [g, q] = net.BaseOrder();
+  if (g == 0) return false;
+  const double multiple = order * static_cast<double>(q) / static_cast<double>(g);
+  return multiple >= 0.5 && std::abs(multiple - std::round(multiple)) <= 1e-9 * multiple;
 }
 
 std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders) {
   const std::vector<double> excited = ExcitedOrders(net);
   for (double q : orders) {
     if (std::find(excited.begin(), excited.end(), q) != excited.end()) continue;
+    // A nonlinear orbit has a part at every multiple of the forcing's base order.
+    if (!net.IsLinear() && OfTheBaseOrder(net, q)) continue;
+    if (!net.IsLinear()) {
+      const auto [g, d] = net.BaseOrder();
+      return "order " + ShortestText(q) + " is not a whole multiple of the forcing's base order " +
+             ShortestText(static_cast<double>(g) / static_cast<double>(d)) +
+             ": a periodic orbit has no part at it";
+    }
     std::string list;
     for (double e : excited) list += (list.empty() ? "" : ", ") + ShortestText(e);
     return "no torque of the model excites order " + ShortestText(q) + " (its orders: " + list +
@@ -97,9 +123,16 @@ OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>
   r.phase.assign(net.outputs.size(), zeros);
   if (net.IsLinear()) {
     LinearResponse(net, r);
-  } else {
-    OrbitResponse(net, integrator_tolerance, r);
+    return r;
   }
+  // An order no torque excites (a superharmonic of the orbit): a torque of that order that is
+  // zero everywhere, so that the march carries its oscillator and the Fourier sums include it.
+  Network with = net;
+  for (double q : orders)
+    if (std::none_of(with.harmonics.begin(), with.harmonics.end(),
+                     [&](const Network::Harmonic& h) { return h.order == q; }))
+      with.harmonics.push_back({q, Eigen::VectorXcd::Zero(net.dofs()), {}});
+  OrbitResponse(with, integrator_tolerance, r);
   return r;
 }
 

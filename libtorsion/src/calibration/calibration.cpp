@@ -252,7 +252,8 @@ void Uncertainty(const FitResiduals& residuals, const Scaling& scaling, const Fi
     for (int j = 0; j < np; ++j) r.correlation[i][j] /= r.standard_errors[i] * r.standard_errors[j];
 }
 
-// The fitted parameters' names, bounds and first start (the model's values within the bounds).
+// The fitted parameters' names, bounds and first start (the model's values within the bounds: a
+// nominal outside them, which the model warns of, starts on the bound).
 FitResult Prepared(const Model& model, const std::vector<double>& base,
                    const std::vector<int>& fitted, const FitOptions& options) {
   std::string invalid;

@@ -1,5 +1,6 @@
 // The cells of a line of a measured-data CSV file, each with the column where it starts (for
-// errors at file:line:col). No quoting: every value is a number or a name.
+// errors at file:line:col). No quoting: every value is a number or a name. A leading UTF-8 byte
+// order mark is skipped.
 #pragma once
 
 #include <string>

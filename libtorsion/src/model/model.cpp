@@ -189,6 +189,7 @@ Network Model::Assemble(const double* params, const std::vector<int>& signals) c
   if (reduced_) net.ChangeCoordinates(NodeMap(params, net.K));
   net.rigid_modes = FindFreeParts(params).count;
   AddModalDamping(params, net);
+  net.BalanceMeanTorque();
   return net;
 }
 
@@ -239,7 +240,9 @@ Network Model::AssembleNodes(const double* params, const std::vector<int>& signa
     return e;
   };
   for (const auto& t : mean_torques_) {
-    if (t.table.empty())
+    if (t.balance)
+      net.balance_directions.push_back(unit(t.dof));
+    else if (t.table.empty())
       net.mean_torque(t.dof) += t.value.Get(params);
     else
       net.speed_torques.push_back({-1, unit(t.dof), t.table, SpeedTable::Constant(0.0)});

@@ -1,5 +1,6 @@
 #include "model/model_compiler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <tuple>
@@ -61,6 +62,13 @@ ValueRef ModelCompiler::ResolveValue(const ValueSpec& value, bool positive, bool
   return ref;
 }
 
+void ModelCompiler::WarnOutside(const ValueSpec& spec, const ValueRef& value, double low,
+                                double high, const std::string& what) {
+  const double v = value.Get(nominal_.data());
+  if (v < low || v > high)
+    warnings_.push_back(LocatedText(spec.mark, spec.key_path, ShortestText(v) + ": " + what));
+}
+
 // Design parameters first, then fixed ones; one namespace.
 void ModelCompiler::CompileParameters() {
   auto add = [&](const std::string& name, double value, const SourceMark& mark) {
@@ -96,6 +104,10 @@ void ModelCompiler::CompileNodes() {
     inertia_.push_back(
         massless ? ValueRef{}
                  : ResolveValue(n.inertia, true, false, "inertia of node '" + n.name + "'"));
+    if (!massless)
+      WarnOutside(n.inertia, inertia_.back(), 1e-9, 1e7,
+                  "an inertia [kg·m²] no driveline part has (a gear 1e-3, a flywheel 1, a truck "
+                  "1e4); a node without inertia is written 0 (massless, condensed out)");
   }
   if (dof_names_.empty())
     throw ModelError(SourceMark{spec_.file, 0, 0}, "nodes", "the model has no inertia node");
@@ -200,11 +212,19 @@ void ModelCompiler::CompileTorques() {
       throw ModelError(
           t.node_mark, path + ".on",
           "a torque on shaft '" + t.node + "' has no effect: the shaft's motion is prescribed");
-    mean_torques_.push_back({dof, ResolveTabled(t.mean), t.mean.table});
+    mean_torques_.push_back(
+        {dof, t.balance ? ValueRef{} : ResolveTabled(t.mean), t.mean.table, t.balance});
     if (!t.profile.empty()) {
       if (const std::string problem = t.profile.Problem(); !problem.empty())
         throw ModelError(t.profile_mark, path + ".profile", problem);
       profiles_.emplace_back(dof, t.profile);
+      double largest = 0.0;
+      for (double v : t.profile.value) largest = std::max(largest, std::abs(v));
+      if (largest > 1e7)
+        warnings_.push_back(LocatedText(t.profile_mark, path + ".profile",
+                                        "a torque of " + ShortestText(largest) +
+                                            " N·m: ten times a ship engine's (the values are "
+                                            "in N·m)"));
       warnings_.push_back(LocatedText(t.profile_mark, path + ".profile",
                                       "acts in time histories and run-ups (--time, --runup); "
                                       "evaluations, sweeps and studies leave it out"));

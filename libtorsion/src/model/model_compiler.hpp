@@ -40,11 +40,16 @@ class ModelCompiler : private Model {
   void CheckStudy() const;
   void CheckValues();
   void CheckGrounded();
+  void CheckBalancingTorques(const Network& net) const;
   void CheckModalDamping() const;
 
   // A value as a constant or a parameter index; records what the parameter must satisfy.
   ValueRef ResolveValue(const ValueSpec& value, bool positive, bool non_negative,
                         const std::string& used_as);
+  // Warns, at the value's key, when its nominal value lies outside [low, high] (`what` says why
+  // that is implausible and in which unit it is meant): legal, but hardly what was meant.
+  void WarnOutside(const ValueSpec& spec, const ValueRef& value, double low, double high,
+                   const std::string& what);
   // A torque value: its ValueRef, or (a table) a constant 0 with the table checked.
   ValueRef ResolveTabled(const ValueSpec& value);
   int NodeDof(const std::string& name, const SourceMark& mark, const std::string& path) const;

@@ -44,6 +44,11 @@ void internal::ModelCompiler::CompileEngines() {
     engine.bore = ResolveValue(e.bore, true, false, "bore" + of);
     engine.stroke = ResolveValue(e.stroke, true, false, "stroke" + of);
     engine.conrod = ResolveValue(e.conrod, true, false, "conrod" + of);
+    const std::string in_metres =
+        " no engine has: the crank train's lengths are in metres (79 mm is 0.079)";
+    WarnOutside(e.bore, engine.bore, 0.005, 1.0, "a bore [m]" + in_metres);
+    WarnOutside(e.stroke, engine.stroke, 0.005, 2.5, "a stroke [m]" + in_metres);
+    WarnOutside(e.conrod, engine.conrod, 0.01, 5.0, "a connecting rod [m]" + in_metres);
     engine.mass = ResolveValue(e.reciprocating_mass, false, true, "reciprocating mass" + of);
     engine.load = ResolveValue(e.load, false, true, "load" + of);
     if (!(e.reciprocating_mass.parameter.empty() && e.reciprocating_mass.number == 0))

@@ -431,8 +431,21 @@ const std::vector<Field<TorqueSpec>> kTorqueSchema = {
        t.node_mark = ctx.MarkOf(v);
      },
      kNameJson, "the inertia node it acts on"},
-    SpeedValue("mean", false, &TorqueSpec::mean,
-               "mean torque [N·m]; a value or {table: [[rpm, N·m], …]}", "0"),
+    {"mean", false,
+     [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
+       if (v.IsScalar() && v.Scalar() == "balance") {
+         t.balance = true;
+         t.mean.mark = ctx.MarkOf(v);
+         t.mean.key_path = path;
+         return;
+       }
+       t.mean = ReadSpeedValue(ctx, v, path);
+     },
+     R"({"anyOf":[)" + kSpeedValueJson + R"(,{"const":"balance"}]})",
+     "mean torque [N·m]; a value, {table: [[rpm, N·m], …]}, or balance: the mean that balances "
+     "the free part of the network it acts on, exactly (a road load that takes the engine's "
+     "mean torque through every gear)",
+     "0"},
     {"harmonics", false,
      [](const Context& ctx, const YAML::Node& v, const std::string& path, TorqueSpec& t) {
        if (!v.IsSequence()) ctx.Fail(v, path, "expected a list, found " + Describe(v));
@@ -488,6 +501,10 @@ const std::vector<Field<EngineSpec>> kPressureSchema = {
                         ShortestText(e.pressure_degrees.back()));
          e.pressure_degrees.push_back(angle);
          e.pressure_bar.push_back(ReadNumber(ctx, v[i][1], row));
+         if (e.pressure_bar.back() < 0)
+           ctx.Fail(v[i][1], row,
+                    "an absolute cylinder pressure cannot be negative: found " + Describe(v[i][1]) +
+                        " bar");
        }
      },
      ArrayJson(ArrayJson(kNumberJson, 2, 2), 2),

@@ -25,6 +25,13 @@ void internal::ModelCompiler::CompileShaft(const CouplingSpec& spec, Coupling& k
   k.inner_diameter = ResolveValue(s.inner_diameter, false, true, "inner diameter" + of);
   k.shear_modulus = ResolveValue(s.shear_modulus, true, false, "shear modulus" + of);
   k.density = ResolveValue(s.density, false, true, "density" + of);
+  const std::string in_metres = " no shaft has: its dimensions are in metres (40 mm is 0.04)";
+  WarnOutside(s.length, k.length, 1e-3, 100.0, "a length [m]" + in_metres);
+  WarnOutside(s.outer_diameter, k.outer_diameter, 1e-3, 3.0, "a diameter [m]" + in_metres);
+  if (!LiteralZero(s.density))
+    WarnOutside(s.density, k.density, 500.0, 25000.0,
+                "a density [kg/m³] no shaft has (steel 7850, aluminium 2700); a massless shaft "
+                "is written density: 0");
   k.lumped = s.lumped;
   // Element ends: from, the internal nodes "<name>.1" … "<name>.<n−1>", to. A shaft with mass
   // gives its end nodes inertia (an `inertia: 0` end is then not massless); internal nodes of a

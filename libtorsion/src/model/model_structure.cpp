@@ -120,9 +120,12 @@ std::vector<double> Model::CouplingStiffnesses(const double* params) const {
   return k;
 }
 
-std::vector<double> Model::CouplingStrain(const double* params,
-                                          const Eigen::VectorXd& shape) const {
-  const std::vector<double> stiffness = CouplingStiffnesses(params);
+std::vector<double> Model::CouplingStrain(const double* params, const Eigen::VectorXd& shape,
+                                          const LawSlopes* slopes) const {
+  std::vector<double> stiffness = CouplingStiffnesses(params);
+  if (slopes)
+    for (std::size_t i = 0, law = 0; i < couplings_.size(); ++i)
+      if (couplings_[i].has_law) stiffness[i] = slopes->stiffness[law++];
   auto angle = [&](int node) { return node < 0 ? 0.0 : shape(node); };
   std::vector<double> strain;
   for (std::size_t i = 0; i < couplings_.size(); ++i) {
@@ -205,6 +208,37 @@ std::string Model::ForcedAnalysisProblem(const double* params) const {
   return out.str();
 }
 
+// `mean: balance` needs a free part to balance, and one such torque per free part.
+void internal::ModelCompiler::CheckBalancingTorques(const Network& net) const {
+  if (net.balance_directions.empty()) return;
+  std::vector<const TorqueSpec*> balancing;
+  for (const auto& t : spec_.torques)
+    if (t.balance) balancing.push_back(&t);
+  auto fail = [](const TorqueSpec& t, const std::string& why) {
+    throw ModelError(t.mean.mark, "torques." + t.name + ".mean", "balance: " + why);
+  };
+  if (net.rigid_modes == 0)
+    fail(*balancing[0],
+         "every node is held by a spring to a shaft, so no free part has a mean torque to "
+         "balance: give the mean as a number");
+  const Eigen::MatrixXd rigid = net.RigidModes();
+  const double scale = rigid.cwiseAbs().maxCoeff();
+  Eigen::MatrixXd drive(rigid.cols(), 0);
+  for (std::size_t b = 0; b < balancing.size(); ++b) {
+    const Eigen::VectorXd column = rigid.transpose() * net.balance_directions[b];
+    if (column.norm() <= 1e-9 * scale * net.balance_directions[b].norm())
+      fail(*balancing[b], "'" + balancing[b]->node +
+                              "' is held by a spring to a shaft: there is no free part for its "
+                              "mean to balance; give the mean as a number");
+    drive.conservativeResize(Eigen::NoChange, drive.cols() + 1);
+    drive.col(drive.cols() - 1) = column;
+    if (Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(drive).rank() < drive.cols())
+      fail(*balancing[b],
+           "it and an earlier balancing torque act on the same free part: how "
+           "they share its mean is not determined; give one of them a number");
+  }
+}
+
 // Free parts are allowed (modes, Campbell diagrams); what is held must be well held.
 void internal::ModelCompiler::CheckGrounded() {
   const FreeParts free = FindFreeParts(nominal_.data());
@@ -231,6 +265,7 @@ void internal::ModelCompiler::CheckGrounded() {
                      "a massless node is held by no spring at the nominal design: static "
                      "condensation needs a spring at every massless node");
   }
+  CheckBalancingTorques(net);
   if (free.count > 0 || net.dofs() == 0) return;
   // A tiny but positive ground stiffness: solvable, but badly conditioned.
   const Eigen::VectorXd eig = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(

@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 
 namespace torsion {
 
@@ -69,6 +71,41 @@ bool Network::MeanTorqueBalanced() const {
   return true;
 }
 
+void Network::BalanceMeanTorque() {
+  if (balance_directions.empty() || rigid_modes == 0) return;
+  const Eigen::MatrixXd rigid = RigidModes();
+  Eigen::MatrixXd directions(dofs(), balance_directions.size());
+  for (std::size_t b = 0; b < balance_directions.size(); ++b)
+    directions.col(static_cast<Eigen::Index>(b)) = balance_directions[b];
+  // Φᵀ(f + D·a) = 0: one equation per rigid mode, one unknown per balancing torque.
+  const Eigen::MatrixXd drive = rigid.transpose() * directions;
+  const Eigen::VectorXd means =
+      drive.completeOrthogonalDecomposition().solve(-rigid.transpose() * mean_torque);
+  mean_torque += directions * means;
+  balanced_means.resize(balance_directions.size(), 0.0);
+  for (std::size_t b = 0; b < balanced_means.size(); ++b) balanced_means[b] += means(b);
+}
+
+std::pair<long, long> Network::BaseOrder() const {
+  constexpr long kMaxOrderDenominator = 120;
+  if (harmonics.empty()) return {0, 1};
+  for (long q = 1; q <= kMaxOrderDenominator; ++q) {
+    long g = 0;
+    bool whole = true;
+    for (const auto& h : harmonics) {
+      const double multiple = std::abs(h.order) * static_cast<double>(q);
+      const long rounded = std::lround(multiple);
+      if (rounded == 0 || std::abs(multiple - static_cast<double>(rounded)) > 1e-9 * multiple) {
+        whole = false;
+        break;
+      }
+      g = std::gcd(g, rounded);
+    }
+    if (whole) return {g, q};
+  }
+  return {0, 1};
+}
+
 NetworkPhysics Network::Physics() const {
   NetworkPhysics physics = NetworkPhysics::kLinear;
   for (const auto& law : laws)
@@ -95,6 +132,7 @@ void Network::ChangeCoordinates(const Eigen::MatrixXd& map) {
   for (auto& law : laws) law.twist = law.twist * map;
   for (auto& t : speed_torques) t.direction = map.transpose() * t.direction;
   for (auto& t : time_torques) t.direction = map.transpose() * t.direction;
+  for (auto& d : balance_directions) d = map.transpose() * d;
   node_map = map;
 }
 
@@ -122,6 +160,7 @@ Network Network::AtSpeed(double speed_rpm) const {
     }
   }
   at.speed_torques.clear();
+  at.BalanceMeanTorque();
   return at;
 }
 
@@ -144,24 +183,6 @@ Eigen::VectorXd Network::StaticOutputs() const {
   Eigen::VectorXd values(outputs.size());
   for (std::size_t o = 0; o < outputs.size(); ++o) values(o) = outputs[o].angle.dot(theta);
   return values;
-}
-
-Network Network::Linearized() const {
-  Network linear = *this;
-  linear.K = ReferenceStiffness();
-  for (auto& output : linear.outputs) {
-    if (output.law < 0) continue;
-    const CouplingLaw& law = laws[output.law];
-    const auto [k, c] = law.elastic.FirstContact();
-    output.angle += k * law.twist;
-    output.speed += c * law.twist;
-    output.law = -1;
-  }
-  for (const auto& law : laws) {
-    StampTwist(linear.C, law.twist, law.elastic.FirstContact().second);
-  }
-  linear.laws.clear();
-  return linear;
 }
 
 }  // namespace torsion

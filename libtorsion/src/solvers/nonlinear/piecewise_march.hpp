@@ -50,8 +50,6 @@ constexpr double kPeriodicTolerance = 1e-12;
 constexpr double kRoundingChange = 1e-14;
 // Until the change over a period falls below this, the periods' sums are not kept apart.
 constexpr double kTakeBelowChange = 1e-6;
-// Orders are whole multiples of 1/q for some q up to this (half orders: q = 2).
-constexpr int kMaxOrderDenominator = 120;
 
 // Per level j, the sums of the start states of the pieces of 2^j units a regime took inside the
 // window: Σ ζ and Σ ζ ζᵀ (the pieces' integrals are applied to them once, at the end), and the
@@ -198,25 +196,12 @@ inline bool InteriorExtremum(double g0, double d0, double g1, double d1, double 
   return true;
 }
 
-// The common period of the harmonics: 2π/ω times the smallest q/g with every order a whole
-// multiple of g/q. 0 if there are none, or no q up to kMaxOrderDenominator makes them whole.
+// The common period of the harmonics: 2π/ω over their base order g/q (Network::BaseOrder). 0 if
+// there are none, or no base order.
 inline double ForcingPeriod(const Network& net, double omega) {
-  if (net.harmonics.empty() || !(omega > 0)) return 0.0;
-  for (long q = 1; q <= kMaxOrderDenominator; ++q) {
-    long g = 0;
-    bool whole = true;
-    for (const auto& h : net.harmonics) {
-      const double multiple = std::abs(h.order) * static_cast<double>(q);
-      const long rounded = std::lround(multiple);
-      if (rounded == 0 || std::abs(multiple - static_cast<double>(rounded)) > 1e-9 * multiple) {
-        whole = false;
-        break;
-      }
-      g = std::gcd(g, rounded);
-    }
-    if (whole) return 2.0 * 3.14159265358979323846 * static_cast<double>(q) / (g * omega);
-  }
-  return 0.0;
+  const auto [g, q] = net.BaseOrder();
+  if (g == 0 || !(omega > 0)) return 0.0;
+  return 2.0 * 3.14159265358979323846 * static_cast<double>(q) / (g * omega);
 }
 
 // N: the size of ζ when known at compile time (fixed-size Eigen products), else Dynamic.
