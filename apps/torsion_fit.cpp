@@ -2,6 +2,8 @@
 // their standard errors, correlations and 95% intervals, and the fitted model.
 // Command-line contract: docs/guide/programs.md ("torsion-fit"), every flag in
 // docs/reference/cli.md. Its results are written by fit/.
+#include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 
@@ -64,7 +66,17 @@ int main(int argc, char** argv) {
     const std::string dir =
         out.empty() ? app::ResultsDir(model) + "/" + app::ScenarioLabel(setup.scenario) : out;
     app::ClaimResultsFolder(dir, model);
-    fit::RunFit(run);
+    // A fit of coupling-law orbits runs for minutes: a line per start that ends.
+    const auto began = std::chrono::steady_clock::now();
+    fit::RunFit(run, [&](int ended, int starts, double best_cost) {
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      std::cerr << "\rtorsion-fit: " << ended << "/" << starts << " starts, " << std::fixed
+                << std::setprecision(1) << s << " s, ~" << s / ended * (starts - ended)
+                << " s left, best cost " << std::defaultfloat << std::setprecision(6) << best_cost
+                << "   " << std::flush;
+    });
+    std::cerr << "\n";
     fit::WriteFitFiles(run, dir);
     fit::PrintFit(run);
     std::cerr << "wrote " << dir << "/fit.json, fit.csv, fitted.yaml and the plots\n";

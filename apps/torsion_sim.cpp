@@ -463,7 +463,8 @@ void AddFlags(CLI::App& cli, SimFlags& f) {
   cli.add_option(
       "--orders", f.orders,
       "With --campbell or --runup: the engine orders, a list (2,4,6) or FROM:TO:STEP (default: "
-      "the orders of the model's torques); with --sweep: the orders whose responses to write "
+      "the orders of the model's torques); with --sweep (and --continuation): the orders whose "
+      "responses to write, with coupling laws any whole multiple of the forcing's base order "
       "(orders.csv: amplitude and phase per speed, signal and order)");
   cli.add_option("--time", f.time_rpm, "Time history at this engine speed [rpm] (CSV + plot)")
       ->check(app::Within(1e-3, 1e5));
@@ -550,12 +551,9 @@ int Run(Action action, const SimFlags& f, const Analysis& setup) {
       return app::RunUp(setup, f.runup, f.orders, f.out);
     case Action::kSweep:
       setup.Require(AnalysisNeeds::Sweep(), "--sweep");
-      if (f.continuation && !f.orders.empty())
-        throw UsageError("--orders",
-                         "has no effect with --continuation (which follows the "
-                         "model's first harmonic)");
       if (f.continuation)
-        return app::FrequencyResponseView(setup, f.descending, f.json, OutDir(f.out, setup));
+        return app::FrequencyResponseView(setup, f.orders, f.descending, f.json,
+                                          OutDir(f.out, setup));
       if (!f.orders.empty()) app::WriteOrderResponse(setup, f.orders, OutDir(f.out, setup));
       return Sweep(setup, f.descending, f.json, f.out);
     case Action::kLaw: return Law(setup, f.law, f.out);

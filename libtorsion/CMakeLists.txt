@@ -67,6 +67,7 @@ add_library(torsion
   src/solvers/nonlinear/regime_bound.cpp
   src/solvers/nonlinear/cvodes_integration.cpp
   src/solvers/nonlinear/nonlinear_integrator.cpp
+  src/solvers/nonlinear/nonlinear_ramp.cpp
   src/solvers/nonlinear/event_driven.cpp
   src/solvers/nonlinear/periodic_orbit.cpp
   # analyses: the solver choice, sweeps, run-ups, the evaluator, the analysis and study layers

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "test_models.hpp"
+#include "torsion/order_response.hpp"
 #include "torsion/periodic_orbit.hpp"
 #include "torsion/steady_state.hpp"
 
@@ -249,6 +250,35 @@ TEST(FrequencyResponse, FollowsANetworkThatChangesWithTheSpeed) {
               << " points, every 25th against the fixed-speed orbit: worst rel. " << worst << "\n";
     EXPECT_LT(worst, 1e-9) << name;
   }
+}
+
+// Each point's order parts, a superharmonic's too, are the orbit's order response at its speed
+// (the grid sweep's, from its own orbit): the hardening spring forced at order 2, swinging into
+// its stiff stage below the lower fold.
+TEST(FrequencyResponse, EachPointHasTheOrbitsOrdersSuperharmonicsIncluded) {
+  const Network net =
+      NetworkOf(OneInertia("spring: {breaks: [0.01], stiffness: [20000, 80000]}", "steady"));
+  ContinuationOptions options = Range(980, 990);
+  options.orders = {2.0, 6.0};
+  const FrequencyResponse r = TraceFrequencyResponse(net, options);
+  ASSERT_TRUE(r.complete);
+  double worst = 0.0;
+  for (const std::size_t i : {std::size_t{0}, r.points.size() - 1}) {
+    const ResponsePoint& p = r.points[i];
+    const OrderResponse grid = ComputeOrderResponse(net, {p.speed_rpm}, options.orders);
+    for (int q = 0; q < 2; ++q) {
+      const std::complex<double> y = p.order_parts(0, q);
+      const std::complex<double> expected =
+          std::polar(grid.amplitude[0][q][0], grid.phase[0][q][0]) / std::complex<double>(0, 1);
+      worst = std::max(worst, std::abs(y - expected) / std::abs(expected));
+    }
+  }
+  std::cout << "[ continuation ] orders 2 and 6 of the hardening spring at the branch's ends "
+               "against the grid sweep's orbits: worst rel. "
+            << worst << "\n";
+  EXPECT_LT(worst, 1e-9);
+  options.orders = {3.0};
+  EXPECT_THROW(TraceFrequencyResponse(net, options), std::invalid_argument);
 }
 
 TEST(FrequencyResponse, RefusesWhatItCannotFollow) {

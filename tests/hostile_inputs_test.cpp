@@ -342,7 +342,7 @@ TEST(HostileInputs, AFreeNetworkHasOneRuleForMeansAndTheExactSolver) {
   const auto time = testing::RunCommand(sim + "--time 1000 --end 0.2 --out " + tmp.path.string());
   EXPECT_EQ(time.status, 0) << time.err;
   const std::string out = " --out " + tmp.path.string();
-  for (const std::string action :
+  for (const std::string& action :
        {"--time 1000 --end 0.2" + out, "--sweep --protocol transient --duration 2" + out,
         std::string("--protocol transient --duration 2")}) {
     const auto run = testing::RunCommand(std::string(TORSION_SIM) + " " + TORSION_MODELS_DIR +

@@ -14,6 +14,7 @@
 #include "test_models.hpp"
 #include "torsion/campbell.hpp"
 #include "torsion/order_analysis.hpp"
+#include "torsion/order_response.hpp"
 #include "torsion/quadrature.hpp"
 #include "torsion/steady_state.hpp"
 
@@ -233,11 +234,71 @@ TEST(RunUp, BadRampsAndNetworksAreRefused) {
   EXPECT_NE(RunUpSpec({600, 2000, 0, 64}).Problem(), "");
   EXPECT_NE(RunUpSpec({-5, 2000, 10, 64}).Problem(), "");
   EXPECT_EQ(RunUpSpec({2000, 600, 10, 64}).Problem(), "");  // a run-down
+  // Coupling laws with centrifugal pendulums (a stiffness that follows the speed): not yet.
   const auto model = testing::ShippedModel("DMF_arc");
   const auto params = model->NominalParameters();
-  EXPECT_THROW(SimulateRunUp(model->Assemble(params.data(), {}), model->FrameInertia(params.data()),
-                             RunUpSpec{}),
+  Network net = model->Assemble(params.data(), {});
+  net.K_speed = 1e-6 * Eigen::MatrixXd::Identity(net.dofs(), net.dofs());
+  EXPECT_THROW(SimulateRunUp(net, model->FrameInertia(params.data()), RunUpSpec{}),
                std::invalid_argument);
+}
+
+// A two-stage spring with equal stages is a law that is linear in fact: its run-up (CVODES with
+// event location, from the motion settled at the start speed) is the linear run-up's (Dormand–
+// Prince from the periodic steady state) to the integrators' tolerances.
+TEST(RunUp, ALawThatIsLinearRampsAsTheLinearNetwork) {
+  auto dmf = [](const std::string& spring) {
+    return testing::ModelFromText(
+        "format: 1\nname: dmf\nnodes: {p: {inertia: 1.8}, s: {inertia: 0.9}, v: {shaft: "
+        "engine}}\ncouplings: {ps: {between: [p, s], damping: 30, " +
+        spring +
+        "}, g: {between: [s, v], stiffness: 1e5, damping: 40}}\ntorques: {e: {on: p, mean: 300, "
+        "harmonics: [{order: 3, amplitude: 500}]}}\nspeeds: {from: 600, to: 2000, points: 8}\n");
+  };
+  const auto laws = dmf("spring: {breaks: [0.5], stiffness: [12732, 12732]}");
+  const auto linear = dmf("stiffness: 12732");
+  const RunUpSpec spec{600, 2000, 4.0, 64};
+  const auto params = laws->NominalParameters();
+  const Network net = laws->Assemble(params.data(), {laws->FindSignal("g.torque")});
+  ASSERT_FALSE(net.IsLinear());
+  const RunUpHistory a = SimulateRunUp(net, laws->FrameInertia(params.data()), spec, 1e-10);
+  const RunUpHistory b =
+      SimulateRunUp(linear->Assemble(params.data(), {linear->FindSignal("g.torque")}),
+                    linear->FrameInertia(params.data()), spec, 1e-10);
+  ASSERT_EQ(a.time_s.size(), b.time_s.size());
+  double worst = 0.0, size = 0.0;
+  for (std::size_t k = 0; k < a.time_s.size(); ++k) {
+    worst = std::max(worst, std::abs(a.outputs[0][k] - b.outputs[0][k]));
+    size = std::max(size, std::abs(b.outputs[0][k]));
+  }
+  std::cout << "[ run-up ] a one-slope law against the linear network, 600 → 2000 rpm in 4 s: "
+            << "worst g.torque difference " << worst / size << " of its largest; settled after "
+            << a.settle_periods << " periods to " << a.settle_change << "\n";
+  EXPECT_LE(a.settle_change, 1e-8);
+  EXPECT_LT(worst, 1e-6 * size);
+}
+
+// DMF_arc (two stages, Coulomb friction, backlash) ramped slowly: its order cuts against the
+// steady state's orbits at the same speeds.
+TEST(RunUp, ASlowRampOfCouplingLawsApproachesTheirSteadyOrbits) {
+  const auto model = testing::ShippedModel("DMF_arc");
+  const auto params = model->ScenarioParameters("low");
+  const Network net = model->Assemble(params.data(), {model->FindSignal("g.torque")});
+  const RunUpSpec spec{1000, 2000, 30.0, 64};
+  const RunUpHistory history = SimulateRunUp(net, model->FrameInertia(params.data()), spec);
+  const OrderCuts cuts = TrackOrders(history, 0, {3.0}, 64);
+  const OrderResponse steady = ComputeOrderResponse(net, cuts.speed_rpm, {3.0});
+  double peak = 0.0, worst = 0.0, at = 0.0;
+  for (double a : steady.amplitude[0][0]) peak = std::max(peak, a);
+  for (std::size_t i = 0; i < cuts.speed_rpm.size(); ++i) {
+    if (steady.orbits[i].kind != OrbitStatus::Kind::kPeriodic) continue;
+    const double d = std::abs(cuts.amplitude[0][i] - steady.amplitude[0][0][i]) / peak;
+    if (d > worst) worst = d, at = cuts.speed_rpm[i];
+  }
+  std::cout << "[ run-up ] DMF_arc low, 1000 → 2000 rpm in 30 s: order 3 of g.torque against "
+            << "the steady orbits, worst " << worst << " of their peak " << peak << " N·m (at "
+            << at << " rpm)\n";
+  EXPECT_LT(worst, 0.01);
 }
 
 }  // namespace

@@ -377,7 +377,7 @@ TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
   const CommandResult run = Sim(Model("DMF_CPVA") + " --runup 600:2000:3 --out " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   const std::string label = "600-2000rpm_3s_low";
-  for (const std::string file :
+  for (const std::string& file :
        {"runup_" + label + ".csv", "runup_orders_" + label + ".csv",
         "runup_modes_" + label + ".csv", "runup_waterfall_g.torque_" + label + ".csv",
         "runup_waterfall_ps.torque_" + label + ".gp"})
@@ -419,9 +419,12 @@ TEST(TorsionSim, RunUpWritesOrderCutsAndWaterfalls) {
   const CommandResult exact = Sim(Model("DMF_arc") + " --time 1200 --end 0.1 --solver exact");
   EXPECT_EQ(exact.status, 2);
   EXPECT_THAT(exact.err, HasSubstr("needs a linear model"));
-  const CommandResult law = Sim(Model("DMF_arc") + " --runup 600:2000:3");
-  EXPECT_EQ(law.status, 2);
-  EXPECT_THAT(law.err, HasSubstr("coupling laws"));
+  // With coupling laws: integrated with event location, from the settled start.
+  const CommandResult law =
+      Sim(Model("DMF_arc") + " --runup 600:2000:3 --out " + (dir / "arc").string());
+  EXPECT_EQ(law.status, 0) << law.err;
+  EXPECT_TRUE(fs::exists(dir / "arc" / "runup_orders_600-2000rpm_3s_low.csv"));
+  fs::remove_all(dir);
 }
 
 // A pendulum swinging beyond its linearization's stated accuracy is warned of at its key, with
@@ -513,9 +516,20 @@ TEST(TorsionSim, SweepOrdersWritesOrderResponses) {
   EXPECT_EQ(periodic, lines);
   EXPECT_EQ(lines % 141, 0);
   EXPECT_GT(lines, 0);
-  const CommandResult both = Sim(Model("DMF_arc") + " --sweep --continuation --orders 3");
-  EXPECT_EQ(both.status, 2);
-  EXPECT_THAT(both.err, HasSubstr("--orders: has no effect with --continuation"));
+  // With --continuation, each point's parts, a superharmonic's too (hardening_spring: order 2).
+  const fs::path branch = tmp.path / "branch";
+  const CommandResult both =
+      Sim(Model("hardening_spring") +
+          " --sweep --continuation --orders 2,6 --speeds 980:990:2 --out " + branch.string());
+  ASSERT_EQ(both.status, 0) << both.err;
+  std::ifstream response(branch / "frequency_response.csv");
+  std::getline(response, line);
+  EXPECT_THAT(line, HasSubstr(",g.torque_order_2_amplitude,g.torque_order_2_phase,"
+                              "g.torque_order_6_amplitude,g.torque_order_6_phase,"));
+  const CommandResult odd =
+      Sim(Model("hardening_spring") + " --sweep --continuation --orders 3 --speeds 980:990:2");
+  EXPECT_EQ(odd.status, 2);
+  EXPECT_THAT(odd.err, HasSubstr("order 3 is not a whole multiple of the forcing's base order 2"));
 }
 
 // A model file in the temp folder, removed with the object.

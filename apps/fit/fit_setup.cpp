@@ -177,12 +177,12 @@ void ReadFitData(const Model& model, const std::vector<double>& params,
   CheckTimeData(model, run.time_data, fitted);
 }
 
-void RunFit(FitRun& run) {
+void RunFit(FitRun& run, const FitProgress& progress) {
   const Analysis& setup = *run.setup;
   run.result = run.time_rpm ? FitTimeHistory(*setup.model, setup.parameters, run.fitted,
-                                             run.time_data, *run.time_rpm, run.options)
+                                             run.time_data, *run.time_rpm, run.options, progress)
                             : FitOrderResponses(*setup.model, setup.parameters, run.fitted,
-                                                run.points, run.options);
+                                                run.points, run.options, progress);
 }
 
 }  // namespace torsion::fit

@@ -28,8 +28,9 @@ std::vector<std::string> DataFiles(const Model& model, const std::vector<std::st
                                    const std::string& key);
 // none | huber:δ | cauchy:δ over the model's study.fit.loss.
 void ApplyLoss(const std::string& text, const std::string& key, FitOptions& options);
-// The fit of run's data (FitOrderResponses or FitTimeHistory) into run.result.
-void RunFit(FitRun& run);
+// The fit of run's data (FitOrderResponses or FitTimeHistory) into run.result; `progress` as
+// each start ends.
+void RunFit(FitRun& run, const FitProgress& progress = {});
 // The data of a fit: order responses from every file (a row repeating another file's is
 // refused), or with `time_rpm` the time history of one file. `key` names the data.
 void ReadFitData(const Model& model, const std::vector<double>& params,

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "modal_views.hpp"
 #include "plots.hpp"
 #include "torsion/frequency_response.hpp"
 
@@ -55,10 +56,19 @@ void WriteBlocks(const FrequencyResponse& r, int output, const std::string& name
 
 // frequency_response.csv: a row per point of the branch, and a row per located bifurcation
 // between the two points that bracket it (its `bifurcation` cell named, the points' empty).
-std::string ResponseCsv(const Model& model, const Network& net, const FrequencyResponse& r) {
+// The part Re(Y·e^{iqφ_e}) as amplitude·sin(q·φ_e + phase), the model's and orders.csv's form.
+double Amplitude(std::complex<double> y) { return std::abs(y); }
+double Phase(std::complex<double> y) { return std::arg(std::complex<double>(0.0, 1.0) * y); }
+
+std::string ResponseCsv(const Model& model, const Network& net, const FrequencyResponse& r,
+                        const std::vector<double>& orders) {
   std::ostringstream csv;
   csv << "speed_rpm";
   for (const auto& o : net.outputs) csv << "," << o.name << "_std," << o.name << "_mean";
+  for (const auto& o : net.outputs)
+    for (double q : orders)
+      csv << "," << o.name << "_order_" << FormatNumber(q) << "_amplitude," << o.name << "_order_"
+          << FormatNumber(q) << "_phase";
   csv << ",stable,fold,period_doubling,floquet_max,newton_iterations,neimark_sacker,bifurcation";
   for (int k = 1; k <= kShownMultipliers; ++k) csv << ",mu" << k << "_abs,mu" << k << "_arg";
   for (const auto& state : {"angle", "speed"})
@@ -67,6 +77,10 @@ std::string ResponseCsv(const Model& model, const Network& net, const FrequencyR
   auto row = [&](const ResponsePoint& p, const std::string& bifurcation) {
     csv << FormatNumber(p.speed_rpm);
     for (const auto& s : p.stats) csv << "," << FormatNumber(s.std) << "," << FormatNumber(s.mean);
+    for (Eigen::Index o = 0; o < p.order_parts.rows(); ++o)
+      for (Eigen::Index q = 0; q < p.order_parts.cols(); ++q)
+        csv << "," << FormatNumber(Amplitude(p.order_parts(o, q))) << ","
+            << FormatNumber(Phase(p.order_parts(o, q)));
     csv << "," << p.stable << "," << p.fold << "," << p.period_doubling << ","
         << FormatNumber(p.floquet_max) << "," << p.newton_iterations << "," << p.neimark_sacker
         << "," << bifurcation;
@@ -92,7 +106,7 @@ std::string ResponseCsv(const Model& model, const Network& net, const FrequencyR
 
 // --continuation --json: the points as arrays along the branch, each bifurcation an object.
 nlohmann::ordered_json ResponseJson(const Analysis& setup, const Network& net,
-                                    const FrequencyResponse& r) {
+                                    const FrequencyResponse& r, const std::vector<double>& orders) {
   nlohmann::ordered_json out;
   out["model"] = setup.model->name();
   out["scenario"] = ScenarioLabel(setup.scenario);
@@ -100,8 +114,15 @@ nlohmann::ordered_json ResponseJson(const Analysis& setup, const Network& net,
     into["speed_rpm"].push_back(p.speed_rpm);
     into["stable"].push_back(p.stable);
     into["floquet_max"].push_back(p.floquet_max);
-    for (std::size_t o = 0; o < net.outputs.size(); ++o)
+    for (std::size_t o = 0; o < net.outputs.size(); ++o) {
       into["std"][net.outputs[o].name].push_back(p.stats[o].std);
+      for (std::size_t q = 0; q < orders.size(); ++q) {
+        auto& order = into["orders"][FormatNumber(orders[q])][net.outputs[o].name];
+        const std::complex<double> y = p.order_parts(o, q);
+        order["amplitude"].push_back(Amplitude(y));
+        order["phase"].push_back(Phase(y));
+      }
+    }
   };
   nlohmann::ordered_json points;
   for (const auto& p : r.points) point(p, points);
@@ -121,8 +142,8 @@ nlohmann::ordered_json ResponseJson(const Analysis& setup, const Network& net,
 
 }  // namespace
 
-int FrequencyResponseView(const Analysis& setup, bool descending, bool json,
-                          const std::string& dir) {
+int FrequencyResponseView(const Analysis& setup, const std::string& orders_text, bool descending,
+                          bool json, const std::string& dir) {
   const Model& model = *setup.model;
   if (setup.protocol.kind != Protocol::Kind::kSteady)
     throw UsageError("--continuation",
@@ -134,6 +155,7 @@ int FrequencyResponseView(const Analysis& setup, bool descending, bool json,
   for (std::size_t i = 0; i < signals.size(); ++i) signals[i] = static_cast<int>(i);
   const Network net = model.Assemble(setup.parameters.data(), signals);
   ContinuationOptions options;
+  if (!orders_text.empty()) options.orders = ParseOrders(orders_text, net);
   options.from_rpm = descending ? setup.speeds.to_rpm : setup.speeds.from_rpm;
   options.to_rpm = descending ? setup.speeds.from_rpm : setup.speeds.to_rpm;
   int traced = 0;
@@ -151,8 +173,8 @@ int FrequencyResponseView(const Analysis& setup, bool descending, bool json,
   if (traced >= 20) std::cerr << "\r" << std::string(48, ' ') << "\r";
 
   const std::string base = "frequency_response";
-  WriteFileAtomic(dir + "/" + base + ".csv", ResponseCsv(model, net, r));
-  if (json) std::cout << ResponseJson(setup, net, r).dump(2) << "\n";
+  WriteFileAtomic(dir + "/" + base + ".csv", ResponseCsv(model, net, r, options.orders));
+  if (json) std::cout << ResponseJson(setup, net, r, options.orders).dump(2) << "\n";
 
   // The coupling torques' std against speed, like the sweep's plot.
   std::ostringstream plot;

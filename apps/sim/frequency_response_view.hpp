@@ -12,9 +12,9 @@ namespace torsion::app {
 
 // 0 when the branch reached the range's other end, 1 when it stopped before (what was traced
 // is written either way).
-// `descending`: traced from the range's top down; `json`: the points and the located
-// bifurcations on stdout too.
-int FrequencyResponseView(const Analysis& setup, bool descending, bool json,
-                          const std::string& dir);
+// `orders`: "" or --orders' list, whose parts each point gives too; `descending`: traced from
+// the range's top down; `json`: the points and the located bifurcations on stdout too.
+int FrequencyResponseView(const Analysis& setup, const std::string& orders, bool descending,
+                          bool json, const std::string& dir);
 
 }  // namespace torsion::app

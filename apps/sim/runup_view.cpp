@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -279,10 +280,6 @@ int RunUp(const Analysis& setup, const std::string& ramp, const std::string& ord
   const Model& model = *setup.model;
   RunUpView v;
   v.spec = ParseRamp(ramp);
-  if (model.physics() != NetworkPhysics::kLinear)
-    throw ModelError(SourceMark{model.spec().file, 0, 0}, "--runup",
-                     "a run-up of a model with coupling laws (stages, backlash, friction) is not "
-                     "computed yet: only linear models");
   std::vector<int> signals = CouplingSignals(model);
   v.torques = static_cast<int>(signals.size());
   for (const auto& p : model.spec().pendulums)
@@ -298,6 +295,12 @@ int RunUp(const Analysis& setup, const std::string& ramp, const std::string& ord
     throw UsageError("--runup", e.what());
   }
   progress(1.0);
+  if (v.history.settle_change > 1e-8)
+    std::cerr << "warning: the motion at " << FormatNumber(v.spec.from_rpm)
+              << " rpm did not repeat after " << v.history.settle_periods
+              << " forcing periods (change " << std::setprecision(2) << v.history.settle_change
+              << std::setprecision(6)
+              << " per period): the run-up starts from where that march stopped\n";
   for (double per_alpha : v.history.engine_torque_per_acceleration)
     std::cerr << "(a free network: its engine torque grows by "
               << FormatNumber(std::round(per_alpha * v.spec.Acceleration() * 10) / 10)

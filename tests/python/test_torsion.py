@@ -211,8 +211,9 @@ def test_runup_is_torsion_sim_runup(tmp_path):
     for name in ("ps.torque", "g.torque"):
         assert np.array_equal(cuts[name][3.0], values[:, header.index(name + "_order_3")]), name
     assert result["speed_rpm"][0] == 600.0 and abs(result["speed_rpm"][-1] - 2000.0) < 1.0
-    with pytest.raises(ValueError, match="coupling laws"):
-        torsion.load(model_path("DMF_arc")).runup(600.0, 2000.0, 3.0)
+    # With coupling laws too (CVODES with event location, from the settled start).
+    laws = torsion.load(model_path("DMF_arc")).runup(600.0, 2000.0, 3.0)
+    assert np.all(np.isfinite(laws["order_cuts"]["g.torque"][3.0]))
 
 
 def test_order_response_is_torsion_sim_orders(tmp_path):

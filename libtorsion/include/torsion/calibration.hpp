@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,14 +68,18 @@ struct FitResult {
   std::vector<double> aperiodic_rpm;
 };
 
+/// Called as each start of a fit ends: (starts ended, starts in all, the best cost so far).
+using FitProgress = std::function<void(int ended, int starts, double best_cost)>;
+
 /// Fits `fitted` (indices of design parameters) to `points`, the other parameters at `base`.
 /// With coupling laws, the order responses are the Fourier coefficients of the periodic orbits
 /// (order_response.hpp), differentiated by central differences. Throws std::invalid_argument for
 /// what cannot be fitted (a fixed parameter, fewer residuals than parameters, sigmas given for some
-/// points only).
+/// points only). `progress`, if given, is called as each start ends with how many have, of
+/// how many (from the threads that run them, one call at a time).
 FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                             const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
-                            const FitOptions& options);
+                            const FitOptions& options, const FitProgress& progress = {});
 
 /// Fits `fitted` to a measured time history at `speed_rpm`, against the model's own time history
 /// from zero relative state (SimulateAnyNetwork: coupling laws included, by the event-locating
@@ -82,7 +87,7 @@ FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
 /// std::invalid_argument as FitOrderResponses does.
 FitResult FitTimeHistory(const Model& model, const std::vector<double>& base,
                          const std::vector<int>& fitted, const TimeData& data, double speed_rpm,
-                         const FitOptions& options);
+                         const FitOptions& options, const FitProgress& progress = {});
 
 /// The model's time history at the data's times, [signal][sample], for `params`.
 std::vector<std::vector<double>> TimeHistoryAt(const Model& model,

@@ -30,7 +30,10 @@ struct ResponsePoint {
   double speed_rpm = 0.0;          ///< the engine speed [rpm]
   std::vector<SignalStats> stats;  ///< per output of the network, over the orbit's period
   Eigen::VectorXd start;           ///< the orbit's state at t = 0 (deviation from the static)
-  double floquet_max = 0.0;        ///< the largest Floquet multiplier's modulus
+  /// outputs × ContinuationOptions::orders: each order's part Re(Y·e^{iqφ_e}) of each output
+  /// over the orbit (empty without orders).
+  Eigen::MatrixXcd order_parts;
+  double floquet_max = 0.0;  ///< the largest Floquet multiplier's modulus
   /// The largest multipliers (kShownMultipliers at most), largest modulus first.
   std::vector<std::complex<double>> multipliers;
   bool stable = true;            ///< floquet_max < 1 (to the solver's tolerance)
@@ -67,16 +70,19 @@ struct FrequencyResponse {
 
 /// The range and limits of a continuation.
 struct ContinuationOptions {
-  double from_rpm = 0.0;                               ///< where the branch starts [rpm]
-  double to_rpm = 0.0;                                 ///< where it should end [rpm]
-  int max_points = 5000;                               ///< the most points traced before it stops
+  double from_rpm = 0.0;  ///< where the branch starts [rpm]
+  double to_rpm = 0.0;    ///< where it should end [rpm]
+  int max_points = 5000;  ///< the most points traced before it stops
+  /// The orders whose parts each point gives (ResponsePoint::order_parts): any whole multiple
+  /// of the forcing's base order (WhyNoOrderResponse), superharmonics included.
+  std::vector<double> orders;
   std::function<void(const ResponsePoint&)> on_point;  ///< after every point (progress)
 };
 
 /// A network that follows the speed (pendulums, tabled torques, an engine's oscillating masses)
 /// is taken at each speed the branch visits, so ∂/∂rpm includes its change. Throws
 /// std::invalid_argument for a network the shooting cannot take (smooth laws, forcing with no
-/// common period).
+/// common period, an order that is no multiple of its base order).
 FrequencyResponse TraceFrequencyResponse(const Network& net, const ContinuationOptions& options);
 
 }  // namespace torsion

@@ -37,6 +37,10 @@ OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>
                                    const std::vector<double>& orders,
                                    double integrator_tolerance = 1e-8);
 
+/// `net` with a torque that is zero everywhere at each of `orders` it has no harmonic of: the
+/// marches then carry that order's oscillator, and their Fourier sums include it.
+Network WithOrders(const Network& net, const std::vector<double>& orders);
+
 /// The orders some harmonic torque of `net` excites, ascending; an order whose torques cancel
 /// to rounding (an engine's firing order on a rigid crank) is none. Torques per (rad/s)² count
 /// at 100 rad/s.

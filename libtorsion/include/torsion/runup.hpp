@@ -3,7 +3,9 @@
 /// each angle is measured in turns with it (its angular acceleration α acts on every inertia as
 /// −M·σ·α, σ the node's mean-speed factor), the harmonic torques' phases integrate the speed
 /// (order·φ_e(t), φ_e = ∫ω dt) and every speed-dependent value (pendulum stiffness, tabled
-/// torques) follows ω(t). Linear networks; time stepped by Dormand–Prince with error control.
+/// torques, an engine's oscillating masses) follows ω(t). Linear networks are time stepped by
+/// Dormand–Prince with error control; networks with coupling laws by CVODES with event location
+/// (as their time histories), from the motion settled at the start speed.
 #pragma once
 
 #include <functional>
@@ -39,14 +41,20 @@ struct RunUpHistory {
   /// A network without a shaft: per free part, the torque [N·m per rad/s²] added to the engine's
   /// (where its harmonic torques act) that accelerates the part along the ramp.
   std::vector<double> engine_torque_per_acceleration;
+  /// With coupling laws: the forcing periods marched at the start speed before the ramp, and
+  /// the elastic state's relative change over the last of them (≤ 1e-8: settled; more: the
+  /// motion there does not repeat — it rattles, or settles slower than 3000 periods).
+  int settle_periods = 0;      ///< (coupling laws) periods marched at the start speed
+  double settle_change = 0.0;  ///< (coupling laws) the change over the last of them
 };
 
 /// From the periodic steady state at from_rpm (under the ramp's constant acceleration load), so
 /// what follows is the run-up itself, not a start-up. `frame_inertia` is M·σ in the network's
 /// coordinates (Model::FrameInertia). A free part (no shaft: a vehicle driveline) is accelerated
 /// along the ramp by its engine torque, which grows by what that takes. Throws
-/// std::invalid_argument for a network with coupling laws, or with free parts whose mean torques
-/// do not balance or that no harmonic torque drives. `progress`, if given, is called at every
+/// std::invalid_argument for coupling laws together with centrifugal pendulums, or free parts
+/// whose mean torques do not balance or that no harmonic torque drives; std::runtime_error when
+/// the integration of a network with laws fails. `progress`, if given, is called at every
 /// sample with the fraction of the ramp done.
 RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_inertia,
                            const RunUpSpec& spec, double tolerance = 1e-9,

@@ -9,6 +9,7 @@
 #include "solvers/nonlinear/floquet.hpp"
 #include "solvers/nonlinear/piecewise_march.hpp"
 #include "torsion/error.hpp"
+#include "torsion/order_response.hpp"
 
 namespace torsion {
 namespace {
@@ -41,12 +42,26 @@ constexpr double kRealMultiplier = 1e-9;
 // its largest (a stuck coupling's multiplier is 1 to rounding).
 constexpr double kFamilyRank = 1e-10;
 
+// The index of each order's harmonic in the network (WithOrders has one for each).
+std::vector<int> Harmonics(const Network& net, const std::vector<double>& orders) {
+  std::vector<int> out;
+  for (double q : orders)
+    for (std::size_t h = 0; h < net.harmonics.size(); ++h)
+      if (net.harmonics[h].order == q) {
+        out.push_back(static_cast<int>(h));
+        break;
+      }
+  return out;
+}
+
 // One forcing period marched exactly from x at a speed: the end state, and on request the
 // monodromy and the period's statistics.
 template <int N>
 class PeriodMap {
  public:
-  explicit PeriodMap(const Network& net) : net_(net) {}
+  // `fourier`: the harmonics whose orders' parts each period's march gives too (parts()).
+  PeriodMap(const Network& net, std::vector<int> fourier)
+      : net_(net), fourier_(std::move(fourier)) {}
 
   bool Run(double rpm, const VectorXd& x, bool monodromy) {
     const double period = internal::ForcingPeriod(net_, AngularSpeed(rpm));
@@ -58,6 +73,7 @@ class PeriodMap {
       if (net_.SpeedDependent()) at_speed_ = net_.AtSpeed(rpm);
       march_.emplace(net_.SpeedDependent() ? *at_speed_ : net_, rpm, 0.0, period,
                      /*finish=*/false, 1.0);
+      if (!fourier_.empty()) march_->SetFourier(fourier_);
       rpm_ = rpm;
     } else {
       march_->Rewind(0.0, period);
@@ -76,6 +92,16 @@ class PeriodMap {
                                 march_->sum_of_squares()(o) / period_);
     return out;
   }
+  // outputs × orders: the period's Fourier coefficients Y = (2/P)·∫(y − r)·e^{−iωt} dt, whose
+  // part is Re(Y·e^{iωt}) (as the orbit's order response).
+  Eigen::MatrixXcd parts() const {
+    const MatrixXd& f = march_->fourier();
+    Eigen::MatrixXcd y(f.rows(), fourier_.size());
+    for (Eigen::Index o = 0; o < y.rows(); ++o)
+      for (Eigen::Index h = 0; h < y.cols(); ++h)
+        y(o, h) = std::complex<double>(f(o, 2 * h), -f(o, 2 * h + 1)) * (2.0 / period_);
+    return y;
+  }
   // ∂(Φ(x) − x)/∂rpm by central differences (the forcing and the period both change).
   bool SpeedDerivative(double rpm, const VectorXd& x, VectorXd* derivative) {
     const double h = kSpeedDifference * rpm;
@@ -88,6 +114,7 @@ class PeriodMap {
 
  private:
   const Network& net_;
+  std::vector<int> fourier_;
   std::optional<Network> at_speed_;  // net_ at rpm_ when it follows the speed
   std::optional<internal::PiecewiseMarch<N>> march_;
   double rpm_ = 0.0, period_ = 0.0;
@@ -122,6 +149,7 @@ struct Converged {
   VectorXd tangent;  // unit, scaled, along the branch
   MatrixXd monodromy;
   std::vector<SignalStats> stats;
+  Eigen::MatrixXcd order_parts;  // outputs × ContinuationOptions::orders
   int iterations = 0;
   bool family = false;  // one of a family of orbits at its speed (a coupling stuck all period)
   Eigen::VectorXcd multipliers;  // of the elastic motion, largest modulus first
@@ -131,7 +159,7 @@ template <int N>
 class Continuation {
  public:
   Continuation(const Network& net, const ContinuationOptions& options)
-      : map_(net),
+      : map_(net, Harmonics(net, options.orders)),
         options_(options),
         n_(net.dofs()),
         rigid_(internal::RigidStates(net, 2 * net.dofs())) {
@@ -333,6 +361,7 @@ class Continuation {
     c.monodromy = map_.monodromy();
     c.multipliers = internal::ElasticMultipliers(c.monodromy, rigid_);
     c.stats = map_.stats();
+    c.order_parts = map_.parts();
     if (!map_.SpeedDerivative(z(m), z.head(m), &speed_derivative)) return std::nullopt;
     const MatrixXd t = Bordered(c.monodromy, speed_derivative, w, previous);
     c.family = t.rows() > m + 1;
@@ -374,6 +403,7 @@ class Continuation {
     p.speed_rpm = c.z(m);
     p.stats = c.stats;
     p.start = c.z.head(m);
+    p.order_parts = c.order_parts;
     const Eigen::VectorXcd& mu = c.multipliers;
     p.floquet_max = mu.size() ? std::abs(mu(0)) : 0.0;
     for (Eigen::Index k = 0; k < std::min<Eigen::Index>(mu.size(), kShownMultipliers); ++k)
@@ -498,9 +528,14 @@ FrequencyResponse TraceFrequencyResponse(const Network& net, const ContinuationO
         "continuation follows a periodic orbit: the forcing orders have no common period");
   if (!(options.from_rpm > 0) || !(options.to_rpm > 0) || options.from_rpm == options.to_rpm)
     throw std::invalid_argument("continuation needs a speed range of positive speeds");
+  if (const std::string why = WhyNoOrderResponse(net, options.orders); !why.empty())
+    throw std::invalid_argument(why);
+  // An order no torque excites (a superharmonic): a zero torque of that order, so that the
+  // march carries its oscillator.
+  const Network with = WithOrders(net, options.orders);
   FrequencyResponse out;
-  internal::DispatchOnStateSize(net, [&](auto size_tag) {
-    Continuation<decltype(size_tag)::value> continuation(net, options);
+  internal::DispatchOnStateSize(with, [&](auto size_tag) {
+    Continuation<decltype(size_tag)::value> continuation(with, options);
     out = continuation.Trace();
   });
   return out;

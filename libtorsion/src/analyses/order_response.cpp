@@ -70,6 +70,15 @@ void OrbitResponse(const Network& net, double tolerance, OrderResponse& r) {
 
 }  // namespace
 
+Network WithOrders(const Network& net, const std::vector<double>& orders) {
+  Network with = net;
+  for (double q : orders)
+    if (std::none_of(with.harmonics.begin(), with.harmonics.end(),
+                     [&](const Network::Harmonic& h) { return h.order == q; }))
+      with.harmonics.push_back({q, Eigen::VectorXcd::Zero(net.dofs()), {}});
+  return with;
+}
+
 std::vector<double> ExcitedOrders(const Network& net) {
   // An order whose torques cancel (the cylinders of a rigid crank, summed in their firing
   // order: orders 0.5, 1, 1.5 of a four-cylinder) leaves rounding behind, not an excitation.
@@ -125,14 +134,8 @@ OrderResponse ComputeOrderResponse(const Network& net, const std::vector<double>
     LinearResponse(net, r);
     return r;
   }
-  // An order no torque excites (a superharmonic of the orbit): a torque of that order that is
-  // zero everywhere, so that the march carries its oscillator and the Fourier sums include it.
-  Network with = net;
-  for (double q : orders)
-    if (std::none_of(with.harmonics.begin(), with.harmonics.end(),
-                     [&](const Network::Harmonic& h) { return h.order == q; }))
-      with.harmonics.push_back({q, Eigen::VectorXcd::Zero(net.dofs()), {}});
-  OrbitResponse(with, integrator_tolerance, r);
+  // An order no torque excites: a superharmonic of the orbit.
+  OrbitResponse(WithOrders(net, orders), integrator_tolerance, r);
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solvers/nonlinear/nonlinear_ramp.hpp"
 #include "solvers/profile_breaks.hpp"
 #include "torsion/error.hpp"
 
@@ -91,6 +92,51 @@ Eigen::VectorXd FrameLoadOnTheEngine(const Network& net, const Eigen::VectorXd& 
   return frame_inertia - at_engine * tau;
 }
 
+// Samples uniform in engine angle: order tracking needs whole revolutions.
+std::vector<double> SampleTimes(const RunUpSpec& spec) {
+  const double total = spec.EngineAngleAt(spec.duration_s);
+  const long samples =
+      static_cast<long>(std::floor(total / kTwoPi * spec.samples_per_revolution)) + 1;
+  std::vector<double> times(samples);
+  for (long k = 0; k < samples; ++k)
+    times[k] =
+        std::min(spec.TimeAtEngineAngle(kTwoPi * k / spec.samples_per_revolution), spec.duration_s);
+  return times;
+}
+
+void FillRamp(const RunUpSpec& spec, const std::vector<double>& times, RunUpHistory& history) {
+  for (const double t : times) {
+    history.time_s.push_back(t);
+    history.speed_rpm.push_back(spec.SpeedAt(t));
+    history.engine_angle_rad.push_back(spec.EngineAngleAt(t));
+  }
+}
+
+// With coupling laws: CVODES with event location, from the motion settled at the start speed.
+RunUpHistory RunUpWithLaws(const Network& net, const Eigen::VectorXd& frame_inertia,
+                           const RunUpSpec& spec, double tolerance,
+                           const std::function<void(double)>& progress) {
+  if (net.K_speed.size() > 0)
+    throw std::invalid_argument(
+        "a run-up of centrifugal pendulums together with coupling laws is not computed yet "
+        "(either alone is)");
+  const Network start = net.AtSpeed(spec.from_rpm);
+  RunUpHistory history;
+  const Eigen::VectorXd frame = FrameLoadOnTheEngine(start, frame_inertia, history);
+  if (!start.MeanTorqueBalanced())
+    throw std::invalid_argument(
+        "the mean torques on a free part of the network do not balance at the start speed");
+  const std::vector<double> times = SampleTimes(spec);
+  const internal::SpeedRamp ramp{AngularSpeed(spec.from_rpm), spec.Acceleration()};
+  const internal::RampMarch march = internal::MarchRampWithLaws(
+      net, frame, ramp, spec.duration_s, times, tolerance, history.outputs, progress);
+  if (!march.ok) throw std::runtime_error("run-up: " + march.failure);
+  FillRamp(spec, times, history);
+  history.settle_periods = march.settle_periods;
+  history.settle_change = march.settle_change;
+  return history;
+}
+
 }  // namespace
 
 std::string RunUpSpec::Problem() const {
@@ -135,10 +181,7 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
                            const std::function<void(double)>& progress) {
   if (const std::string problem = spec.Problem(); !problem.empty())
     throw std::invalid_argument("run-up: " + problem);
-  if (!net.IsLinear())
-    throw std::invalid_argument(
-        "a run-up of a network with coupling laws (stages, backlash, friction) is not computed "
-        "yet: only linear networks");
+  if (!net.IsLinear()) return RunUpWithLaws(net, frame_inertia, spec, tolerance, progress);
   const int n = net.dofs();
   const Network start = net.AtSpeed(spec.from_rpm);
   RunUpHistory history;
@@ -189,16 +232,7 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
     x0 += shifted.partialPivLu().solve(start.StateInput(h.torque)).real();
   }
 
-  // Samples uniform in engine angle: order tracking needs whole revolutions.
-  const double total = spec.EngineAngleAt(spec.duration_s);
-  const long samples =
-      static_cast<long>(std::floor(total / kTwoPi * spec.samples_per_revolution)) + 1;
-  if (const std::string problem = spec.Problem(); !problem.empty())
-    throw std::invalid_argument("run-up: " + problem);
-  std::vector<double> times(samples);
-  for (long k = 0; k < samples; ++k)
-    times[k] =
-        std::min(spec.TimeAtEngineAngle(kTwoPi * k / spec.samples_per_revolution), spec.duration_s);
+  const std::vector<double> times = SampleTimes(spec);
   const Eigen::MatrixXd rows = net.OutputRows();
   history.outputs.assign(rows.rows(), {});
   State x(x0.data(), x0.data() + 2 * n);
@@ -207,12 +241,10 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
                                        [&](const State& s, double t) {
                                          if (progress) progress(t / spec.duration_s);
                                          Eigen::Map<const Eigen::VectorXd> state(s.data(), 2 * n);
-                                         history.time_s.push_back(t);
-                                         history.speed_rpm.push_back(spec.SpeedAt(t));
-                                         history.engine_angle_rad.push_back(spec.EngineAngleAt(t));
                                          for (Eigen::Index o = 0; o < rows.rows(); ++o)
                                            history.outputs[o].push_back(rows.row(o).dot(state));
                                        });
+  FillRamp(spec, times, history);
   return history;
 }
 

@@ -8,7 +8,9 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/random/sobol.hpp>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "calibration/order_residuals.hpp"
@@ -275,7 +277,8 @@ FitResult Prepared(const Model& model, const std::vector<double>& base,
 }
 
 // The multi-start fit of `residuals` and the uncertainty at its best end point.
-void Fit(const FitResiduals& residuals, const FitOptions& options, FitResult& r) {
+void Fit(const FitResiduals& residuals, const FitOptions& options, const FitProgress& progress,
+         FitResult& r) {
   const int np = residuals.parameter_count();
   r.residuals = residuals.residual_count();
   if (r.residuals <= np)
@@ -297,9 +300,17 @@ void Fit(const FitResiduals& residuals, const FitOptions& options, FitResult& r)
     from.push_back(x);
   }
   r.starts.resize(from.size());
+  std::mutex reporting;
+  int ended = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
   ParallelRanges(static_cast<int>(from.size()), options.threads, [&](int begin, int end) {
-    for (int k = begin; k < end; ++k)
+    for (int k = begin; k < end; ++k) {
       r.starts[k] = RunStart(residuals, r, scaling, options, from[k]);
+      if (!progress) continue;
+      const std::lock_guard<std::mutex> lock(reporting);
+      best_cost = std::min(best_cost, r.starts[k].cost);
+      progress(++ended, static_cast<int>(from.size()), best_cost);
+    }
   });
   for (std::size_t k = 1; k < r.starts.size(); ++k)
     if (r.starts[k].cost < r.starts[r.best_start].cost) r.best_start = static_cast<int>(k);
@@ -328,7 +339,7 @@ std::vector<double> WithFitted(std::vector<double> base, const std::vector<int>&
 
 FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                             const std::vector<int>& fitted, const std::vector<OrderPoint>& points,
-                            const FitOptions& options) {
+                            const FitOptions& options, const FitProgress& progress) {
   FitResult r = Prepared(model, base, fitted, options);
   const int given = static_cast<int>(
       std::count_if(points.begin(), points.end(), [](const OrderPoint& p) { return p.has_sigma; }));
@@ -338,16 +349,16 @@ FitResult FitOrderResponses(const Model& model, const std::vector<double>& base,
                                 " points: give it for every point or for none");
   r.sigma_given = given != 0;
   const OrderResiduals residuals(model, base, fitted, points);
-  Fit(residuals, options, r);
+  Fit(residuals, options, progress, r);
   r.aperiodic_rpm = residuals.AperiodicSpeeds(r.estimates.data());
   return r;
 }
 
 FitResult FitTimeHistory(const Model& model, const std::vector<double>& base,
                          const std::vector<int>& fitted, const TimeData& data, double speed_rpm,
-                         const FitOptions& options) {
+                         const FitOptions& options, const FitProgress& progress) {
   FitResult r = Prepared(model, base, fitted, options);
-  Fit(TimeResiduals(model, base, fitted, data, speed_rpm, r.lower, r.upper), options, r);
+  Fit(TimeResiduals(model, base, fitted, data, speed_rpm, r.lower, r.upper), options, progress, r);
   return r;
 }
 

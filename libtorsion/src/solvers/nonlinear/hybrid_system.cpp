@@ -63,6 +63,11 @@ void HybridSystem::SetSpeed(double speed_rpm) {
   for (const auto& h : net_.harmonics) big_omega_.push_back(h.order * AngularSpeed(speed_rpm));
 }
 
+void HybridSystem::SetRamp(const SpeedRamp& ramp, const Eigen::VectorXd& frame_load) {
+  ramp_ = ramp;
+  frame_load_ = frame_load;
+}
+
 double HybridSystem::Twist(int law, const double* theta) const {
   return net_.laws[law].twist.dot(Eigen::Map<const Eigen::VectorXd>(theta, n_));
 }
@@ -84,9 +89,28 @@ double HybridSystem::SlidingFriction(int law, const double* y) const {
 
 Eigen::VectorXd HybridSystem::ExternalTorque(double t) const {
   Eigen::VectorXd f = net_.mean_torque;
-  for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
-    const double c = std::cos(big_omega_[h] * t), s = std::sin(big_omega_[h] * t);
-    f += net_.harmonics[h].torque.real() * c - net_.harmonics[h].torque.imag() * s;
+  if (ramp_) {
+    // As Network::AtSpeed at the ramp's speed, with the phases of its engine angle.
+    const double rpm = ramp_->Rpm(t), omega = ramp_->Omega(t), angle = ramp_->Angle(t);
+    f -= ramp_->alpha * frame_load_;
+    for (const auto& h : net_.harmonics) {
+      const double c = std::cos(h.order * angle), s = std::sin(h.order * angle);
+      f += h.torque.real() * c - h.torque.imag() * s;
+      if (h.torque_speed.size() > 0)
+        f += omega * omega * (h.torque_speed.real() * c - h.torque_speed.imag() * s);
+    }
+    for (const auto& table : net_.speed_torques) {
+      const double a = table.amplitude.At(rpm);
+      f += table.harmonic < 0
+               ? a * table.direction
+               : a * std::sin(net_.harmonics[table.harmonic].order * angle + table.phase.At(rpm)) *
+                     table.direction;
+    }
+  } else {
+    for (std::size_t h = 0; h < net_.harmonics.size(); ++h) {
+      const double c = std::cos(big_omega_[h] * t), s = std::sin(big_omega_[h] * t);
+      f += net_.harmonics[h].torque.real() * c - net_.harmonics[h].torque.imag() * s;
+    }
   }
   if (profiles_)
     for (const auto& p : net_.time_torques) f += p.profile.At(t) * p.direction;

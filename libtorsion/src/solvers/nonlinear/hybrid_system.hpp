@@ -8,11 +8,21 @@
 
 #include <Eigen/Dense>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "torsion/network.hpp"
 
 namespace torsion::internal {
+
+// A linear speed ramp as the solvers see it (a run-up's): ω(t) = ω₀ + α·t, φ(t) = ∫ω dt.
+struct SpeedRamp {
+  double omega0 = 0.0;  // [rad/s]
+  double alpha = 0.0;   // [rad/s²]
+  double Omega(double t) const { return omega0 + alpha * t; }
+  double Angle(double t) const { return omega0 * t + 0.5 * alpha * t * t; }
+  double Rpm(double t) const { return Omega(t) * 60.0 / (2.0 * 3.14159265358979323846); }
+};
 
 class HybridSystem {
  public:
@@ -29,6 +39,10 @@ class HybridSystem {
   double MaxStep(double speed_rpm) const;
 
   void SetSpeed(double speed_rpm);
+  // A run-up instead of one speed: the harmonics turn with the ramp's engine angle, the torques
+  // per ω² and the tabled ones follow its speed, and the frame's acceleration loads the nodes
+  // (−α·frame_load). The network keeps its speed-dependent torques (not AtSpeed); no K_speed.
+  void SetRamp(const SpeedRamp& ramp, const Eigen::VectorXd& frame_load);
   // Time histories: the network's time torques (profiles) act too; the protocols leave them out.
   void UseProfiles() { profiles_ = true; }
   // The regime of the state y at time t (the start): regions from the twists (on an edge, the
@@ -101,6 +115,8 @@ class HybridSystem {
   std::vector<int> state_of_;  // law → index of its friction state z in y, −1 if none
   int state_count_ = 0;
   std::vector<double> big_omega_;
+  std::optional<SpeedRamp> ramp_;
+  Eigen::VectorXd frame_load_;
   bool profiles_ = false;
   Eigen::VectorXd reference_, reference_state_;
   // The regime.
