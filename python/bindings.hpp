@@ -69,6 +69,13 @@ struct PyModel {
     Analysis setup = AnalysisFor(keywords);
     const std::vector<double> x = DesignOf(setup, design);
     std::copy(x.begin(), x.end(), setup.parameters.begin());
+    // A design no model can have (a negative inertia) is refused as `set` refuses it.
+    if (const std::string problem = setup.model->DesignProblem(setup.parameters.data());
+        !problem.empty())
+      throw UsageError("design", problem);
+    if (const std::string problem = setup.model->LawViolation(setup.parameters.data());
+        !problem.empty())
+      throw UsageError("design", problem);
     return setup;
   }
 };
