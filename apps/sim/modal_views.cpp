@@ -213,23 +213,29 @@ struct CampbellView {
   std::vector<std::string> springs;
   std::string label, base, cross;  // the scenario, the two CSV files' base names
   Linearization at;
+  LawSlopes slopes;  // the laws' slopes at the first speed, those of the table of modes
 };
 
 CampbellView MakeCampbellView(const Analysis& setup, const std::string& orders_text,
                               Linearization at) {
   const Model& model = *setup.model;
   const Network net = model.Assemble(setup.parameters.data(), {});
-  CampbellView v{setup, model, ParseOrders(orders_text, net), {}, {}, {}, {}, {}, {}, {}, at};
+  CampbellView v{setup, model, ParseOrders(orders_text, net), {}, {}, {}, {}, {}, {}, {}, at, {}};
   v.campbell = ComputeCampbell(net, setup.speeds.Speeds(), v.orders, at);
+  v.slopes = net.AtSpeed(setup.speeds.from_rpm).Slopes(at);
   for (const auto& m : v.campbell.modes) {
     v.energy.push_back(
-        ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm, at));
+        ModalEnergy(model, setup.parameters.data(), m.shape, setup.speeds.from_rpm, &v.slopes));
     // A rigid-body mode strains no spring: what the shares would spread is rounding.
     if (m.rigid_body) std::fill(v.energy.back().strain.begin(), v.energy.back().strain.end(), 0.0);
   }
-  for (const auto& x : v.campbell.crossings)
+  // A crossing's shares at its own speed: the slopes move with it only where the mean does.
+  for (const auto& x : v.campbell.crossings) {
+    const LawSlopes slopes =
+        net.SpeedDependent() ? net.AtSpeed(x.shape_speed_rpm).Slopes(at) : v.slopes;
     v.crossing_energy.push_back(
-        ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm, at));
+        ModalEnergy(model, setup.parameters.data(), x.shape, x.shape_speed_rpm, &slopes));
+  }
   for (const auto& c : model.spec().couplings) v.springs.push_back(c.name);
   for (const auto& p : model.spec().pendulums) v.springs.push_back(p.name);
   v.label = ScenarioLabel(setup.scenario);
@@ -373,8 +379,7 @@ void PrintCampbell(const CampbellView& v) {
   if (campbell.speed_dependent)
     std::cout << "(the modes change with the speed; listed at " << setup.speeds.from_rpm
               << " rpm, each crossing's shares at its own speed)\n";
-  const Network net = v.model.Assemble(setup.parameters.data(), {}).AtSpeed(setup.speeds.from_rpm);
-  if (!net.laws.empty()) std::cout << LinearizationNote(v.model, net.Slopes(v.at), v.at) << "\n";
+  if (!v.slopes.stiffness.empty()) std::cout << LinearizationNote(v.model, v.slopes, v.at) << "\n";
   for (std::size_t k = 0; k < modes.size(); ++k) {
     std::ostringstream line;
     line << "mode " << std::setw(2) << k + 1 << std::fixed << std::setprecision(3) << std::setw(10)

@@ -27,10 +27,11 @@ struct ModeEnergy {
 };
 
 /// Energy shares of an undamped mode shape given per inertia node (Mode::shape): ½φ_i(Mφ)_i and
-/// ½Σk·x² over each coupling's springs in the shape (laws at the slopes the modes were taken
-/// with, `at`), and over each pendulum's swing with its stiffness at `speed_rpm`.
+/// ½Σk·x² over each coupling's springs in the shape (laws at `slopes`, those the modes were
+/// taken with: Network::Slopes; none: at their first slopes), and over each pendulum's swing
+/// with its stiffness at `speed_rpm`.
 ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape,
-                       double speed_rpm = 0.0, Linearization at = Linearization::kOperatingPoint);
+                       double speed_rpm = 0.0, const LawSlopes* slopes = nullptr);
 
 /// Where an engine order's line meets a mode's frequency.
 struct CampbellCrossing {

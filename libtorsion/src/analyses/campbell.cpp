@@ -5,13 +5,12 @@
 namespace torsion {
 
 ModeEnergy ModalEnergy(const Model& model, const double* params, const Eigen::VectorXd& shape,
-                       double speed_rpm, Linearization at) {
+                       double speed_rpm, const LawSlopes* slopes) {
   // φ_i·(Mφ)_i per node: the kinetic energy's share even with a shaft's coupled inertia.
   const Eigen::VectorXd momentum = model.NodeInertiaMatrix(params) * shape;
   ModeEnergy e;
   for (Eigen::Index i = 0; i < shape.size(); ++i) e.kinetic.push_back(shape(i) * momentum(i));
-  const LawSlopes slopes = model.Assemble(params, {}).AtSpeed(speed_rpm).Slopes(at);
-  e.strain = model.CouplingStrain(params, shape, &slopes);
+  e.strain = model.CouplingStrain(params, shape, slopes);
   for (const double strain : model.PendulumStrain(params, shape, speed_rpm))
     e.strain.push_back(strain);
   auto normalize = [](std::vector<double>& v) {

@@ -95,22 +95,15 @@ std::vector<double> ExcitedOrders(const Network& net) {
   return {orders.begin(), orders.end()};
 }
 
-// Is `order` a whole multiple of the base order g/q: order·q/g whole?
-bool OfTheBaseOrder(const Network& net, double order) {
-  const auto [g, q] = net.BaseOrder();
-  if (g == 0) return false;
-  const double multiple = order * static_cast<double>(q) / static_cast<double>(g);
-  return multiple >= 0.5 && std::abs(multiple - std::round(multiple)) <= 1e-9 * multiple;
-}
-
 std::string WhyNoOrderResponse(const Network& net, const std::vector<double>& orders) {
   const std::vector<double> excited = ExcitedOrders(net);
+  // A nonlinear orbit has a part at every whole multiple of the forcing's base order g/d.
+  const auto [g, d] = net.BaseOrder();
   for (double q : orders) {
     if (std::find(excited.begin(), excited.end(), q) != excited.end()) continue;
-    // A nonlinear orbit has a part at every multiple of the forcing's base order.
-    if (!net.IsLinear() && OfTheBaseOrder(net, q)) continue;
     if (!net.IsLinear()) {
-      const auto [g, d] = net.BaseOrder();
+      const double multiple = g == 0 ? 0.0 : q * static_cast<double>(d) / static_cast<double>(g);
+      if (multiple >= 0.5 && std::abs(multiple - std::round(multiple)) <= 1e-9 * multiple) continue;
       return "order " + ShortestText(q) + " is not a whole multiple of the forcing's base order " +
              ShortestText(static_cast<double>(g) / static_cast<double>(d)) +
              ": a periodic orbit has no part at it";

@@ -113,19 +113,15 @@ void FillRamp(const RunUpSpec& spec, const std::vector<double>& times, RunUpHist
 }
 
 // With coupling laws: CVODES with event location, from the motion settled at the start speed.
-RunUpHistory RunUpWithLaws(const Network& net, const Eigen::VectorXd& frame_inertia,
-                           const RunUpSpec& spec, double tolerance,
-                           const std::function<void(double)>& progress) {
+// `frame`: the frame's load per unit α, the engine's share for free parts in; `history` has its
+// engine_torque_per_acceleration.
+RunUpHistory RunUpWithLaws(const Network& net, const Eigen::VectorXd& frame, const RunUpSpec& spec,
+                           double tolerance, const std::function<void(double)>& progress,
+                           RunUpHistory history) {
   if (net.K_speed.size() > 0)
     throw std::invalid_argument(
         "a run-up of centrifugal pendulums together with coupling laws is not computed yet "
         "(either alone is)");
-  const Network start = net.AtSpeed(spec.from_rpm);
-  RunUpHistory history;
-  const Eigen::VectorXd frame = FrameLoadOnTheEngine(start, frame_inertia, history);
-  if (!start.MeanTorqueBalanced())
-    throw std::invalid_argument(
-        "the mean torques on a free part of the network do not balance at the start speed");
   const std::vector<double> times = SampleTimes(spec);
   const internal::SpeedRamp ramp{AngularSpeed(spec.from_rpm), spec.Acceleration()};
   const internal::RampMarch march = internal::MarchRampWithLaws(
@@ -181,11 +177,15 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
                            const std::function<void(double)>& progress) {
   if (const std::string problem = spec.Problem(); !problem.empty())
     throw std::invalid_argument("run-up: " + problem);
-  if (!net.IsLinear()) return RunUpWithLaws(net, frame_inertia, spec, tolerance, progress);
-  const int n = net.dofs();
   const Network start = net.AtSpeed(spec.from_rpm);
   RunUpHistory history;
   const Eigen::VectorXd frame = FrameLoadOnTheEngine(start, frame_inertia, history);
+  if (!start.MeanTorqueBalanced())
+    throw std::invalid_argument(
+        "the mean torques on a free part of the network do not balance at the start speed");
+  if (!net.IsLinear())
+    return RunUpWithLaws(net, frame, spec, tolerance, progress, std::move(history));
+  const int n = net.dofs();
   const Eigen::LLT<Eigen::MatrixXd> m(net.M);
   RampSystem system;
   system.spec = &spec;
@@ -218,9 +218,6 @@ RunUpHistory SimulateRunUp(const Network& net, const Eigen::VectorXd& frame_iner
   // steady state of every harmonic, at from_rpm.
   Eigen::VectorXd load = start.mean_torque - spec.Acceleration() * frame;
   for (const auto& t : start.time_torques) load += t.profile.At(0.0) * t.direction;
-  if (!start.MeanTorqueBalanced())
-    throw std::invalid_argument(
-        "the mean torques on a free part of the network do not balance at the start speed");
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(2 * n);
   x0.head(n) = StaticSolve(start.K, start.M, load, start.rigid_modes);
   const Eigen::MatrixXd a = start.StateMatrix();
